@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(handtrack LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HT_BUILD_BENCHMARKS "Build Google Benchmark targets (when the library is found)" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_compile_options(-Wall -Wextra)
+
+# Everything includes from the repository root: #include "tracker/..."
+set(HT_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(tracker)
+add_subdirectory(datasets)
+add_subdirectory(eval)
+
+if(HT_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+if(HT_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  else()
+    message(STATUS "Google Benchmark not found: benchmarks are not built")
+  endif()
+endif()

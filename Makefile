@@ -1,0 +1,38 @@
+# Thin wrapper around CMake. `make eval` is the main job, `make test` the test suite;
+# every target installs missing Debian packages first (scripts/install_deps.sh).
+BUILD_DIR ?= build
+JOBS      ?= 2
+SEED      ?= 1
+SYNTH_DIR ?= data/synthdexter
+DATA      ?= $(SYNTH_DIR)
+OUT       ?= results/latest
+HANDTRACK := $(BUILD_DIR)/eval/handtrack
+
+.PHONY: all deps build eval test bench data clean
+
+all: build
+
+deps:
+	@bash scripts/install_deps.sh
+
+build: deps
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release > $(BUILD_DIR).configure.log 2>&1 || \
+	  (cat $(BUILD_DIR).configure.log; exit 1)
+	@cmake --build $(BUILD_DIR) -j$(JOBS)
+
+# The synthetic benchmark, regenerated only when the generator, its inputs or the seed change.
+data: build
+	@bash scripts/make_synthdexter.sh $(HANDTRACK) $(SYNTH_DIR) $(SEED)
+
+eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
+	@$(HANDTRACK) eval --data $(DATA) --out $(OUT)
+	@if [ -f $(DATA)/contact_sheet.png ]; then cp $(DATA)/contact_sheet.png $(OUT)/; fi
+
+test: build
+	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+
+bench: build
+	@for b in $(BUILD_DIR)/bench/*_benchmark; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done; true
+
+clean:
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log

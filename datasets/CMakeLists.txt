@@ -1,0 +1,16 @@
+# Data I/O (Dexter 1 layout) and the synthetic Dexter benchmark generator.
+add_library(handtrack_datasets
+  contact_sheet.cc
+  dexter_reader.cc
+  synth/label_ik.cc
+  synth/subject_hand.cc
+  synth/surface_renderer.cc
+  synth/synth_dexter.cc
+  synth/tof_noise.cc
+)
+add_library(handtrack::datasets ALIAS handtrack_datasets)
+target_include_directories(handtrack_datasets PUBLIC ${HT_SOURCE_ROOT})
+find_package(Threads REQUIRED)
+target_link_libraries(handtrack_datasets
+  PUBLIC handtrack::tracker
+  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

@@ -1,0 +1,630 @@
+#include "datasets/dexter_reader.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+#include <system_error>
+
+// Frame indices in messages are 0-based (the index into the returned vectors); line
+// numbers are 1-based (what an editor shows).
+
+namespace handtrack::datasets {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Coordinates at or beyond this magnitude are Dexter's "not annotated" marker (3.2001e7).
+constexpr double kMarkerThreshold = 3.2e7;
+
+std::string Trim(const std::string& s) {
+  const char* ws = " \t\r\n\f\v";
+  const size_t begin = s.find_first_not_of(ws);
+  if (begin == std::string::npos) return "";
+  const size_t end = s.find_last_not_of(ws);
+  return s.substr(begin, end - begin + 1);
+}
+
+// Parses the whole of `text` as a double; nullopt when anything is left over.
+// from_chars is locale-independent and accepts "3.2001e+007"; it rejects a leading '+'.
+std::optional<double> ParseDouble(const std::string& text) {
+  const char* begin = text.data();
+  const char* end = text.data() + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  double value = 0;
+  const auto [ptr, ec] = std::from_chars(begin, end, value);
+  if (ec != std::errc() || ptr != end || begin == end) return std::nullopt;
+  return value;
+}
+
+// One parsed label line: N comma-separated finite numbers.
+template <int N>
+struct LabelLine {
+  std::array<double, N> values{};
+  bool valid = true;  // false when any coordinate is the missing marker
+};
+
+template <int N>
+LabelLine<N> ParseLabelLine(const fs::path& file, int line_number, int frame,
+                            const std::string& line) {
+  const char* format = N == 3 ? "x, y, z" : "u, v";
+  std::vector<std::string> fields;
+  std::stringstream stream(line);
+  std::string field;
+  while (std::getline(stream, field, ',')) fields.push_back(Trim(field));
+  if (!line.empty() && line.back() == ',') fields.push_back("");  // getline drops it
+
+  if (static_cast<int>(fields.size()) != N) {
+    throw DataError(
+        fmt::format("{}: line {} (frame {}): expected {} comma-separated values \"{}\", got \"{}\"",
+                    file.string(), line_number, frame, N, format, line));
+  }
+  LabelLine<N> result;
+  for (int i = 0; i < N; ++i) {
+    const std::optional<double> value = ParseDouble(fields[i]);
+    if (!value) {
+      throw DataError(
+          fmt::format("{}: line {} (frame {}): cannot parse \"{}\" as a number in \"{}\"",
+                      file.string(), line_number, frame, fields[i], line));
+    }
+    if (!std::isfinite(*value)) {
+      throw DataError(fmt::format("{}: line {} (frame {}): value \"{}\" is not finite in \"{}\"",
+                                  file.string(), line_number, frame, fields[i], line));
+    }
+    result.values[i] = *value;
+    if (std::abs(*value) >= kMarkerThreshold) result.valid = false;
+  }
+  if (!result.valid) result.values.fill(0.0);
+  return result;
+}
+
+// Reads a label file as frames of kNumLabelPoints lines of N values. Blank lines separate
+// frames; any number of them is accepted between frames, but not inside a frame.
+template <int N>
+std::vector<std::array<LabelLine<N>, kNumLabelPoints>> ReadLabelFile(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw DataError(fmt::format("{}: file does not exist", file.string()));
+  if (!fs::is_regular_file(file, ec)) {
+    throw DataError(fmt::format("{}: not a regular file", file.string()));
+  }
+  std::ifstream in(file);
+  if (!in) throw DataError(fmt::format("{}: cannot open for reading", file.string()));
+
+  std::vector<std::array<LabelLine<N>, kNumLabelPoints>> frames;
+  std::array<LabelLine<N>, kNumLabelPoints> current;
+  int points_in_frame = 0;
+  int line_number = 0;
+  std::string raw;
+  while (std::getline(in, raw)) {
+    ++line_number;
+    const std::string line = Trim(raw);
+    const int frame = static_cast<int>(frames.size());
+    if (line.empty()) {
+      if (points_in_frame != 0) {
+        throw DataError(
+            fmt::format("{}: line {}: frame {} has only {} of {} points before the blank line",
+                        file.string(), line_number, frame, points_in_frame, kNumLabelPoints));
+      }
+      continue;
+    }
+    current[points_in_frame++] = ParseLabelLine<N>(file, line_number, frame, line);
+    // A frame ends after its sixth point even when the blank line after it is missing.
+    if (points_in_frame == kNumLabelPoints) {
+      frames.push_back(current);
+      points_in_frame = 0;
+    }
+  }
+  if (in.bad()) throw DataError(fmt::format("{}: read error", file.string()));
+  if (points_in_frame != 0) {
+    throw DataError(
+        fmt::format("{}: last frame {} is partial: {} of {} points at end of file (line {})",
+                    file.string(), frames.size(), points_in_frame, kNumLabelPoints, line_number));
+  }
+  return frames;
+}
+
+// Opens `file` for writing and throws when that is impossible.
+std::ofstream OpenForWriting(const fs::path& file) {
+  std::ofstream out(file, std::ios::trunc);
+  if (!out) throw DataError(fmt::format("{}: cannot open for writing", file.string()));
+  return out;
+}
+
+void FinishWriting(std::ofstream& out, const fs::path& file) {
+  out.close();
+  if (!out) throw DataError(fmt::format("{}: write failed", file.string()));
+}
+
+// A valid point must survive the round trip: finite and not mistakable for the marker.
+template <typename Vector>
+void CheckWritablePoint(const fs::path& file, size_t frame, int point, const Vector& p) {
+  for (int i = 0; i < p.size(); ++i) {
+    if (!std::isfinite(p[i]) || std::abs(p[i]) >= kMarkerThreshold) {
+      throw DataError(
+          fmt::format("{}: frame {} point {}: coordinate {} cannot be written as a valid value",
+                      file.string(), frame, point, p[i]));
+    }
+  }
+}
+
+std::string DescribeMatType(const cv::Mat& image) {
+  const char* depth_name = "unknown depth";
+  switch (image.depth()) {
+    case CV_8U:
+      depth_name = "8-bit unsigned";
+      break;
+    case CV_8S:
+      depth_name = "8-bit signed";
+      break;
+    case CV_16U:
+      depth_name = "16-bit unsigned";
+      break;
+    case CV_16S:
+      depth_name = "16-bit signed";
+      break;
+    case CV_32S:
+      depth_name = "32-bit integer";
+      break;
+    case CV_32F:
+      depth_name = "32-bit float";
+      break;
+    case CV_64F:
+      depth_name = "64-bit float";
+      break;
+  }
+  return fmt::format("{} with {} channel{}", depth_name, image.channels(),
+                     image.channels() == 1 ? "" : "s");
+}
+
+// The last run of digits in the file's stem, e.g. 10 for "depth_10.png".
+std::optional<long long> LastNumberInName(const fs::path& file) {
+  const std::string stem = file.stem().string();
+  size_t end = stem.size();
+  while (end > 0 && !std::isdigit(static_cast<unsigned char>(stem[end - 1]))) --end;
+  if (end == 0) return std::nullopt;
+  size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1]))) --begin;
+  long long value = 0;
+  const auto [ptr, ec] = std::from_chars(stem.data() + begin, stem.data() + end, value);
+  if (ec != std::errc()) return std::nullopt;  // too many digits
+  return value;
+}
+
+bool HasPngExtension(const fs::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext == ".png";
+}
+
+// The depth PNGs of a sequence sorted by frame number. Gaps in the numbering are only
+// reported: the frames are then taken in sorted order, which is what the labels follow.
+std::vector<fs::path> ListDepthFiles(const fs::path& depth_dir, const std::string& sequence,
+                                     std::vector<std::string>& warnings) {
+  std::error_code ec;
+  if (!fs::is_directory(depth_dir, ec)) {
+    throw DataError(
+        fmt::format("sequence {}: depth folder {} does not exist", sequence, depth_dir.string()));
+  }
+  std::map<long long, fs::path> by_number;
+  fs::directory_iterator it(depth_dir, ec);
+  if (ec) {
+    throw DataError(
+        fmt::format("sequence {}: cannot list {}: {}", sequence, depth_dir.string(), ec.message()));
+  }
+  for (const fs::directory_entry& entry : it) {
+    if (!entry.is_regular_file(ec) || !HasPngExtension(entry.path())) continue;
+    const std::optional<long long> number = LastNumberInName(entry.path());
+    if (!number) {
+      throw DataError(fmt::format("sequence {}: depth file {} has no frame number in its name",
+                                  sequence, entry.path().string()));
+    }
+    const auto [existing, inserted] = by_number.emplace(*number, entry.path());
+    if (!inserted) {
+      throw DataError(fmt::format("sequence {}: depth files {} and {} both have frame number {}",
+                                  sequence, existing->second.string(), entry.path().string(),
+                                  *number));
+    }
+  }
+  if (by_number.empty()) {
+    throw DataError(fmt::format("sequence {}: no depth PNGs in {}", sequence, depth_dir.string()));
+  }
+
+  std::vector<fs::path> files;
+  std::vector<long long> missing;
+  long long missing_count = 0;
+  long long previous = by_number.begin()->first;
+  for (const auto& [number, path] : by_number) {
+    for (long long m = previous + 1; m < number; ++m, ++missing_count) {
+      if (missing.size() < 10) missing.push_back(m);  // keep the message short
+    }
+    previous = number;
+    files.push_back(path);
+  }
+  if (missing_count > 0) {
+    warnings.push_back(fmt::format(
+        "sequence {}: {} frame number(s) missing in {}: {}{}; frames are taken in sorted order",
+        sequence, missing_count, depth_dir.string(), fmt::join(missing, ", "),
+        missing_count > static_cast<long long>(missing.size()) ? ", ..." : ""));
+  }
+  return files;
+}
+
+// True when some valid depth pixel around (u, v) is within tolerance of z.
+bool DepthAgrees(const DepthImage& depth, int u, int v, double z, double tolerance_mm) {
+  for (int dv = -1; dv <= 1; ++dv) {
+    for (int du = -1; du <= 1; ++du) {
+      const int x = u + du;
+      const int y = v + dv;
+      if (x < 0 || y < 0 || x >= depth.width || y >= depth.height) continue;
+      const float d = depth.at(x, y);
+      if (d > 0.f && std::abs(d - z) < tolerance_mm) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<LabelFrame> ReadPos3D(const fs::path& file) {
+  std::vector<LabelFrame> frames;
+  for (const auto& lines : ReadLabelFile<3>(file)) {
+    LabelFrame frame;
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      frame.point_mm[i] = {lines[i].values[0], lines[i].values[1], lines[i].values[2]};
+      frame.valid[i] = lines[i].valid;
+    }
+    frames.push_back(frame);
+  }
+  return frames;
+}
+
+std::vector<Label2dFrame> ReadPos2D(const fs::path& file) {
+  std::vector<Label2dFrame> frames;
+  for (const auto& lines : ReadLabelFile<2>(file)) {
+    Label2dFrame frame;
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      frame.uv[i] = {lines[i].values[0], lines[i].values[1]};
+      frame.valid[i] = lines[i].valid;
+    }
+    frames.push_back(frame);
+  }
+  return frames;
+}
+
+void WritePos3D(const fs::path& file, const std::vector<LabelFrame>& frames) {
+  std::ofstream out = OpenForWriting(file);
+  for (size_t f = 0; f < frames.size(); ++f) {
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      const Eigen::Vector3d& p = frames[f].point_mm[i];
+      if (!frames[f].valid[i]) {
+        out << "3.2001e+007, 3.2001e+007, 3.2001e+007\n";  // the real files' spelling
+        continue;
+      }
+      CheckWritablePoint(file, f, i, p);
+      out << fmt::format("{:.4f}, {:.4f}, {:.4f}\n", p.x(), p.y(), p.z());
+    }
+    out << '\n';
+  }
+  FinishWriting(out, file);
+}
+
+void WritePos2D(const fs::path& file, const std::vector<Label2dFrame>& frames) {
+  std::ofstream out = OpenForWriting(file);
+  for (size_t f = 0; f < frames.size(); ++f) {
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      const Eigen::Vector2d& p = frames[f].uv[i];
+      if (!frames[f].valid[i]) {
+        out << "3.2001e+007, 3.2001e+007\n";
+        continue;
+      }
+      CheckWritablePoint(file, f, i, p);
+      out << fmt::format("{:.4f}, {:.4f}\n", p.x(), p.y());
+    }
+    out << '\n';
+  }
+  FinishWriting(out, file);
+}
+
+CameraIntrinsics ReadCameraJson(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw DataError(fmt::format("{}: cannot open camera file", file.string()));
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(fmt::format("{}: invalid JSON: {}", file.string(), e.what()));
+  }
+  if (!json.is_object()) throw DataError(fmt::format("{}: expected a JSON object", file.string()));
+
+  auto get_number = [&](const char* key) {
+    if (!json.contains(key))
+      throw DataError(fmt::format("{}: missing key \"{}\"", file.string(), key));
+    if (!json[key].is_number()) {
+      throw DataError(fmt::format("{}: key \"{}\" must be a number, got {}", file.string(), key,
+                                  json[key].dump()));
+    }
+    return json[key].get<double>();
+  };
+  auto get_int = [&](const char* key) {
+    if (!json.contains(key))
+      throw DataError(fmt::format("{}: missing key \"{}\"", file.string(), key));
+    const nlohmann::json& value = json[key];
+    if (!value.is_number_integer() ||
+        (value.is_number_unsigned() && value.get<uint64_t>() > 1'000'000) ||
+        (!value.is_number_unsigned() && std::abs(value.get<int64_t>()) > 1'000'000)) {
+      throw DataError(fmt::format("{}: key \"{}\" must be an integer pixel count, got {}",
+                                  file.string(), key, value.dump()));
+    }
+    return static_cast<int>(value.get<int64_t>());
+  };
+
+  CameraIntrinsics camera;
+  camera.fx = get_number("fx");
+  camera.fy = get_number("fy");
+  camera.cx = get_number("cx");
+  camera.cy = get_number("cy");
+  camera.width = get_int("width");
+  camera.height = get_int("height");
+  if (const auto problem = camera.Check()) {
+    throw DataError(fmt::format("{}: invalid camera: {}", file.string(), *problem));
+  }
+  return camera;
+}
+
+void WriteCameraJson(const fs::path& file, const CameraIntrinsics& camera) {
+  // Refuse to write what ReadCameraJson would reject.
+  if (const auto problem = camera.Check()) {
+    throw DataError(
+        fmt::format("{}: refusing to write invalid camera: {}", file.string(), *problem));
+  }
+  const nlohmann::json json = {{"fx", camera.fx},       {"fy", camera.fy},
+                               {"cx", camera.cx},       {"cy", camera.cy},
+                               {"width", camera.width}, {"height", camera.height}};
+  std::ofstream out = OpenForWriting(file);
+  out << json.dump(2) << '\n';
+  FinishWriting(out, file);
+}
+
+DepthImage ReadDepthPng(const fs::path& file, const CameraIntrinsics& camera) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) {
+    throw DataError(fmt::format("{}: depth file does not exist", file.string()));
+  }
+  cv::Mat image;
+  try {
+    image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw DataError(fmt::format("{}: cannot decode image: {}", file.string(), e.err));
+  }
+  if (image.empty()) {
+    throw DataError(
+        fmt::format("{}: cannot decode image (corrupt, truncated or not a PNG)", file.string()));
+  }
+  if (image.type() != CV_16UC1) {
+    throw DataError(fmt::format("{}: expected 16-bit single-channel depth, got {}", file.string(),
+                                DescribeMatType(image)));
+  }
+  if (image.cols != camera.width || image.rows != camera.height) {
+    throw DataError(fmt::format("{}: image is {}x{} but the camera is {}x{}", file.string(),
+                                image.cols, image.rows, camera.width, camera.height));
+  }
+  DepthImage depth(image.cols, image.rows);
+  for (int v = 0; v < image.rows; ++v) {
+    const uint16_t* row = image.ptr<uint16_t>(v);
+    for (int u = 0; u < image.cols; ++u) {
+      const uint16_t raw = row[u];
+      depth.at(u, v) = (raw == 0 || raw >= kNoDepth) ? 0.f : static_cast<float>(raw);
+    }
+  }
+  return depth;
+}
+
+void WriteDepthPng(const fs::path& file, int width, int height, const std::vector<uint16_t>& raw) {
+  if (width <= 0 || height <= 0) {
+    throw DataError(
+        fmt::format("{}: image size {}x{} is not positive", file.string(), width, height));
+  }
+  if (raw.size() != static_cast<size_t>(width) * height) {
+    throw DataError(fmt::format("{}: {} depth values for a {}x{} image ({} expected)",
+                                file.string(), raw.size(), width, height,
+                                static_cast<size_t>(width) * height));
+  }
+  // cv::Mat only wraps the buffer; imwrite does not modify it.
+  const cv::Mat image(height, width, CV_16UC1, const_cast<uint16_t*>(raw.data()));
+  bool ok = false;
+  try {
+    ok = cv::imwrite(file.string(), image);
+  } catch (const cv::Exception& e) {
+    throw DataError(fmt::format("{}: cannot write depth PNG: {}", file.string(), e.err));
+  }
+  if (!ok) throw DataError(fmt::format("{}: cannot write depth PNG", file.string()));
+}
+
+const char* LabelAxesName(LabelAxes axes) {
+  switch (axes) {
+    case LabelAxes::kAsIs:
+      return "as-is";
+    case LabelAxes::kNegateX:
+      return "neg-x";
+    case LabelAxes::kNegateY:
+      return "neg-y";
+    case LabelAxes::kNegateXY:
+      return "neg-xy";
+  }
+  return "unknown";
+}
+
+std::optional<LabelAxes> ParseLabelAxes(const std::string& name) {
+  for (LabelAxes axes :
+       {LabelAxes::kAsIs, LabelAxes::kNegateX, LabelAxes::kNegateY, LabelAxes::kNegateXY}) {
+    if (name == LabelAxesName(axes)) return axes;
+  }
+  return std::nullopt;
+}
+
+LabelFrame ApplyLabelAxes(LabelAxes axes, const LabelFrame& frame) {
+  const bool negate_x = axes == LabelAxes::kNegateX || axes == LabelAxes::kNegateXY;
+  const bool negate_y = axes == LabelAxes::kNegateY || axes == LabelAxes::kNegateXY;
+  LabelFrame result = frame;
+  for (int i = 0; i < kNumLabelPoints; ++i) {
+    if (!result.valid[i]) continue;  // invalid points stay at zero
+    if (negate_x) result.point_mm[i].x() = -result.point_mm[i].x();
+    if (negate_y) result.point_mm[i].y() = -result.point_mm[i].y();
+  }
+  return result;
+}
+
+AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
+                         const std::vector<LabelFrame>& labels, const CameraIntrinsics& camera,
+                         int max_frames, double tolerance_mm) {
+  size_t frames = std::min(depth.size(), labels.size());
+  if (max_frames >= 0) frames = std::min(frames, static_cast<size_t>(max_frames));
+
+  AxisCheck check;
+  std::array<int, 4> agreeing{};
+  for (size_t f = 0; f < frames; ++f) {
+    const DepthImage& image = depth[f];
+    if (image.depth_mm.size() != static_cast<size_t>(image.width) * image.height) {
+      throw DataError(fmt::format("axis check: frame {}: depth image is {}x{} but holds {} values",
+                                  f, image.width, image.height, image.depth_mm.size()));
+    }
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      if (!labels[f].valid[i] || !labels[f].point_mm[i].allFinite()) continue;
+      ++check.points_tested;
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::Vector3d p = ApplyLabelAxes(static_cast<LabelAxes>(c), labels[f]).point_mm[i];
+        const std::optional<Eigen::Vector2d> pixel = camera.Project(p);
+        if (!pixel || !pixel->allFinite()) continue;
+        const double u = std::round(pixel->x());
+        const double v = std::round(pixel->y());
+        if (u < 0 || v < 0 || u >= image.width || v >= image.height) continue;
+        if (DepthAgrees(image, static_cast<int>(u), static_cast<int>(v), p.z(), tolerance_mm)) {
+          ++agreeing[c];
+        }
+      }
+    }
+  }
+  if (check.points_tested == 0) return check;  // nothing to judge: agrees stays false
+
+  for (int c = 0; c < 4; ++c) {
+    check.agree_fraction[c] = static_cast<double>(agreeing[c]) / check.points_tested;
+    // Strictly greater: ties go to the lower enum value.
+    if (check.agree_fraction[c] > check.agree_fraction[static_cast<int>(check.chosen)]) {
+      check.chosen = static_cast<LabelAxes>(c);
+    }
+  }
+  check.agrees = check.agree_fraction[static_cast<int>(check.chosen)] >= 0.5;
+  return check;
+}
+
+std::vector<std::string> ListSequences(const fs::path& root) {
+  std::error_code ec;
+  if (!fs::exists(root, ec)) {
+    throw DataError(fmt::format("dataset root {} does not exist", root.string()));
+  }
+  if (!fs::is_directory(root, ec)) {
+    throw DataError(fmt::format("dataset root {} is not a directory", root.string()));
+  }
+  fs::directory_iterator it(root, ec);
+  if (ec)
+    throw DataError(fmt::format("cannot list dataset root {}: {}", root.string(), ec.message()));
+  std::vector<std::string> names;
+  for (const fs::directory_entry& entry : it) {
+    if (entry.is_directory(ec) && fs::is_directory(entry.path() / "tof" / "depth", ec)) {
+      names.push_back(entry.path().filename().string());
+    }
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+CameraIntrinsics ReadDatasetCamera(const fs::path& root) {
+  std::error_code ec;
+  if (!fs::is_directory(root, ec)) {
+    throw DataError(
+        fmt::format("dataset root {} does not exist or is not a directory", root.string()));
+  }
+  const fs::path file = root / "camera.json";
+  if (fs::exists(file, ec)) return ReadCameraJson(file);
+  return Senz3dIntrinsics();
+}
+
+Sequence ReadSequence(const fs::path& root, const std::string& name,
+                      const SequenceOptions& options) {
+  Sequence seq;
+  seq.name = name;
+  seq.dir = root / name;
+  seq.camera = ReadDatasetCamera(root);  // also checks that root exists
+  std::error_code ec;
+  if (!fs::is_directory(seq.dir, ec)) {
+    throw DataError(fmt::format("sequence {}: folder {} does not exist", name, seq.dir.string()));
+  }
+
+  const fs::path label_file = seq.dir / "annotations" / "Pos3D.txt";
+  std::vector<LabelFrame> raw_labels = ReadPos3D(label_file);
+  if (raw_labels.empty()) {
+    throw DataError(fmt::format("sequence {}: {} contains no frames", name, label_file.string()));
+  }
+  seq.depth_files = ListDepthFiles(seq.dir / "tof" / "depth", name, seq.warnings);
+
+  if (options.max_frames >= 0) {
+    const size_t limit = static_cast<size_t>(options.max_frames);
+    if (raw_labels.size() > limit) raw_labels.resize(limit);
+    if (seq.depth_files.size() > limit) seq.depth_files.resize(limit);
+  }
+  if (seq.depth_files.size() != raw_labels.size()) {
+    const size_t common = std::min(seq.depth_files.size(), raw_labels.size());
+    seq.warnings.push_back(
+        fmt::format("sequence {}: {} depth frames but {} label frames; using the first {}", name,
+                    seq.depth_files.size(), raw_labels.size(), common));
+    seq.depth_files.resize(common);
+    raw_labels.resize(common);
+  }
+
+  seq.depth.reserve(seq.depth_files.size());
+  for (size_t f = 0; f < seq.depth_files.size(); ++f) {
+    try {
+      seq.depth.push_back(ReadDepthPng(seq.depth_files[f], seq.camera));
+    } catch (const DataError& e) {
+      throw DataError(fmt::format("sequence {} frame {}: {}", name, f, e.what()));
+    }
+  }
+
+  seq.axis_check = CheckLabelAxes(seq.depth, raw_labels, seq.camera);
+  if (options.label_axes) {
+    // The caller knows better; the fractions stay for reporting.
+    seq.axis_check.overridden = true;
+    seq.axis_check.chosen = *options.label_axes;
+    seq.axis_check.agrees =
+        seq.axis_check.points_tested > 0 &&
+        seq.axis_check.agree_fraction[static_cast<int>(*options.label_axes)] >= 0.5;
+  } else if (!seq.axis_check.agrees) {
+    const auto& fr = seq.axis_check.agree_fraction;
+    if (seq.axis_check.points_tested == 0) {
+      seq.warnings.push_back(fmt::format(
+          "sequence {}: no valid label points to check the label axes; using as-is", name));
+    } else {
+      seq.warnings.push_back(fmt::format(
+          "sequence {}: no label axis convention agrees with the depth ({} points tested; "
+          "as-is {:.2f}, neg-x {:.2f}, neg-y {:.2f}, neg-xy {:.2f}); using {}",
+          name, seq.axis_check.points_tested, fr[0], fr[1], fr[2], fr[3],
+          LabelAxesName(seq.axis_check.chosen)));
+    }
+  }
+
+  seq.labels.reserve(raw_labels.size());
+  for (const LabelFrame& frame : raw_labels) {
+    seq.labels.push_back(ApplyLabelAxes(seq.axis_check.chosen, frame));
+  }
+  return seq;
+}
+
+}  // namespace handtrack::datasets

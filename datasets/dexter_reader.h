@@ -1,0 +1,120 @@
+// Reader for the Dexter 1 layout (Sridhar, Oulasvirta, Theobalt, ICCV 2013), which the
+// synthetic benchmark also writes:
+//
+//   <root>/camera.json                      optional: {"fx","fy","cx","cy","width","height"}
+//   <root>/<seq>/tof/depth/*.png            16-bit z-depth in mm, sorted by the number in the name
+//   <root>/<seq>/annotations/Pos3D.txt      per frame 6 lines "x, y, z" (mm), then a blank line
+//   <root>/<seq>/annotations/Pos2D.txt      optional, per frame 6 lines "u, v"
+//
+// Label point order: thumb, index, middle, ring, little fingertip, palm centre.
+// A coordinate of 3.2001e7 marks a marker that was not annotated: kept as invalid.
+// Depth of 0 or >= 32001 is no measurement and becomes 0 in the DepthImage.
+//
+// Every function here throws DataError on bad input, with a message naming the file,
+// the frame (or line) and the problem.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "tracker/depth_image.h"
+
+namespace handtrack::datasets {
+
+struct DataError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kNumLabelPoints = 6;  // 5 fingertips (thumb..little), palm centre
+inline constexpr int kPalmPoint = 5;
+inline constexpr double kMissingMarker = 3.2001e7;
+inline constexpr uint16_t kNoDepth = 32001;  // first raw value that means "no measurement"
+
+template <int D>
+std::array<Eigen::Matrix<double, D, 1>, kNumLabelPoints> ZeroPoints() {
+  std::array<Eigen::Matrix<double, D, 1>, kNumLabelPoints> p;
+  for (auto& x : p) x.setZero();
+  return p;
+}
+
+struct LabelFrame {
+  std::array<Eigen::Vector3d, kNumLabelPoints> point_mm = ZeroPoints<3>();
+  std::array<bool, kNumLabelPoints> valid{};
+};
+
+struct Label2dFrame {
+  std::array<Eigen::Vector2d, kNumLabelPoints> uv = ZeroPoints<2>();
+  std::array<bool, kNumLabelPoints> valid{};
+};
+
+std::vector<LabelFrame> ReadPos3D(const std::filesystem::path& file);
+std::vector<Label2dFrame> ReadPos2D(const std::filesystem::path& file);
+// Invalid points are written as kMissingMarker, like the real files.
+void WritePos3D(const std::filesystem::path& file, const std::vector<LabelFrame>& frames);
+void WritePos2D(const std::filesystem::path& file, const std::vector<Label2dFrame>& frames);
+
+CameraIntrinsics ReadCameraJson(const std::filesystem::path& file);
+void WriteCameraJson(const std::filesystem::path& file, const CameraIntrinsics& camera);
+
+// Reads one 16-bit depth PNG and checks it has the camera's size.
+DepthImage ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& camera);
+// Writes raw 16-bit values (kNoDepth for "no measurement"), row-major.
+void WriteDepthPng(const std::filesystem::path& file, int width, int height,
+                   const std::vector<uint16_t>& raw);
+
+// Axis convention of label files relative to the canonical camera frame (OpenCV's).
+enum class LabelAxes { kAsIs = 0, kNegateX = 1, kNegateY = 2, kNegateXY = 3 };
+const char* LabelAxesName(LabelAxes axes);
+std::optional<LabelAxes> ParseLabelAxes(const std::string& name);  // "as-is", "neg-x", ...
+LabelFrame ApplyLabelAxes(LabelAxes axes, const LabelFrame& frame);
+
+struct AxisCheck {
+  LabelAxes chosen = LabelAxes::kAsIs;
+  std::array<double, 4> agree_fraction{};  // per convention, indexed by LabelAxes
+  int points_tested = 0;
+  bool agrees = false;  // the chosen convention puts at least half the points on depth
+  bool overridden = false;
+};
+
+// Tries the four conventions on the first `max_frames` frames: a labelled point agrees
+// when it projects inside the image onto a valid depth pixel (3x3 neighbourhood) whose
+// depth is within `tolerance_mm` of its z.
+AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth, const std::vector<LabelFrame>& labels,
+                         const CameraIntrinsics& camera, int max_frames = 30,
+                         double tolerance_mm = 25.0);
+
+struct SequenceOptions {
+  std::optional<LabelAxes> label_axes;  // skips the axis check's choice when set
+  int max_frames = -1;                  // read only the first frames; -1 = all
+};
+
+struct Sequence {
+  std::string name;
+  std::filesystem::path dir;
+  CameraIntrinsics camera;
+  std::vector<std::filesystem::path> depth_files;
+  std::vector<DepthImage> depth;   // same length as labels
+  std::vector<LabelFrame> labels;  // in the canonical axes
+  AxisCheck axis_check;
+  std::vector<std::string> warnings;  // e.g. depth/label count mismatch
+};
+
+// Sequence folders under root: sub-folders that contain tof/depth, sorted by name.
+std::vector<std::string> ListSequences(const std::filesystem::path& root);
+
+// Camera of a dataset root: camera.json when present, else the Senz3D intrinsics.
+CameraIntrinsics ReadDatasetCamera(const std::filesystem::path& root);
+
+// Reads <root>/<name>. Warnings (not errors): the depth and label counts differ (the
+// common prefix is kept, both counts named); a gap in the frames' numbering (frames are
+// taken in order); no label convention agrees with the depth.
+Sequence ReadSequence(const std::filesystem::path& root, const std::string& name,
+                      const SequenceOptions& options = {});
+
+}  // namespace handtrack::datasets

@@ -1,0 +1,37 @@
+// Inverse kinematics of the benchmark subject to Dexter 1 labels (5 fingertips and the
+// palm centre per frame): damped Gauss-Newton (Levenberg-Marquardt) with the analytic
+// kinematic Jacobian, joint limits by projection, and soft priors for what six points
+// leave open (temporal smoothness, DIP-PIP coupling, small abduction).
+#pragma once
+
+#include <optional>
+
+#include "datasets/dexter_reader.h"
+#include "datasets/synth/subject_hand.h"
+
+namespace handtrack::datasets {
+
+struct LabelIkOptions {
+  int first_frame_iterations = 150;
+  int iterations = 40;
+  double temporal_weight_mm_per_rad = 3.0;   // joints and global rotation towards the last frame
+  double temporal_weight_translation = 0.05;  // unitless (mm per mm)
+  double coupling_weight_mm_per_rad = 15.0;  // DIP flexion ~ 0.7 x PIP flexion (fingers)
+  double abduction_weight_mm_per_rad = 2.0;  // abduction towards 0
+};
+
+struct LabelIkResult {
+  HandPose theta;
+  std::array<Eigen::Vector3d, 6> surface_points;  // fitted ground truth, camera frame
+  double mean_residual_mm = 0;  // mean distance of the fitted surface points to the valid labels
+  int valid_points = 0;
+};
+
+// Fits one frame of labels (canonical camera axes, points on the visible surface). With a
+// previous pose the fit starts there and is pulled towards it; without one it starts from
+// the rest pose rigidly aligned to the labels. With no valid point it returns the
+// previous pose (or the rest pose) unchanged.
+LabelIkResult FitLabels(const SubjectHand& subject, const LabelFrame& labels,
+                        const std::optional<HandPose>& previous, const LabelIkOptions& options = {});
+
+}  // namespace handtrack::datasets

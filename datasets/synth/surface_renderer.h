@@ -1,0 +1,47 @@
+// Ray casting of the subject's surface (tapered capsules, a rounded box, a wall).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "datasets/synth/subject_hand.h"
+#include "tracker/depth_image.h"
+
+namespace handtrack::datasets {
+
+// Convex hull of two spheres (a, ra) and (b, rb).
+struct TaperedCapsule {
+  Eigen::Vector3d a, b;
+  double ra, rb;
+  double SignedDistance(const Eigen::Vector3d& p) const;  // exact
+};
+
+// Box with half extents `half_extent` grown by `rounding`, in its own frame.
+struct RoundedBox {
+  Eigen::Isometry3d camera_from_box;
+  Eigen::Vector3d half_extent;
+  double rounding;
+  double SignedDistance(const Eigen::Vector3d& p_in_camera) const;  // exact
+};
+
+// The posed subject in the camera frame, plus a background plane n.x = offset.
+struct SurfaceScene {
+  std::vector<TaperedCapsule> capsules;
+  std::vector<RoundedBox> boxes;
+  Eigen::Vector3d wall_normal{0, 0, 1};
+  double wall_offset_mm = 850;
+};
+
+SurfaceScene PoseSubject(const SubjectHand& subject, const HandPose& theta,
+                         const Eigen::Vector3d& wall_normal, double wall_offset_mm);
+
+// Distance along the unit ray from the camera centre to the first surface hit; a
+// negative value when nothing is hit within max_range_mm.
+double CastRay(const SurfaceScene& scene, const Eigen::Vector3d& ray_direction,
+               double max_range_mm = 3000);
+
+// Noise-free z-depth image (mm, 0 = no hit), one ray through each pixel centre.
+DepthImage RenderDepth(const SurfaceScene& scene, const CameraIntrinsics& camera);
+
+}  // namespace handtrack::datasets

@@ -1,0 +1,57 @@
+// The synthetic Dexter benchmark ("synthdexter"): real Dexter 1 hand motion, rendered by
+// the benchmark subject's surface model with time-of-flight noise, written in the Dexter 1
+// layout (see dexter_reader.h) so that the same reader and runner serve both.
+//
+// Per sequence: the vendored Dexter 1 labels are converted to the canonical camera axes
+// (x and y negated: see PROVENANCE.md), the subject is fitted to them frame by frame
+// (label_ik.h), each frame is ray cast (surface_renderer.h) and made noisy (tof_noise.h).
+// The ground truth written is the fitted subject's own surface points, so it is exact
+// for what is rendered, and every point is valid.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "datasets/synth/label_ik.h"
+#include "datasets/synth/tof_noise.h"
+
+namespace handtrack::datasets {
+
+// The seven Dexter 1 sequences, in the paper's order.
+const std::vector<std::string>& Dexter1SequenceNames();
+
+struct SynthOptions {
+  std::filesystem::path annotations_dir;  // <name>.txt label files in the Dexter 1 format
+  std::filesystem::path out_dir;
+  uint64_t seed = 1;
+  std::vector<std::string> sequences;  // empty = all seven
+  int max_frames = -1;                 // -1 = every labelled frame
+  int threads = 0;                     // rendering threads; 0 = hardware concurrency
+  LabelIkOptions ik;
+  TofNoiseOptions noise;
+  Eigen::Vector3d wall_normal{0.08, -0.05, 1.0};
+  double wall_offset_mm = 850;
+};
+
+struct SynthSequenceReport {
+  std::string name;
+  int frames = 0;
+  double ik_residual_median_mm = 0;  // per-frame mean distance of fitted points to labels
+  double ik_residual_p95_mm = 0;
+};
+
+struct SynthReport {
+  std::vector<SynthSequenceReport> sequences;
+  double seconds = 0;
+};
+
+// Writes the benchmark under options.out_dir (camera.json, synth_info.json,
+// contact_sheet.png, <seq>/tof/depth/*.png, <seq>/annotations/Pos3D.txt, Pos2D.txt).
+// `progress` receives one line per finished sequence.
+SynthReport GenerateSynthDexter(const SynthOptions& options,
+                                const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace handtrack::datasets

@@ -1,0 +1,19 @@
+# Metrics, batch runners, reports and the command-line program.
+add_library(handtrack_eval
+  baseline.cc
+  evaluation.cc
+  metrics.cc
+  provenance.cc
+  report.cc
+)
+add_library(handtrack::eval ALIAS handtrack_eval)
+target_include_directories(handtrack_eval PUBLIC ${HT_SOURCE_ROOT})
+target_link_libraries(handtrack_eval
+  PUBLIC handtrack::tracker handtrack::datasets nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt)
+
+add_executable(handtrack main.cc)
+target_link_libraries(handtrack PRIVATE handtrack::eval CLI11::CLI11 fmt::fmt)
+target_compile_definitions(handtrack PRIVATE
+  HT_SOURCE_DIR="${HT_SOURCE_ROOT}"
+  HT_ANNOTATIONS_DIR="${HT_SOURCE_ROOT}/datasets/dexter1_annotations")

@@ -1,0 +1,51 @@
+// The batch runner: reads each sequence once, runs every method on it and scores it.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "eval/method.h"
+
+namespace handtrack::eval {
+
+struct EvalOptions {
+  std::filesystem::path data_dir;
+  std::vector<std::string> sequences;  // empty: every sequence folder under data_dir
+  datasets::SequenceOptions read;      // label axes override, frame limit
+  std::filesystem::path source_dir;    // source tree, for the git revision
+  bool progress = true;                // a progress line on stderr
+};
+
+struct SequenceRun {
+  std::string name;
+  std::vector<MethodFrame> frames;
+  std::vector<std::optional<double>> errors_mm;           // per frame, nullopt = no label
+  std::vector<std::array<std::optional<double>, 5>> tip_errors_mm;  // per frame and finger
+  SequenceScore score;
+};
+
+struct MethodRun {
+  std::string name;
+  nlohmann::json config;
+  std::vector<SequenceRun> sequences;
+  OverallScore overall;
+};
+
+struct SequenceInfo {
+  std::string name;
+  datasets::AxisCheck axis_check;
+  std::vector<std::string> warnings;
+};
+
+struct EvalRun {
+  std::string dataset;       // folder name of data_dir
+  std::string dataset_hash;  // DatasetHash(data_dir)
+  std::string git;
+  std::vector<SequenceInfo> sequences;
+  std::vector<MethodRun> methods;  // the first is the primary method of summary.json
+};
+
+EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& methods);
+
+}  // namespace handtrack::eval

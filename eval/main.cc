@@ -1,0 +1,106 @@
+// handtrack: the command-line program. Thin: parses arguments and calls the libraries.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <exception>
+
+#include "datasets/synth/synth_dexter.h"
+#include "eval/baseline.h"
+#include "eval/evaluation.h"
+#include "eval/report.h"
+
+namespace {
+
+std::vector<std::string> SplitCommas(const std::string& s) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= s.size()) {
+    const size_t end = s.find(',', start);
+    const std::string item = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!item.empty()) out.push_back(item);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+int RunSynth(const std::string& out, uint64_t seed, const std::string& annotations,
+             const std::string& sequences, int max_frames) {
+  handtrack::datasets::SynthOptions options;
+  options.out_dir = out;
+  options.seed = seed;
+  options.annotations_dir = annotations;
+  options.sequences = SplitCommas(sequences);
+  options.max_frames = max_frames;
+  const auto report = handtrack::datasets::GenerateSynthDexter(
+      options, [](const std::string& line) { fmt::print(stderr, "{}\n", line); });
+  int frames = 0;
+  for (const auto& s : report.sequences) frames += s.frames;
+  fmt::print("synth: wrote {} frames of {} sequences to {} in {:.1f} s\n", frames,
+             report.sequences.size(), out, report.seconds);
+  return 0;
+}
+
+int RunEval(const std::string& data, const std::string& out, const std::string& sequences,
+            const std::string& label_axes, int max_frames) {
+  handtrack::eval::EvalOptions options;
+  options.data_dir = data;
+  options.sequences = SplitCommas(sequences);
+  options.source_dir = HT_SOURCE_DIR;
+  options.read.max_frames = max_frames;
+  if (!label_axes.empty()) {
+    options.read.label_axes = handtrack::datasets::ParseLabelAxes(label_axes);
+    if (!options.read.label_axes) {
+      throw CLI::ValidationError("--label-axes", "must be one of as-is, neg-x, neg-y, neg-xy");
+    }
+  }
+  const std::vector<handtrack::eval::Method> methods = {handtrack::eval::RestPoseBaseline()};
+  const auto run = handtrack::eval::RunEvaluation(options, methods);
+  handtrack::eval::WriteEvalOutputs(run, out);
+  for (const auto& m : run.methods) {
+    fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",
+               m.name, m.overall.mean_error_mm, m.sequences.size(), m.overall.mean_error_mm_all_frames);
+  }
+  fmt::print("results written to {}\n", out);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"handtrack: hand tracking benchmark and evaluation harness"};
+  app.require_subcommand(1);
+
+  std::string synth_out, annotations = HT_ANNOTATIONS_DIR, synth_sequences;
+  uint64_t seed = 1;
+  int synth_frames = -1;
+  CLI::App* synth = app.add_subcommand("synth", "Write the synthetic Dexter benchmark");
+  synth->add_option("--out", synth_out, "Output folder")->required();
+  synth->add_option("--seed", seed, "Noise seed")->capture_default_str();
+  synth->add_option("--annotations", annotations, "Folder of Dexter 1 label files <seq>.txt")
+      ->capture_default_str()->check(CLI::ExistingDirectory);
+  synth->add_option("--sequences", synth_sequences, "Comma-separated subset (default: all 7)");
+  synth->add_option("--max-frames", synth_frames, "Only the first N frames of each sequence");
+
+  std::string data, out, sequences, label_axes;
+  int max_frames = -1;
+  CLI::App* eval = app.add_subcommand("eval", "Evaluate on a dataset in the Dexter 1 layout");
+  eval->add_option("--data", data, "Dataset root")->required()->check(CLI::ExistingDirectory);
+  eval->add_option("--out", out, "Output folder")->required();
+  eval->add_option("--sequences", sequences, "Comma-separated sequence names (default: all)");
+  eval->add_option("--label-axes", label_axes, "Override the label axes: as-is, neg-x, neg-y, neg-xy");
+  eval->add_option("--max-frames", max_frames, "Only the first N frames of each sequence");
+
+  try {
+    app.parse(argc, argv);
+    if (*synth) return RunSynth(synth_out, seed, annotations, synth_sequences, synth_frames);
+    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+// What the evaluation runner needs of a method: fingertips and timings per frame.
+#pragma once
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "datasets/dexter_reader.h"
+#include "eval/metrics.h"
+
+namespace handtrack::eval {
+
+struct MethodFrame {
+  Fingertips tips_in_camera;
+  double preprocess_ms = 0;
+  double optimize_ms = 0;
+  bool lost = false;  // the method itself reports it has no hand in this frame
+  double frame_ms() const { return preprocess_ms + optimize_ms; }
+};
+
+// Called after every frame with (frame index, frame count).
+using FrameProgress = std::function<void(int, int)>;
+
+struct Method {
+  std::string name;
+  nlohmann::json config;  // recorded in every result file
+  std::function<std::vector<MethodFrame>(const datasets::Sequence&, const FrameProgress&)> run;
+};
+
+}  // namespace handtrack::eval

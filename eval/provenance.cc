@@ -1,0 +1,46 @@
+#include "eval/provenance.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <vector>
+
+namespace handtrack::eval {
+
+std::string GitRevision(const std::filesystem::path& source_dir) {
+  const std::string cmd =
+      fmt::format("git -C '{}' describe --always --dirty --abbrev=12 2>/dev/null", source_dir.string());
+  std::string out;
+  if (FILE* pipe = popen(cmd.c_str(), "r")) {
+    std::array<char, 128> buf{};
+    while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+    pclose(pipe);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out.empty() ? "unknown" : out;
+}
+
+std::string DatasetHash(const std::filesystem::path& dir) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  uint64_t h = 0xcbf29ce484222325ull;
+  auto mix = [&h](const char* data, size_t n) {
+    for (size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001b3ull;
+  };
+  std::vector<char> buf(1 << 16);
+  for (const auto& f : files) {
+    const std::string rel = std::filesystem::relative(f, dir).generic_string();
+    mix(rel.data(), rel.size() + 1);
+    std::ifstream in(f, std::ios::binary);
+    while (in.read(buf.data(), buf.size()) || in.gcount() > 0) mix(buf.data(), in.gcount());
+  }
+  return fmt::format("fnv1a64:{:016x}", h);
+}
+
+}  // namespace handtrack::eval

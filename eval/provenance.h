@@ -1,0 +1,16 @@
+// What produced a result: the code's git revision and a hash of the dataset's files.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace handtrack::eval {
+
+// `git describe --always --dirty` of the source tree, or "unknown" outside a checkout.
+std::string GitRevision(const std::filesystem::path& source_dir);
+
+// FNV-1a 64 over the relative path and bytes of every regular file under `dir`, in
+// sorted order: the same data gives the same hash wherever it is stored.
+std::string DatasetHash(const std::filesystem::path& dir);
+
+}  // namespace handtrack::eval

@@ -1,0 +1,122 @@
+#include "eval/report.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+
+namespace handtrack::eval {
+namespace {
+
+nlohmann::json SequenceJson(const SequenceScore& s) {
+  nlohmann::json pct;
+  for (size_t k = 0; k < kErrorThresholdsMm.size(); ++k) pct[std::to_string(kErrorThresholdsMm[k])] = s.pct_below[k];
+  return {{"frames", s.frames},
+          {"valid_frames", s.valid_frames},
+          {"mean_error_mm", s.mean_error_mm},
+          {"pct_below_mm", pct},
+          {"frame_ms", {{"median", s.frame_ms_median}, {"p95", s.frame_ms_p95}}}};
+}
+
+nlohmann::json MethodJson(const MethodRun& m) {
+  nlohmann::json seqs = nlohmann::json::object();
+  for (const SequenceRun& s : m.sequences) seqs[s.name] = SequenceJson(s.score);
+  return {{"config", m.config},
+          {"sequences", seqs},
+          {"overall",
+           {{"mean_error_mm", m.overall.mean_error_mm},
+            {"mean_error_mm_all_frames", m.overall.mean_error_mm_all_frames},
+            {"frame_ms_median", m.overall.frame_ms_median}}}};
+}
+
+std::ofstream OpenForWriting(const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));
+  return out;
+}
+
+std::string Cell(const std::optional<double>& v) { return v ? fmt::format("{:.3f}", *v) : ""; }
+
+void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
+  std::ofstream out = OpenForWriting(file);
+  // Columns: method; sequence; frame (0-based index in the sequence); error_mm (mean over
+  // the valid fingertips, empty when the frame has no valid label); thumb_mm .. little_mm
+  // (per-fingertip Euclidean error, empty when that label is missing); preprocess_ms and
+  // optimize_ms (wall time of the method's two stages); lost (1 when the method reported
+  // no hand in the frame).
+  out << "method,sequence,frame,error_mm,thumb_mm,index_mm,middle_mm,ring_mm,little_mm,"
+         "preprocess_ms,optimize_ms,lost\n";
+  for (const MethodRun& m : run.methods) {
+    for (const SequenceRun& s : m.sequences) {
+      for (size_t f = 0; f < s.frames.size(); ++f) {
+        const auto& t = s.tip_errors_mm[f];
+        out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{}\n", m.name, s.name, f,
+                           Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]), Cell(t[3]),
+                           Cell(t[4]), s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
+                           s.frames[f].lost ? 1 : 0);
+      }
+    }
+  }
+}
+
+void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
+  std::ofstream out = OpenForWriting(file);
+  out << "# Fingertip accuracy\n\n";
+  out << fmt::format("Dataset `{}` ({}), code `{}`.\n\n", run.dataset, run.dataset_hash, run.git);
+  out << "Error: per frame the mean Euclidean distance of the valid fingertips (mm); "
+         "% = share of frames with error below 15/20/25/30 mm (the paper's Table 1). "
+         "The paper reports 16.54 mm overall on real Dexter 1.\n\n";
+  for (const MethodRun& m : run.methods) {
+    out << fmt::format("## {}\n\n", m.name);
+    out << "| sequence | frames | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm | frame ms (median) | frame ms (p95) |\n";
+    out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    for (const SequenceRun& s : m.sequences) {
+      const SequenceScore& c = s.score;
+      out << fmt::format("| {} | {} | {:.2f} | {:.1f}% | {:.1f}% | {:.1f}% | {:.1f}% | {:.3f} | {:.3f} |\n",
+                         s.name, c.frames, c.mean_error_mm, c.pct_below[0], c.pct_below[1],
+                         c.pct_below[2], c.pct_below[3], c.frame_ms_median, c.frame_ms_p95);
+    }
+    out << fmt::format("| **overall** (mean of sequences) | | **{:.2f}** | | | | | {:.3f} | |\n",
+                       m.overall.mean_error_mm, m.overall.frame_ms_median);
+    out << fmt::format("| overall (all frames) | | {:.2f} | | | | | | |\n\n",
+                       m.overall.mean_error_mm_all_frames);
+    out << fmt::format("Config:\n\n```json\n{}\n```\n\n", m.config.dump(2));
+  }
+  out << "## Sequences\n\n| sequence | label axes | points agreeing with depth | warnings |\n|---|---|---:|---|\n";
+  for (const SequenceInfo& s : run.sequences) {
+    const auto& a = s.axis_check;
+    std::string warnings;
+    for (const std::string& w : s.warnings) warnings += (warnings.empty() ? "" : "; ") + w;
+    out << fmt::format("| {} | {}{} | {:.1f}% of {} | {} |\n", s.name,
+                       datasets::LabelAxesName(a.chosen), a.overridden ? " (override)" : "",
+                       100 * a.agree_fraction[static_cast<int>(a.chosen)], a.points_tested, warnings);
+  }
+}
+
+}  // namespace
+
+nlohmann::json SummaryJson(const EvalRun& run) {
+  nlohmann::json methods = nlohmann::json::object();
+  for (const MethodRun& m : run.methods) methods[m.name] = MethodJson(m);
+  nlohmann::json j = {{"dataset", run.dataset}, {"dataset_hash", run.dataset_hash}, {"git", run.git}};
+  if (!run.methods.empty()) {
+    const nlohmann::json primary = MethodJson(run.methods.front());
+    j["method"] = run.methods.front().name;
+    j["config"] = primary["config"];
+    j["sequences"] = primary["sequences"];
+    j["overall"] = primary["overall"];
+  }
+  j["methods"] = methods;
+  return j;
+}
+
+void WriteEvalOutputs(const EvalRun& run, const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the output folder: {}", out_dir.string(), ec.message()));
+  OpenForWriting(out_dir / "summary.json") << SummaryJson(run).dump(2) << "\n";
+  WritePerFrameCsv(run, out_dir / "per_frame.csv");
+  WriteReportMd(run, out_dir / "report.md");
+}
+
+}  // namespace handtrack::eval

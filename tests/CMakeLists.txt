@@ -1,0 +1,14 @@
+include(GoogleTest)
+
+# Tests find their data through this path, never relative to the working directory.
+set(HT_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(ht_add_test name)
+  add_executable(${name} ${name}.cc test_main.cc)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest)
+  target_compile_definitions(${name} PRIVATE HT_TEST_DATA_DIR="${HT_TEST_DATA_DIR}"
+                                             HT_SOURCE_DIR="${HT_SOURCE_ROOT}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+ht_add_test(dexter_reader_test handtrack::datasets ${OpenCV_LIBS} GTest::gmock)

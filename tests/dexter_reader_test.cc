@@ -1,0 +1,649 @@
+// Dexter 1 reader tests on tiny hand-made fixtures, each in its own temporary folder.
+#include "datasets/dexter_reader.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <sstream>
+
+namespace handtrack::datasets {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::HasSubstr;
+
+CameraIntrinsics TinyCamera() {
+  CameraIntrinsics camera;
+  camera.width = 32;
+  camera.height = 24;
+  camera.fx = 30;
+  camera.fy = 30;
+  camera.cx = 16;
+  camera.cy = 12;
+  return camera;
+}
+
+// Runs `fn`, expects a DataError and returns its message ("" when nothing was thrown).
+template <typename Fn>
+std::string ErrorOf(Fn&& fn) {
+  try {
+    fn();
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected a DataError";
+  return "";
+}
+
+LabelFrame FrameAt(double z, double x0 = 0, double y0 = 0) {
+  LabelFrame frame;
+  for (int i = 0; i < kNumLabelPoints; ++i) {
+    frame.point_mm[i] = {x0 + i, y0 - i, z + 0.5 * i};
+    frame.valid[i] = true;
+  }
+  return frame;
+}
+
+class DexterReaderTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
+    root_ = fs::temp_directory_path() / ("dexter_reader_test_" + test + "_" + std::to_string(rd()));
+    fs::create_directories(root_);
+    WriteCameraJson(root_ / "camera.json", TinyCamera());
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+
+  fs::path WriteText(const fs::path& relative, const std::string& text) {
+    const fs::path file = root_ / relative;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << text;
+    return file;
+  }
+
+  fs::path DepthDir(const std::string& seq) {
+    const fs::path dir = root_ / seq / "tof" / "depth";
+    fs::create_directories(dir);
+    return dir;
+  }
+
+  fs::path LabelFile(const std::string& seq) {
+    fs::create_directories(root_ / seq / "annotations");
+    return root_ / seq / "annotations" / "Pos3D.txt";
+  }
+
+  // A sequence of constant-depth frames (raw value 100 + frame number) and labels.
+  void MakeSequence(const std::string& seq, int depth_frames, int label_frames) {
+    const fs::path dir = DepthDir(seq);
+    const CameraIntrinsics cam = TinyCamera();
+    for (int i = 0; i < depth_frames; ++i) {
+      WriteDepthPng(dir / ("depth_" + std::to_string(i) + ".png"), cam.width, cam.height,
+                    std::vector<uint16_t>(cam.width * cam.height, static_cast<uint16_t>(100 + i)));
+    }
+    WritePos3D(LabelFile(seq), std::vector<LabelFrame>(label_frames, FrameAt(300)));
+  }
+
+  fs::path root_;
+};
+
+// ---------------------------------------------------------------- labels
+
+TEST_F(DexterReaderTest, Pos3DRoundTrip) {
+  std::vector<LabelFrame> frames = {FrameAt(300, 12.3456, -7.25), FrameAt(412.5, -40.0001, 3)};
+  frames[1].valid[2] = false;
+  frames[1].point_mm[2].setZero();
+  const fs::path file = root_ / "Pos3D.txt";
+  WritePos3D(file, frames);
+
+  const std::vector<LabelFrame> read = ReadPos3D(file);
+  ASSERT_EQ(read.size(), frames.size());
+  for (size_t f = 0; f < frames.size(); ++f) {
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      EXPECT_EQ(read[f].valid[i], frames[f].valid[i]) << "frame " << f << " point " << i;
+      EXPECT_TRUE(read[f].point_mm[i].isApprox(frames[f].point_mm[i], 1e-9) ||
+                  (read[f].point_mm[i] - frames[f].point_mm[i]).norm() < 1e-4)
+          << "frame " << f << " point " << i;
+    }
+  }
+}
+
+TEST_F(DexterReaderTest, InvalidPointsAreWrittenAsTheRealMarker) {
+  LabelFrame frame = FrameAt(300);
+  frame.valid[0] = false;
+  const fs::path file = root_ / "Pos3D.txt";
+  WritePos3D(file, {frame});
+  std::ifstream in(file);
+  std::string first_line;
+  std::getline(in, first_line);
+  EXPECT_EQ(first_line, "3.2001e+007, 3.2001e+007, 3.2001e+007");
+}
+
+TEST_F(DexterReaderTest, Pos2DRoundTrip) {
+  std::vector<Label2dFrame> frames(2);
+  for (int f = 0; f < 2; ++f) {
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      frames[f].uv[i] = {10.25 * i + f, 3.5 + i};
+      frames[f].valid[i] = true;
+    }
+  }
+  frames[0].valid[5] = false;
+  frames[0].uv[5].setZero();
+  const fs::path file = root_ / "Pos2D.txt";
+  WritePos2D(file, frames);
+  const std::vector<Label2dFrame> read = ReadPos2D(file);
+  ASSERT_EQ(read.size(), 2u);
+  for (int f = 0; f < 2; ++f) {
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      EXPECT_EQ(read[f].valid[i], frames[f].valid[i]);
+      EXPECT_NEAR((read[f].uv[i] - frames[f].uv[i]).norm(), 0.0, 1e-9);
+    }
+  }
+}
+
+TEST_F(DexterReaderTest, RealMissingMarkerIsInvalid) {
+  const fs::path file = WriteText("Pos3D.txt",
+                                  "3.2001e+007, 3.2001e+007, 3.2001e+007\n"
+                                  "1, 2, 3\n"
+                                  "-3.2001e+007, 5, 6\n"
+                                  "1, 2, 3\n1, 2, 3\n1, 2, 3\n\n");
+  const std::vector<LabelFrame> frames = ReadPos3D(file);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_FALSE(frames[0].valid[0]);
+  EXPECT_EQ(frames[0].point_mm[0], Eigen::Vector3d::Zero());
+  EXPECT_TRUE(frames[0].valid[1]);
+  EXPECT_EQ(frames[0].point_mm[1], Eigen::Vector3d(1, 2, 3));
+  EXPECT_FALSE(frames[0].valid[2]);  // one marker coordinate is enough
+  EXPECT_EQ(frames[0].point_mm[2], Eigen::Vector3d::Zero());
+}
+
+TEST_F(DexterReaderTest, ToleratesCrlfSpacesExtraBlankLinesAndNoFinalBlankLine) {
+  const fs::path file = WriteText("Pos3D.txt",
+                                  "1,2,3\r\n 4 , 5 , 6 \r\n7, 8, 9\t\r\n1, 1, 1\r\n2, 2, 2\r\n"
+                                  "3, 3, 3\r\n\r\n\r\n   \r\n"
+                                  "-1.5e2, +2, 3\n1, 1, 1\n1, 1, 1\n1, 1, 1\n1, 1, 1\n1, 1, 1");
+  const std::vector<LabelFrame> frames = ReadPos3D(file);
+  ASSERT_EQ(frames.size(), 2u);
+  EXPECT_EQ(frames[0].point_mm[1], Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(frames[0].point_mm[2], Eigen::Vector3d(7, 8, 9));
+  EXPECT_EQ(frames[1].point_mm[0], Eigen::Vector3d(-150, 2, 3));
+}
+
+TEST_F(DexterReaderTest, PartialLastFrameThrowsNamingTheFile) {
+  const fs::path file = WriteText("Pos3D.txt",
+                                  "1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n\n"
+                                  "1, 2, 3\n1, 2, 3\n");
+  const std::string message = ErrorOf([&] { ReadPos3D(file); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("partial"));
+  EXPECT_THAT(message, HasSubstr("frame 1"));
+}
+
+TEST_F(DexterReaderTest, BlankLineInsideAFrameThrows) {
+  const fs::path file = WriteText("Pos3D.txt", "1, 2, 3\n1, 2, 3\n\n1, 2, 3\n");
+  const std::string message = ErrorOf([&] { ReadPos3D(file); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("line 3"));
+}
+
+TEST_F(DexterReaderTest, GarbageLineThrowsWithLineNumberAndText) {
+  const fs::path file = WriteText("Pos3D.txt",
+                                  "1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n\n"
+                                  "1, 2, 3\nhello, 2, 3\n");
+  const std::string message = ErrorOf([&] { ReadPos3D(file); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("line 9"));
+  EXPECT_THAT(message, HasSubstr("hello, 2, 3"));
+}
+
+TEST_F(DexterReaderTest, WrongNumberOfValuesThrows) {
+  const fs::path file = WriteText("Pos3D.txt", "1, 2\n");
+  EXPECT_THAT(ErrorOf([&] { ReadPos3D(file); }), HasSubstr("line 1"));
+  const fs::path file2 = WriteText("Pos2D.txt", "1, 2, 3\n");
+  EXPECT_THAT(ErrorOf([&] { ReadPos2D(file2); }), HasSubstr("line 1"));
+}
+
+TEST_F(DexterReaderTest, NanOrInfInLabelsThrows) {
+  for (const char* bad : {"nan", "inf", "-inf", "NaN"}) {
+    SCOPED_TRACE(bad);
+    const fs::path file = WriteText("Pos3D.txt", std::string("1, 2, 3\n1, ") + bad + ", 3\n");
+    const std::string message = ErrorOf([&] { ReadPos3D(file); });
+    EXPECT_THAT(message, HasSubstr(file.string()));
+    EXPECT_THAT(message, HasSubstr("line 2"));
+  }
+}
+
+TEST_F(DexterReaderTest, MissingLabelFileThrows) {
+  const fs::path file = root_ / "nope" / "Pos3D.txt";
+  EXPECT_THAT(ErrorOf([&] { ReadPos3D(file); }), HasSubstr(file.string()));
+  EXPECT_THAT(ErrorOf([&] { ReadPos2D(file); }), HasSubstr(file.string()));
+}
+
+TEST_F(DexterReaderTest, WritingANonFiniteValidPointThrows) {
+  LabelFrame frame = FrameAt(300);
+  frame.point_mm[3].x() = std::numeric_limits<double>::quiet_NaN();
+  const fs::path file = root_ / "Pos3D.txt";
+  const std::string message = ErrorOf([&] { WritePos3D(file, {frame}); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("point 3"));
+}
+
+// ---------------------------------------------------------------- camera
+
+TEST_F(DexterReaderTest, CameraJsonRoundTrip) {
+  const CameraIntrinsics camera = ReadDatasetCamera(root_);
+  const CameraIntrinsics expected = TinyCamera();
+  EXPECT_EQ(camera.width, expected.width);
+  EXPECT_EQ(camera.height, expected.height);
+  EXPECT_DOUBLE_EQ(camera.fx, expected.fx);
+  EXPECT_DOUBLE_EQ(camera.fy, expected.fy);
+  EXPECT_DOUBLE_EQ(camera.cx, expected.cx);
+  EXPECT_DOUBLE_EQ(camera.cy, expected.cy);
+}
+
+TEST_F(DexterReaderTest, NoCameraJsonMeansSenz3d) {
+  fs::remove(root_ / "camera.json");
+  const CameraIntrinsics camera = ReadDatasetCamera(root_);
+  EXPECT_EQ(camera.width, Senz3dIntrinsics().width);
+  EXPECT_DOUBLE_EQ(camera.fx, Senz3dIntrinsics().fx);
+}
+
+TEST_F(DexterReaderTest, CameraJsonMissingKeyThrowsNamingFileAndKey) {
+  const fs::path file =
+      WriteText("camera.json", R"({"fx": 30, "cx": 16, "cy": 12, "width": 32, "height": 24})");
+  const std::string message = ErrorOf([&] { ReadDatasetCamera(root_); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("\"fy\""));
+}
+
+TEST_F(DexterReaderTest, CameraJsonWrongTypeThrowsNamingTheKey) {
+  const fs::path file = WriteText(
+      "camera.json", R"({"fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": "32", "height": 24})");
+  const std::string message = ErrorOf([&] { ReadCameraJson(file); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("\"width\""));
+}
+
+TEST_F(DexterReaderTest, CameraJsonInvalidValuesOrSyntaxThrow) {
+  const fs::path file = WriteText(
+      "camera.json", R"({"fx": -1, "fy": 30, "cx": 16, "cy": 12, "width": 32, "height": 24})");
+  EXPECT_THAT(ErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
+  WriteText("camera.json", R"({"fx": 30, )");
+  EXPECT_THAT(ErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
+  WriteText("camera.json", "[1, 2]");
+  EXPECT_THAT(ErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
+}
+
+// ---------------------------------------------------------------- depth PNGs
+
+TEST_F(DexterReaderTest, DepthCodesMapToZeroAndOtherValuesAreExact) {
+  const CameraIntrinsics cam = TinyCamera();
+  std::vector<uint16_t> raw(cam.width * cam.height, 700);
+  raw[0] = 0;
+  raw[1] = kNoDepth;
+  raw[2] = 65535;
+  raw[3] = 1;
+  raw[4] = 32000;
+  raw[cam.width + 5] = 12345;  // row 1, column 5
+  const fs::path file = root_ / "d.png";
+  WriteDepthPng(file, cam.width, cam.height, raw);
+
+  const DepthImage depth = ReadDepthPng(file, cam);
+  ASSERT_EQ(depth.width, cam.width);
+  ASSERT_EQ(depth.height, cam.height);
+  EXPECT_EQ(depth.at(0, 0), 0.f);
+  EXPECT_EQ(depth.at(1, 0), 0.f);
+  EXPECT_EQ(depth.at(2, 0), 0.f);
+  EXPECT_EQ(depth.at(3, 0), 1.f);
+  EXPECT_EQ(depth.at(4, 0), 32000.f);
+  EXPECT_EQ(depth.at(5, 1), 12345.f);
+  EXPECT_EQ(depth.at(31, 23), 700.f);
+}
+
+TEST_F(DexterReaderTest, CorruptPngThrowsNamingTheFile) {
+  std::mt19937 rng(7);
+  std::string bytes(500, '\0');
+  for (char& c : bytes) c = static_cast<char>(rng() & 0xff);
+  const fs::path random_file = WriteText("random.png", bytes);
+  std::string message = ErrorOf([&] { ReadDepthPng(random_file, TinyCamera()); });
+  EXPECT_THAT(message, HasSubstr(random_file.string()));
+  EXPECT_THAT(message, HasSubstr("cannot decode"));
+
+  // A real PNG cut in half.
+  const CameraIntrinsics cam = TinyCamera();
+  std::vector<uint16_t> raw(cam.width * cam.height);
+  for (size_t i = 0; i < raw.size(); ++i) raw[i] = static_cast<uint16_t>(i * 37 % 5000);
+  const fs::path good = root_ / "good.png";
+  WriteDepthPng(good, cam.width, cam.height, raw);
+  std::stringstream content;
+  content << std::ifstream(good, std::ios::binary).rdbuf();
+  const std::string png = content.str();
+  const fs::path truncated = WriteText("truncated.png", png.substr(0, png.size() / 2));
+  message = ErrorOf([&] { ReadDepthPng(truncated, cam); });
+  EXPECT_THAT(message, HasSubstr(truncated.string()));
+
+  const fs::path empty = WriteText("empty.png", "");
+  EXPECT_THAT(ErrorOf([&] { ReadDepthPng(empty, cam); }), HasSubstr(empty.string()));
+}
+
+TEST_F(DexterReaderTest, MissingPngThrowsNamingTheFile) {
+  const fs::path file = root_ / "missing.png";
+  EXPECT_THAT(ErrorOf([&] { ReadDepthPng(file, TinyCamera()); }), HasSubstr(file.string()));
+}
+
+TEST_F(DexterReaderTest, EightBitPngThrows) {
+  const fs::path file = root_ / "gray8.png";
+  ASSERT_TRUE(cv::imwrite(file.string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(100))));
+  const std::string message = ErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("8-bit"));
+}
+
+TEST_F(DexterReaderTest, ColourPngThrows) {
+  const fs::path file = root_ / "colour.png";
+  ASSERT_TRUE(cv::imwrite(file.string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3))));
+  std::string message = ErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("3 channels"));
+
+  const fs::path file16 = root_ / "colour16.png";
+  ASSERT_TRUE(cv::imwrite(file16.string(), cv::Mat(24, 32, CV_16UC3, cv::Scalar(1, 2, 3))));
+  message = ErrorOf([&] { ReadDepthPng(file16, TinyCamera()); });
+  EXPECT_THAT(message, HasSubstr("16-bit"));
+  EXPECT_THAT(message, HasSubstr("3 channels"));
+}
+
+TEST_F(DexterReaderTest, WrongSizeThrowsWithBothSizes) {
+  const fs::path file = root_ / "small.png";
+  WriteDepthPng(file, 16, 12, std::vector<uint16_t>(16 * 12, 300));
+  const std::string message = ErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("16x12"));
+  EXPECT_THAT(message, HasSubstr("32x24"));
+}
+
+TEST_F(DexterReaderTest, WriteDepthPngChecksSizeAndFolder) {
+  const fs::path file = root_ / "x.png";
+  EXPECT_THAT(ErrorOf([&] { WriteDepthPng(file, 4, 4, std::vector<uint16_t>(15)); }),
+              HasSubstr(file.string()));
+  const fs::path unwritable = root_ / "no_such_folder" / "x.png";
+  EXPECT_THAT(ErrorOf([&] { WriteDepthPng(unwritable, 4, 4, std::vector<uint16_t>(16)); }),
+              HasSubstr(unwritable.string()));
+}
+
+// ---------------------------------------------------------------- sequences
+
+TEST_F(DexterReaderTest, FramesAreSortedByNumber) {
+  const fs::path dir = DepthDir("seq");
+  const CameraIntrinsics cam = TinyCamera();
+  for (int number : {10, 2, 1, 3, 4, 5, 6, 7, 8, 9}) {
+    WriteDepthPng(dir / ("depth_" + std::to_string(number) + ".png"), cam.width, cam.height,
+                  std::vector<uint16_t>(cam.width * cam.height, static_cast<uint16_t>(number)));
+  }
+  WritePos3D(LabelFile("seq"), std::vector<LabelFrame>(10, FrameAt(300)));
+
+  const Sequence seq = ReadSequence(root_, "seq");
+  ASSERT_EQ(seq.depth.size(), 10u);
+  ASSERT_EQ(seq.labels.size(), 10u);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_EQ(seq.depth[i].at(0, 0), static_cast<float>(i + 1)) << "frame " << i;
+  }
+  EXPECT_EQ(seq.depth_files[1].filename(), "depth_2.png");
+  EXPECT_EQ(seq.depth_files[9].filename(), "depth_10.png");
+}
+
+TEST_F(DexterReaderTest, CountMismatchKeepsCommonPrefixAndWarns) {
+  MakeSequence("seq", 5, 3);
+  const Sequence seq = ReadSequence(root_, "seq");
+  EXPECT_EQ(seq.depth.size(), 3u);
+  EXPECT_EQ(seq.labels.size(), 3u);
+  EXPECT_EQ(seq.depth_files.size(), 3u);
+  ASSERT_FALSE(seq.warnings.empty());
+  EXPECT_THAT(seq.warnings[0], HasSubstr("5 depth frames"));
+  EXPECT_THAT(seq.warnings[0], HasSubstr("3 label frames"));
+
+  MakeSequence("seq2", 2, 4);
+  const Sequence seq2 = ReadSequence(root_, "seq2");
+  EXPECT_EQ(seq2.depth.size(), 2u);
+  EXPECT_EQ(seq2.labels.size(), 2u);
+}
+
+TEST_F(DexterReaderTest, MaxFramesTruncates) {
+  MakeSequence("seq", 5, 4);
+  SequenceOptions options;
+  options.max_frames = 2;
+  const Sequence seq = ReadSequence(root_, "seq", options);
+  EXPECT_EQ(seq.depth.size(), 2u);
+  EXPECT_EQ(seq.labels.size(), 2u);
+  for (const std::string& warning : seq.warnings) {
+    EXPECT_THAT(warning, testing::Not(HasSubstr("label frames")));
+  }
+}
+
+TEST_F(DexterReaderTest, GapInNumberingWarns) {
+  const fs::path dir = DepthDir("seq");
+  const CameraIntrinsics cam = TinyCamera();
+  for (int number : {1, 2, 4}) {
+    WriteDepthPng(dir / ("depth_" + std::to_string(number) + ".png"), cam.width, cam.height,
+                  std::vector<uint16_t>(cam.width * cam.height, static_cast<uint16_t>(number)));
+  }
+  WritePos3D(LabelFile("seq"), std::vector<LabelFrame>(3, FrameAt(300)));
+  const Sequence seq = ReadSequence(root_, "seq");
+  ASSERT_EQ(seq.depth.size(), 3u);
+  EXPECT_EQ(seq.depth[2].at(0, 0), 4.f);
+  ASSERT_FALSE(seq.warnings.empty());
+  EXPECT_THAT(seq.warnings[0], HasSubstr("missing"));
+  EXPECT_THAT(seq.warnings[0], HasSubstr(": 3;"));
+}
+
+TEST_F(DexterReaderTest, DepthFileWithoutNumberOrDuplicateNumberThrows) {
+  MakeSequence("seq", 2, 2);
+  const CameraIntrinsics cam = TinyCamera();
+  const fs::path unnumbered = DepthDir("seq") / "depth.png";
+  WriteDepthPng(unnumbered, cam.width, cam.height, std::vector<uint16_t>(cam.width * cam.height));
+  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr(unnumbered.string()));
+
+  fs::remove(unnumbered);
+  const fs::path duplicate = DepthDir("seq") / "depth_01.png";
+  WriteDepthPng(duplicate, cam.width, cam.height, std::vector<uint16_t>(cam.width * cam.height));
+  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr(duplicate.string()));
+}
+
+TEST_F(DexterReaderTest, BadDepthFrameInSequenceNamesFrameAndFile) {
+  MakeSequence("seq", 3, 3);
+  const fs::path bad = WriteText(fs::path("seq") / "tof" / "depth" / "depth_1.png", "not a png");
+  const std::string message = ErrorOf([&] { ReadSequence(root_, "seq"); });
+  EXPECT_THAT(message, HasSubstr(bad.string()));
+  EXPECT_THAT(message, HasSubstr("frame 1"));
+}
+
+TEST_F(DexterReaderTest, EmptySequenceFolderThrows) {
+  DepthDir("seq");
+  WritePos3D(LabelFile("seq"), {FrameAt(300)});
+  WriteText(fs::path("seq") / "tof" / "depth" / "notes.txt", "not a depth image");
+  const std::string message = ErrorOf([&] { ReadSequence(root_, "seq"); });
+  EXPECT_THAT(message, HasSubstr("no depth PNGs"));
+  EXPECT_THAT(message, HasSubstr((root_ / "seq").string()));
+}
+
+TEST_F(DexterReaderTest, MissingLabelsOrSequenceThrows) {
+  MakeSequence("seq", 2, 2);
+  fs::remove(LabelFile("seq"));
+  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr("Pos3D.txt"));
+  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "other"); }), HasSubstr("other"));
+}
+
+TEST_F(DexterReaderTest, NonExistentRootThrows) {
+  const fs::path missing = root_ / "does_not_exist";
+  EXPECT_THAT(ErrorOf([&] { ReadSequence(missing, "seq"); }), HasSubstr(missing.string()));
+  EXPECT_THAT(ErrorOf([&] { ListSequences(missing); }), HasSubstr(missing.string()));
+  EXPECT_THAT(ErrorOf([&] { ListSequences(root_ / "camera.json"); }), HasSubstr("camera.json"));
+}
+
+TEST_F(DexterReaderTest, ListSequencesFindsFoldersWithDepth) {
+  MakeSequence("b_seq", 1, 1);
+  MakeSequence("a_seq", 1, 1);
+  fs::create_directories(root_ / "no_depth" / "tof");
+  EXPECT_EQ(ListSequences(root_), (std::vector<std::string>{"a_seq", "b_seq"}));
+}
+
+// ---------------------------------------------------------------- label axes
+
+TEST(DexterLabelAxesTest, NamesRoundTripAndApplyNegatesValidPointsOnly) {
+  for (LabelAxes axes :
+       {LabelAxes::kAsIs, LabelAxes::kNegateX, LabelAxes::kNegateY, LabelAxes::kNegateXY}) {
+    EXPECT_EQ(ParseLabelAxes(LabelAxesName(axes)), axes);
+  }
+  EXPECT_STREQ(LabelAxesName(LabelAxes::kNegateXY), "neg-xy");
+  EXPECT_EQ(ParseLabelAxes("negx"), std::nullopt);
+  EXPECT_EQ(ParseLabelAxes(""), std::nullopt);
+
+  LabelFrame frame = FrameAt(300, 5, 7);
+  frame.valid[1] = false;
+  frame.point_mm[1] = {1, 2, 3};  // not zero, to see that it is left alone
+  const LabelFrame out = ApplyLabelAxes(LabelAxes::kNegateXY, frame);
+  EXPECT_EQ(out.point_mm[0], Eigen::Vector3d(-5, -7, 300));
+  EXPECT_EQ(out.point_mm[1], Eigen::Vector3d(1, 2, 3));
+  EXPECT_EQ(ApplyLabelAxes(LabelAxes::kNegateY, frame).point_mm[0], Eigen::Vector3d(5, -7, 300));
+  EXPECT_EQ(ApplyLabelAxes(LabelAxes::kNegateX, frame).point_mm[0], Eigen::Vector3d(-5, 7, 300));
+}
+
+// Depth is 300 mm on a small square right of and below the principal point, 0 elsewhere;
+// the canonical labels lie on that square, so any negation moves them off it.
+constexpr int kSquareU0 = 20, kSquareU1 = 27, kSquareV0 = 15, kSquareV1 = 20;
+constexpr double kPlaneMm = 300;
+
+std::vector<uint16_t> SquareRaw() {
+  const CameraIntrinsics cam = TinyCamera();
+  std::vector<uint16_t> raw(cam.width * cam.height, 0);
+  for (int v = kSquareV0; v <= kSquareV1; ++v) {
+    for (int u = kSquareU0; u <= kSquareU1; ++u) raw[v * cam.width + u] = kPlaneMm;
+  }
+  return raw;
+}
+
+DepthImage SquareDepth() {
+  const CameraIntrinsics cam = TinyCamera();
+  DepthImage depth(cam.width, cam.height);
+  const std::vector<uint16_t> raw = SquareRaw();
+  for (size_t i = 0; i < raw.size(); ++i) depth.depth_mm[i] = raw[i];
+  return depth;
+}
+
+LabelFrame CanonicalSquareLabels(double z = kPlaneMm) {
+  const CameraIntrinsics cam = TinyCamera();
+  LabelFrame frame;
+  for (int i = 0; i < kNumLabelPoints; ++i) {
+    frame.point_mm[i] = cam.Unproject(21 + i, 16 + i % 4, z);
+    frame.valid[i] = true;
+  }
+  frame.valid[kPalmPoint] = false;  // invalid points are not tested
+  frame.point_mm[kPalmPoint].setZero();
+  return frame;
+}
+
+class DexterAxesTest : public DexterReaderTest {
+ protected:
+  // Writes `frames` frames of the square scene with labels in convention `axes`.
+  void MakeSquareSequence(const std::string& seq, LabelAxes axes, int frames, double z = kPlaneMm) {
+    const fs::path dir = DepthDir(seq);
+    const CameraIntrinsics cam = TinyCamera();
+    for (int i = 0; i < frames; ++i) {
+      WriteDepthPng(dir / ("depth_" + std::to_string(i) + ".png"), cam.width, cam.height,
+                    SquareRaw());
+    }
+    // Negation is its own inverse.
+    WritePos3D(LabelFile(seq),
+               std::vector<LabelFrame>(frames, ApplyLabelAxes(axes, CanonicalSquareLabels(z))));
+  }
+};
+
+TEST_F(DexterAxesTest, CheckPicksEachConvention) {
+  for (int c = 0; c < 4; ++c) {
+    const LabelAxes axes = static_cast<LabelAxes>(c);
+    SCOPED_TRACE(LabelAxesName(axes));
+    const std::vector<DepthImage> depth(3, SquareDepth());
+    const std::vector<LabelFrame> labels(3, ApplyLabelAxes(axes, CanonicalSquareLabels()));
+    const AxisCheck check = CheckLabelAxes(depth, labels, TinyCamera());
+    EXPECT_EQ(check.chosen, axes);
+    EXPECT_TRUE(check.agrees);
+    EXPECT_FALSE(check.overridden);
+    EXPECT_EQ(check.points_tested, 3 * (kNumLabelPoints - 1));
+    for (int other = 0; other < 4; ++other) {
+      EXPECT_DOUBLE_EQ(check.agree_fraction[other], other == c ? 1.0 : 0.0) << other;
+    }
+    // max_frames limits the frames tested.
+    EXPECT_EQ(CheckLabelAxes(depth, labels, TinyCamera(), 1).points_tested, kNumLabelPoints - 1);
+  }
+}
+
+TEST_F(DexterAxesTest, ReadSequenceAppliesTheDetectedConvention) {
+  for (int c = 0; c < 4; ++c) {
+    const LabelAxes axes = static_cast<LabelAxes>(c);
+    SCOPED_TRACE(LabelAxesName(axes));
+    const std::string name = std::string("seq_") + LabelAxesName(axes);
+    MakeSquareSequence(name, axes, 2);
+    const Sequence seq = ReadSequence(root_, name);
+    EXPECT_EQ(seq.axis_check.chosen, axes);
+    EXPECT_TRUE(seq.axis_check.agrees);
+    EXPECT_TRUE(seq.warnings.empty());
+    const LabelFrame expected = CanonicalSquareLabels();
+    ASSERT_EQ(seq.labels.size(), 2u);
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      EXPECT_EQ(seq.labels[1].valid[i], expected.valid[i]);
+      EXPECT_LT((seq.labels[1].point_mm[i] - expected.point_mm[i]).norm(), 1e-3) << i;
+    }
+  }
+}
+
+TEST_F(DexterAxesTest, NoConventionAgrees) {
+  // Labels 700 mm behind the plane: on the square in the image but not on the depth.
+  const std::vector<DepthImage> depth(2, SquareDepth());
+  const std::vector<LabelFrame> labels(2, CanonicalSquareLabels(1000));
+  const AxisCheck check = CheckLabelAxes(depth, labels, TinyCamera());
+  EXPECT_FALSE(check.agrees);
+  EXPECT_GT(check.points_tested, 0);
+  for (double fraction : check.agree_fraction) EXPECT_EQ(fraction, 0.0);
+
+  MakeSquareSequence("seq", LabelAxes::kAsIs, 2, 1000);
+  const Sequence seq = ReadSequence(root_, "seq");
+  EXPECT_FALSE(seq.axis_check.agrees);
+  ASSERT_EQ(seq.warnings.size(), 1u);
+  EXPECT_THAT(seq.warnings[0], HasSubstr("no label axis convention agrees"));
+  EXPECT_THAT(seq.warnings[0], HasSubstr("neg-xy 0.00"));
+}
+
+TEST_F(DexterAxesTest, NoValidPointsDoesNotAgree) {
+  LabelFrame frame = CanonicalSquareLabels();
+  frame.valid.fill(false);
+  const AxisCheck check = CheckLabelAxes({SquareDepth()}, {frame}, TinyCamera());
+  EXPECT_EQ(check.points_tested, 0);
+  EXPECT_FALSE(check.agrees);
+}
+
+TEST_F(DexterAxesTest, OverrideIsHonoured) {
+  MakeSquareSequence("seq", LabelAxes::kAsIs, 2);
+  SequenceOptions options;
+  options.label_axes = LabelAxes::kNegateX;
+  const Sequence seq = ReadSequence(root_, "seq", options);
+  EXPECT_TRUE(seq.axis_check.overridden);
+  EXPECT_EQ(seq.axis_check.chosen, LabelAxes::kNegateX);
+  EXPECT_DOUBLE_EQ(seq.axis_check.agree_fraction[0], 1.0);  // fractions still computed
+  EXPECT_DOUBLE_EQ(seq.axis_check.agree_fraction[1], 0.0);
+  const LabelFrame canonical = CanonicalSquareLabels();
+  EXPECT_NEAR(seq.labels[0].point_mm[0].x(), -canonical.point_mm[0].x(), 1e-3);
+  EXPECT_NEAR(seq.labels[0].point_mm[0].y(), canonical.point_mm[0].y(), 1e-3);
+  EXPECT_TRUE(seq.warnings.empty());
+}
+
+}  // namespace
+}  // namespace handtrack::datasets

@@ -1,0 +1,10 @@
+# The tracker core: Eigen and fmt only; no files, no OpenCV, no global state.
+add_library(handtrack_tracker
+  depth_image.cc
+  hand_pose.cc
+  hand_blob.cc
+  hand_skeleton.cc
+)
+add_library(handtrack::tracker ALIAS handtrack_tracker)
+target_include_directories(handtrack_tracker PUBLIC ${HT_SOURCE_ROOT})
+target_link_libraries(handtrack_tracker PUBLIC Eigen3::Eigen fmt::fmt)

@@ -1,0 +1,63 @@
+// Kinematic skeleton of a right hand: a rigid palm (the root, at the wrist) and five
+// chains of three bones. Shared by the tracker's Gaussian model and the synthetic
+// benchmark's surface model, each with its own HandShape.
+//
+// Bone b in 0..15: 0 = palm; 1 + 3f + k = bone k (0 proximal .. 2 distal) of finger f.
+// Every bone's local frame has its origin at the bone's proximal joint and the bone
+// running along local -y (so local -y of the distal bone points at the fingertip).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+
+#include "tracker/hand_pose.h"
+
+namespace handtrack {
+
+inline constexpr int kNumBones = 1 + 3 * kNumFingers;
+inline constexpr int kPalmBone = 0;
+inline constexpr int FingerBone(int finger, int k) { return 1 + 3 * finger + k; }
+
+struct FingerShape {
+  Eigen::Vector3d base_in_hand;  // base joint (MCP; thumb: CMC) in the hand frame, mm
+  double splay_rad = 0;          // rest rotation of the base frame about hand z
+  double roll_rad = 0;           // then about the finger's own long axis (thumb only)
+  std::array<double, 3> length_mm{};  // proximal, middle, distal (distal ends at the tip centre)
+};
+
+struct HandShape {
+  std::array<FingerShape, kNumFingers> fingers;
+
+  // Same shape with lengths along the fingers scaled by `length`, widths across the hand
+  // by `width` and the palm-normal direction by `depth` (the user-specific model scales).
+  HandShape Scaled(double length, double width, double depth) const;
+};
+
+// Proportions of an average adult hand (wrist to middle fingertip about 180 mm, palm
+// width about 84 mm): the tracker's default model.
+HandShape DefaultHandShape();
+
+// A posed skeleton in the camera frame.
+struct SkeletonPose {
+  std::array<Eigen::Isometry3d, kNumBones> camera_from_bone;
+  // For every rotational parameter i (3..25): its axis and a point on it, camera frame.
+  std::array<Eigen::Vector3d, kNumPoseParams> axis_in_camera;
+  std::array<Eigen::Vector3d, kNumPoseParams> pivot_in_camera;
+
+  // Fingertip centre of finger f (end of its distal bone), camera frame.
+  std::array<Eigen::Vector3d, kNumFingers> tip_in_camera;
+};
+
+SkeletonPose ForwardKinematics(const HandShape& shape, const HandPose& theta);
+
+// The parameters that move bone b: 0..5 for all bones, plus the finger's joints up to b.
+// Returns their count; indices written to `params` (at most 10).
+int ParamsMovingBone(int bone, std::array<int, 10>& params);
+
+// Jacobian d point / d theta (3x26) of a point rigidly attached to `bone`, given its
+// current position in the camera frame.
+Eigen::Matrix<double, 3, kNumPoseParams> PointJacobian(const SkeletonPose& pose, int bone,
+                                                       const Eigen::Vector3d& point_in_camera);
+
+}  // namespace handtrack
