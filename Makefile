@@ -7,6 +7,7 @@ SYNTH_DIR ?= data/synthdexter
 DATA      ?= $(SYNTH_DIR)
 OUT       ?= results/latest
 HANDTRACK := $(BUILD_DIR)/eval/handtrack
+MAKEFLAGS += --no-print-directory
 
 .PHONY: all deps build eval test bench data clean
 

@@ -35,7 +35,8 @@ cv::Mat RenderTile(const ContactTile& tile, double near_mm, double far_mm) {
                       static_cast<int>(std::lround(2 * tile.points[i].y())));
     cv::circle(img, p, 5, kPointColours[i % 6], 2, cv::LINE_AA);
   }
-  cv::putText(img, tile.caption, {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 255}, 1, cv::LINE_AA);
+  cv::putText(img, tile.caption, {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 255}, 1,
+              cv::LINE_AA);
   return img;
 }
 
@@ -43,7 +44,8 @@ cv::Mat RenderTile(const ContactTile& tile, double near_mm, double far_mm) {
 
 void WriteContactSheet(const std::filesystem::path& file, const std::vector<ContactTile>& tiles,
                        int columns, double near_mm, double far_mm) {
-  if (tiles.empty()) throw DataError(fmt::format("{}: no frames for the contact sheet", file.string()));
+  if (tiles.empty())
+    throw DataError(fmt::format("{}: no frames for the contact sheet", file.string()));
   std::vector<cv::Mat> rendered;
   for (const ContactTile& t : tiles) rendered.push_back(RenderTile(t, near_mm, far_mm));
   const int cols = std::min<int>(columns, static_cast<int>(rendered.size()));
@@ -53,7 +55,8 @@ void WriteContactSheet(const std::filesystem::path& file, const std::vector<Cont
   for (size_t i = 0; i < rendered.size(); ++i) {
     cv::Mat tile;
     cv::resize(rendered[i], tile, cv::Size(tw, th));
-    tile.copyTo(sheet(cv::Rect(static_cast<int>(i % cols) * tw, static_cast<int>(i / cols) * th, tw, th)));
+    tile.copyTo(
+        sheet(cv::Rect(static_cast<int>(i % cols) * tw, static_cast<int>(i / cols) * th, tw, th)));
   }
   if (!cv::imwrite(file.string(), sheet)) {
     throw DataError(fmt::format("{}: cannot write the contact sheet", file.string()));

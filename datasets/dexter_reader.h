@@ -85,9 +85,9 @@ struct AxisCheck {
 // Tries the four conventions on the first `max_frames` frames: a labelled point agrees
 // when it projects inside the image onto a valid depth pixel (3x3 neighbourhood) whose
 // depth is within `tolerance_mm` of its z.
-AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth, const std::vector<LabelFrame>& labels,
-                         const CameraIntrinsics& camera, int max_frames = 30,
-                         double tolerance_mm = 25.0);
+AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
+                         const std::vector<LabelFrame>& labels, const CameraIntrinsics& camera,
+                         int max_frames = 30, double tolerance_mm = 25.0);
 
 struct SequenceOptions {
   std::optional<LabelAxes> label_axes;  // skips the axis check's choice when set

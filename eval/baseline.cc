@@ -21,7 +21,8 @@ std::vector<MethodFrame> Run(const datasets::Sequence& seq, const FrameProgress&
   const HandBlob blob = FindHandBlob(seq.depth[0], seq.camera, near_mm, far_mm);
   HandPose theta = HandPose::Zero();
   // No blob: the rest pose at a typical distance on the optical axis.
-  const Eigen::Vector3d palm = blob.pixels > 0 ? blob.centroid_in_camera : Eigen::Vector3d(0, 0, 350);
+  const Eigen::Vector3d palm =
+      blob.pixels > 0 ? blob.centroid_in_camera : Eigen::Vector3d(0, 0, 350);
   theta.head<3>() = palm - kPalmCentreInHand;
   const SkeletonPose pose = ForwardKinematics(DefaultHandShape(), theta);
   MethodFrame frame;
@@ -30,7 +31,8 @@ std::vector<MethodFrame> Run(const datasets::Sequence& seq, const FrameProgress&
     frame.tips_in_camera[f] = c - kTipRadiusMm * c.normalized();
   }
   frame.lost = blob.pixels == 0;
-  frame.preprocess_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  frame.preprocess_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   for (int i = 0; i < n; ++i) {
     frames[i] = frame;
     if (i > 0) frames[i].preprocess_ms = 0;

@@ -49,8 +49,8 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
   const std::vector<std::string> names =
       options.sequences.empty() ? datasets::ListSequences(options.data_dir) : options.sequences;
   if (names.empty()) {
-    throw datasets::DataError(fmt::format("{}: no sequence folders (<seq>/tof/depth) found",
-                                          options.data_dir.string()));
+    throw datasets::DataError(
+        fmt::format("{}: no sequence folders (<seq>/tof/depth) found", options.data_dir.string()));
   }
   run.dataset_hash = DatasetHash(options.data_dir);
   for (const Method& m : methods) run.methods.push_back({m.name, m.config, {}, {}});
@@ -67,7 +67,8 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
       sr.frames = methods[k].run(seq, [&](int i, int n) { progress.Frame(i, n); });
       if (sr.frames.size() != seq.labels.size()) {
         throw std::logic_error(fmt::format("method {} returned {} frames for {} ({} expected)",
-                                           methods[k].name, sr.frames.size(), name, seq.labels.size()));
+                                           methods[k].name, sr.frames.size(), name,
+                                           seq.labels.size()));
       }
       std::vector<double> frame_ms;
       for (size_t f = 0; f < sr.frames.size(); ++f) {

@@ -17,7 +17,8 @@ std::vector<std::string> SplitCommas(const std::string& s) {
   size_t start = 0;
   while (start <= s.size()) {
     const size_t end = s.find(',', start);
-    const std::string item = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::string item =
+        s.substr(start, end == std::string::npos ? std::string::npos : end - start);
     if (!item.empty()) out.push_back(item);
     if (end == std::string::npos) break;
     start = end + 1;
@@ -60,7 +61,8 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
   handtrack::eval::WriteEvalOutputs(run, out);
   for (const auto& m : run.methods) {
     fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",
-               m.name, m.overall.mean_error_mm, m.sequences.size(), m.overall.mean_error_mm_all_frames);
+               m.name, m.overall.mean_error_mm, m.sequences.size(),
+               m.overall.mean_error_mm_all_frames);
   }
   fmt::print("results written to {}\n", out);
   return 0;
@@ -79,7 +81,8 @@ int main(int argc, char** argv) {
   synth->add_option("--out", synth_out, "Output folder")->required();
   synth->add_option("--seed", seed, "Noise seed")->capture_default_str();
   synth->add_option("--annotations", annotations, "Folder of Dexter 1 label files <seq>.txt")
-      ->capture_default_str()->check(CLI::ExistingDirectory);
+      ->capture_default_str()
+      ->check(CLI::ExistingDirectory);
   synth->add_option("--sequences", synth_sequences, "Comma-separated subset (default: all 7)");
   synth->add_option("--max-frames", synth_frames, "Only the first N frames of each sequence");
 
@@ -89,7 +92,8 @@ int main(int argc, char** argv) {
   eval->add_option("--data", data, "Dataset root")->required()->check(CLI::ExistingDirectory);
   eval->add_option("--out", out, "Output folder")->required();
   eval->add_option("--sequences", sequences, "Comma-separated sequence names (default: all)");
-  eval->add_option("--label-axes", label_axes, "Override the label axes: as-is, neg-x, neg-y, neg-xy");
+  eval->add_option("--label-axes", label_axes,
+                   "Override the label axes: as-is, neg-x, neg-y, neg-xy");
   eval->add_option("--max-frames", max_frames, "Only the first N frames of each sequence");
 
   try {

@@ -5,7 +5,8 @@
 
 namespace handtrack::eval {
 
-std::optional<double> FrameFingertipError(const Fingertips& estimate, const datasets::LabelFrame& truth) {
+std::optional<double> FrameFingertipError(const Fingertips& estimate,
+                                          const datasets::LabelFrame& truth) {
   double sum = 0;
   int n = 0;
   for (int i = 0; i < 5; ++i) {

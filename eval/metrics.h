@@ -18,7 +18,8 @@ using Fingertips = std::array<Eigen::Vector3d, 5>;  // thumb .. little, camera f
 inline constexpr std::array<int, 4> kErrorThresholdsMm = {15, 20, 25, 30};
 
 // Mean fingertip error of one frame; nullopt when the frame has no valid fingertip label.
-std::optional<double> FrameFingertipError(const Fingertips& estimate, const datasets::LabelFrame& truth);
+std::optional<double> FrameFingertipError(const Fingertips& estimate,
+                                          const datasets::LabelFrame& truth);
 
 double Median(std::vector<double> values);
 double Percentile(std::vector<double> values, double fraction);  // linear interpolation

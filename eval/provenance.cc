@@ -11,8 +11,8 @@
 namespace handtrack::eval {
 
 std::string GitRevision(const std::filesystem::path& source_dir) {
-  const std::string cmd =
-      fmt::format("git -C '{}' describe --always --dirty --abbrev=12 2>/dev/null", source_dir.string());
+  const std::string cmd = fmt::format(
+      "git -C '{}' describe --always --dirty --abbrev=12 2>/dev/null", source_dir.string());
   std::string out;
   if (FILE* pipe = popen(cmd.c_str(), "r")) {
     std::array<char, 128> buf{};

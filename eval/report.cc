@@ -10,7 +10,8 @@ namespace {
 
 nlohmann::json SequenceJson(const SequenceScore& s) {
   nlohmann::json pct;
-  for (size_t k = 0; k < kErrorThresholdsMm.size(); ++k) pct[std::to_string(kErrorThresholdsMm[k])] = s.pct_below[k];
+  for (size_t k = 0; k < kErrorThresholdsMm.size(); ++k)
+    pct[std::to_string(kErrorThresholdsMm[k])] = s.pct_below[k];
   return {{"frames", s.frames},
           {"valid_frames", s.valid_frames},
           {"mean_error_mm", s.mean_error_mm},
@@ -68,13 +69,15 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
          "The paper reports 16.54 mm overall on real Dexter 1.\n\n";
   for (const MethodRun& m : run.methods) {
     out << fmt::format("## {}\n\n", m.name);
-    out << "| sequence | frames | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm | frame ms (median) | frame ms (p95) |\n";
+    out << "| sequence | frames | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm | frame ms "
+           "(median) | frame ms (p95) |\n";
     out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SequenceRun& s : m.sequences) {
       const SequenceScore& c = s.score;
-      out << fmt::format("| {} | {} | {:.2f} | {:.1f}% | {:.1f}% | {:.1f}% | {:.1f}% | {:.3f} | {:.3f} |\n",
-                         s.name, c.frames, c.mean_error_mm, c.pct_below[0], c.pct_below[1],
-                         c.pct_below[2], c.pct_below[3], c.frame_ms_median, c.frame_ms_p95);
+      out << fmt::format(
+          "| {} | {} | {:.2f} | {:.1f}% | {:.1f}% | {:.1f}% | {:.1f}% | {:.3f} | {:.3f} |\n",
+          s.name, c.frames, c.mean_error_mm, c.pct_below[0], c.pct_below[1], c.pct_below[2],
+          c.pct_below[3], c.frame_ms_median, c.frame_ms_p95);
     }
     out << fmt::format("| **overall** (mean of sequences) | | **{:.2f}** | | | | | {:.3f} | |\n",
                        m.overall.mean_error_mm, m.overall.frame_ms_median);
@@ -82,14 +85,16 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
                        m.overall.mean_error_mm_all_frames);
     out << fmt::format("Config:\n\n```json\n{}\n```\n\n", m.config.dump(2));
   }
-  out << "## Sequences\n\n| sequence | label axes | points agreeing with depth | warnings |\n|---|---|---:|---|\n";
+  out << "## Sequences\n\n| sequence | label axes | points agreeing with depth | warnings "
+         "|\n|---|---|---:|---|\n";
   for (const SequenceInfo& s : run.sequences) {
     const auto& a = s.axis_check;
     std::string warnings;
     for (const std::string& w : s.warnings) warnings += (warnings.empty() ? "" : "; ") + w;
     out << fmt::format("| {} | {}{} | {:.1f}% of {} | {} |\n", s.name,
                        datasets::LabelAxesName(a.chosen), a.overridden ? " (override)" : "",
-                       100 * a.agree_fraction[static_cast<int>(a.chosen)], a.points_tested, warnings);
+                       100 * a.agree_fraction[static_cast<int>(a.chosen)], a.points_tested,
+                       warnings);
   }
 }
 
@@ -98,7 +103,8 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
 nlohmann::json SummaryJson(const EvalRun& run) {
   nlohmann::json methods = nlohmann::json::object();
   for (const MethodRun& m : run.methods) methods[m.name] = MethodJson(m);
-  nlohmann::json j = {{"dataset", run.dataset}, {"dataset_hash", run.dataset_hash}, {"git", run.git}};
+  nlohmann::json j = {
+      {"dataset", run.dataset}, {"dataset_hash", run.dataset_hash}, {"git", run.git}};
   if (!run.methods.empty()) {
     const nlohmann::json primary = MethodJson(run.methods.front());
     j["method"] = run.methods.front().name;
@@ -113,7 +119,9 @@ nlohmann::json SummaryJson(const EvalRun& run) {
 void WriteEvalOutputs(const EvalRun& run, const std::filesystem::path& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
-  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the output folder: {}", out_dir.string(), ec.message()));
+  if (ec)
+    throw std::runtime_error(
+        fmt::format("{}: cannot create the output folder: {}", out_dir.string(), ec.message()));
   OpenForWriting(out_dir / "summary.json") << SummaryJson(run).dump(2) << "\n";
   WritePerFrameCsv(run, out_dir / "per_frame.csv");
   WriteReportMd(run, out_dir / "report.md");

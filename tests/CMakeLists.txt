@@ -12,3 +12,5 @@ function(ht_add_test name)
 endfunction()
 
 ht_add_test(dexter_reader_test handtrack::datasets ${OpenCV_LIBS} GTest::gmock)
+ht_add_test(synth_test handtrack::datasets)
+ht_add_test(metrics_test handtrack::eval)

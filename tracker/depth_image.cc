@@ -7,10 +7,12 @@
 namespace handtrack {
 
 std::optional<std::string> CameraIntrinsics::Check() const {
-  if (width <= 0 || height <= 0) return fmt::format("image size {}x{} is not positive", width, height);
+  if (width <= 0 || height <= 0)
+    return fmt::format("image size {}x{} is not positive", width, height);
   if (!(std::isfinite(fx) && fx > 0)) return fmt::format("fx = {} is not a positive number", fx);
   if (!(std::isfinite(fy) && fy > 0)) return fmt::format("fy = {} is not a positive number", fy);
-  if (!std::isfinite(cx) || !std::isfinite(cy)) return fmt::format("principal point ({}, {}) is not finite", cx, cy);
+  if (!std::isfinite(cx) || !std::isfinite(cy))
+    return fmt::format("principal point ({}, {}) is not finite", cx, cy);
   return std::nullopt;
 }
 

@@ -10,10 +10,10 @@
 namespace handtrack {
 
 struct HandBlob {
-  int pixels = 0;                    // valid pixels in range; 0 = no hand found
+  int pixels = 0;  // valid pixels in range; 0 = no hand found
   Eigen::Vector3d centroid_in_camera = Eigen::Vector3d::Zero();
   Eigen::Matrix3d principal_axes = Eigen::Matrix3d::Identity();  // columns, largest spread first
-  Eigen::Vector3d spread_mm = Eigen::Vector3d::Zero();            // standard deviation per axis
+  Eigen::Vector3d spread_mm = Eigen::Vector3d::Zero();           // standard deviation per axis
 };
 
 HandBlob FindHandBlob(const DepthImage& depth, const CameraIntrinsics& camera, double near_mm,

@@ -11,11 +11,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string_view PoseParamName(int index) {
   static constexpr std::array<std::string_view, kNumPoseParams> kNames = {
-      "tx_mm",          "ty_mm",         "tz_mm",         "rx_rad",       "ry_rad",
-      "rz_rad",         "thumb_cmc_abd", "thumb_cmc_flex", "thumb_mcp_flex", "thumb_ip_flex",
-      "index_mcp_abd",  "index_mcp_flex", "index_pip_flex", "index_dip_flex", "middle_mcp_abd",
-      "middle_mcp_flex", "middle_pip_flex", "middle_dip_flex", "ring_mcp_abd", "ring_mcp_flex",
-      "ring_pip_flex",  "ring_dip_flex", "little_mcp_abd", "little_mcp_flex", "little_pip_flex",
+      "tx_mm",           "ty_mm",           "tz_mm",           "rx_rad",          "ry_rad",
+      "rz_rad",          "thumb_cmc_abd",   "thumb_cmc_flex",  "thumb_mcp_flex",  "thumb_ip_flex",
+      "index_mcp_abd",   "index_mcp_flex",  "index_pip_flex",  "index_dip_flex",  "middle_mcp_abd",
+      "middle_mcp_flex", "middle_pip_flex", "middle_dip_flex", "ring_mcp_abd",    "ring_mcp_flex",
+      "ring_pip_flex",   "ring_dip_flex",   "little_mcp_abd",  "little_mcp_flex", "little_pip_flex",
       "little_dip_flex"};
   return kNames.at(index);
 }

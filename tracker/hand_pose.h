@@ -27,7 +27,9 @@ using HandPose = Eigen::Matrix<double, kNumPoseParams, 1>;
 
 enum Finger : int { kThumb = 0, kIndex = 1, kMiddle = 2, kRing = 3, kLittle = 4 };
 
-inline constexpr int FingerParam(int finger, int joint) { return kNumGlobalParams + 4 * finger + joint; }
+inline constexpr int FingerParam(int finger, int joint) {
+  return kNumGlobalParams + 4 * finger + joint;
+}
 
 std::string_view PoseParamName(int index);
 

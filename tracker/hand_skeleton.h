@@ -20,9 +20,9 @@ inline constexpr int kPalmBone = 0;
 inline constexpr int FingerBone(int finger, int k) { return 1 + 3 * finger + k; }
 
 struct FingerShape {
-  Eigen::Vector3d base_in_hand;  // base joint (MCP; thumb: CMC) in the hand frame, mm
-  double splay_rad = 0;          // rest rotation of the base frame about hand z
-  double roll_rad = 0;           // then about the finger's own long axis (thumb only)
+  Eigen::Vector3d base_in_hand;       // base joint (MCP; thumb: CMC) in the hand frame, mm
+  double splay_rad = 0;               // rest rotation of the base frame about hand z
+  double roll_rad = 0;                // then about the finger's own long axis (thumb only)
   std::array<double, 3> length_mm{};  // proximal, middle, distal (distal ends at the tip centre)
 };
 

@@ -33,14 +33,16 @@ struct Problem {
       if (!valid[i]) continue;
       const int bone = i < 5 ? FingerBone(i, 2) : kPalmBone;
       const Eigen::Vector3d model =
-          i < 5 ? pose.tip_in_camera[i] : pose.camera_from_bone[kPalmBone] * subject.palm_centre_in_hand;
+          i < 5 ? pose.tip_in_camera[i]
+                : pose.camera_from_bone[kPalmBone] * subject.palm_centre_in_hand;
       const Eigen::Matrix<double, 3, kNumPoseParams> j = PointJacobian(pose, bone, model);
       for (int c = 0; c < 3; ++c) add(model[c] - target[i][c], j.row(c));
     }
     Eigen::Matrix<double, 1, kNumPoseParams> row;
     if (previous) {
       for (int p = 0; p < kNumPoseParams; ++p) {
-        const double w = p < 3 ? options.temporal_weight_translation : options.temporal_weight_mm_per_rad;
+        const double w =
+            p < 3 ? options.temporal_weight_translation : options.temporal_weight_mm_per_rad;
         row.setZero();
         row[p] = w;
         add(w * (theta[p] - (*previous)[p]), row);

@@ -14,10 +14,10 @@ namespace handtrack::datasets {
 struct LabelIkOptions {
   int first_frame_iterations = 150;
   int iterations = 40;
-  double temporal_weight_mm_per_rad = 3.0;   // joints and global rotation towards the last frame
+  double temporal_weight_mm_per_rad = 3.0;    // joints and global rotation towards the last frame
   double temporal_weight_translation = 0.05;  // unitless (mm per mm)
-  double coupling_weight_mm_per_rad = 15.0;  // DIP flexion ~ 0.7 x PIP flexion (fingers)
-  double abduction_weight_mm_per_rad = 2.0;  // abduction towards 0
+  double coupling_weight_mm_per_rad = 15.0;   // DIP flexion ~ 0.7 x PIP flexion (fingers)
+  double abduction_weight_mm_per_rad = 2.0;   // abduction towards 0
 };
 
 struct LabelIkResult {
@@ -32,6 +32,7 @@ struct LabelIkResult {
 // the rest pose rigidly aligned to the labels. With no valid point it returns the
 // previous pose (or the rest pose) unchanged.
 LabelIkResult FitLabels(const SubjectHand& subject, const LabelFrame& labels,
-                        const std::optional<HandPose>& previous, const LabelIkOptions& options = {});
+                        const std::optional<HandPose>& previous,
+                        const LabelIkOptions& options = {});
 
 }  // namespace handtrack::datasets

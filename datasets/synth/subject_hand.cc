@@ -13,14 +13,15 @@ Eigen::Vector3d TowardsCamera(const Eigen::Vector3d& p, double distance_mm) {
 
 SubjectHand BenchmarkSubject() {
   SubjectHand s;
-  // Lengths chosen so that the fingertip-to-palm-centre distances of the open hand match
-  // those in the Dexter 1 labels (about 105-116 mm).
+  // Proportions fitted once to the Dexter 1 labels (coordinate descent on the mean IK
+  // residual over every 4th frame of all seven sequences), so that the subject can make
+  // the actor's poses; rounded to 0.1 mm / 0.1 deg.
   HandShape& k = s.skeleton;
-  k.fingers[kThumb] = {{19, -17, -8}, 45 * kDeg, 55 * kDeg, {40, 29, 20}};
-  k.fingers[kIndex] = {{23, -78, 0}, 3 * kDeg, 0, {34, 20, 11}};
-  k.fingers[kMiddle] = {{5, -82, 0}, 0, 0, {37, 22, 12}};
-  k.fingers[kRing] = {{-12, -78, 0}, -4 * kDeg, 0, {33, 21, 11}};
-  k.fingers[kLittle] = {{-27, -70, 0}, -10 * kDeg, 0, {29, 18, 11}};
+  k.fingers[kThumb] = {{19, -16.5, -3}, 48.4 * kDeg, 55 * kDeg, {40, 26, 16}};
+  k.fingers[kIndex] = {{30, -79, 0}, 5.3 * kDeg, 0, {35, 21, 12}};
+  k.fingers[kMiddle] = {{7, -88, 0}, 2.3 * kDeg, 0, {37, 22, 12}};
+  k.fingers[kRing] = {{-14, -78, 0}, -8.6 * kDeg, 0, {33, 23, 11}};
+  k.fingers[kLittle] = {{-36, -66, 0}, -16.9 * kDeg, 0, {29, 18, 11}};
 
   s.radius_mm[kThumb] = {12.0, 9.5, 8.5, 7.5};
   s.radius_mm[kIndex] = {9.5, 8.3, 7.6, 7.0};
@@ -28,10 +29,10 @@ SubjectHand BenchmarkSubject() {
   s.radius_mm[kRing] = {9.2, 8.0, 7.4, 6.9};
   s.radius_mm[kLittle] = {8.3, 7.2, 6.6, 6.2};
 
-  s.palm_box_centre_in_hand = {-2, -42, 0};
-  s.palm_box_half_extent_mm = {30, 36, 3};
+  s.palm_box_centre_in_hand = {-3, -42, 0};
+  s.palm_box_half_extent_mm = {31, 36, 3};
   s.palm_box_rounding_mm = 10;
-  s.palm_centre_in_hand = {0, -41, 0};
+  s.palm_centre_in_hand = {4, -45, 0};
 
   s.forearm_near_in_hand = {-2, 5, 1};
   s.forearm_far_in_hand = {-4, 300, 4};

@@ -4,7 +4,7 @@
 // box, the forearm a long tapered capsule rigidly attached to the palm that leaves the
 // image. Proportions are those of a smaller hand than the tracker's default model
 // (DefaultHandShape): wrist to middle fingertip about 160 mm instead of about 180 mm, palm
-// 80 mm wide instead of about 84 mm, so that fitting a user-specific model matters.
+// 82 mm wide instead of about 84 mm, so that fitting a user-specific model matters.
 //
 // Ground-truth points, defined on the visible surface (the tracker's model uses the same
 // definition on its own surface):
@@ -33,7 +33,9 @@ struct SubjectHand {
   double forearm_near_radius_mm = 0, forearm_far_radius_mm = 0;
 
   double tip_radius_mm(int finger) const { return radius_mm[finger][3]; }
-  double palm_half_thickness_mm() const { return palm_box_half_extent_mm.z() + palm_box_rounding_mm; }
+  double palm_half_thickness_mm() const {
+    return palm_box_half_extent_mm.z() + palm_box_rounding_mm;
+  }
 };
 
 SubjectHand BenchmarkSubject();

@@ -90,7 +90,8 @@ SurfaceScene PoseSubject(const SubjectHand& subject, const HandPose& theta,
     for (int k = 0; k < 3; ++k) {
       const Eigen::Isometry3d& bone = pose.camera_from_bone[FingerBone(f, k)];
       const Eigen::Vector3d start = bone.translation();
-      const Eigen::Vector3d end = bone * Eigen::Vector3d(0, -subject.skeleton.fingers[f].length_mm[k], 0);
+      const Eigen::Vector3d end =
+          bone * Eigen::Vector3d(0, -subject.skeleton.fingers[f].length_mm[k], 0);
       scene.capsules.push_back({start, end, r[k], r[k + 1]});
     }
   }
@@ -98,7 +99,8 @@ SurfaceScene PoseSubject(const SubjectHand& subject, const HandPose& theta,
                             subject.forearm_near_radius_mm, subject.forearm_far_radius_mm});
   Eigen::Isometry3d camera_from_box = palm;
   camera_from_box.translate(subject.palm_box_centre_in_hand);
-  scene.boxes.push_back({camera_from_box, subject.palm_box_half_extent_mm, subject.palm_box_rounding_mm});
+  scene.boxes.push_back(
+      {camera_from_box, subject.palm_box_half_extent_mm, subject.palm_box_rounding_mm});
   return scene;
 }
 

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <nlohmann/json.hpp>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "datasets/contact_sheet.h"
@@ -55,8 +55,8 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
       options.sequences.empty() ? Dexter1SequenceNames() : options.sequences;
   const CameraIntrinsics camera = Senz3dIntrinsics();
   const SubjectHand subject = BenchmarkSubject();
-  const int threads = options.threads > 0 ? options.threads
-                                          : std::max(1u, std::thread::hardware_concurrency());
+  const int threads =
+      options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   std::filesystem::create_directories(options.out_dir);
   WriteCameraJson(options.out_dir / "camera.json", camera);
 
@@ -70,15 +70,28 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
                          ? std::min(all_labels.size(), static_cast<size_t>(options.max_frames))
                          : all_labels.size();
 
-    // Fit the subject to the labels, in order (each frame starts from the last).
-    std::vector<LabelIkResult> fits;
-    std::vector<double> residuals;
+    // Fit the subject to the labels frame by frame, each frame starting from its
+    // neighbour: forwards from the first frame with enough labelled points, then backwards
+    // from it over any frames before it (so unlabelled leading frames hold that pose).
+    std::vector<LabelFrame> labels(n);
+    size_t first = 0;
+    for (size_t f = 0; f < n; ++f) labels[f] = ApplyLabelAxes(kDexterLabelAxes, all_labels[f]);
+    while (first < n &&
+           std::count(labels[first].valid.begin(), labels[first].valid.end(), true) < 4)
+      ++first;
+    if (first == n) first = 0;
+    std::vector<LabelIkResult> fits(n);
     std::optional<HandPose> previous;
-    for (size_t f = 0; f < n; ++f) {
-      const LabelFrame labels = ApplyLabelAxes(kDexterLabelAxes, all_labels[f]);
-      fits.push_back(FitLabels(subject, labels, previous, options.ik));
-      previous = fits.back().theta;
-      if (fits.back().valid_points > 0) residuals.push_back(fits.back().mean_residual_mm);
+    for (size_t f = first; f < n; ++f) {
+      fits[f] = FitLabels(subject, labels[f], previous, options.ik);
+      previous = fits[f].theta;
+    }
+    for (size_t f = first; f-- > 0;) {
+      fits[f] = FitLabels(subject, labels[f], fits[f + 1].theta, options.ik);
+    }
+    std::vector<double> residuals;
+    for (const LabelIkResult& fit : fits) {
+      if (fit.valid_points > 0) residuals.push_back(fit.mean_residual_mm);
     }
 
     // Render, add noise and write every frame; frames are independent.
@@ -107,7 +120,8 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
       for (int i = 0; i < kNumLabelPoints; ++i) {
         truth[f].point_mm[i] = fits[f].surface_points[i];
         truth[f].valid[i] = true;
-        truth_2d[f].uv[i] = camera.Project(fits[f].surface_points[i]).value_or(Eigen::Vector2d(-1, -1));
+        truth_2d[f].uv[i] =
+            camera.Project(fits[f].surface_points[i]).value_or(Eigen::Vector2d(-1, -1));
         truth_2d[f].valid[i] = fits[f].surface_points[i].z() > 0;
       }
     }
@@ -116,7 +130,8 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
 
     for (size_t f : {n / 5, (3 * n) / 5}) {
       if (f >= n || tiles.size() >= 8) continue;
-      ContactTile tile{RawToDepth(raw[f], camera.width, camera.height), {}, fmt::format("{} #{}", name, f)};
+      ContactTile tile{
+          RawToDepth(raw[f], camera.width, camera.height), {}, fmt::format("{} #{}", name, f)};
       for (int i = 0; i < kNumLabelPoints; ++i) tile.points.push_back(truth_2d[f].uv[i]);
       tiles.push_back(std::move(tile));
     }
@@ -128,23 +143,23 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
                             {"ik_residual_median_mm", seq.ik_residual_median_mm},
                             {"ik_residual_p95_mm", seq.ik_residual_p95_mm}};
     if (progress) {
-      progress(fmt::format("synth: {:<12} {:4d} frames, IK residual median {:.2f} mm, p95 {:.2f} mm",
-                           name, seq.frames, seq.ik_residual_median_mm, seq.ik_residual_p95_mm));
+      progress(
+          fmt::format("synth: {:<12} {:4d} frames, IK residual median {:.2f} mm, p95 {:.2f} mm",
+                      name, seq.frames, seq.ik_residual_median_mm, seq.ik_residual_p95_mm));
     }
   }
   WriteContactSheet(options.out_dir / "contact_sheet.png", tiles);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const nlohmann::json info = {
-      {"dataset", "synthdexter"},
-      {"seed", options.seed},
-      {"label_axes_of_source", LabelAxesName(kDexterLabelAxes)},
-      {"noise",
-       {{"sigma_at_300mm", options.noise.sigma_at_300mm},
-        {"flying_jump_mm", options.noise.flying_jump_mm},
-        {"flying_probability", options.noise.flying_probability},
-        {"dropout_probability", options.noise.dropout_probability}}},
-      {"sequences", info_sequences}};
+  const nlohmann::json info = {{"dataset", "synthdexter"},
+                               {"seed", options.seed},
+                               {"label_axes_of_source", LabelAxesName(kDexterLabelAxes)},
+                               {"noise",
+                                {{"sigma_at_300mm", options.noise.sigma_at_300mm},
+                                 {"flying_jump_mm", options.noise.flying_jump_mm},
+                                 {"flying_probability", options.noise.flying_probability},
+                                 {"dropout_probability", options.noise.dropout_probability}}},
+                               {"sequences", info_sequences}};
   std::ofstream(options.out_dir / "synth_info.json") << info.dump(2) << "\n";
   return report;
 }

@@ -46,7 +46,8 @@ std::vector<uint16_t> ApplyTofNoise(const DepthImage& clean, const TofNoiseOptio
         const double n = clean.at(uu, vv);
         if (n > 0 && std::abs(n - z) > std::abs(other - z)) other = n;
       }
-      if (std::abs(other - z) > options.flying_jump_mm && flying_draw < options.flying_probability) {
+      if (std::abs(other - z) > options.flying_jump_mm &&
+          flying_draw < options.flying_probability) {
         z = mix * z + (1 - mix) * other;
       }
       const double sigma = options.sigma_at_300mm * (z / 300.0) * (z / 300.0);

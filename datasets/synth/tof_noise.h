@@ -9,10 +9,10 @@
 namespace handtrack::datasets {
 
 struct TofNoiseOptions {
-  double sigma_at_300mm = 1.2;       // Gaussian depth noise, sigma = 1.2 mm * (z / 300 mm)^2
-  double flying_jump_mm = 20.0;      // a depth jump over this to a 4-neighbour makes flying pixels
-  double flying_probability = 0.5;   // chance that a pixel at such a jump mixes both depths
-  double dropout_probability = 0.01; // random "no measurement"
+  double sigma_at_300mm = 1.2;        // Gaussian depth noise, sigma = 1.2 mm * (z / 300 mm)^2
+  double flying_jump_mm = 20.0;       // a depth jump over this to a 4-neighbour makes flying pixels
+  double flying_probability = 0.5;    // chance that a pixel at such a jump mixes both depths
+  double dropout_probability = 0.01;  // random "no measurement"
 };
 
 // Small, fully specified generator (SplitMix64): the same bytes on every platform and
