@@ -1,10 +1,12 @@
 # Metrics, batch runners, reports and the command-line program.
 add_library(handtrack_eval
   baseline.cc
+  config_io.cc
   evaluation.cc
   metrics.cc
   provenance.cc
   report.cc
+  tracker_method.cc
 )
 add_library(handtrack::eval ALIAS handtrack_eval)
 target_include_directories(handtrack_eval PUBLIC ${HT_SOURCE_ROOT})

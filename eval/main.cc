@@ -7,8 +7,10 @@
 
 #include "datasets/synth/synth_dexter.h"
 #include "eval/baseline.h"
+#include "eval/config_io.h"
 #include "eval/evaluation.h"
 #include "eval/report.h"
+#include "eval/tracker_method.h"
 
 namespace {
 
@@ -44,7 +46,7 @@ int RunSynth(const std::string& out, uint64_t seed, const std::string& annotatio
 }
 
 int RunEval(const std::string& data, const std::string& out, const std::string& sequences,
-            const std::string& label_axes, int max_frames) {
+            const std::string& label_axes, int max_frames, const std::string& config_file) {
   handtrack::eval::EvalOptions options;
   options.data_dir = data;
   options.sequences = SplitCommas(sequences);
@@ -56,7 +58,11 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
       throw CLI::ValidationError("--label-axes", "must be one of as-is, neg-x, neg-y, neg-xy");
     }
   }
-  const std::vector<handtrack::eval::Method> methods = {handtrack::eval::RestPoseBaseline()};
+  const handtrack::TrackerConfig config =
+      config_file.empty() ? handtrack::TrackerConfig{} : handtrack::eval::ReadTrackerConfig(config_file);
+  const std::vector<handtrack::eval::Method> methods = {
+      handtrack::eval::TrackerMethod(config),
+      handtrack::eval::RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm)};
   const auto run = handtrack::eval::RunEvaluation(options, methods);
   handtrack::eval::WriteEvalOutputs(run, out);
   for (const auto& m : run.methods) {
@@ -86,7 +92,7 @@ int main(int argc, char** argv) {
   synth->add_option("--sequences", synth_sequences, "Comma-separated subset (default: all 7)");
   synth->add_option("--max-frames", synth_frames, "Only the first N frames of each sequence");
 
-  std::string data, out, sequences, label_axes;
+  std::string data, out, sequences, label_axes, config_file;
   int max_frames = -1;
   CLI::App* eval = app.add_subcommand("eval", "Evaluate on a dataset in the Dexter 1 layout");
   eval->add_option("--data", data, "Dataset root")->required()->check(CLI::ExistingDirectory);
@@ -95,11 +101,13 @@ int main(int argc, char** argv) {
   eval->add_option("--label-axes", label_axes,
                    "Override the label axes: as-is, neg-x, neg-y, neg-xy");
   eval->add_option("--max-frames", max_frames, "Only the first N frames of each sequence");
+  eval->add_option("--config", config_file, "Tracker config (JSON); defaults to the paper's settings")
+      ->check(CLI::ExistingFile);
 
   try {
     app.parse(argc, argv);
     if (*synth) return RunSynth(synth_out, seed, annotations, synth_sequences, synth_frames);
-    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames);
+    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, config_file);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

@@ -1,9 +1,17 @@
 # The tracker core: Eigen and fmt only; no files, no OpenCV, no global state.
 add_library(handtrack_tracker
   depth_image.cc
-  hand_pose.cc
+  gradient_ascent.cc
   hand_blob.cc
+  hand_model.cc
+  hand_pose.cc
   hand_skeleton.cc
+  objective.cc
+  objective_reference.cc
+  preprocess.cc
+  tracker.cc
+  tracker_config.cc
+  user_model_fit.cc
 )
 add_library(handtrack::tracker ALIAS handtrack_tracker)
 target_include_directories(handtrack_tracker PUBLIC ${HT_SOURCE_ROOT})

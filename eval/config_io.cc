@@ -1,0 +1,82 @@
+#include "eval/config_io.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+
+namespace handtrack::eval {
+namespace {
+
+void Flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std::pair<std::string, nlohmann::json>>& out) {
+  for (const auto& [key, value] : j.items()) {
+    const std::string full = prefix.empty() ? key : prefix + "." + key;
+    if (value.is_object()) {
+      Flatten(value, full, out);
+    } else {
+      out.emplace_back(full, value);
+    }
+  }
+}
+
+}  // namespace
+
+nlohmann::json ConfigToJson(const TrackerConfig& config) {
+  TrackerConfig copy = config;
+  nlohmann::json j = nlohmann::json::object();
+  ForEachConfigField(copy, [&](std::string_view key, ConfigValue v) {
+    nlohmann::json value = std::visit([](auto* p) { return nlohmann::json(*p); }, v);
+    j[nlohmann::json::json_pointer("/" + [&] {
+      std::string k(key);
+      for (char& c : k) c = c == '.' ? '/' : c;
+      return k;
+    }())] = value;
+  });
+  return j;
+}
+
+void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const std::string& origin) {
+  if (!json.is_object()) throw std::runtime_error(fmt::format("{}: a config must be a JSON object", origin));
+  std::vector<std::pair<std::string, nlohmann::json>> entries;
+  Flatten(json, "", entries);
+  for (const auto& [key, value] : entries) {
+    bool found = false;
+    ForEachConfigField(config, [&](std::string_view k, ConfigValue v) {
+      if (k != key) return;
+      found = true;
+      const bool ok = std::visit(
+          [&](auto* p) {
+            using T = std::remove_pointer_t<decltype(p)>;
+            if constexpr (std::is_same_v<T, bool>) {
+              if (!value.is_boolean()) return false;
+            } else if constexpr (std::is_same_v<T, int>) {
+              if (!value.is_number_integer()) return false;
+            } else {
+              if (!value.is_number()) return false;
+            }
+            *p = value.get<T>();
+            return true;
+          },
+          v);
+      if (!ok) throw std::runtime_error(fmt::format("{}: config key {} has the wrong type: {}", origin, key, value.dump()));
+    });
+    if (!found) throw std::runtime_error(fmt::format("{}: unknown config key '{}'", origin, key));
+  }
+  if (auto e = config.Check()) throw std::runtime_error(fmt::format("{}: {}", origin, *e));
+}
+
+TrackerConfig ReadTrackerConfig(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open the config file", file.string()));
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+  }
+  TrackerConfig config;
+  ApplyConfigJson(j, config, file.string());
+  return config;
+}
+
+}  // namespace handtrack::eval

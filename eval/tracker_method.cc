@@ -1,0 +1,31 @@
+#include "eval/tracker_method.h"
+
+#include "eval/config_io.h"
+#include "tracker/tracker.h"
+
+namespace handtrack::eval {
+
+Method TrackerMethod(const TrackerConfig& config, const std::string& name) {
+  Method m;
+  m.name = name;
+  m.config = ConfigToJson(config);
+  m.run = [config](const datasets::Sequence& seq, const FrameProgress& progress) {
+    Tracker tracker(seq.camera, config);
+    std::vector<MethodFrame> frames;
+    frames.reserve(seq.depth.size());
+    for (size_t i = 0; i < seq.depth.size(); ++i) {
+      const FrameOutput out = tracker.Step(seq.depth[i]);
+      MethodFrame f;
+      for (int k = 0; k < 5; ++k) f.tips_in_camera[k] = out.fingertips_in_camera[k];
+      f.preprocess_ms = out.diagnostics.preprocess_ms;
+      f.optimize_ms = out.diagnostics.optimize_ms;
+      f.lost = out.diagnostics.lost;
+      frames.push_back(f);
+      if (progress) progress(static_cast<int>(i), static_cast<int>(seq.depth.size()));
+    }
+    return frames;
+  };
+  return m;
+}
+
+}  // namespace handtrack::eval

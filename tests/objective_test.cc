@@ -1,0 +1,236 @@
+// Analytic gradients of every objective term against central finite differences, the
+// awkward cases included, and the fast objective against the plain reference.
+#include "tracker/objective.h"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "tracker/preprocess.h"
+
+namespace handtrack {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A depth image of the model itself at `theta`: each Gaussian painted as its 1-sigma
+// sphere (z-buffered), so that the mixture looks like a hand where the model is.
+DepthImage PaintModel(const HandModel& model, const HandPose& theta, const CameraIntrinsics& cam) {
+  DepthImage depth(cam.width, cam.height);
+  const std::vector<Eigen::Vector3d> c = GaussianCentres(model, ForwardKinematics(model.shape, theta));
+  for (int v = 0; v < cam.height; ++v) {
+    for (int u = 0; u < cam.width; ++u) {
+      const Eigen::Vector3d dir = cam.Unproject(u, v, 1).normalized();
+      for (size_t j = 0; j < c.size(); ++j) {
+        const double r = model.gaussians[j].sigma_mm, b = dir.dot(c[j]);
+        const double disc = b * b - (c[j].squaredNorm() - r * r);
+        if (disc < 0) continue;
+        const float z = static_cast<float>((b - std::sqrt(disc)) * dir.z());
+        if (depth.at(u, v) == 0 || z < depth.at(u, v)) depth.at(u, v) = z;
+      }
+    }
+  }
+  return depth;
+}
+
+HandPose OpenHandAt(double x, double y, double z) {
+  HandPose theta = HandPose::Zero();
+  theta.head<3>() = Eigen::Vector3d(x, y, z);
+  for (int f = kIndex; f <= kLittle; ++f) theta[FingerParam(f, 1)] = 0.2, theta[FingerParam(f, 2)] = 0.3;
+  theta[FingerParam(kThumb, 0)] = 0.2;
+  return theta;
+}
+
+class ObjectiveTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = MakeHandModel();
+    camera_ = Senz3dIntrinsics();
+    truth_ = OpenHandAt(5, 60, 330);
+    image_ = BuildImageMixture(FilterDepth(PaintModel(model_, truth_, camera_), {}), {});
+    ASSERT_GT(image_.gaussians.size(), 20u);
+  }
+
+  ObjectiveContext Context(const ObjectiveOptions& options) const {
+    return {&image_, &camera_, &model_, &options, ModelSelfOverlap(model_), {}, {}};
+  }
+
+  // Checks dE/dtheta against central differences, per parameter.
+  static void ExpectGradientMatches(const ObjectiveContext& ctx, const HandPose& theta, double tolerance = 1e-4) {
+    HandPose analytic;
+    EvaluateObjective(ctx, theta, &analytic);
+    HandPose numeric;
+    for (int p = 0; p < kNumPoseParams; ++p) {
+      const double h = p < 3 ? 1e-5 : 1e-7;
+      HandPose plus = theta, minus = theta;
+      plus[p] += h, minus[p] -= h;
+      numeric[p] = (EvaluateObjective(ctx, plus).total - EvaluateObjective(ctx, minus).total) / (2 * h);
+    }
+    const double scale = numeric.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0) << "the term is flat here: the test would prove nothing";
+    for (int p = 0; p < kNumPoseParams; ++p) {
+      EXPECT_NEAR(analytic[p], numeric[p], tolerance * std::max(std::abs(numeric[p]), 1e-2 * scale))
+          << "parameter " << p << " (" << PoseParamName(p) << ")";
+    }
+  }
+
+  static ObjectiveOptions Only(bool sim, bool col, bool dan, bool lim, bool smo) {
+    ObjectiveOptions o;
+    o.use_sim = sim, o.use_col = col, o.use_dan = dan, o.use_lim = lim, o.use_smo = smo;
+    return o;
+  }
+
+  HandModel model_;
+  CameraIntrinsics camera_;
+  HandPose truth_;
+  ImageMixture image_;
+};
+
+TEST_F(ObjectiveTest, SimilarityGradient) {
+  const ObjectiveOptions o = Only(true, false, false, false, false);
+  HandPose theta = truth_;
+  theta.head<3>() += Eigen::Vector3d(4, -3, 6);
+  theta[4] += 0.1, theta[FingerParam(kIndex, 1)] += 0.2, theta[FingerParam(kThumb, 2)] += 0.15;
+  ExpectGradientMatches(Context(o), theta);
+}
+
+TEST_F(ObjectiveTest, CollisionGradient) {
+  const ObjectiveOptions o = Only(false, true, false, false, false);
+  HandPose theta = truth_;
+  // Index and middle turned into each other, the thumb flexed across the palm.
+  theta[FingerParam(kIndex, 0)] = -0.35, theta[FingerParam(kMiddle, 0)] = 0.3;
+  theta[FingerParam(kThumb, 1)] = 0.6, theta[FingerParam(kThumb, 2)] = 0.8;
+  ASSERT_GT(EvaluateObjective(Context(o), theta).col, 1e-4);
+  ExpectGradientMatches(Context(o), theta);
+}
+
+TEST_F(ObjectiveTest, DanglingGradient) {
+  const ObjectiveOptions o = Only(false, false, true, false, false);
+  HandPose theta = truth_;
+  theta[2] -= 25;  // the model floats in front of its data
+  theta[FingerParam(kRing, 1)] = 1.0;
+  ASSERT_GT(EvaluateObjective(Context(o), theta).dan, 1e-3);
+  ExpectGradientMatches(Context(o), theta);
+}
+
+TEST_F(ObjectiveTest, DanglingRampBothRegimes) {
+  const ObjectiveOptions o = Only(false, false, true, false, false);
+  for (double dz : {-15.0, -45.0}) {  // quadratic (10..30 mm behind) and linear (beyond) parts
+    HandPose theta = truth_;
+    theta[2] += dz;
+    ExpectGradientMatches(Context(o), theta);
+  }
+}
+
+TEST_F(ObjectiveTest, LimitGradientBeyondAndExactlyAtTheLimits) {
+  const ObjectiveOptions o = Only(false, false, false, true, false);
+  const auto& limits = JointLimits();
+  HandPose theta = truth_;
+  theta[FingerParam(kIndex, 2)] = limits[FingerParam(kIndex, 2)].hi_rad + 0.3;
+  theta[FingerParam(kLittle, 1)] = limits[FingerParam(kLittle, 1)].lo_rad - 0.2;
+  theta[FingerParam(kMiddle, 3)] = limits[FingerParam(kMiddle, 3)].hi_rad;  // exactly at a limit
+  theta[FingerParam(kRing, 0)] = limits[FingerParam(kRing, 0)].lo_rad;      // exactly at a limit
+  ExpectGradientMatches(Context(o), theta);
+  HandPose g;
+  EvaluateObjective(Context(o), theta, &g);
+  EXPECT_EQ(g[FingerParam(kMiddle, 3)], 0.0);
+  EXPECT_EQ(g[FingerParam(kRing, 0)], 0.0);
+}
+
+TEST_F(ObjectiveTest, SmoothnessGradient) {
+  const ObjectiveOptions o = Only(false, false, false, false, true);
+  ObjectiveContext ctx = Context(o);
+  ctx.previous = truth_;
+  ctx.previous2 = truth_;
+  ctx.previous2->head<3>() += Eigen::Vector3d(-5, 2, 1);
+  (*ctx.previous2)[FingerParam(kIndex, 1)] -= 0.3;
+  HandPose theta = truth_;
+  theta[0] += 7, theta[5] += 0.2;
+  ExpectGradientMatches(ctx, theta);
+}
+
+TEST_F(ObjectiveTest, AllTermsWithGlobalRotationNearPi) {
+  ObjectiveOptions o;
+  ObjectiveContext ctx = Context(o);
+  for (double angle : {kPi - 1e-3, -kPi + 1e-3}) {
+    HandPose truth = truth_;
+    truth[5] = angle;  // the hand upside down: fingers pointing down in the image
+    const ImageMixture image = BuildImageMixture(FilterDepth(PaintModel(model_, truth, camera_), {}), {});
+    ctx.image = &image;
+    ctx.previous = truth, ctx.previous2 = truth;
+    HandPose theta = truth;
+    theta[3] += 0.05, theta[5] += 0.04, theta[1] += 3;
+    theta[FingerParam(kMiddle, 0)] = 0.3, theta[FingerParam(kRing, 0)] = -0.3;
+    ExpectGradientMatches(ctx, theta);
+  }
+}
+
+// A hand-made image mixture: one image Gaussian exactly at a model Gaussian's projection
+// (coincident), and others at depth differences just inside and just outside 2 sigma.
+TEST_F(ObjectiveTest, CoincidentGaussiansAndDepthWindowEdge) {
+  const ObjectiveOptions o = Only(true, false, true, false, false);
+  const HandPose theta = truth_;
+  const std::vector<Eigen::Vector3d> c = GaussianCentres(model_, ForwardKinematics(model_.shape, theta));
+  const double f = camera_.MeanFocal();
+  ImageMixture image;
+  auto project = [&](int j, double depth_offset_mm) {
+    const Eigen::Vector2d uv = *camera_.Project(c[j]);
+    const double sigma = model_.gaussians[j].sigma_mm;
+    return ImageGaussian{uv.x(), uv.y(), 4.0, c[j].z() - sigma + depth_offset_mm};
+  };
+  const int j_tip = model_.tip_gaussian[kIndex];
+  const double window = 2 * model_.gaussians[j_tip].sigma_mm;
+  image.gaussians.push_back(project(j_tip, 0.0));  // coincident in (u, v) and depth
+  image.gaussians.push_back(project(model_.tip_gaussian[kMiddle], window - 1e-3));
+  image.gaussians.push_back(project(model_.tip_gaussian[kRing], -(window - 1e-3)));
+  image.gaussians.push_back(project(model_.tip_gaussian[kLittle], window + 1e-3));
+  image.gaussians.push_back(project(0, 5.0));
+  for (const auto& a : image.gaussians)
+    for (const auto& b : image.gaussians) image.self_overlap += Overlap2d(a.u_px - b.u_px, a.v_px - b.v_px, a.sigma_px, b.sigma_px);
+  ObjectiveContext ctx = Context(o);
+  ctx.image = &image;
+  (void)f;
+  ExpectGradientMatches(ctx, theta);
+}
+
+TEST_F(ObjectiveTest, CoincidentModelGaussiansInCollision) {
+  const ObjectiveOptions o = Only(false, true, false, false, false);
+  // Thumb tip pushed onto the index tip: two Gaussians of different fingers nearly coincide.
+  HandPose theta = truth_;
+  theta[FingerParam(kIndex, 0)] = -0.4, theta[FingerParam(kMiddle, 0)] = 0.35;
+  ObjectiveContext ctx = Context(o);
+  ExpectGradientMatches(ctx, theta);
+  // Exactly coincident: the collision gradient of that pair vanishes, E_col is at its peak.
+  const double peak = Overlap3d(Eigen::Vector3d::Zero(), 8, 8);
+  EXPECT_GT(peak, Overlap3d(Eigen::Vector3d(0.1, 0, 0), 8, 8));
+}
+
+TEST_F(ObjectiveTest, FastEqualsReference) {
+  ObjectiveOptions o;
+  ObjectiveContext ctx = Context(o);
+  ctx.previous = truth_, ctx.previous2 = truth_;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0, 1);
+  for (int trial = 0; trial < 20; ++trial) {
+    HandPose theta = truth_;
+    for (int p = 0; p < kNumPoseParams; ++p) theta[p] += (p < 3 ? 10.0 : 0.3) * n(rng);
+    const ObjectiveTerms fast = EvaluateObjective(ctx, theta);
+    const ObjectiveTerms ref = EvaluateObjectiveReference(ctx, theta);
+    for (auto [a, b] : {std::pair{fast.sim, ref.sim}, {fast.col, ref.col}, {fast.dan, ref.dan},
+                        {fast.lim, ref.lim}, {fast.smo, ref.smo}, {fast.total, ref.total}}) {
+      EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(b))) << "trial " << trial;
+    }
+  }
+}
+
+TEST_F(ObjectiveTest, TruthScoresBetterThanAShiftedPose) {
+  ObjectiveOptions o;
+  const ObjectiveContext ctx = Context(o);
+  HandPose shifted = truth_;
+  shifted[0] += 15;
+  EXPECT_GT(EvaluateObjective(ctx, truth_).sim, EvaluateObjective(ctx, shifted).sim);
+}
+
+}  // namespace
+}  // namespace handtrack

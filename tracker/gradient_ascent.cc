@@ -1,0 +1,49 @@
+#include "tracker/gradient_ascent.h"
+
+namespace handtrack {
+namespace {
+
+struct Group {
+  int first, count;
+  double base_step;
+};
+
+std::array<Group, 7> Groups(const OptimizerOptions& o) {
+  std::array<Group, 7> g{};
+  g[0] = {0, 3, o.step_translation_mm};
+  g[1] = {3, 3, o.step_global_rotation_rad};
+  for (int f = 0; f < kNumFingers; ++f) g[2 + f] = {FingerParam(f, 0), 4, o.step_finger_rad};
+  return g;
+}
+
+}  // namespace
+
+AscentResult MaximiseObjective(const ObjectiveContext& ctx, const HandPose& start,
+                               const OptimizerOptions& options, int iterations) {
+  AscentResult r;
+  r.theta = start;
+  HandPose grad;
+  r.terms = EvaluateObjective(ctx, r.theta, &grad);
+  const std::array<Group, 7> groups = Groups(options);
+  double lambda = 1.0;
+  for (int it = 0; it < iterations; ++it) {
+    HandPose candidate = r.theta;
+    for (const Group& g : groups) {
+      const double norm = grad.segment(g.first, g.count).norm();
+      if (norm > 0) candidate.segment(g.first, g.count) += (lambda * g.base_step / norm) * grad.segment(g.first, g.count);
+    }
+    HandPose candidate_grad;
+    const ObjectiveTerms terms = EvaluateObjective(ctx, candidate, &candidate_grad);
+    ++r.iterations;
+    if (terms.total > r.terms.total) {
+      r.theta = candidate, r.terms = terms, grad = candidate_grad;
+      ++r.accepted;
+      lambda *= options.step_grow;
+    } else {
+      lambda *= options.step_shrink;
+    }
+  }
+  return r;
+}
+
+}  // namespace handtrack

@@ -1,0 +1,23 @@
+// Gradient ascent on E with an adaptive step length (in the style of Stoll et al. 2011).
+//
+// The parameters fall into groups (translation, global rotation, one group per finger);
+// each step moves every group along its own normalised gradient by lambda times the
+// group's base step (so mm and rad never mix). lambda grows by step_grow after a step that
+// improves E and shrinks by step_shrink after one that does not, which is then undone.
+#pragma once
+
+#include "tracker/objective.h"
+
+namespace handtrack {
+
+struct AscentResult {
+  HandPose theta;
+  ObjectiveTerms terms;
+  int iterations = 0;
+  int accepted = 0;  // steps that improved E
+};
+
+AscentResult MaximiseObjective(const ObjectiveContext& context, const HandPose& start,
+                               const OptimizerOptions& options, int iterations);
+
+}  // namespace handtrack

@@ -1,0 +1,65 @@
+// The tracking objective (the paper's Eqs. 3-9), to be maximised over the pose theta:
+//
+//   E = E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo
+//
+// E_sim  Similarity of the image mixture C_I and the projected model C_h:
+//        (1 / E(C_I, C_I)) sum_{i in C_I} sum_{j in C_h} Delta(i, j) D_ij, with D_ij the
+//        closed-form overlap of two 2D Gaussians and the depth window
+//        Delta = max(0, 1 - |d_i - d_j| / (2 sigma_j)). A model Gaussian (centre c, sigma)
+//        projects to mu = K c, sigma_px = sigma f / c_z (f = sqrt(fx fy)), d = c_z - sigma.
+// E_col  Self-collision: sum over pairs of 3D model Gaussians on different fingers of their
+//        3D overlap, divided by E(C_h, C_h), the model's total 3D self-overlap (all pairs,
+//        self included) at the rest pose, a constant of the model.
+// E_dan  Dangling parts: the mean over model Gaussians of rho(dbar_j - d_j), where dbar_j is
+//        the depth of the data under Gaussian j (image depths weighted by D_ij) and rho is 0
+//        up to dan_near_mm, ((x - near) / (far - near))^2 up to dan_far_mm and linear beyond.
+//        A Gaussian with no data under it (sum D_ij ~ 0) pays nothing: nothing says where
+//        it should go.
+// E_lim  Joint limits: sum over the 20 joint angles of the squared excess over the limits
+//        (rad^2).
+// E_smo  Temporal smoothness: |theta_t - 2 theta_{t-1} + theta_{t-2}|^2, angles in rad,
+//        translations in mm times smo_translation_per_mm. Zero without two past poses.
+//
+// The gradient with respect to all 26 parameters is analytic: per model Gaussian the
+// derivative with respect to its centre, then through the kinematic chain.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "tracker/hand_model.h"
+#include "tracker/preprocess.h"
+
+namespace handtrack {
+
+struct ObjectiveTerms {
+  double sim = 0, col = 0, dan = 0, lim = 0, smo = 0;
+  double total = 0;  // with the weights and switches applied
+};
+
+// Everything that stays fixed while one frame is optimised.
+struct ObjectiveContext {
+  const ImageMixture* image = nullptr;
+  const CameraIntrinsics* camera = nullptr;
+  const HandModel* model = nullptr;
+  const ObjectiveOptions* options = nullptr;
+  double model_self_overlap = 1;      // E(C_h, C_h) at the rest pose: ModelSelfOverlap()
+  std::optional<HandPose> previous;   // theta_{t-1}
+  std::optional<HandPose> previous2;  // theta_{t-2}
+};
+
+// 3D overlap integral of two unnormalised isotropic Gaussians (peak 1).
+double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2);
+
+// E(C_h, C_h) at the rest pose.
+double ModelSelfOverlap(const HandModel& model);
+
+// E and its terms at theta; the gradient dE/dtheta when `gradient` is not null.
+ObjectiveTerms EvaluateObjective(const ObjectiveContext& context, const HandPose& theta,
+                                 HandPose* gradient = nullptr);
+
+// The same E, written as plainly as possible (one function per term, no shared loops):
+// the reference that EvaluateObjective is tested against.
+ObjectiveTerms EvaluateObjectiveReference(const ObjectiveContext& context, const HandPose& theta);
+
+}  // namespace handtrack

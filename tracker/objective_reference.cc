@@ -1,0 +1,101 @@
+// Plain reference implementation of the objective: each term on its own, straight from
+// its definition in objective.h. Slow and simple on purpose.
+#include <cmath>
+
+#include "tracker/objective.h"
+
+namespace handtrack {
+namespace {
+
+struct Projection {
+  bool visible;
+  double u, v, sigma_px, depth_mm;
+};
+
+Projection Project(const CameraIntrinsics& cam, const Eigen::Vector3d& c, double sigma) {
+  if (c.z() < 1.0) return {false, 0, 0, 0, 0};
+  return {true, cam.fx * c.x() / c.z() + cam.cx, cam.fy * c.y() / c.z() + cam.cy,
+          sigma * cam.MeanFocal() / c.z(), c.z() - sigma};
+}
+
+double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
+  double sum = 0;
+  for (const ImageGaussian& i : ctx.image->gaussians) {
+    for (size_t j = 0; j < centres.size(); ++j) {
+      const double sigma = ctx.model->gaussians[j].sigma_mm;
+      const Projection p = Project(*ctx.camera, centres[j], sigma);
+      if (!p.visible) continue;
+      const double delta = std::max(0.0, 1 - std::abs(i.depth_mm - p.depth_mm) / (2 * sigma));
+      sum += delta * Overlap2d(i.u_px - p.u, i.v_px - p.v, i.sigma_px, p.sigma_px);
+    }
+  }
+  return ctx.image->self_overlap > 0 ? sum / ctx.image->self_overlap : 0;
+}
+
+double CollisionTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
+  double sum = 0;
+  const auto& g = ctx.model->gaussians;
+  for (size_t j = 0; j < centres.size(); ++j) {
+    for (size_t k = j + 1; k < centres.size(); ++k) {
+      if (g[j].finger < 0 || g[k].finger < 0 || g[j].finger == g[k].finger) continue;
+      sum += Overlap3d(centres[j] - centres[k], g[j].sigma_mm, g[k].sigma_mm);
+    }
+  }
+  return sum / ctx.model_self_overlap;
+}
+
+double DanglingTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
+  const ObjectiveOptions& o = *ctx.options;
+  double sum = 0;
+  for (size_t j = 0; j < centres.size(); ++j) {
+    const Projection p = Project(*ctx.camera, centres[j], ctx.model->gaussians[j].sigma_mm);
+    if (!p.visible) continue;
+    double weight = 0, weighted_depth = 0;
+    for (const ImageGaussian& i : ctx.image->gaussians) {
+      const double w = Overlap2d(i.u_px - p.u, i.v_px - p.v, i.sigma_px, p.sigma_px);
+      weight += w;
+      weighted_depth += w * i.depth_mm;
+    }
+    if (weight <= 1e-12 * p.sigma_px * p.sigma_px) continue;
+    const double behind = weighted_depth / weight - p.depth_mm;
+    const double t = (behind - o.dan_near_mm) / (o.dan_far_mm - o.dan_near_mm);
+    sum += behind <= o.dan_near_mm ? 0.0 : (behind <= o.dan_far_mm ? t * t : 2 * t - 1);
+  }
+  return sum / static_cast<double>(centres.size());
+}
+
+double LimitTerm(const HandPose& theta) {
+  double sum = 0;
+  for (int p = kNumGlobalParams; p < kNumPoseParams; ++p) {
+    const JointLimit l = JointLimits()[p];
+    sum += std::pow(std::max(0.0, theta[p] - l.hi_rad), 2) + std::pow(std::max(0.0, l.lo_rad - theta[p]), 2);
+  }
+  return sum;
+}
+
+double SmoothnessTerm(const ObjectiveContext& ctx, const HandPose& theta) {
+  if (!ctx.previous || !ctx.previous2) return 0;
+  HandPose acc = theta - 2 * *ctx.previous + *ctx.previous2;
+  acc.head<3>() *= ctx.options->smo_translation_per_mm;
+  return acc.squaredNorm();
+}
+
+}  // namespace
+
+ObjectiveTerms EvaluateObjectiveReference(const ObjectiveContext& ctx, const HandPose& theta) {
+  const std::vector<Eigen::Vector3d> centres =
+      GaussianCentres(*ctx.model, ForwardKinematics(ctx.model->shape, theta));
+  const ObjectiveOptions& o = *ctx.options;
+  ObjectiveTerms t;
+  t.sim = SimilarityTerm(ctx, centres);
+  t.col = CollisionTerm(ctx, centres);
+  t.dan = DanglingTerm(ctx, centres);
+  t.lim = LimitTerm(theta);
+  t.smo = SmoothnessTerm(ctx, theta);
+  t.total = (o.use_sim ? t.sim : 0) - (o.use_col ? o.weights.col * t.col : 0) -
+            (o.use_dan ? o.weights.dan * t.dan : 0) - (o.use_lim ? o.weights.lim * t.lim : 0) -
+            (o.use_smo ? o.weights.smo * t.smo : 0);
+  return t;
+}
+
+}  // namespace handtrack

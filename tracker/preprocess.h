@@ -1,0 +1,40 @@
+// Depth frame -> mixture of 2D image Gaussians (the paper's Sec. 4.1).
+//
+// Range cut, median filter, then a quadtree over a min/max/sum pyramid: a node is a leaf
+// when the spread between its nearest and furthest valid depth is below c; each leaf with
+// valid depth gives one Gaussian with mu = the leaf centre (pixels), sigma = side / sqrt(2),
+// unit weight, and depth = mean depth of the leaf's valid pixels.
+#pragma once
+
+#include <vector>
+
+#include "tracker/depth_image.h"
+#include "tracker/tracker_config.h"
+
+namespace handtrack {
+
+struct ImageGaussian {
+  double u_px, v_px;  // centre, pixels
+  double sigma_px;
+  double depth_mm;
+};
+
+struct ImageMixture {
+  std::vector<ImageGaussian> gaussians;
+  // E(C_I, C_I): the sum of all pairwise 2D overlaps (self included), E_sim's normaliser.
+  double self_overlap = 0;
+};
+
+// Range cut and median filter; invalid pixels are 0. The median of a window is taken over
+// its valid pixels, and a pixel stays valid only when most of its window is valid.
+DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options);
+
+// Quadtree leaves of a filtered depth image (invalid = 0). Root cells are max_leaf_px
+// wide; cells that overhang the image border contain only the pixels inside it.
+ImageMixture BuildImageMixture(const DepthImage& filtered, const PreprocessOptions& options);
+
+// Overlap integral of two unnormalised isotropic 2D Gaussians (peak 1):
+// 2 pi s1^2 s2^2 / (s1^2 + s2^2) exp(-r^2 / (2 (s1^2 + s2^2))).
+double Overlap2d(double du, double dv, double sigma1, double sigma2);
+
+}  // namespace handtrack

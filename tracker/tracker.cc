@@ -1,0 +1,128 @@
+#include "tracker/tracker.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <stdexcept>
+
+#include "tracker/gradient_ascent.h"
+#include "tracker/hand_blob.h"
+#include "tracker/preprocess.h"
+
+namespace handtrack {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Tracker::Tracker(const CameraIntrinsics& camera, const TrackerConfig& config)
+    : camera_(camera), config_(config), model_(MakeHandModel(UserScales{})) {
+  if (auto e = camera.Check()) throw std::invalid_argument("camera: " + *e);
+  if (auto e = config.Check()) throw std::invalid_argument(*e);
+  model_self_overlap_ = ModelSelfOverlap(model_);
+}
+
+HandPose Tracker::InitialPose(const DepthImage& filtered) const {
+  const HandBlob blob = FindHandBlob(filtered, camera_, config_.preprocess.near_mm, config_.preprocess.far_mm);
+  // Fingers towards the upper end of the blob (in the image) along its principal axis.
+  const int tip_end = blob.axis_ends_in_camera[0].y() < blob.axis_ends_in_camera[1].y() ? 0 : 1;
+  const Eigen::Vector3d tip = blob.axis_ends_in_camera[tip_end];
+  Eigen::Vector3d fingers = tip - blob.axis_ends_in_camera[1 - tip_end];
+  fingers.z() = 0;  // assume the hand roughly parallel to the image plane
+  fingers = fingers.norm() > 1e-6 ? fingers.normalized() : Eigen::Vector3d(0, -1, 0);
+  // Hand frame: y from the fingers to the wrist, z away from the camera (palm facing it).
+  Eigen::Matrix3d rot;
+  rot.col(1) = -fingers;
+  rot.col(2) = Eigen::Vector3d::UnitZ();
+  rot.col(0) = rot.col(1).cross(rot.col(2));
+  HandPose theta = HandPose::Zero();
+  theta[3] = std::atan2(rot(2, 1), rot(2, 2));
+  theta[4] = -std::asin(std::clamp(rot(2, 0), -1.0, 1.0));
+  theta[5] = std::atan2(rot(1, 0), rot(0, 0));
+  // Middle fingertip at the blob's tip end, the palm's Gaussians just behind the surface.
+  const SkeletonPose rest = ForwardKinematics(model_.shape, HandPose::Zero());
+  const double palm_sigma = model_.gaussians.front().sigma_mm;
+  theta.head<3>() = tip - rot * rest.tip_in_camera[kMiddle];
+  theta[2] = blob.centroid_in_camera.z() + palm_sigma;
+  return theta;
+}
+
+FrameOutput Tracker::Output(const HandPose& theta, FrameDiagnostics diagnostics) const {
+  FrameOutput out;
+  out.theta = theta;
+  out.fingertips_in_camera = ModelFingertips(model_, ForwardKinematics(model_.shape, theta));
+  out.diagnostics = diagnostics;
+  return out;
+}
+
+FrameOutput Tracker::Step(const DepthImage& depth) {
+  if (depth.width != camera_.width || depth.height != camera_.height ||
+      depth.depth_mm.size() != static_cast<size_t>(depth.width) * depth.height) {
+    throw std::invalid_argument(fmt::format("depth frame is {}x{} but the camera is {}x{}", depth.width,
+                                            depth.height, camera_.width, camera_.height));
+  }
+  FrameDiagnostics diag;
+  const auto t0 = std::chrono::steady_clock::now();
+  const DepthImage filtered = FilterDepth(depth, config_.preprocess);
+  const ImageMixture image = BuildImageMixture(filtered, config_.preprocess);
+  diag.image_gaussians = static_cast<int>(image.gaussians.size());
+  diag.preprocess_ms = MsSince(t0);
+
+  const auto t1 = std::chrono::steady_clock::now();
+  if (image.gaussians.empty()) {
+    diag.lost = true;
+    const HandPose held = history_.empty() ? HandPose::Zero() : history_.back();
+    return Output(held, diag);
+  }
+  ObjectiveContext ctx{&image, &camera_, &model_, &config_.objective, model_self_overlap_, {}, {}};
+  HandPose start;
+  int iterations = config_.optimizer.iterations;
+  if (!initialised_) {
+    start = InitialPose(filtered);
+    iterations = config_.optimizer.first_frame_iterations;
+    if (config_.user_fit.enabled) {
+      const auto fit_start = std::chrono::steady_clock::now();
+      const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer, iterations);
+      const UserFitResult fit = FitUserModel(ctx, coarse.theta, config_);
+      scales_ = fit.scales;
+      model_ = MakeHandModel(scales_);
+      model_self_overlap_ = ModelSelfOverlap(model_);
+      ctx.model = &model_;
+      ctx.model_self_overlap = model_self_overlap_;
+      start = fit.theta;
+      user_fit_ms_ = MsSince(fit_start);
+    }
+    initialised_ = true;
+  } else {
+    const HandPose& last = history_.back();
+    const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
+    start = last + config_.optimizer.alpha * (last - before);
+    ctx.previous = last;
+    ctx.previous2 = before;
+  }
+  const AscentResult result = MaximiseObjective(ctx, start, config_.optimizer, iterations);
+  diag.terms = result.terms;
+  diag.iterations = result.iterations;
+  diag.accepted_steps = result.accepted;
+  diag.optimize_ms = MsSince(t1);
+
+  history_.push_back(result.theta);
+  if (history_.size() > 2) history_.erase(history_.begin());
+  return Output(result.theta, diag);
+}
+
+TrackResult Track(const std::vector<DepthImage>& frames, const CameraIntrinsics& camera,
+                  const TrackerConfig& config) {
+  Tracker tracker(camera, config);
+  TrackResult result;
+  result.frames.reserve(frames.size());
+  for (const DepthImage& frame : frames) result.frames.push_back(tracker.Step(frame));
+  result.scales = tracker.scales();
+  result.user_fit_ms = tracker.user_fit_ms();
+  return result;
+}
+
+}  // namespace handtrack

@@ -1,0 +1,73 @@
+// The tracker: frames and a config in, poses and per-frame diagnostics out. Deterministic
+// (the same frames and config give bit-identical poses), no I/O, no global state.
+//
+// Per frame: preprocess (range cut, median, quadtree mixture), then 10 iterations of
+// gradient ascent on E from theta(t-1) + alpha (theta(t-1) - theta(t-2)).
+// First frame with a hand: the open-hand rest pose placed on the hand blob (fingers
+// towards the blob's upper end along its principal axis, palm towards the camera), more
+// iterations, then the user-specific model fit, then the same iterations with the fitted
+// model. A frame without a hand in range keeps the last pose and is marked lost.
+#pragma once
+
+#include <vector>
+
+#include "tracker/depth_image.h"
+#include "tracker/objective.h"
+#include "tracker/tracker_config.h"
+#include "tracker/user_model_fit.h"
+
+namespace handtrack {
+
+struct FrameDiagnostics {
+  ObjectiveTerms terms;
+  int iterations = 0;
+  int accepted_steps = 0;
+  int image_gaussians = 0;
+  double preprocess_ms = 0;
+  double optimize_ms = 0;  // includes the user-model fit on the first frame
+  bool lost = false;       // no hand in range: the pose was held
+};
+
+struct FrameOutput {
+  HandPose theta;
+  std::array<Eigen::Vector3d, kNumFingers> fingertips_in_camera;  // thumb..little, model surface
+  FrameDiagnostics diagnostics;
+};
+
+// One frame at a time.
+class Tracker {
+ public:
+  // Throws std::invalid_argument when the config or the camera fails its Check().
+  Tracker(const CameraIntrinsics& camera, const TrackerConfig& config);
+
+  // Throws std::invalid_argument when the frame's size is not the camera's.
+  FrameOutput Step(const DepthImage& depth);
+
+  const UserScales& scales() const { return scales_; }
+  const HandModel& model() const { return model_; }
+  double user_fit_ms() const { return user_fit_ms_; }
+
+ private:
+  HandPose InitialPose(const DepthImage& filtered) const;
+  FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
+
+  CameraIntrinsics camera_;
+  TrackerConfig config_;
+  UserScales scales_;
+  HandModel model_;
+  double model_self_overlap_ = 1;
+  double user_fit_ms_ = 0;
+  bool initialised_ = false;
+  std::vector<HandPose> history_;  // the last two poses, newest last
+};
+
+struct TrackResult {
+  std::vector<FrameOutput> frames;
+  UserScales scales;
+  double user_fit_ms = 0;
+};
+
+TrackResult Track(const std::vector<DepthImage>& frames, const CameraIntrinsics& camera,
+                  const TrackerConfig& config);
+
+}  // namespace handtrack

@@ -1,0 +1,125 @@
+#include "tracker/tracker_config.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+
+namespace handtrack {
+
+void ForEachConfigField(TrackerConfig& c, const std::function<void(std::string_view, ConfigValue)>& fn) {
+  fn("preprocess.near_mm", &c.preprocess.near_mm);
+  fn("preprocess.far_mm", &c.preprocess.far_mm);
+  fn("preprocess.median_size", &c.preprocess.median_size);
+  fn("quadtree.c_mm", &c.preprocess.quadtree_c_mm);
+  fn("quadtree.max_leaf_px", &c.preprocess.max_leaf_px);
+  fn("quadtree.min_leaf_px", &c.preprocess.min_leaf_px);
+  fn("terms.sim", &c.objective.use_sim);
+  fn("terms.col", &c.objective.use_col);
+  fn("terms.dan", &c.objective.use_dan);
+  fn("terms.lim", &c.objective.use_lim);
+  fn("terms.smo", &c.objective.use_smo);
+  fn("weights.col", &c.objective.weights.col);
+  fn("weights.dan", &c.objective.weights.dan);
+  fn("weights.lim", &c.objective.weights.lim);
+  fn("weights.smo", &c.objective.weights.smo);
+  fn("dangling.near_mm", &c.objective.dan_near_mm);
+  fn("dangling.far_mm", &c.objective.dan_far_mm);
+  fn("smoothness.translation_per_mm", &c.objective.smo_translation_per_mm);
+  fn("iterations", &c.optimizer.iterations);
+  fn("first_frame_iterations", &c.optimizer.first_frame_iterations);
+  fn("alpha", &c.optimizer.alpha);
+  fn("step.translation_mm", &c.optimizer.step_translation_mm);
+  fn("step.global_rotation_rad", &c.optimizer.step_global_rotation_rad);
+  fn("step.finger_rad", &c.optimizer.step_finger_rad);
+  fn("step.grow", &c.optimizer.step_grow);
+  fn("step.shrink", &c.optimizer.step_shrink);
+  fn("user_fit.enabled", &c.user_fit.enabled);
+  fn("user_fit.min_scale", &c.user_fit.min_scale);
+  fn("user_fit.max_scale", &c.user_fit.max_scale);
+  fn("user_fit.candidates", &c.user_fit.candidates);
+  fn("user_fit.rounds", &c.user_fit.rounds);
+  fn("user_fit.iterations_per_candidate", &c.user_fit.iterations_per_candidate);
+}
+
+bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view text) {
+  bool found = false;
+  ForEachConfigField(config, [&](std::string_view k, ConfigValue v) {
+    if (k != key) return;
+    found = true;
+    const std::string s(text);
+    auto fail = [&] {
+      throw std::invalid_argument(fmt::format("config key {}: cannot parse value '{}'", key, s));
+    };
+    if (auto* b = std::get_if<bool*>(&v)) {
+      if (s == "true" || s == "1") **b = true;
+      else if (s == "false" || s == "0") **b = false;
+      else fail();
+    } else if (auto* i = std::get_if<int*>(&v)) {
+      int parsed = 0;
+      const auto r = std::from_chars(s.data(), s.data() + s.size(), parsed);
+      if (r.ec != std::errc() || r.ptr != s.data() + s.size()) fail();
+      **i = parsed;
+    } else if (auto* d = std::get_if<double*>(&v)) {
+      size_t used = 0;
+      double parsed = 0;
+      try {
+        parsed = std::stod(s, &used);
+      } catch (const std::exception&) {
+        fail();
+      }
+      if (used != s.size()) fail();
+      **d = parsed;
+    }
+  });
+  return found;
+}
+
+std::optional<std::string> TrackerConfig::Check() const {
+  auto bad = [](std::string_view key, auto value, std::string_view why) {
+    return std::optional<std::string>(fmt::format("config key {} = {}: {}", key, value, why));
+  };
+  const PreprocessOptions& p = preprocess;
+  if (!(p.near_mm >= 0 && p.far_mm > p.near_mm && std::isfinite(p.far_mm)))
+    return bad("preprocess.far_mm", p.far_mm, "the range must satisfy 0 <= near_mm < far_mm < inf");
+  if (p.median_size < 1 || p.median_size > 7 || p.median_size % 2 == 0)
+    return bad("preprocess.median_size", p.median_size, "must be 1, 3, 5 or 7");
+  if (!(p.quadtree_c_mm > 0)) return bad("quadtree.c_mm", p.quadtree_c_mm, "must be positive");
+  auto power_of_two = [](int v) { return v > 0 && (v & (v - 1)) == 0; };
+  if (!power_of_two(p.max_leaf_px) || p.max_leaf_px > 256)
+    return bad("quadtree.max_leaf_px", p.max_leaf_px, "must be a power of two up to 256");
+  if (!power_of_two(p.min_leaf_px) || p.min_leaf_px > p.max_leaf_px)
+    return bad("quadtree.min_leaf_px", p.min_leaf_px, "must be a power of two <= max_leaf_px");
+  const ObjectiveWeights& w = objective.weights;
+  for (auto [key, v] : {std::pair{"weights.col", w.col}, {"weights.dan", w.dan}, {"weights.lim", w.lim},
+                        {"weights.smo", w.smo}}) {
+    if (!(v >= 0 && std::isfinite(v))) return bad(key, v, "must be a finite value >= 0");
+  }
+  if (!(objective.dan_near_mm >= 0 && objective.dan_far_mm > objective.dan_near_mm))
+    return bad("dangling.far_mm", objective.dan_far_mm, "must exceed dangling.near_mm >= 0");
+  if (!(objective.smo_translation_per_mm >= 0))
+    return bad("smoothness.translation_per_mm", objective.smo_translation_per_mm, "must be >= 0");
+  const OptimizerOptions& o = optimizer;
+  if (o.iterations < 0 || o.iterations > 1000) return bad("iterations", o.iterations, "must be in 0..1000");
+  if (o.first_frame_iterations < 0 || o.first_frame_iterations > 10000)
+    return bad("first_frame_iterations", o.first_frame_iterations, "must be in 0..10000");
+  if (!(o.alpha >= 0 && o.alpha <= 1)) return bad("alpha", o.alpha, "must be in [0, 1]");
+  for (auto [key, v] : {std::pair{"step.translation_mm", o.step_translation_mm},
+                        {"step.global_rotation_rad", o.step_global_rotation_rad},
+                        {"step.finger_rad", o.step_finger_rad}}) {
+    if (!(v > 0 && std::isfinite(v))) return bad(key, v, "must be positive");
+  }
+  if (!(o.step_grow >= 1)) return bad("step.grow", o.step_grow, "must be >= 1");
+  if (!(o.step_shrink > 0 && o.step_shrink < 1)) return bad("step.shrink", o.step_shrink, "must be in (0, 1)");
+  const UserFitOptions& u = user_fit;
+  if (!(u.min_scale > 0 && u.max_scale >= u.min_scale && u.max_scale < 10))
+    return bad("user_fit.max_scale", u.max_scale, "needs 0 < min_scale <= max_scale < 10");
+  if (u.candidates < 1 || u.candidates > 101) return bad("user_fit.candidates", u.candidates, "must be in 1..101");
+  if (u.rounds < 0 || u.rounds > 10) return bad("user_fit.rounds", u.rounds, "must be in 0..10");
+  if (u.iterations_per_candidate < 0 || u.iterations_per_candidate > 1000)
+    return bad("user_fit.iterations_per_candidate", u.iterations_per_candidate, "must be in 0..1000");
+  return std::nullopt;
+}
+
+}  // namespace handtrack

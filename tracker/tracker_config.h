@@ -1,0 +1,83 @@
+// Every setting of the tracker, with the paper's defaults. Each field has a dotted key
+// (e.g. "weights.col") through ForEachConfigField, which the eval layer uses to read and
+// write config files and to run sweeps; Check() validates ranges.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+
+namespace handtrack {
+
+struct PreprocessOptions {
+  double near_mm = 150;         // range cut
+  double far_mm = 600;
+  int median_size = 3;          // median filter window (odd); 1 = off
+  double quadtree_c_mm = 20;    // a node is a leaf when its depth spread is below this
+  int max_leaf_px = 16;         // side of the quadtree's root cells
+  int min_leaf_px = 2;          // nodes this small are leaves whatever their spread
+};
+
+struct ObjectiveWeights {
+  double col = 1.0;  // self-collision
+  double dan = 0.1;  // dangling parts
+  double lim = 0.2;  // joint limits
+  double smo = 1.0;  // temporal smoothness
+};
+
+struct ObjectiveOptions {
+  bool use_sim = true, use_col = true, use_dan = true, use_lim = true, use_smo = true;
+  ObjectiveWeights weights;
+  // Dangling-part penalty: a model Gaussian whose data, seen along its line of sight, lies
+  // more than dan_near_mm behind it starts to pay; the penalty is quadratic up to
+  // dan_far_mm and linear beyond (it reaches 1 at dan_far_mm).
+  double dan_near_mm = 10;
+  double dan_far_mm = 30;
+  // E_smo adds angle second differences in rad and translation ones in mm times this.
+  double smo_translation_per_mm = 0.01;
+};
+
+struct OptimizerOptions {
+  int iterations = 10;              // gradient-ascent iterations per frame (the paper's 10)
+  int first_frame_iterations = 60;  // from the rest-pose initialisation
+  double alpha = 0.5;               // start from theta(t-1) + alpha (theta(t-1) - theta(t-2))
+  // Initial step lengths per parameter group (each group moves along its own normalised
+  // gradient), grown while E improves and shrunk when it gets worse.
+  double step_translation_mm = 4.0;
+  double step_global_rotation_rad = 0.05;
+  double step_finger_rad = 0.15;
+  double step_grow = 1.2;
+  double step_shrink = 0.5;
+};
+
+struct UserFitOptions {
+  bool enabled = true;
+  double min_scale = 0.8;  // range searched for each of the four scales
+  double max_scale = 1.2;
+  int candidates = 9;      // values tried per scale and round
+  int rounds = 2;
+  int iterations_per_candidate = 10;  // pose iterations before E is compared
+};
+
+struct TrackerConfig {
+  PreprocessOptions preprocess;
+  ObjectiveOptions objective;
+  OptimizerOptions optimizer;
+  UserFitOptions user_fit;
+
+  // Empty when valid, else a message naming the key and the bad value.
+  std::optional<std::string> Check() const;
+};
+
+using ConfigValue = std::variant<double*, int*, bool*>;
+
+// Calls fn(key, pointer) for every field, in a fixed order.
+void ForEachConfigField(TrackerConfig& config, const std::function<void(std::string_view, ConfigValue)>& fn);
+
+// Sets one field from its text ("0.5", "10", "true"); false when the key is unknown,
+// throws std::invalid_argument when the value does not parse.
+bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view value);
+
+}  // namespace handtrack

@@ -1,0 +1,52 @@
+#include "tracker/user_model_fit.h"
+
+namespace handtrack {
+namespace {
+
+double& Scale(UserScales& s, int i) {
+  switch (i) {
+    case 0: return s.length;
+    case 1: return s.width;
+    case 2: return s.depth;
+    default: return s.sigma;
+  }
+}
+
+}  // namespace
+
+HandModel MakeHandModel(const UserScales& s) { return MakeHandModel(s.length, s.width, s.depth, s.sigma); }
+
+UserFitResult FitUserModel(const ObjectiveContext& context, const HandPose& start, const TrackerConfig& config) {
+  const UserFitOptions& o = config.user_fit;
+  UserFitResult best;
+  best.theta = start;
+  auto score = [&](const UserScales& scales, const HandPose& from) {
+    const HandModel model = MakeHandModel(scales);
+    ObjectiveContext ctx = context;
+    ctx.model = &model;
+    ctx.model_self_overlap = ModelSelfOverlap(model);
+    return MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
+  };
+  AscentResult current = score(best.scales, start);
+  best.theta = current.theta, best.terms = current.terms;
+  for (int round = 0; round < o.rounds; ++round) {
+    for (int field = 0; field < 4; ++field) {
+      const UserScales base = best.scales;
+      for (int c = 0; c < o.candidates; ++c) {
+        const double value = o.candidates == 1 ? 0.5 * (o.min_scale + o.max_scale)
+                                               : o.min_scale + (o.max_scale - o.min_scale) * c / (o.candidates - 1);
+        UserScales trial = base;
+        Scale(trial, field) = value;
+        const AscentResult r = score(trial, best.theta);
+        ++best.evaluations;
+        if (r.terms.total > best.terms.total) {
+          best.terms = r.terms, best.theta = r.theta;
+          Scale(best.scales, field) = value;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace handtrack

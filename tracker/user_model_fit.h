@@ -1,0 +1,29 @@
+// User-specific model (the paper's Sec. 5): a greedy search over four scales of the
+// default model — hand length, width, depth (along the palm normal) and Gaussian sigma —
+// each over a fixed range, keeping the value that maximises E after a few pose
+// iterations on the first frame.
+#pragma once
+
+#include "tracker/gradient_ascent.h"
+#include "tracker/tracker_config.h"
+
+namespace handtrack {
+
+struct UserScales {
+  double length = 1, width = 1, depth = 1, sigma = 1;
+};
+
+HandModel MakeHandModel(const UserScales& scales);
+
+struct UserFitResult {
+  UserScales scales;
+  HandPose theta;  // pose found with the fitted model
+  ObjectiveTerms terms;
+  int evaluations = 0;  // candidate models tried
+};
+
+// `context` supplies image, camera and objective options; its model is replaced by each
+// candidate in turn.
+UserFitResult FitUserModel(const ObjectiveContext& context, const HandPose& start, const TrackerConfig& config);
+
+}  // namespace handtrack
