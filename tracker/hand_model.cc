@@ -15,6 +15,11 @@ HandModel MakeHandModel(double length_scale, double width_scale, double depth_sc
       add(kPalmBone, {m.shape.fingers[f].base_in_hand.x(), y, 0}, 11.0, -1);
     }
   }
+  // Wrist and the start of the forearm, rigid with the palm: the forearm is in view in
+  // desktop recordings, and without these the palm slides down onto it.
+  for (double y : {12.0, 38.0}) {
+    for (double x : {-13.0, 11.0}) add(kPalmBone, {x * width_scale, y * length_scale, 0}, 13.0, -1);
+  }
   // Fingers: two Gaussians per phalanx; the last one sits at the end of the distal bone.
   const double sigma_finger[3] = {9.0, 8.0, 7.5};
   const double sigma_thumb[3] = {12.0, 9.5, 8.5};

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include "tracker/gradient_ascent.h"
@@ -25,29 +27,36 @@ Tracker::Tracker(const CameraIntrinsics& camera, const TrackerConfig& config)
   model_self_overlap_ = ModelSelfOverlap(model_);
 }
 
-HandPose Tracker::InitialPose(const DepthImage& filtered) const {
+std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
   const HandBlob blob = FindHandBlob(filtered, camera_, config_.preprocess.near_mm, config_.preprocess.far_mm);
   // Fingers towards the upper end of the blob (in the image) along its principal axis.
   const int tip_end = blob.axis_ends_in_camera[0].y() < blob.axis_ends_in_camera[1].y() ? 0 : 1;
   const Eigen::Vector3d tip = blob.axis_ends_in_camera[tip_end];
-  Eigen::Vector3d fingers = tip - blob.axis_ends_in_camera[1 - tip_end];
-  fingers.z() = 0;  // assume the hand roughly parallel to the image plane
-  fingers = fingers.norm() > 1e-6 ? fingers.normalized() : Eigen::Vector3d(0, -1, 0);
-  // Hand frame: y from the fingers to the wrist, z away from the camera (palm facing it).
-  Eigen::Matrix3d rot;
-  rot.col(1) = -fingers;
-  rot.col(2) = Eigen::Vector3d::UnitZ();
-  rot.col(0) = rot.col(1).cross(rot.col(2));
-  HandPose theta = HandPose::Zero();
-  theta[3] = std::atan2(rot(2, 1), rot(2, 2));
-  theta[4] = -std::asin(std::clamp(rot(2, 0), -1.0, 1.0));
-  theta[5] = std::atan2(rot(1, 0), rot(0, 0));
-  // Middle fingertip at the blob's tip end, the palm's Gaussians just behind the surface.
+  Eigen::Vector3d axis = tip - blob.axis_ends_in_camera[1 - tip_end];
+  axis.z() = 0;  // assume the hand roughly parallel to the image plane
+  axis = axis.norm() > 1e-6 ? axis.normalized() : Eigen::Vector3d(0, -1, 0);
   const SkeletonPose rest = ForwardKinematics(model_.shape, HandPose::Zero());
   const double palm_sigma = model_.gaussians.front().sigma_mm;
-  theta.head<3>() = tip - rot * rest.tip_in_camera[kMiddle];
-  theta[2] = blob.centroid_in_camera.z() + palm_sigma;
-  return theta;
+  std::vector<HandPose> poses;
+  for (const double turn_deg : {0.0, -20.0, 20.0, -40.0, 40.0}) {
+    const Eigen::Vector3d fingers = Eigen::AngleAxisd(turn_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) * axis;
+    // Hand frame: y from the fingers to the wrist, z away from the camera (palm facing it).
+    Eigen::Matrix3d rot;
+    rot.col(1) = -fingers;
+    rot.col(2) = Eigen::Vector3d::UnitZ();
+    rot.col(0) = rot.col(1).cross(rot.col(2));
+    for (const double shift_mm : {0.0, -25.0, 25.0}) {
+      HandPose theta = HandPose::Zero();
+      theta[3] = std::atan2(rot(2, 1), rot(2, 2));
+      theta[4] = -std::asin(std::clamp(rot(2, 0), -1.0, 1.0));
+      theta[5] = std::atan2(rot(1, 0), rot(0, 0));
+      // Middle fingertip near the blob's tip end, the palm's Gaussians just behind the surface.
+      theta.head<3>() = tip + shift_mm * axis - rot * rest.tip_in_camera[kMiddle];
+      theta[2] = blob.centroid_in_camera.z() + palm_sigma;
+      poses.push_back(theta);
+    }
+  }
+  return poses;
 }
 
 FrameOutput Tracker::Output(const HandPose& theta, FrameDiagnostics diagnostics) const {
@@ -81,8 +90,13 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   HandPose start;
   int iterations = config_.optimizer.iterations;
   if (!initialised_) {
-    start = InitialPose(filtered);
     iterations = config_.optimizer.first_frame_iterations;
+    // The hypotheses compete for a few iterations each; the best by E goes on.
+    double best = -std::numeric_limits<double>::infinity();
+    for (const HandPose& hypothesis : InitialPoses(filtered)) {
+      const AscentResult r = MaximiseObjective(ctx, hypothesis, config_.optimizer, config_.optimizer.iterations);
+      if (r.terms.total > best) best = r.terms.total, start = r.theta;
+    }
     if (config_.user_fit.enabled) {
       const auto fit_start = std::chrono::steady_clock::now();
       const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer, iterations);

@@ -3,10 +3,10 @@
 //
 // Per frame: preprocess (range cut, median, quadtree mixture), then 10 iterations of
 // gradient ascent on E from theta(t-1) + alpha (theta(t-1) - theta(t-2)).
-// First frame with a hand: the open-hand rest pose placed on the hand blob (fingers
-// towards the blob's upper end along its principal axis, palm towards the camera), more
-// iterations, then the user-specific model fit, then the same iterations with the fitted
-// model. A frame without a hand in range keeps the last pose and is marked lost.
+// First frame with a hand: open-hand rest poses placed on the hand blob (fingers towards
+// the blob's upper end along its principal axis, palm towards the camera; a few in-plane
+// rotations and shifts of it), the best by E after a few iterations, more iterations,
+// then the user-specific model fit, then the same iterations with the fitted model. A frame without a hand in range keeps the last pose and is marked lost.
 #pragma once
 
 #include <vector>
@@ -48,7 +48,8 @@ class Tracker {
   double user_fit_ms() const { return user_fit_ms_; }
 
  private:
-  HandPose InitialPose(const DepthImage& filtered) const;
+  // Rest-pose hypotheses on the first frame's hand blob.
+  std::vector<HandPose> InitialPoses(const DepthImage& filtered) const;
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
 
   CameraIntrinsics camera_;

@@ -25,10 +25,12 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const HandPose& star
     ObjectiveContext ctx = context;
     ctx.model = &model;
     ctx.model_self_overlap = ModelSelfOverlap(model);
-    return MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
+    const AscentResult r = MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
+    const double penalties = r.terms.sim - r.terms.total;  // the weighted penalty terms
+    return std::pair{r, SymmetricSimilarity(ctx, r.theta) - penalties};
   };
-  AscentResult current = score(best.scales, start);
-  best.theta = current.theta, best.terms = current.terms;
+  const auto [current, current_score] = score(best.scales, start);
+  best.theta = current.theta, best.terms = current.terms, best.score = current_score;
   for (int round = 0; round < o.rounds; ++round) {
     for (int field = 0; field < 4; ++field) {
       const UserScales base = best.scales;
@@ -37,10 +39,10 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const HandPose& star
                                                : o.min_scale + (o.max_scale - o.min_scale) * c / (o.candidates - 1);
         UserScales trial = base;
         Scale(trial, field) = value;
-        const AscentResult r = score(trial, best.theta);
+        const auto [r, trial_score] = score(trial, best.theta);
         ++best.evaluations;
-        if (r.terms.total > best.terms.total) {
-          best.terms = r.terms, best.theta = r.theta;
+        if (trial_score > best.score) {
+          best.terms = r.terms, best.theta = r.theta, best.score = trial_score;
           Scale(best.scales, field) = value;
         }
       }

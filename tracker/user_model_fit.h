@@ -1,7 +1,8 @@
 // User-specific model (the paper's Sec. 5): a greedy search over four scales of the
 // default model — hand length, width, depth (along the palm normal) and Gaussian sigma —
-// each over a fixed range, keeping the value that maximises E after a few pose
-// iterations on the first frame.
+// each over a fixed range. Each candidate's pose is refined by a few iterations of E, and
+// the candidates are compared by SymmetricSimilarity (objective.h) minus E's penalty
+// terms: E_sim itself grows with the model's size whether or not data supports it.
 #pragma once
 
 #include "tracker/gradient_ascent.h"
@@ -19,6 +20,7 @@ struct UserFitResult {
   UserScales scales;
   HandPose theta;  // pose found with the fitted model
   ObjectiveTerms terms;
+  double score = 0;  // symmetric similarity minus the weighted penalties
   int evaluations = 0;  // candidate models tried
 };
 
