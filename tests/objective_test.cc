@@ -48,7 +48,7 @@ class ObjectiveTest : public testing::Test {
     model_ = MakeHandModel();
     camera_ = Senz3dIntrinsics();
     truth_ = OpenHandAt(5, 60, 330);
-    image_ = BuildImageMixture(FilterDepth(PaintModel(model_, truth_, camera_), {}), {});
+    image_ = BuildImageMixture(FilterDepth(PaintModel(model_, truth_, camera_), {}), camera_, {});
     ASSERT_GT(image_.gaussians.size(), 20u);
   }
 
@@ -116,7 +116,7 @@ TEST_F(ObjectiveTest, DanglingGradient) {
 
 TEST_F(ObjectiveTest, DanglingRampBothRegimes) {
   const ObjectiveOptions o = Only(false, false, true, false, false);
-  for (double dz : {-15.0, -45.0}) {  // quadratic (10..30 mm behind) and linear (beyond) parts
+  for (double dz : {-30.0, -60.0}) {  // gaps in the quadratic (10..30 mm) and the linear part
     HandPose theta = truth_;
     theta[2] += dz;
     ExpectGradientMatches(Context(o), theta);
@@ -156,7 +156,7 @@ TEST_F(ObjectiveTest, AllTermsWithGlobalRotationNearPi) {
   for (double angle : {kPi - 1e-3, -kPi + 1e-3}) {
     HandPose truth = truth_;
     truth[5] = angle;  // the hand upside down: fingers pointing down in the image
-    const ImageMixture image = BuildImageMixture(FilterDepth(PaintModel(model_, truth, camera_), {}), {});
+    const ImageMixture image = BuildImageMixture(FilterDepth(PaintModel(model_, truth, camera_), {}), camera_, {});
     ctx.image = &image;
     ctx.previous = truth, ctx.previous2 = truth;
     HandPose theta = truth;
@@ -177,7 +177,8 @@ TEST_F(ObjectiveTest, CoincidentGaussiansAndDepthWindowEdge) {
   auto project = [&](int j, double depth_offset_mm) {
     const Eigen::Vector2d uv = *camera_.Project(c[j]);
     const double sigma = model_.gaussians[j].sigma_mm;
-    return ImageGaussian{uv.x(), uv.y(), 4.0, c[j].z() - sigma + depth_offset_mm};
+    const double depth = c[j].z() - sigma + depth_offset_mm;
+    return ImageGaussian{uv.x(), uv.y(), 4.0, depth, camera_.Unproject(uv.x(), uv.y(), depth)};
   };
   const int j_tip = model_.tip_gaussian[kIndex];
   const double window = 2 * model_.gaussians[j_tip].sigma_mm;

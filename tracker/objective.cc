@@ -1,6 +1,7 @@
 #include "tracker/objective.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace handtrack {
@@ -77,9 +78,12 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     const double d = c.z() - sigma;
     const double s2 = s * s;
     const double window = 2 * sigma;
-    double sim = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;              // E_sim pieces
-    double w = 0, a = 0, w_u = 0, w_v = 0, w_s = 0, a_u = 0, a_v = 0, a_s = 0;  // E_dan pieces
+    double sim = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;  // E_sim pieces
+    double nearest_sq = std::numeric_limits<double>::infinity();  // E_dan: nearest data point
+    const Eigen::Vector3d* nearest = nullptr;
     for (const ImageGaussian& g : image) {
+      const double dist_sq = (g.point_in_camera - c).squaredNorm();
+      if (dist_sq < nearest_sq) nearest_sq = dist_sq, nearest = &g.point_in_camera;
       const double du = g.u_px - u, dv = g.v_px - v;
       const double si2 = g.sigma_px * g.sigma_px;
       const double sum = si2 + s2, inv_sum = 1.0 / sum;
@@ -96,26 +100,22 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
         g_u += delta * o_u, g_v += delta * o_v, g_s += delta * o_s;
         g_d += overlap * Sign(dd) / window;
       }
-      w += overlap, a += overlap * g.depth_mm;
-      w_u += o_u, w_v += o_v, w_s += o_s;
-      a_u += o_u * g.depth_mm, a_v += o_v * g.depth_mm, a_s += o_s * g.depth_mm;
     }
     t.sim += sim * sim_scale;
     // dE/d(u, v, s, d) of this Gaussian, then through the projection to dE/dc.
-    double e_u = w_sim * sim_scale * g_u, e_v = w_sim * sim_scale * g_v;
-    double e_s = w_sim * sim_scale * g_s, e_d = w_sim * sim_scale * g_d;
-    if (w > 1e-12 * s2) {
-      const double dbar = a / w;
+    const double e_u = w_sim * sim_scale * g_u, e_v = w_sim * sim_scale * g_v;
+    const double e_s = w_sim * sim_scale * g_s, e_d = w_sim * sim_scale * g_d;
+    Eigen::Vector3d g_dan = Eigen::Vector3d::Zero();
+    if (nearest) {
+      const double dist = std::sqrt(nearest_sq);
       double rho_x;
-      t.dan += dan_scale * DanglingRamp(dbar - d, opt.dan_near_mm, opt.dan_far_mm, &rho_x);
-      const double k = -w_dan * dan_scale * rho_x / w;  // E = ... - w_d E_dan
-      e_u += k * (a_u - dbar * w_u), e_v += k * (a_v - dbar * w_v), e_s += k * (a_s - dbar * w_s);
-      e_d -= k * w;  // d(dbar - d)/dd = -1, times w to undo the 1/w in k
+      t.dan += dan_scale * DanglingRamp(dist - sigma, opt.dan_near_mm, opt.dan_far_mm, &rho_x);
+      if (rho_x > 0) g_dan = (-w_dan * dan_scale * rho_x / dist) * (c - *nearest);  // E = ... - w_d E_dan
     }
     if (want_grad) {
       d_centre[j] += Eigen::Vector3d(
           e_u * cam.fx * inv_z, e_v * cam.fy * inv_z,
-          -(e_u * cam.fx * c.x() + e_v * cam.fy * c.y() + e_s * sigma * focal) * inv_z * inv_z + e_d);
+          -(e_u * cam.fx * c.x() + e_v * cam.fy * c.y() + e_s * sigma * focal) * inv_z * inv_z + e_d) + g_dan;
     }
   }
 

@@ -10,11 +10,12 @@
 // E_col  Self-collision: sum over pairs of 3D model Gaussians on different fingers of their
 //        3D overlap, divided by E(C_h, C_h), the model's total 3D self-overlap (all pairs,
 //        self included) at the rest pose, a constant of the model.
-// E_dan  Dangling parts: the mean over model Gaussians of rho(dbar_j - d_j), where dbar_j is
-//        the depth of the data under Gaussian j (image depths weighted by D_ij) and rho is 0
-//        up to dan_near_mm, ((x - near) / (far - near))^2 up to dan_far_mm and linear beyond.
-//        A Gaussian with no data under it (sum D_ij ~ 0) pays nothing: nothing says where
-//        it should go.
+// E_dan  Dangling parts: the mean over model Gaussians of rho(g_j), where g_j is the gap
+//        between Gaussian j's 1-sigma sphere and the nearest data point (image Gaussian
+//        centres back-projected to 3D), and rho is 0 up to dan_near_mm,
+//        ((g - near) / (far - near))^2 up to dan_far_mm and linear beyond. It pulls model
+//        parts that float in front of the data, or beside it over empty background, back
+//        to it; E_sim alone has no gradient there once the overlap has vanished.
 // E_lim  Joint limits: sum over the 20 joint angles of the squared excess over the limits
 //        (rad^2).
 // E_smo  Temporal smoothness: |theta_t - 2 theta_{t-1} + theta_{t-2}|^2, angles in rad,

@@ -1,6 +1,7 @@
 // Plain reference implementation of the objective: each term on its own, straight from
 // its definition in objective.h. Slow and simple on purpose.
 #include <cmath>
+#include <limits>
 
 #include "tracker/objective.h"
 
@@ -48,18 +49,12 @@ double DanglingTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector
   const ObjectiveOptions& o = *ctx.options;
   double sum = 0;
   for (size_t j = 0; j < centres.size(); ++j) {
-    const Projection p = Project(*ctx.camera, centres[j], ctx.model->gaussians[j].sigma_mm);
-    if (!p.visible) continue;
-    double weight = 0, weighted_depth = 0;
-    for (const ImageGaussian& i : ctx.image->gaussians) {
-      const double w = Overlap2d(i.u_px - p.u, i.v_px - p.v, i.sigma_px, p.sigma_px);
-      weight += w;
-      weighted_depth += w * i.depth_mm;
-    }
-    if (weight <= 1e-12 * p.sigma_px * p.sigma_px) continue;
-    const double behind = weighted_depth / weight - p.depth_mm;
-    const double t = (behind - o.dan_near_mm) / (o.dan_far_mm - o.dan_near_mm);
-    sum += behind <= o.dan_near_mm ? 0.0 : (behind <= o.dan_far_mm ? t * t : 2 * t - 1);
+    if (centres[j].z() < 1.0 || ctx.image->gaussians.empty()) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const ImageGaussian& i : ctx.image->gaussians) nearest = std::min(nearest, (i.point_in_camera - centres[j]).norm());
+    const double gap = nearest - ctx.model->gaussians[j].sigma_mm;
+    const double t = (gap - o.dan_near_mm) / (o.dan_far_mm - o.dan_near_mm);
+    sum += gap <= o.dan_near_mm ? 0.0 : (gap <= o.dan_far_mm ? t * t : 2 * t - 1);
   }
   return sum / static_cast<double>(centres.size());
 }

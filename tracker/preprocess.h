@@ -17,6 +17,7 @@ struct ImageGaussian {
   double u_px, v_px;  // centre, pixels
   double sigma_px;
   double depth_mm;
+  Eigen::Vector3d point_in_camera;  // the centre back-projected at depth_mm
 };
 
 struct ImageMixture {
@@ -29,9 +30,16 @@ struct ImageMixture {
 // its valid pixels, and a pixel stays valid only when most of its window is valid.
 DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options);
 
+// Removes the forearm: invalidates pixels whose 3D point lies more than margin_mm past
+// the wrist along towards_elbow (unit, camera frame). A model of the hand alone cannot
+// explain the forearm, and without the cut the large flat forearm draws the model onto it.
+void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eigen::Vector3d& wrist_in_camera,
+                const Eigen::Vector3d& towards_elbow, double margin_mm);
+
 // Quadtree leaves of a filtered depth image (invalid = 0). Root cells are max_leaf_px
 // wide; cells that overhang the image border contain only the pixels inside it.
-ImageMixture BuildImageMixture(const DepthImage& filtered, const PreprocessOptions& options);
+ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
+                                const PreprocessOptions& options);
 
 // Overlap integral of two unnormalised isotropic 2D Gaussians (peak 1):
 // 2 pi s1^2 s2^2 / (s1^2 + s2^2) exp(-r^2 / (2 (s1^2 + s2^2))).

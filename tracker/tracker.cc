@@ -45,13 +45,15 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
     rot.col(1) = -fingers;
     rot.col(2) = Eigen::Vector3d::UnitZ();
     rot.col(0) = rot.col(1).cross(rot.col(2));
-    for (const double shift_mm : {0.0, -25.0, 25.0}) {
+    const Eigen::Vector3d across = rot.col(0);
+    for (const Eigen::Vector2d shift_mm : {Eigen::Vector2d(0, 0), Eigen::Vector2d(-25, 0), Eigen::Vector2d(25, 0),
+                                           Eigen::Vector2d(0, -15), Eigen::Vector2d(0, 15)}) {
       HandPose theta = HandPose::Zero();
       theta[3] = std::atan2(rot(2, 1), rot(2, 2));
       theta[4] = -std::asin(std::clamp(rot(2, 0), -1.0, 1.0));
       theta[5] = std::atan2(rot(1, 0), rot(0, 0));
       // Middle fingertip near the blob's tip end, the palm's Gaussians just behind the surface.
-      theta.head<3>() = tip + shift_mm * axis - rot * rest.tip_in_camera[kMiddle];
+      theta.head<3>() = tip + shift_mm.x() * axis + shift_mm.y() * across - rot * rest.tip_in_camera[kMiddle];
       theta[2] = blob.centroid_in_camera.z() + palm_sigma;
       poses.push_back(theta);
     }
@@ -75,8 +77,24 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   }
   FrameDiagnostics diag;
   const auto t0 = std::chrono::steady_clock::now();
-  const DepthImage filtered = FilterDepth(depth, config_.preprocess);
-  const ImageMixture image = BuildImageMixture(filtered, config_.preprocess);
+  DepthImage filtered = FilterDepth(depth, config_.preprocess);
+  // Where the wrist is expected: the prediction from the last poses, or on the first frame
+  // the rest pose's wrist below the blob's tip end.
+  HandPose predicted = HandPose::Zero();
+  std::vector<HandPose> hypotheses;
+  if (!initialised_) {
+    hypotheses = initial_pose_ ? std::vector<HandPose>{*initial_pose_} : InitialPoses(filtered);
+    predicted = hypotheses.front();
+  } else {
+    const HandPose& last = history_.back();
+    const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
+    predicted = last + config_.optimizer.alpha * (last - before);
+  }
+  if (config_.preprocess.forearm_cut_mm > 0) {
+    const Eigen::Isometry3d palm = ForwardKinematics(model_.shape, predicted).camera_from_bone[kPalmBone];
+    CutForearm(filtered, camera_, palm.translation(), palm.linear().col(1), config_.preprocess.forearm_cut_mm);
+  }
+  const ImageMixture image = BuildImageMixture(filtered, camera_, config_.preprocess);
   diag.image_gaussians = static_cast<int>(image.gaussians.size());
   diag.preprocess_ms = MsSince(t0);
 
@@ -93,7 +111,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     iterations = config_.optimizer.first_frame_iterations;
     // The hypotheses compete for a few iterations each; the best by E goes on.
     double best = -std::numeric_limits<double>::infinity();
-    for (const HandPose& hypothesis : InitialPoses(filtered)) {
+    for (const HandPose& hypothesis : hypotheses) {
       const AscentResult r = MaximiseObjective(ctx, hypothesis, config_.optimizer, config_.optimizer.iterations);
       if (r.terms.total > best) best = r.terms.total, start = r.theta;
     }
@@ -111,11 +129,9 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     }
     initialised_ = true;
   } else {
-    const HandPose& last = history_.back();
-    const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
-    start = last + config_.optimizer.alpha * (last - before);
-    ctx.previous = last;
-    ctx.previous2 = before;
+    start = predicted;
+    ctx.previous = history_.back();
+    ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
   }
   const AscentResult result = MaximiseObjective(ctx, start, config_.optimizer, iterations);
   diag.terms = result.terms;

@@ -9,6 +9,7 @@
 // then the user-specific model fit, then the same iterations with the fitted model. A frame without a hand in range keeps the last pose and is marked lost.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "tracker/depth_image.h"
@@ -43,6 +44,10 @@ class Tracker {
   // Throws std::invalid_argument when the frame's size is not the camera's.
   FrameOutput Step(const DepthImage& depth);
 
+  // Starts the first frame from this pose instead of the rest-pose hypotheses (for
+  // experiments: recovery from a wrong start, or an initial pose given by the user).
+  void SetInitialPose(const HandPose& theta) { initial_pose_ = theta; }
+
   const UserScales& scales() const { return scales_; }
   const HandModel& model() const { return model_; }
   double user_fit_ms() const { return user_fit_ms_; }
@@ -59,6 +64,7 @@ class Tracker {
   double model_self_overlap_ = 1;
   double user_fit_ms_ = 0;
   bool initialised_ = false;
+  std::optional<HandPose> initial_pose_;
   std::vector<HandPose> history_;  // the last two poses, newest last
 };
 

@@ -15,6 +15,7 @@ void ForEachConfigField(TrackerConfig& c, const std::function<void(std::string_v
   fn("quadtree.c_mm", &c.preprocess.quadtree_c_mm);
   fn("quadtree.max_leaf_px", &c.preprocess.max_leaf_px);
   fn("quadtree.min_leaf_px", &c.preprocess.min_leaf_px);
+  fn("preprocess.forearm_cut_mm", &c.preprocess.forearm_cut_mm);
   fn("terms.sim", &c.objective.use_sim);
   fn("terms.col", &c.objective.use_col);
   fn("terms.dan", &c.objective.use_dan);

@@ -18,6 +18,9 @@ struct PreprocessOptions {
   double quadtree_c_mm = 20;    // a node is a leaf when its depth spread is below this
   int max_leaf_px = 16;         // side of the quadtree's root cells
   int min_leaf_px = 2;          // nodes this small are leaves whatever their spread
+  // Data further than this past the wrist of the predicted pose (along the forearm) is
+  // dropped; <= 0 keeps the forearm.
+  double forearm_cut_mm = 40;
 };
 
 struct ObjectiveWeights {
@@ -30,9 +33,9 @@ struct ObjectiveWeights {
 struct ObjectiveOptions {
   bool use_sim = true, use_col = true, use_dan = true, use_lim = true, use_smo = true;
   ObjectiveWeights weights;
-  // Dangling-part penalty: a model Gaussian whose data, seen along its line of sight, lies
-  // more than dan_near_mm behind it starts to pay; the penalty is quadratic up to
-  // dan_far_mm and linear beyond (it reaches 1 at dan_far_mm).
+  // Dangling-part penalty: a model Gaussian whose 1-sigma sphere is more than dan_near_mm
+  // from the nearest data point starts to pay; quadratic up to dan_far_mm (where it
+  // reaches 1), linear beyond.
   double dan_near_mm = 10;
   double dan_far_mm = 30;
   // E_smo adds angle second differences in rad and translation ones in mm times this.

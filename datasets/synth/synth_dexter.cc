@@ -34,6 +34,41 @@ double Percentile(std::vector<double> v, double q) {
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
 
+// Markers that were not annotated, filled in by linear interpolation between the nearest
+// annotated frames before and after (held at the ends), so that the subject moves through
+// such gaps smoothly instead of being fitted to the few points left.
+std::vector<LabelFrame> FillMissingMarkers(const std::vector<LabelFrame>& labels) {
+  std::vector<LabelFrame> out = labels;
+  const int n = static_cast<int>(labels.size());
+  for (int i = 0; i < kNumLabelPoints; ++i) {
+    int before = -1;
+    for (int f = 0; f < n; ++f) {
+      if (labels[f].valid[i]) {
+        before = f;
+        continue;
+      }
+      int after = f + 1;
+      while (after < n && !labels[after].valid[i]) ++after;
+      if (before < 0 && after >= n) continue;  // never annotated: stays missing
+      const Eigen::Vector3d& a = labels[before >= 0 ? before : after].point_mm[i];
+      const Eigen::Vector3d& b = labels[after < n ? after : before].point_mm[i];
+      const double t = (before >= 0 && after < n) ? double(f - before) / (after - before) : 0.0;
+      out[f].point_mm[i] = a + t * (b - a);
+      out[f].valid[i] = true;
+    }
+  }
+  return out;
+}
+
+double MeanResidual(const std::array<Eigen::Vector3d, 6>& fitted, const LabelFrame& labels) {
+  double sum = 0;
+  int n = 0;
+  for (int i = 0; i < kNumLabelPoints; ++i) {
+    if (labels.valid[i]) sum += (fitted[i] - labels.point_mm[i]).norm(), ++n;
+  }
+  return n > 0 ? sum / n : 0;
+}
+
 DepthImage RawToDepth(const std::vector<uint16_t>& raw, int w, int h) {
   DepthImage d(w, h);
   for (size_t i = 0; i < raw.size(); ++i) d.depth_mm[i] = raw[i] < kNoDepth ? raw[i] : 0.f;
@@ -70,28 +105,20 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
                          ? std::min(all_labels.size(), static_cast<size_t>(options.max_frames))
                          : all_labels.size();
 
-    // Fit the subject to the labels frame by frame, each frame starting from its
-    // neighbour: forwards from the first frame with enough labelled points, then backwards
-    // from it over any frames before it (so unlabelled leading frames hold that pose).
+    // Fit the subject to the (gap-filled) labels frame by frame, each from the last.
     std::vector<LabelFrame> labels(n);
-    size_t first = 0;
     for (size_t f = 0; f < n; ++f) labels[f] = ApplyLabelAxes(kDexterLabelAxes, all_labels[f]);
-    while (first < n &&
-           std::count(labels[first].valid.begin(), labels[first].valid.end(), true) < 4)
-      ++first;
-    if (first == n) first = 0;
+    const std::vector<LabelFrame> targets = FillMissingMarkers(labels);
     std::vector<LabelIkResult> fits(n);
     std::optional<HandPose> previous;
-    for (size_t f = first; f < n; ++f) {
-      fits[f] = FitLabels(subject, labels[f], previous, options.ik);
+    for (size_t f = 0; f < n; ++f) {
+      fits[f] = FitLabels(subject, targets[f], previous, options.ik);
       previous = fits[f].theta;
+      fits[f].mean_residual_mm = MeanResidual(fits[f].surface_points, labels[f]);
     }
-    for (size_t f = first; f-- > 0;) {
-      fits[f] = FitLabels(subject, labels[f], fits[f + 1].theta, options.ik);
-    }
-    std::vector<double> residuals;
-    for (const LabelIkResult& fit : fits) {
-      if (fit.valid_points > 0) residuals.push_back(fit.mean_residual_mm);
+    std::vector<double> residuals;  // against the labels that were really annotated
+    for (size_t f = 0; f < n; ++f) {
+      if (std::count(labels[f].valid.begin(), labels[f].valid.end(), true) > 0) residuals.push_back(fits[f].mean_residual_mm);
     }
 
     // Render, add noise and write every frame; frames are independent.
