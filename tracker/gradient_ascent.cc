@@ -18,8 +18,39 @@ std::array<Group, 7> Groups(const OptimizerOptions& o) {
 
 }  // namespace
 
+namespace {
+
+// Per-parameter steps: each parameter moves by its own step along the sign of its
+// derivative; the step grows while the sign holds (E keeps improving that way) and shrinks
+// when it flips (the last step overshot). Every evaluation is a step; the best pose seen
+// is returned.
+AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& start, const OptimizerOptions& options,
+                                int iterations) {
+  AscentResult r;
+  HandPose theta = start, grad, last_grad = HandPose::Zero(), step;
+  for (const Group& g : Groups(options)) step.segment(g.first, g.count).setConstant(g.base_step);
+  r.theta = start;
+  r.terms = EvaluateObjective(ctx, theta, &grad);
+  for (int it = 0; it < iterations; ++it) {
+    for (int p = 0; p < kNumPoseParams; ++p) {
+      const double agreement = grad[p] * last_grad[p];
+      if (agreement > 0) step[p] *= options.step_grow;
+      if (agreement < 0) step[p] *= options.step_shrink;
+      theta[p] += grad[p] > 0 ? step[p] : (grad[p] < 0 ? -step[p] : 0.0);
+    }
+    last_grad = grad;
+    const ObjectiveTerms terms = EvaluateObjective(ctx, theta, &grad);
+    ++r.iterations;
+    if (terms.total > r.terms.total) r.theta = theta, r.terms = terms, ++r.accepted;
+  }
+  return r;
+}
+
+}  // namespace
+
 AscentResult MaximiseObjective(const ObjectiveContext& ctx, const HandPose& start,
                                const OptimizerOptions& options, int iterations) {
+  if (options.per_parameter_steps) return PerParameterAscent(ctx, start, options, iterations);
   AscentResult r;
   r.theta = start;
   HandPose grad;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 #include <numbers>
@@ -69,6 +70,24 @@ FrameOutput Tracker::Output(const HandPose& theta, FrameDiagnostics diagnostics)
   return out;
 }
 
+ImageMixture Tracker::Mixture(const DepthImage& filtered, const HandPose& wrist_pose) const {
+  if (config_.preprocess.forearm_cut_mm <= 0) return BuildImageMixture(filtered, camera_, config_.preprocess);
+  DepthImage cut = filtered;
+  const Eigen::Isometry3d palm = ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
+  CutForearm(cut, camera_, palm.translation(), palm.linear().col(1), config_.preprocess.forearm_cut_mm);
+  return BuildImageMixture(cut, camera_, config_.preprocess);
+}
+
+AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const {
+  AscentResult best;
+  best.terms.total = -std::numeric_limits<double>::infinity();
+  for (const HandPose& hypothesis : hypotheses) {
+    AscentResult r = MaximiseObjective(ctx, hypothesis, config_.optimizer, config_.optimizer.iterations);
+    if (r.terms.total > best.terms.total) best = r;
+  }
+  return best;
+}
+
 FrameOutput Tracker::Step(const DepthImage& depth) {
   if (depth.width != camera_.width || depth.height != camera_.height ||
       depth.depth_mm.size() != static_cast<size_t>(depth.width) * depth.height) {
@@ -77,11 +96,11 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   }
   FrameDiagnostics diag;
   const auto t0 = std::chrono::steady_clock::now();
-  DepthImage filtered = FilterDepth(depth, config_.preprocess);
-  // Where the wrist is expected: the prediction from the last poses, or on the first frame
-  // the rest pose's wrist below the blob's tip end.
-  HandPose predicted = HandPose::Zero();
+  const DepthImage filtered = FilterDepth(depth, config_.preprocess);
+  // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
+  // wrist of the rest-pose hypothesis below the blob's tip end.
   std::vector<HandPose> hypotheses;
+  HandPose predicted;
   if (!initialised_) {
     hypotheses = initial_pose_ ? std::vector<HandPose>{*initial_pose_} : InitialPoses(filtered);
     predicted = hypotheses.front();
@@ -90,34 +109,25 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
     predicted = last + config_.optimizer.alpha * (last - before);
   }
-  if (config_.preprocess.forearm_cut_mm > 0) {
-    const Eigen::Isometry3d palm = ForwardKinematics(model_.shape, predicted).camera_from_bone[kPalmBone];
-    CutForearm(filtered, camera_, palm.translation(), palm.linear().col(1), config_.preprocess.forearm_cut_mm);
-  }
-  const ImageMixture image = BuildImageMixture(filtered, camera_, config_.preprocess);
+  const ImageMixture image = Mixture(filtered, predicted);
   diag.image_gaussians = static_cast<int>(image.gaussians.size());
   diag.preprocess_ms = MsSince(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
   if (image.gaussians.empty()) {
     diag.lost = true;
-    const HandPose held = history_.empty() ? HandPose::Zero() : history_.back();
-    return Output(held, diag);
+    diag.optimize_ms = MsSince(t1);
+    return Output(history_.empty() ? HandPose::Zero() : history_.back(), diag);
   }
   ObjectiveContext ctx{&image, &camera_, &model_, &config_.objective, model_self_overlap_, {}, {}};
-  HandPose start;
-  int iterations = config_.optimizer.iterations;
+  AscentResult result;
   if (!initialised_) {
-    iterations = config_.optimizer.first_frame_iterations;
     // The hypotheses compete for a few iterations each; the best by E goes on.
-    double best = -std::numeric_limits<double>::infinity();
-    for (const HandPose& hypothesis : hypotheses) {
-      const AscentResult r = MaximiseObjective(ctx, hypothesis, config_.optimizer, config_.optimizer.iterations);
-      if (r.terms.total > best) best = r.terms.total, start = r.theta;
-    }
+    HandPose start = BestHypothesis(ctx, hypotheses).theta;
     if (config_.user_fit.enabled) {
       const auto fit_start = std::chrono::steady_clock::now();
-      const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer, iterations);
+      const AscentResult coarse =
+          MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
       const UserFitResult fit = FitUserModel(ctx, coarse.theta, config_);
       scales_ = fit.scales;
       model_ = MakeHandModel(scales_);
@@ -127,21 +137,49 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       start = fit.theta;
       user_fit_ms_ = MsSince(fit_start);
     }
+    result = MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
     initialised_ = true;
   } else {
-    start = predicted;
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
+    result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations);
+    if (config_.recovery.enabled && LooksLost(result.terms.sim)) {
+      // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
+      // tracked pose, all on the blob-cut image and without the smoothness prior (the
+      // motion history is what failed).
+      const std::vector<HandPose> restart = InitialPoses(filtered);
+      const ImageMixture fresh = Mixture(filtered, restart.front());
+      ObjectiveContext fresh_ctx = ctx;
+      fresh_ctx.image = &fresh;
+      fresh_ctx.previous.reset(), fresh_ctx.previous2.reset();
+      std::vector<HandPose> candidates = restart;
+      candidates.push_back(result.theta);
+      const AscentResult best = BestHypothesis(fresh_ctx, candidates);
+      if (best.terms.sim > result.terms.sim) {
+        result = MaximiseObjective(fresh_ctx, best.theta, config_.optimizer, config_.optimizer.iterations);
+        history_.clear();
+        diag.reinitialised = true;
+      }
+    }
   }
-  const AscentResult result = MaximiseObjective(ctx, start, config_.optimizer, iterations);
   diag.terms = result.terms;
   diag.iterations = result.iterations;
   diag.accepted_steps = result.accepted;
   diag.optimize_ms = MsSince(t1);
-
+  if (!diag.reinitialised) {
+    recent_sim_.push_back(result.terms.sim);
+    if (recent_sim_.size() > static_cast<size_t>(config_.recovery.window)) recent_sim_.erase(recent_sim_.begin());
+  }
   history_.push_back(result.theta);
   if (history_.size() > 2) history_.erase(history_.begin());
   return Output(result.theta, diag);
+}
+
+bool Tracker::LooksLost(double sim) const {
+  if (recent_sim_.size() < 3) return false;
+  std::vector<double> sorted = recent_sim_;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  return sim < config_.recovery.sim_ratio * sorted[sorted.size() / 2];
 }
 
 TrackResult Track(const std::vector<DepthImage>& frames, const CameraIntrinsics& camera,

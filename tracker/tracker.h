@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "tracker/depth_image.h"
+#include "tracker/gradient_ascent.h"
+#include "tracker/preprocess.h"
 #include "tracker/objective.h"
 #include "tracker/tracker_config.h"
 #include "tracker/user_model_fit.h"
@@ -27,6 +29,7 @@ struct FrameDiagnostics {
   double preprocess_ms = 0;
   double optimize_ms = 0;  // includes the user-model fit on the first frame
   bool lost = false;       // no hand in range: the pose was held
+  bool reinitialised = false;  // E_sim collapsed and a fresh rest-pose hypothesis won
 };
 
 struct FrameOutput {
@@ -56,6 +59,12 @@ class Tracker {
   // Rest-pose hypotheses on the first frame's hand blob.
   std::vector<HandPose> InitialPoses(const DepthImage& filtered) const;
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
+  // The image mixture with the forearm cut at wrist_pose's wrist (when enabled).
+  ImageMixture Mixture(const DepthImage& filtered, const HandPose& wrist_pose) const;
+  AscentResult BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
+  // Tracking failure, from the tracker's own signal: E_sim fell below recovery.sim_ratio
+  // times its median over the last frames.
+  bool LooksLost(double sim) const;
 
   CameraIntrinsics camera_;
   TrackerConfig config_;
@@ -66,6 +75,7 @@ class Tracker {
   bool initialised_ = false;
   std::optional<HandPose> initial_pose_;
   std::vector<HandPose> history_;  // the last two poses, newest last
+  std::vector<double> recent_sim_;  // E_sim of the last tracked frames
 };
 
 struct TrackResult {

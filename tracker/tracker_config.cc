@@ -34,6 +34,7 @@ void ForEachConfigField(TrackerConfig& c, const std::function<void(std::string_v
   fn("step.translation_mm", &c.optimizer.step_translation_mm);
   fn("step.global_rotation_rad", &c.optimizer.step_global_rotation_rad);
   fn("step.finger_rad", &c.optimizer.step_finger_rad);
+  fn("step.per_parameter", &c.optimizer.per_parameter_steps);
   fn("step.grow", &c.optimizer.step_grow);
   fn("step.shrink", &c.optimizer.step_shrink);
   fn("user_fit.enabled", &c.user_fit.enabled);
@@ -42,6 +43,9 @@ void ForEachConfigField(TrackerConfig& c, const std::function<void(std::string_v
   fn("user_fit.candidates", &c.user_fit.candidates);
   fn("user_fit.rounds", &c.user_fit.rounds);
   fn("user_fit.iterations_per_candidate", &c.user_fit.iterations_per_candidate);
+  fn("recovery.enabled", &c.recovery.enabled);
+  fn("recovery.sim_ratio", &c.recovery.sim_ratio);
+  fn("recovery.window", &c.recovery.window);
 }
 
 bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view text) {
@@ -120,6 +124,9 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (u.rounds < 0 || u.rounds > 10) return bad("user_fit.rounds", u.rounds, "must be in 0..10");
   if (u.iterations_per_candidate < 0 || u.iterations_per_candidate > 1000)
     return bad("user_fit.iterations_per_candidate", u.iterations_per_candidate, "must be in 0..1000");
+  if (!(recovery.sim_ratio >= 0 && recovery.sim_ratio <= 1))
+    return bad("recovery.sim_ratio", recovery.sim_ratio, "must be in [0, 1]");
+  if (recovery.window < 3 || recovery.window > 1000) return bad("recovery.window", recovery.window, "must be in 3..1000");
   return std::nullopt;
 }
 

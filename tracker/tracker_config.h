@@ -51,6 +51,10 @@ struct OptimizerOptions {
   double step_translation_mm = 4.0;
   double step_global_rotation_rad = 0.05;
   double step_finger_rad = 0.15;
+  // false: one step length for all, each group along its normalised gradient, steps that
+  // make E worse undone; true: a step length per parameter along the sign of its
+  // derivative (Rprop-like), grown while the sign holds and shrunk when it flips.
+  bool per_parameter_steps = false;
   double step_grow = 1.2;
   double step_shrink = 0.5;
 };
@@ -64,11 +68,18 @@ struct UserFitOptions {
   int iterations_per_candidate = 10;  // pose iterations before E is compared
 };
 
+struct RecoveryOptions {
+  bool enabled = true;
+  double sim_ratio = 0.6;  // lost when E_sim < this x its median over the last frames
+  int window = 15;         // frames in that median
+};
+
 struct TrackerConfig {
   PreprocessOptions preprocess;
   ObjectiveOptions objective;
   OptimizerOptions optimizer;
   UserFitOptions user_fit;
+  RecoveryOptions recovery;
 
   // Empty when valid, else a message naming the key and the bad value.
   std::optional<std::string> Check() const;
