@@ -9,6 +9,7 @@ add_library(handtrack_tracker
   objective.cc
   objective_reference.cc
   preprocess.cc
+  silhouette.cc
   tracker.cc
   tracker_config.cc
   user_model_fit.cc

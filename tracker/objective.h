@@ -59,14 +59,6 @@ double ModelSelfOverlap(const HandModel& model);
 ObjectiveTerms EvaluateObjective(const ObjectiveContext& context, const HandPose& theta,
                                  HandPose* gradient = nullptr);
 
-// Scale-aware similarity for comparing models of different size: 2 E(C_I, C_h) /
-// (E(C_I, C_I) + E(C_h, C_h)), a Dice coefficient of the two mixtures in 2D (depth window
-// as in E_sim; the model's self-overlap without one). E_sim alone grows with the model's
-// size and sigma whether or not there is data under it, so maximising it over the
-// user-specific scales would always pick the largest; this score penalises model mass
-// without data. Used only by the user-model fit.
-double SymmetricSimilarity(const ObjectiveContext& context, const HandPose& theta);
-
 // The same E, written as plainly as possible (one function per term, no shared loops):
 // the reference that EvaluateObjective is tested against.
 ObjectiveTerms EvaluateObjectiveReference(const ObjectiveContext& context, const HandPose& theta);

@@ -77,22 +77,6 @@ double SmoothnessTerm(const ObjectiveContext& ctx, const HandPose& theta) {
 
 }  // namespace
 
-double SymmetricSimilarity(const ObjectiveContext& ctx, const HandPose& theta) {
-  const std::vector<Eigen::Vector3d> centres =
-      GaussianCentres(*ctx.model, ForwardKinematics(ctx.model->shape, theta));
-  std::vector<Projection> p;
-  for (size_t j = 0; j < centres.size(); ++j) p.push_back(Project(*ctx.camera, centres[j], ctx.model->gaussians[j].sigma_mm));
-  double model_self = 0;
-  for (const Projection& a : p) {
-    for (const Projection& b : p) {
-      if (a.visible && b.visible) model_self += Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);
-    }
-  }
-  const double cross = SimilarityTerm(ctx, centres) * ctx.image->self_overlap;
-  const double denominator = ctx.image->self_overlap + model_self;
-  return denominator > 0 ? 2 * cross / denominator : 0;
-}
-
 ObjectiveTerms EvaluateObjectiveReference(const ObjectiveContext& ctx, const HandPose& theta) {
   const std::vector<Eigen::Vector3d> centres =
       GaussianCentres(*ctx.model, ForwardKinematics(ctx.model->shape, theta));

@@ -11,6 +11,7 @@
 #include "tracker/gradient_ascent.h"
 #include "tracker/hand_blob.h"
 #include "tracker/preprocess.h"
+#include "tracker/silhouette.h"
 
 namespace handtrack {
 namespace {
@@ -70,12 +71,13 @@ FrameOutput Tracker::Output(const HandPose& theta, FrameDiagnostics diagnostics)
   return out;
 }
 
-ImageMixture Tracker::Mixture(const DepthImage& filtered, const HandPose& wrist_pose) const {
-  if (config_.preprocess.forearm_cut_mm <= 0) return BuildImageMixture(filtered, camera_, config_.preprocess);
+DepthImage Tracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose) const {
   DepthImage cut = filtered;
-  const Eigen::Isometry3d palm = ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
-  CutForearm(cut, camera_, palm.translation(), palm.linear().col(1), config_.preprocess.forearm_cut_mm);
-  return BuildImageMixture(cut, camera_, config_.preprocess);
+  if (config_.preprocess.forearm_cut_mm > 0) {
+    const Eigen::Isometry3d palm = ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
+    CutForearm(cut, camera_, palm.translation(), palm.linear().col(1), config_.preprocess.forearm_cut_mm);
+  }
+  return cut;
 }
 
 AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const {
@@ -109,7 +111,8 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
     predicted = last + config_.optimizer.alpha * (last - before);
   }
-  const ImageMixture image = Mixture(filtered, predicted);
+  const DepthImage hand = CutAtWrist(filtered, predicted);
+  const ImageMixture image = BuildImageMixture(hand, camera_, config_.preprocess);
   diag.image_gaussians = static_cast<int>(image.gaussians.size());
   diag.preprocess_ms = MsSince(t0);
 
@@ -128,7 +131,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       const auto fit_start = std::chrono::steady_clock::now();
       const AscentResult coarse =
           MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
-      const UserFitResult fit = FitUserModel(ctx, coarse.theta, config_);
+      const UserFitResult fit = FitUserModel(ctx, DataSilhouette(hand), coarse.theta, config_);
       scales_ = fit.scales;
       model_ = MakeHandModel(scales_);
       model_self_overlap_ = ModelSelfOverlap(model_);
@@ -143,12 +146,13 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
     result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations);
-    if (config_.recovery.enabled && LooksLost(result.terms.sim)) {
+    const double iou = SilhouetteIoU(ModelSilhouette(model_, result.theta, camera_), DataSilhouette(hand));
+    if (config_.recovery.enabled && LooksLost(result.terms.sim, iou)) {
       // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
       // tracked pose, all on the blob-cut image and without the smoothness prior (the
       // motion history is what failed).
       const std::vector<HandPose> restart = InitialPoses(filtered);
-      const ImageMixture fresh = Mixture(filtered, restart.front());
+      const ImageMixture fresh = BuildImageMixture(CutAtWrist(filtered, restart.front()), camera_, config_.preprocess);
       ObjectiveContext fresh_ctx = ctx;
       fresh_ctx.image = &fresh;
       fresh_ctx.previous.reset(), fresh_ctx.previous2.reset();
@@ -162,24 +166,32 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       }
     }
   }
+  diag.silhouette_iou = SilhouetteIoU(ModelSilhouette(model_, result.theta, camera_), DataSilhouette(hand));
   diag.terms = result.terms;
   diag.iterations = result.iterations;
   diag.accepted_steps = result.accepted;
   diag.optimize_ms = MsSince(t1);
   if (!diag.reinitialised) {
     recent_sim_.push_back(result.terms.sim);
-    if (recent_sim_.size() > static_cast<size_t>(config_.recovery.window)) recent_sim_.erase(recent_sim_.begin());
+    recent_iou_.push_back(diag.silhouette_iou);
+    if (recent_sim_.size() > static_cast<size_t>(config_.recovery.window)) {
+      recent_sim_.erase(recent_sim_.begin());
+      recent_iou_.erase(recent_iou_.begin());
+    }
   }
   history_.push_back(result.theta);
   if (history_.size() > 2) history_.erase(history_.begin());
   return Output(result.theta, diag);
 }
 
-bool Tracker::LooksLost(double sim) const {
+bool Tracker::LooksLost(double sim, double iou) const {
   if (recent_sim_.size() < 3) return false;
-  std::vector<double> sorted = recent_sim_;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  return sim < config_.recovery.sim_ratio * sorted[sorted.size() / 2];
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  return sim < config_.recovery.sim_ratio * median(recent_sim_) ||
+         iou < median(recent_iou_) - config_.recovery.iou_drop;
 }
 
 TrackResult Track(const std::vector<DepthImage>& frames, const CameraIntrinsics& camera,

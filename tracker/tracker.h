@@ -26,6 +26,7 @@ struct FrameDiagnostics {
   int iterations = 0;
   int accepted_steps = 0;
   int image_gaussians = 0;
+  double silhouette_iou = 0;  // model against data silhouette (silhouette.h), forearm cut
   double preprocess_ms = 0;
   double optimize_ms = 0;  // includes the user-model fit on the first frame
   bool lost = false;       // no hand in range: the pose was held
@@ -59,12 +60,13 @@ class Tracker {
   // Rest-pose hypotheses on the first frame's hand blob.
   std::vector<HandPose> InitialPoses(const DepthImage& filtered) const;
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
-  // The image mixture with the forearm cut at wrist_pose's wrist (when enabled).
-  ImageMixture Mixture(const DepthImage& filtered, const HandPose& wrist_pose) const;
+  // The filtered image with the forearm cut at wrist_pose's wrist (when enabled).
+  DepthImage CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose) const;
   AscentResult BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
-  // Tracking failure, from the tracker's own signal: E_sim fell below recovery.sim_ratio
-  // times its median over the last frames.
-  bool LooksLost(double sim) const;
+  // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
+  // times its median over the last frames, or the silhouette IoU fell by more than
+  // recovery.iou_drop below its median.
+  bool LooksLost(double sim, double iou) const;
 
   CameraIntrinsics camera_;
   TrackerConfig config_;
@@ -76,6 +78,7 @@ class Tracker {
   std::optional<HandPose> initial_pose_;
   std::vector<HandPose> history_;  // the last two poses, newest last
   std::vector<double> recent_sim_;  // E_sim of the last tracked frames
+  std::vector<double> recent_iou_;  // and their silhouette IoU
 };
 
 struct TrackResult {

@@ -45,6 +45,7 @@ void ForEachConfigField(TrackerConfig& c, const std::function<void(std::string_v
   fn("user_fit.iterations_per_candidate", &c.user_fit.iterations_per_candidate);
   fn("recovery.enabled", &c.recovery.enabled);
   fn("recovery.sim_ratio", &c.recovery.sim_ratio);
+  fn("recovery.iou_drop", &c.recovery.iou_drop);
   fn("recovery.window", &c.recovery.window);
 }
 
@@ -126,6 +127,8 @@ std::optional<std::string> TrackerConfig::Check() const {
     return bad("user_fit.iterations_per_candidate", u.iterations_per_candidate, "must be in 0..1000");
   if (!(recovery.sim_ratio >= 0 && recovery.sim_ratio <= 1))
     return bad("recovery.sim_ratio", recovery.sim_ratio, "must be in [0, 1]");
+  if (!(recovery.iou_drop >= 0 && recovery.iou_drop <= 1))
+    return bad("recovery.iou_drop", recovery.iou_drop, "must be in [0, 1]");
   if (recovery.window < 3 || recovery.window > 1000) return bad("recovery.window", recovery.window, "must be in 3..1000");
   return std::nullopt;
 }

@@ -1,5 +1,7 @@
 #include "tracker/user_model_fit.h"
 
+#include "tracker/silhouette.h"
+
 namespace handtrack {
 namespace {
 
@@ -16,7 +18,8 @@ double& Scale(UserScales& s, int i) {
 
 HandModel MakeHandModel(const UserScales& s) { return MakeHandModel(s.length, s.width, s.depth, s.sigma); }
 
-UserFitResult FitUserModel(const ObjectiveContext& context, const HandPose& start, const TrackerConfig& config) {
+UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<uint8_t>& data,
+                           const HandPose& start, const TrackerConfig& config) {
   const UserFitOptions& o = config.user_fit;
   UserFitResult best;
   best.theta = start;
@@ -26,8 +29,7 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const HandPose& star
     ctx.model = &model;
     ctx.model_self_overlap = ModelSelfOverlap(model);
     const AscentResult r = MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
-    const double penalties = r.terms.sim - r.terms.total;  // the weighted penalty terms
-    return std::pair{r, SymmetricSimilarity(ctx, r.theta) - penalties};
+    return std::pair{r, SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera), data)};
   };
   const auto [current, current_score] = score(best.scales, start);
   best.theta = current.theta, best.terms = current.terms, best.score = current_score;

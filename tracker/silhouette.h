@@ -1,0 +1,20 @@
+// Silhouettes: the model's projection (the union of its Gaussians' projected 1-sigma
+// disks) against the data's (the valid pixels of a filtered depth image).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "tracker/hand_model.h"
+#include "tracker/preprocess.h"
+
+namespace handtrack {
+
+// Row-major masks, 1 = inside.
+std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera);
+std::vector<uint8_t> DataSilhouette(const DepthImage& filtered);
+
+// Intersection over union of two masks of the same size; 0 when both are empty.
+double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
+
+}  // namespace handtrack
