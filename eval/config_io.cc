@@ -8,7 +8,8 @@
 namespace handtrack::eval {
 namespace {
 
-void Flatten(const nlohmann::json& j, const std::string& prefix, std::vector<std::pair<std::string, nlohmann::json>>& out) {
+void Flatten(const nlohmann::json& j, const std::string& prefix,
+             std::vector<std::pair<std::string, nlohmann::json>>& out) {
   for (const auto& [key, value] : j.items()) {
     const std::string full = prefix.empty() ? key : prefix + "." + key;
     if (value.is_object()) {
@@ -36,7 +37,8 @@ nlohmann::json ConfigToJson(const TrackerConfig& config) {
 }
 
 void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const std::string& origin) {
-  if (!json.is_object()) throw std::runtime_error(fmt::format("{}: a config must be a JSON object", origin));
+  if (!json.is_object())
+    throw std::runtime_error(fmt::format("{}: a config must be a JSON object", origin));
   std::vector<std::pair<std::string, nlohmann::json>> entries;
   Flatten(json, "", entries);
   for (const auto& [key, value] : entries) {
@@ -58,7 +60,9 @@ void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const st
             return true;
           },
           v);
-      if (!ok) throw std::runtime_error(fmt::format("{}: config key {} has the wrong type: {}", origin, key, value.dump()));
+      if (!ok)
+        throw std::runtime_error(
+            fmt::format("{}: config key {} has the wrong type: {}", origin, key, value.dump()));
     });
     if (!found) throw std::runtime_error(fmt::format("{}: unknown config key '{}'", origin, key));
   }

@@ -58,8 +58,9 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
       throw CLI::ValidationError("--label-axes", "must be one of as-is, neg-x, neg-y, neg-xy");
     }
   }
-  const handtrack::TrackerConfig config =
-      config_file.empty() ? handtrack::TrackerConfig{} : handtrack::eval::ReadTrackerConfig(config_file);
+  const handtrack::TrackerConfig config = config_file.empty()
+                                              ? handtrack::TrackerConfig{}
+                                              : handtrack::eval::ReadTrackerConfig(config_file);
   const std::vector<handtrack::eval::Method> methods = {
       handtrack::eval::TrackerMethod(config),
       handtrack::eval::RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm)};
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
   eval->add_option("--label-axes", label_axes,
                    "Override the label axes: as-is, neg-x, neg-y, neg-xy");
   eval->add_option("--max-frames", max_frames, "Only the first N frames of each sequence");
-  eval->add_option("--config", config_file, "Tracker config (JSON); defaults to the paper's settings")
+  eval->add_option("--config", config_file,
+                   "Tracker config (JSON); defaults to the paper's settings")
       ->check(CLI::ExistingFile);
 
   try {

@@ -18,7 +18,8 @@ constexpr double kPi = std::numbers::pi;
 // sphere (z-buffered), so that the mixture looks like a hand where the model is.
 DepthImage PaintModel(const HandModel& model, const HandPose& theta, const CameraIntrinsics& cam) {
   DepthImage depth(cam.width, cam.height);
-  const std::vector<Eigen::Vector3d> c = GaussianCentres(model, ForwardKinematics(model.shape, theta));
+  const std::vector<Eigen::Vector3d> c =
+      GaussianCentres(model, ForwardKinematics(model.shape, theta));
   for (int v = 0; v < cam.height; ++v) {
     for (int u = 0; u < cam.width; ++u) {
       const Eigen::Vector3d dir = cam.Unproject(u, v, 1).normalized();
@@ -37,7 +38,8 @@ DepthImage PaintModel(const HandModel& model, const HandPose& theta, const Camer
 HandPose OpenHandAt(double x, double y, double z) {
   HandPose theta = HandPose::Zero();
   theta.head<3>() = Eigen::Vector3d(x, y, z);
-  for (int f = kIndex; f <= kLittle; ++f) theta[FingerParam(f, 1)] = 0.2, theta[FingerParam(f, 2)] = 0.3;
+  for (int f = kIndex; f <= kLittle; ++f)
+    theta[FingerParam(f, 1)] = 0.2, theta[FingerParam(f, 2)] = 0.3;
   theta[FingerParam(kThumb, 0)] = 0.2;
   return theta;
 }
@@ -57,7 +59,8 @@ class ObjectiveTest : public testing::Test {
   }
 
   // Checks dE/dtheta against central differences, per parameter.
-  static void ExpectGradientMatches(const ObjectiveContext& ctx, const HandPose& theta, double tolerance = 1e-4) {
+  static void ExpectGradientMatches(const ObjectiveContext& ctx, const HandPose& theta,
+                                    double tolerance = 1e-4) {
     HandPose analytic;
     EvaluateObjective(ctx, theta, &analytic);
     HandPose numeric;
@@ -65,7 +68,8 @@ class ObjectiveTest : public testing::Test {
       const double h = p < 3 ? 1e-5 : 1e-7;
       HandPose plus = theta, minus = theta;
       plus[p] += h, minus[p] -= h;
-      numeric[p] = (EvaluateObjective(ctx, plus).total - EvaluateObjective(ctx, minus).total) / (2 * h);
+      numeric[p] =
+          (EvaluateObjective(ctx, plus).total - EvaluateObjective(ctx, minus).total) / (2 * h);
     }
     const double scale = numeric.cwiseAbs().maxCoeff();
     ASSERT_GT(scale, 0) << "the term is flat here: the test would prove nothing";
@@ -156,7 +160,8 @@ TEST_F(ObjectiveTest, AllTermsWithGlobalRotationNearPi) {
   for (double angle : {kPi - 1e-3, -kPi + 1e-3}) {
     HandPose truth = truth_;
     truth[5] = angle;  // the hand upside down: fingers pointing down in the image
-    const ImageMixture image = BuildImageMixture(FilterDepth(PaintModel(model_, truth, camera_), {}), camera_, {});
+    const ImageMixture image =
+        BuildImageMixture(FilterDepth(PaintModel(model_, truth, camera_), {}), camera_, {});
     ctx.image = &image;
     ctx.previous = truth, ctx.previous2 = truth;
     HandPose theta = truth;
@@ -171,7 +176,8 @@ TEST_F(ObjectiveTest, AllTermsWithGlobalRotationNearPi) {
 TEST_F(ObjectiveTest, CoincidentGaussiansAndDepthWindowEdge) {
   const ObjectiveOptions o = Only(true, false, true, false, false);
   const HandPose theta = truth_;
-  const std::vector<Eigen::Vector3d> c = GaussianCentres(model_, ForwardKinematics(model_.shape, theta));
+  const std::vector<Eigen::Vector3d> c =
+      GaussianCentres(model_, ForwardKinematics(model_.shape, theta));
   const double f = camera_.MeanFocal();
   ImageMixture image;
   auto project = [&](int j, double depth_offset_mm) {
@@ -188,7 +194,8 @@ TEST_F(ObjectiveTest, CoincidentGaussiansAndDepthWindowEdge) {
   image.gaussians.push_back(project(model_.tip_gaussian[kLittle], window + 1e-3));
   image.gaussians.push_back(project(0, 5.0));
   for (const auto& a : image.gaussians)
-    for (const auto& b : image.gaussians) image.self_overlap += Overlap2d(a.u_px - b.u_px, a.v_px - b.v_px, a.sigma_px, b.sigma_px);
+    for (const auto& b : image.gaussians)
+      image.self_overlap += Overlap2d(a.u_px - b.u_px, a.v_px - b.v_px, a.sigma_px, b.sigma_px);
   ObjectiveContext ctx = Context(o);
   ctx.image = &image;
   (void)f;
@@ -218,8 +225,12 @@ TEST_F(ObjectiveTest, FastEqualsReference) {
     for (int p = 0; p < kNumPoseParams; ++p) theta[p] += (p < 3 ? 10.0 : 0.3) * n(rng);
     const ObjectiveTerms fast = EvaluateObjective(ctx, theta);
     const ObjectiveTerms ref = EvaluateObjectiveReference(ctx, theta);
-    for (auto [a, b] : {std::pair{fast.sim, ref.sim}, {fast.col, ref.col}, {fast.dan, ref.dan},
-                        {fast.lim, ref.lim}, {fast.smo, ref.smo}, {fast.total, ref.total}}) {
+    for (auto [a, b] : {std::pair{fast.sim, ref.sim},
+                        {fast.col, ref.col},
+                        {fast.dan, ref.dan},
+                        {fast.lim, ref.lim},
+                        {fast.smo, ref.smo},
+                        {fast.total, ref.total}}) {
       EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(b))) << "trial " << trial;
     }
   }

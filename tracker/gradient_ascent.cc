@@ -24,8 +24,8 @@ namespace {
 // derivative; the step grows while the sign holds (E keeps improving that way) and shrinks
 // when it flips (the last step overshot). Every evaluation is a step; the best pose seen
 // is returned.
-AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& start, const OptimizerOptions& options,
-                                int iterations) {
+AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& start,
+                                const OptimizerOptions& options, int iterations) {
   AscentResult r;
   HandPose theta = start, grad, last_grad = HandPose::Zero(), step;
   for (const Group& g : Groups(options)) step.segment(g.first, g.count).setConstant(g.base_step);
@@ -61,7 +61,9 @@ AscentResult MaximiseObjective(const ObjectiveContext& ctx, const HandPose& star
     HandPose candidate = r.theta;
     for (const Group& g : groups) {
       const double norm = grad.segment(g.first, g.count).norm();
-      if (norm > 0) candidate.segment(g.first, g.count) += (lambda * g.base_step / norm) * grad.segment(g.first, g.count);
+      if (norm > 0)
+        candidate.segment(g.first, g.count) +=
+            (lambda * g.base_step / norm) * grad.segment(g.first, g.count);
     }
     HandPose candidate_grad;
     const ObjectiveTerms terms = EvaluateObjective(ctx, candidate, &candidate_grad);

@@ -35,7 +35,8 @@ HandBlob FindHandBlob(const DepthImage& depth, const CameraIntrinsics& camera, d
   }
   std::vector<double> along;
   along.reserve(points.size());
-  for (const Eigen::Vector3d& p : points) along.push_back((p - blob.centroid_in_camera).dot(blob.principal_axes.col(0)));
+  for (const Eigen::Vector3d& p : points)
+    along.push_back((p - blob.centroid_in_camera).dot(blob.principal_axes.col(0)));
   std::sort(along.begin(), along.end());
   const auto at = [&](double q) { return along[static_cast<size_t>(q * (along.size() - 1))]; };
   blob.axis_ends_in_camera[0] = blob.centroid_in_camera + at(0.02) * blob.principal_axes.col(0);

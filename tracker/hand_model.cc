@@ -2,7 +2,8 @@
 
 namespace handtrack {
 
-HandModel MakeHandModel(double length_scale, double width_scale, double depth_scale, double sigma_scale) {
+HandModel MakeHandModel(double length_scale, double width_scale, double depth_scale,
+                        double sigma_scale) {
   HandModel m;
   m.shape = DefaultHandShape().Scaled(length_scale, width_scale, depth_scale);
   auto add = [&](int bone, Eigen::Vector3d offset, double sigma, int finger) {
@@ -39,11 +40,13 @@ HandModel MakeHandModel(double length_scale, double width_scale, double depth_sc
 std::vector<Eigen::Vector3d> GaussianCentres(const HandModel& model, const SkeletonPose& pose) {
   std::vector<Eigen::Vector3d> centres;
   centres.reserve(model.gaussians.size());
-  for (const ModelGaussian& g : model.gaussians) centres.push_back(pose.camera_from_bone[g.bone] * g.offset_in_bone);
+  for (const ModelGaussian& g : model.gaussians)
+    centres.push_back(pose.camera_from_bone[g.bone] * g.offset_in_bone);
   return centres;
 }
 
-std::array<Eigen::Vector3d, kNumFingers> ModelFingertips(const HandModel& model, const SkeletonPose& pose) {
+std::array<Eigen::Vector3d, kNumFingers> ModelFingertips(const HandModel& model,
+                                                         const SkeletonPose& pose) {
   std::array<Eigen::Vector3d, kNumFingers> tips;
   for (int f = 0; f < kNumFingers; ++f) {
     const ModelGaussian& g = model.gaussians[model.tip_gaussian[f]];

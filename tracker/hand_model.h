@@ -37,7 +37,8 @@ HandModel MakeHandModel(double length_scale = 1, double width_scale = 1, double 
 std::vector<Eigen::Vector3d> GaussianCentres(const HandModel& model, const SkeletonPose& pose);
 
 // The five fingertips (thumb..little) on the model surface, camera frame.
-std::array<Eigen::Vector3d, kNumFingers> ModelFingertips(const HandModel& model, const SkeletonPose& pose);
+std::array<Eigen::Vector3d, kNumFingers> ModelFingertips(const HandModel& model,
+                                                         const SkeletonPose& pose);
 
 // Palm centre of the model (in the hand frame): used to place the rest pose.
 Eigen::Vector3d PalmCentreInHand(const HandModel& model);

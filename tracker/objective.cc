@@ -47,7 +47,8 @@ double ModelSelfOverlap(const HandModel& model) {
   return sum;
 }
 
-ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& theta, HandPose* gradient) {
+ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& theta,
+                                 HandPose* gradient) {
   const ObjectiveOptions& opt = *ctx.options;
   const HandModel& model = *ctx.model;
   const CameraIntrinsics& cam = *ctx.camera;
@@ -78,7 +79,7 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     const double d = c.z() - sigma;
     const double s2 = s * s;
     const double window = 2 * sigma;
-    double sim = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;  // E_sim pieces
+    double sim = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;           // E_sim pieces
     double nearest_sq = std::numeric_limits<double>::infinity();  // E_dan: nearest data point
     const Eigen::Vector3d* nearest = nullptr;
     for (const ImageGaussian& g : image) {
@@ -88,7 +89,8 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const double si2 = g.sigma_px * g.sigma_px;
       const double sum = si2 + s2, inv_sum = 1.0 / sum;
       const double r2 = du * du + dv * dv;
-      const double overlap = 2 * std::numbers::pi * si2 * s2 * inv_sum * std::exp(-0.5 * r2 * inv_sum);
+      const double overlap =
+          2 * std::numbers::pi * si2 * s2 * inv_sum * std::exp(-0.5 * r2 * inv_sum);
       const double o_u = overlap * du * inv_sum;
       const double o_v = overlap * dv * inv_sum;
       const double o_s = overlap * (2 / s - 2 * s * inv_sum + r2 * s * inv_sum * inv_sum);
@@ -110,12 +112,16 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const double dist = std::sqrt(nearest_sq);
       double rho_x;
       t.dan += dan_scale * DanglingRamp(dist - sigma, opt.dan_near_mm, opt.dan_far_mm, &rho_x);
-      if (rho_x > 0) g_dan = (-w_dan * dan_scale * rho_x / dist) * (c - *nearest);  // E = ... - w_d E_dan
+      if (rho_x > 0)
+        g_dan = (-w_dan * dan_scale * rho_x / dist) * (c - *nearest);  // E = ... - w_d E_dan
     }
     if (want_grad) {
-      d_centre[j] += Eigen::Vector3d(
-          e_u * cam.fx * inv_z, e_v * cam.fy * inv_z,
-          -(e_u * cam.fx * c.x() + e_v * cam.fy * c.y() + e_s * sigma * focal) * inv_z * inv_z + e_d) + g_dan;
+      d_centre[j] +=
+          Eigen::Vector3d(
+              e_u * cam.fx * inv_z, e_v * cam.fy * inv_z,
+              -(e_u * cam.fx * c.x() + e_v * cam.fy * c.y() + e_s * sigma * focal) * inv_z * inv_z +
+                  e_d) +
+          g_dan;
     }
   }
 
@@ -149,8 +155,9 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const int n = ParamsMovingBone(model.gaussians[j].bone, params);
       for (int i = 0; i < n; ++i) {
         const int p = params[i];
-        (*gradient)[p] += p < 3 ? g[p]
-                                : pose.axis_in_camera[p].dot((centres[j] - pose.pivot_in_camera[p]).cross(g));
+        (*gradient)[p] +=
+            p < 3 ? g[p]
+                  : pose.axis_in_camera[p].dot((centres[j] - pose.pivot_in_camera[p]).cross(g));
       }
     }
   }
@@ -165,17 +172,19 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     if (want_grad && opt.use_lim) (*gradient)[p] -= opt.weights.lim * 2 * excess;
   }
 
-  // E_smo: second difference of the pose over three frames.
+  // E_smo: second difference of the pose over three frames, mean over the parameters.
   if (ctx.previous && ctx.previous2) {
+    constexpr double kMean = 1.0 / kNumPoseParams;
     for (int p = 0; p < kNumPoseParams; ++p) {
       const double scale = p < 3 ? opt.smo_translation_per_mm : 1.0;
       const double acc = scale * (theta[p] - 2 * (*ctx.previous)[p] + (*ctx.previous2)[p]);
-      t.smo += acc * acc;
-      if (want_grad && opt.use_smo) (*gradient)[p] -= opt.weights.smo * 2 * acc * scale;
+      t.smo += kMean * acc * acc;
+      if (want_grad && opt.use_smo) (*gradient)[p] -= opt.weights.smo * kMean * 2 * acc * scale;
     }
   }
 
-  t.total = w_sim * t.sim - w_col * t.col - w_dan * t.dan - (opt.use_lim ? opt.weights.lim : 0.0) * t.lim -
+  t.total = w_sim * t.sim - w_col * t.col - w_dan * t.dan -
+            (opt.use_lim ? opt.weights.lim : 0.0) * t.lim -
             (opt.use_smo ? opt.weights.smo : 0.0) * t.smo;
   return t;
 }

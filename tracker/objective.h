@@ -18,8 +18,9 @@
 //        to it; E_sim alone has no gradient there once the overlap has vanished.
 // E_lim  Joint limits: sum over the 20 joint angles of the squared excess over the limits
 //        (rad^2).
-// E_smo  Temporal smoothness: |theta_t - 2 theta_{t-1} + theta_{t-2}|^2, angles in rad,
-//        translations in mm times smo_translation_per_mm. Zero without two past poses.
+// E_smo  Temporal smoothness: the mean over the 26 parameters of the squared second
+//        difference theta_t - 2 theta_{t-1} + theta_{t-2}, angles in rad, translations in mm
+//        times smo_translation_per_mm. Zero without two past poses.
 //
 // The gradient with respect to all 26 parameters is analytic: per model Gaussian the
 // derivative with respect to its centre, then through the kinematic chain.

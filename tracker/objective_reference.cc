@@ -51,7 +51,8 @@ double DanglingTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector
   for (size_t j = 0; j < centres.size(); ++j) {
     if (centres[j].z() < 1.0 || ctx.image->gaussians.empty()) continue;
     double nearest = std::numeric_limits<double>::infinity();
-    for (const ImageGaussian& i : ctx.image->gaussians) nearest = std::min(nearest, (i.point_in_camera - centres[j]).norm());
+    for (const ImageGaussian& i : ctx.image->gaussians)
+      nearest = std::min(nearest, (i.point_in_camera - centres[j]).norm());
     const double gap = nearest - ctx.model->gaussians[j].sigma_mm;
     const double t = (gap - o.dan_near_mm) / (o.dan_far_mm - o.dan_near_mm);
     sum += gap <= o.dan_near_mm ? 0.0 : (gap <= o.dan_far_mm ? t * t : 2 * t - 1);
@@ -63,7 +64,8 @@ double LimitTerm(const HandPose& theta) {
   double sum = 0;
   for (int p = kNumGlobalParams; p < kNumPoseParams; ++p) {
     const JointLimit l = JointLimits()[p];
-    sum += std::pow(std::max(0.0, theta[p] - l.hi_rad), 2) + std::pow(std::max(0.0, l.lo_rad - theta[p]), 2);
+    sum += std::pow(std::max(0.0, theta[p] - l.hi_rad), 2) +
+           std::pow(std::max(0.0, l.lo_rad - theta[p]), 2);
   }
   return sum;
 }
@@ -72,7 +74,7 @@ double SmoothnessTerm(const ObjectiveContext& ctx, const HandPose& theta) {
   if (!ctx.previous || !ctx.previous2) return 0;
   HandPose acc = theta - 2 * *ctx.previous + *ctx.previous2;
   acc.head<3>() *= ctx.options->smo_translation_per_mm;
-  return acc.squaredNorm();
+  return acc.squaredNorm() / kNumPoseParams;
 }
 
 }  // namespace

@@ -66,27 +66,30 @@ struct Level {
   std::vector<int> count;
 };
 
-void Subdivide(const std::vector<Level>& levels, int level, int cu, int cv, const CameraIntrinsics& camera,
-               const PreprocessOptions& o, std::vector<ImageGaussian>& out) {
+void Subdivide(const std::vector<Level>& levels, int level, int cu, int cv,
+               const CameraIntrinsics& camera, const PreprocessOptions& o,
+               std::vector<ImageGaussian>& out) {
   const Level& l = levels[level];
   if (cu >= l.cells_u || cv >= l.cells_v) return;
   const size_t i = static_cast<size_t>(cv) * l.cells_u + cu;
   if (l.count[i] == 0) return;
   const bool leaf = l.size <= o.min_leaf_px || l.max[i] - l.min[i] < o.quadtree_c_mm;
   if (!leaf) {
-    for (int k = 0; k < 4; ++k) Subdivide(levels, level - 1, 2 * cu + (k & 1), 2 * cv + (k >> 1), camera, o, out);
+    for (int k = 0; k < 4; ++k)
+      Subdivide(levels, level - 1, 2 * cu + (k & 1), 2 * cv + (k >> 1), camera, o, out);
     return;
   }
   // Pixel centres of the cell span [cu * size, (cu + 1) * size - 1].
   const double a = l.size;
-  const double u = cu * a + 0.5 * (a - 1), v = cv * a + 0.5 * (a - 1), depth = l.sum[i] / l.count[i];
+  const double u = cu * a + 0.5 * (a - 1), v = cv * a + 0.5 * (a - 1),
+               depth = l.sum[i] / l.count[i];
   out.push_back({u, v, a / std::numbers::sqrt2, depth, camera.Unproject(u, v, depth)});
 }
 
 }  // namespace
 
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
-                                const PreprocessOptions& options) {
+                               const PreprocessOptions& options) {
   // Level 0 holds single pixels; level k cells of 2^k pixels, built by decimation.
   std::vector<Level> levels;
   Level base;
@@ -127,7 +130,8 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
   ImageMixture mixture;
   const int top = static_cast<int>(levels.size()) - 1;
   for (int cv = 0; cv < levels[top].cells_v; ++cv) {
-    for (int cu = 0; cu < levels[top].cells_u; ++cu) Subdivide(levels, top, cu, cv, camera, options, mixture.gaussians);
+    for (int cu = 0; cu < levels[top].cells_u; ++cu)
+      Subdivide(levels, top, cu, cv, camera, options, mixture.gaussians);
   }
   for (const ImageGaussian& a : mixture.gaussians) {
     for (const ImageGaussian& b : mixture.gaussians) {

@@ -33,13 +33,14 @@ DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options
 // Removes the forearm: invalidates pixels whose 3D point lies more than margin_mm past
 // the wrist along towards_elbow (unit, camera frame). A model of the hand alone cannot
 // explain the forearm, and without the cut the large flat forearm draws the model onto it.
-void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eigen::Vector3d& wrist_in_camera,
-                const Eigen::Vector3d& towards_elbow, double margin_mm);
+void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera,
+                const Eigen::Vector3d& wrist_in_camera, const Eigen::Vector3d& towards_elbow,
+                double margin_mm);
 
 // Quadtree leaves of a filtered depth image (invalid = 0). Root cells are max_leaf_px
 // wide; cells that overhang the image border contain only the pixels inside it.
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
-                                const PreprocessOptions& options);
+                               const PreprocessOptions& options);
 
 // Overlap integral of two unnormalised isotropic 2D Gaussians (peak 1):
 // 2 pi s1^2 s2^2 / (s1^2 + s2^2) exp(-r^2 / (2 (s1^2 + s2^2))).

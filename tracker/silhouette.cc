@@ -5,9 +5,11 @@
 
 namespace handtrack {
 
-std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera) {
+std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta,
+                                     const CameraIntrinsics& camera) {
   std::vector<uint8_t> mask(static_cast<size_t>(camera.width) * camera.height, 0);
-  const std::vector<Eigen::Vector3d> centres = GaussianCentres(model, ForwardKinematics(model.shape, theta));
+  const std::vector<Eigen::Vector3d> centres =
+      GaussianCentres(model, ForwardKinematics(model.shape, theta));
   for (size_t j = 0; j < centres.size(); ++j) {
     const auto uv = camera.Project(centres[j]);
     if (!uv) continue;

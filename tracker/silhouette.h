@@ -11,7 +11,8 @@
 namespace handtrack {
 
 // Row-major masks, 1 = inside.
-std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera);
+std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta,
+                                     const CameraIntrinsics& camera);
 std::vector<uint8_t> DataSilhouette(const DepthImage& filtered);
 
 // Intersection over union of two masks of the same size; 0 when both are empty.

@@ -17,7 +17,8 @@ namespace handtrack {
 namespace {
 
 double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 }  // namespace
@@ -30,7 +31,8 @@ Tracker::Tracker(const CameraIntrinsics& camera, const TrackerConfig& config)
 }
 
 std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
-  const HandBlob blob = FindHandBlob(filtered, camera_, config_.preprocess.near_mm, config_.preprocess.far_mm);
+  const HandBlob blob =
+      FindHandBlob(filtered, camera_, config_.preprocess.near_mm, config_.preprocess.far_mm);
   // Fingers towards the upper end of the blob (in the image) along its principal axis.
   const int tip_end = blob.axis_ends_in_camera[0].y() < blob.axis_ends_in_camera[1].y() ? 0 : 1;
   const Eigen::Vector3d tip = blob.axis_ends_in_camera[tip_end];
@@ -41,21 +43,24 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
   const double palm_sigma = model_.gaussians.front().sigma_mm;
   std::vector<HandPose> poses;
   for (const double turn_deg : {0.0, -20.0, 20.0, -40.0, 40.0}) {
-    const Eigen::Vector3d fingers = Eigen::AngleAxisd(turn_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) * axis;
+    const Eigen::Vector3d fingers =
+        Eigen::AngleAxisd(turn_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) * axis;
     // Hand frame: y from the fingers to the wrist, z away from the camera (palm facing it).
     Eigen::Matrix3d rot;
     rot.col(1) = -fingers;
     rot.col(2) = Eigen::Vector3d::UnitZ();
     rot.col(0) = rot.col(1).cross(rot.col(2));
     const Eigen::Vector3d across = rot.col(0);
-    for (const Eigen::Vector2d shift_mm : {Eigen::Vector2d(0, 0), Eigen::Vector2d(-25, 0), Eigen::Vector2d(25, 0),
-                                           Eigen::Vector2d(0, -15), Eigen::Vector2d(0, 15)}) {
+    for (const Eigen::Vector2d shift_mm :
+         {Eigen::Vector2d(0, 0), Eigen::Vector2d(-25, 0), Eigen::Vector2d(25, 0),
+          Eigen::Vector2d(0, -15), Eigen::Vector2d(0, 15)}) {
       HandPose theta = HandPose::Zero();
       theta[3] = std::atan2(rot(2, 1), rot(2, 2));
       theta[4] = -std::asin(std::clamp(rot(2, 0), -1.0, 1.0));
       theta[5] = std::atan2(rot(1, 0), rot(0, 0));
       // Middle fingertip near the blob's tip end, the palm's Gaussians just behind the surface.
-      theta.head<3>() = tip + shift_mm.x() * axis + shift_mm.y() * across - rot * rest.tip_in_camera[kMiddle];
+      theta.head<3>() =
+          tip + shift_mm.x() * axis + shift_mm.y() * across - rot * rest.tip_in_camera[kMiddle];
       theta[2] = blob.centroid_in_camera.z() + palm_sigma;
       poses.push_back(theta);
     }
@@ -74,17 +79,21 @@ FrameOutput Tracker::Output(const HandPose& theta, FrameDiagnostics diagnostics)
 DepthImage Tracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose) const {
   DepthImage cut = filtered;
   if (config_.preprocess.forearm_cut_mm > 0) {
-    const Eigen::Isometry3d palm = ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
-    CutForearm(cut, camera_, palm.translation(), palm.linear().col(1), config_.preprocess.forearm_cut_mm);
+    const Eigen::Isometry3d palm =
+        ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
+    CutForearm(cut, camera_, palm.translation(), palm.linear().col(1),
+               config_.preprocess.forearm_cut_mm);
   }
   return cut;
 }
 
-AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const {
+AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx,
+                                     const std::vector<HandPose>& hypotheses) const {
   AscentResult best;
   best.terms.total = -std::numeric_limits<double>::infinity();
   for (const HandPose& hypothesis : hypotheses) {
-    AscentResult r = MaximiseObjective(ctx, hypothesis, config_.optimizer, config_.optimizer.iterations);
+    AscentResult r =
+        MaximiseObjective(ctx, hypothesis, config_.optimizer, config_.optimizer.iterations);
     if (r.terms.total > best.terms.total) best = r;
   }
   return best;
@@ -93,8 +102,9 @@ AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx, const std::vec
 FrameOutput Tracker::Step(const DepthImage& depth) {
   if (depth.width != camera_.width || depth.height != camera_.height ||
       depth.depth_mm.size() != static_cast<size_t>(depth.width) * depth.height) {
-    throw std::invalid_argument(fmt::format("depth frame is {}x{} but the camera is {}x{}", depth.width,
-                                            depth.height, camera_.width, camera_.height));
+    throw std::invalid_argument(fmt::format("depth frame is {}x{} but the camera is {}x{}",
+                                            depth.width, depth.height, camera_.width,
+                                            camera_.height));
   }
   FrameDiagnostics diag;
   const auto t0 = std::chrono::steady_clock::now();
@@ -129,8 +139,8 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     HandPose start = BestHypothesis(ctx, hypotheses).theta;
     if (config_.user_fit.enabled) {
       const auto fit_start = std::chrono::steady_clock::now();
-      const AscentResult coarse =
-          MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
+      const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer,
+                                                    config_.optimizer.first_frame_iterations);
       const UserFitResult fit = FitUserModel(ctx, DataSilhouette(hand), coarse.theta, config_);
       scales_ = fit.scales;
       model_ = MakeHandModel(scales_);
@@ -140,19 +150,22 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       start = fit.theta;
       user_fit_ms_ = MsSince(fit_start);
     }
-    result = MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
+    result =
+        MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
     initialised_ = true;
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
     result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations);
-    const double iou = SilhouetteIoU(ModelSilhouette(model_, result.theta, camera_), DataSilhouette(hand));
+    const double iou =
+        SilhouetteIoU(ModelSilhouette(model_, result.theta, camera_), DataSilhouette(hand));
     if (config_.recovery.enabled && LooksLost(result.terms.sim, iou)) {
       // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
       // tracked pose, all on the blob-cut image and without the smoothness prior (the
       // motion history is what failed).
       const std::vector<HandPose> restart = InitialPoses(filtered);
-      const ImageMixture fresh = BuildImageMixture(CutAtWrist(filtered, restart.front()), camera_, config_.preprocess);
+      const ImageMixture fresh =
+          BuildImageMixture(CutAtWrist(filtered, restart.front()), camera_, config_.preprocess);
       ObjectiveContext fresh_ctx = ctx;
       fresh_ctx.image = &fresh;
       fresh_ctx.previous.reset(), fresh_ctx.previous2.reset();
@@ -160,13 +173,15 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       candidates.push_back(result.theta);
       const AscentResult best = BestHypothesis(fresh_ctx, candidates);
       if (best.terms.sim > result.terms.sim) {
-        result = MaximiseObjective(fresh_ctx, best.theta, config_.optimizer, config_.optimizer.iterations);
+        result = MaximiseObjective(fresh_ctx, best.theta, config_.optimizer,
+                                   config_.optimizer.iterations);
         history_.clear();
         diag.reinitialised = true;
       }
     }
   }
-  diag.silhouette_iou = SilhouetteIoU(ModelSilhouette(model_, result.theta, camera_), DataSilhouette(hand));
+  diag.silhouette_iou =
+      SilhouetteIoU(ModelSilhouette(model_, result.theta, camera_), DataSilhouette(hand));
   diag.terms = result.terms;
   diag.iterations = result.iterations;
   diag.accepted_steps = result.accepted;

@@ -6,7 +6,8 @@
 // First frame with a hand: open-hand rest poses placed on the hand blob (fingers towards
 // the blob's upper end along its principal axis, palm towards the camera; a few in-plane
 // rotations and shifts of it), the best by E after a few iterations, more iterations,
-// then the user-specific model fit, then the same iterations with the fitted model. A frame without a hand in range keeps the last pose and is marked lost.
+// then the user-specific model fit, then the same iterations with the fitted model. A frame without
+// a hand in range keeps the last pose and is marked lost.
 #pragma once
 
 #include <optional>
@@ -14,8 +15,8 @@
 
 #include "tracker/depth_image.h"
 #include "tracker/gradient_ascent.h"
-#include "tracker/preprocess.h"
 #include "tracker/objective.h"
+#include "tracker/preprocess.h"
 #include "tracker/tracker_config.h"
 #include "tracker/user_model_fit.h"
 
@@ -28,8 +29,8 @@ struct FrameDiagnostics {
   int image_gaussians = 0;
   double silhouette_iou = 0;  // model against data silhouette (silhouette.h), forearm cut
   double preprocess_ms = 0;
-  double optimize_ms = 0;  // includes the user-model fit on the first frame
-  bool lost = false;       // no hand in range: the pose was held
+  double optimize_ms = 0;      // includes the user-model fit on the first frame
+  bool lost = false;           // no hand in range: the pose was held
   bool reinitialised = false;  // E_sim collapsed and a fresh rest-pose hypothesis won
 };
 
@@ -62,7 +63,8 @@ class Tracker {
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
   // The filtered image with the forearm cut at wrist_pose's wrist (when enabled).
   DepthImage CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose) const;
-  AscentResult BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
+  AscentResult BestHypothesis(const ObjectiveContext& ctx,
+                              const std::vector<HandPose>& hypotheses) const;
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
   // times its median over the last frames, or the silhouette IoU fell by more than
   // recovery.iou_drop below its median.
@@ -76,7 +78,7 @@ class Tracker {
   double user_fit_ms_ = 0;
   bool initialised_ = false;
   std::optional<HandPose> initial_pose_;
-  std::vector<HandPose> history_;  // the last two poses, newest last
+  std::vector<HandPose> history_;   // the last two poses, newest last
   std::vector<double> recent_sim_;  // E_sim of the last tracked frames
   std::vector<double> recent_iou_;  // and their silhouette IoU
 };

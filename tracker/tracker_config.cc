@@ -8,7 +8,8 @@
 
 namespace handtrack {
 
-void ForEachConfigField(TrackerConfig& c, const std::function<void(std::string_view, ConfigValue)>& fn) {
+void ForEachConfigField(TrackerConfig& c,
+                        const std::function<void(std::string_view, ConfigValue)>& fn) {
   fn("preprocess.near_mm", &c.preprocess.near_mm);
   fn("preprocess.far_mm", &c.preprocess.far_mm);
   fn("preprocess.median_size", &c.preprocess.median_size);
@@ -59,9 +60,12 @@ bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_vie
       throw std::invalid_argument(fmt::format("config key {}: cannot parse value '{}'", key, s));
     };
     if (auto* b = std::get_if<bool*>(&v)) {
-      if (s == "true" || s == "1") **b = true;
-      else if (s == "false" || s == "0") **b = false;
-      else fail();
+      if (s == "true" || s == "1")
+        **b = true;
+      else if (s == "false" || s == "0")
+        **b = false;
+      else
+        fail();
     } else if (auto* i = std::get_if<int*>(&v)) {
       int parsed = 0;
       const auto r = std::from_chars(s.data(), s.data() + s.size(), parsed);
@@ -98,7 +102,9 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (!power_of_two(p.min_leaf_px) || p.min_leaf_px > p.max_leaf_px)
     return bad("quadtree.min_leaf_px", p.min_leaf_px, "must be a power of two <= max_leaf_px");
   const ObjectiveWeights& w = objective.weights;
-  for (auto [key, v] : {std::pair{"weights.col", w.col}, {"weights.dan", w.dan}, {"weights.lim", w.lim},
+  for (auto [key, v] : {std::pair{"weights.col", w.col},
+                        {"weights.dan", w.dan},
+                        {"weights.lim", w.lim},
                         {"weights.smo", w.smo}}) {
     if (!(v >= 0 && std::isfinite(v))) return bad(key, v, "must be a finite value >= 0");
   }
@@ -107,7 +113,8 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (!(objective.smo_translation_per_mm >= 0))
     return bad("smoothness.translation_per_mm", objective.smo_translation_per_mm, "must be >= 0");
   const OptimizerOptions& o = optimizer;
-  if (o.iterations < 0 || o.iterations > 1000) return bad("iterations", o.iterations, "must be in 0..1000");
+  if (o.iterations < 0 || o.iterations > 1000)
+    return bad("iterations", o.iterations, "must be in 0..1000");
   if (o.first_frame_iterations < 0 || o.first_frame_iterations > 10000)
     return bad("first_frame_iterations", o.first_frame_iterations, "must be in 0..10000");
   if (!(o.alpha >= 0 && o.alpha <= 1)) return bad("alpha", o.alpha, "must be in [0, 1]");
@@ -117,19 +124,23 @@ std::optional<std::string> TrackerConfig::Check() const {
     if (!(v > 0 && std::isfinite(v))) return bad(key, v, "must be positive");
   }
   if (!(o.step_grow >= 1)) return bad("step.grow", o.step_grow, "must be >= 1");
-  if (!(o.step_shrink > 0 && o.step_shrink < 1)) return bad("step.shrink", o.step_shrink, "must be in (0, 1)");
+  if (!(o.step_shrink > 0 && o.step_shrink < 1))
+    return bad("step.shrink", o.step_shrink, "must be in (0, 1)");
   const UserFitOptions& u = user_fit;
   if (!(u.min_scale > 0 && u.max_scale >= u.min_scale && u.max_scale < 10))
     return bad("user_fit.max_scale", u.max_scale, "needs 0 < min_scale <= max_scale < 10");
-  if (u.candidates < 1 || u.candidates > 101) return bad("user_fit.candidates", u.candidates, "must be in 1..101");
+  if (u.candidates < 1 || u.candidates > 101)
+    return bad("user_fit.candidates", u.candidates, "must be in 1..101");
   if (u.rounds < 0 || u.rounds > 10) return bad("user_fit.rounds", u.rounds, "must be in 0..10");
   if (u.iterations_per_candidate < 0 || u.iterations_per_candidate > 1000)
-    return bad("user_fit.iterations_per_candidate", u.iterations_per_candidate, "must be in 0..1000");
+    return bad("user_fit.iterations_per_candidate", u.iterations_per_candidate,
+               "must be in 0..1000");
   if (!(recovery.sim_ratio >= 0 && recovery.sim_ratio <= 1))
     return bad("recovery.sim_ratio", recovery.sim_ratio, "must be in [0, 1]");
   if (!(recovery.iou_drop >= 0 && recovery.iou_drop <= 1))
     return bad("recovery.iou_drop", recovery.iou_drop, "must be in [0, 1]");
-  if (recovery.window < 3 || recovery.window > 1000) return bad("recovery.window", recovery.window, "must be in 3..1000");
+  if (recovery.window < 3 || recovery.window > 1000)
+    return bad("recovery.window", recovery.window, "must be in 3..1000");
   return std::nullopt;
 }
 

@@ -12,20 +12,23 @@
 namespace handtrack {
 
 struct PreprocessOptions {
-  double near_mm = 150;         // range cut
+  double near_mm = 150;  // range cut
   double far_mm = 600;
-  int median_size = 3;          // median filter window (odd); 1 = off
-  double quadtree_c_mm = 20;    // a node is a leaf when its depth spread is below this
-  int max_leaf_px = 16;         // side of the quadtree's root cells
-  int min_leaf_px = 2;          // nodes this small are leaves whatever their spread
+  int median_size = 3;        // median filter window (odd); 1 = off
+  double quadtree_c_mm = 20;  // a node is a leaf when its depth spread is below this
+  int max_leaf_px = 16;       // side of the quadtree's root cells
+  int min_leaf_px = 2;        // nodes this small are leaves whatever their spread
   // Data further than this past the wrist of the predicted pose (along the forearm) is
   // dropped; <= 0 keeps the forearm.
   double forearm_cut_mm = 40;
 };
 
+// The paper's weights, except w_d: with E_dan as defined here (a mean over the model
+// Gaussians, see objective.h) the paper's 0.1 leaves it without effect; 1.0 was chosen on
+// a development copy of the benchmark (another noise seed, first 250 frames).
 struct ObjectiveWeights {
   double col = 1.0;  // self-collision
-  double dan = 0.1;  // dangling parts
+  double dan = 1.0;  // dangling parts
   double lim = 0.2;  // joint limits
   double smo = 1.0;  // temporal smoothness
 };
@@ -54,7 +57,7 @@ struct OptimizerOptions {
   // false: one step length for all, each group along its normalised gradient, steps that
   // make E worse undone; true: a step length per parameter along the sign of its
   // derivative (Rprop-like), grown while the sign holds and shrunk when it flips.
-  bool per_parameter_steps = false;
+  bool per_parameter_steps = true;
   double step_grow = 1.2;
   double step_shrink = 0.5;
 };
@@ -63,7 +66,7 @@ struct UserFitOptions {
   bool enabled = true;
   double min_scale = 0.8;  // range searched for each of the four scales
   double max_scale = 1.2;
-  int candidates = 9;      // values tried per scale and round
+  int candidates = 9;  // values tried per scale and round
   int rounds = 2;
   int iterations_per_candidate = 10;  // pose iterations before E is compared
 };
@@ -89,7 +92,8 @@ struct TrackerConfig {
 using ConfigValue = std::variant<double*, int*, bool*>;
 
 // Calls fn(key, pointer) for every field, in a fixed order.
-void ForEachConfigField(TrackerConfig& config, const std::function<void(std::string_view, ConfigValue)>& fn);
+void ForEachConfigField(TrackerConfig& config,
+                        const std::function<void(std::string_view, ConfigValue)>& fn);
 
 // Sets one field from its text ("0.5", "10", "true"); false when the key is unknown,
 // throws std::invalid_argument when the value does not parse.

@@ -7,16 +7,22 @@ namespace {
 
 double& Scale(UserScales& s, int i) {
   switch (i) {
-    case 0: return s.length;
-    case 1: return s.width;
-    case 2: return s.depth;
-    default: return s.sigma;
+    case 0:
+      return s.length;
+    case 1:
+      return s.width;
+    case 2:
+      return s.depth;
+    default:
+      return s.sigma;
   }
 }
 
 }  // namespace
 
-HandModel MakeHandModel(const UserScales& s) { return MakeHandModel(s.length, s.width, s.depth, s.sigma); }
+HandModel MakeHandModel(const UserScales& s) {
+  return MakeHandModel(s.length, s.width, s.depth, s.sigma);
+}
 
 UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<uint8_t>& data,
                            const HandPose& start, const TrackerConfig& config) {
@@ -28,7 +34,8 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<ui
     ObjectiveContext ctx = context;
     ctx.model = &model;
     ctx.model_self_overlap = ModelSelfOverlap(model);
-    const AscentResult r = MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
+    const AscentResult r =
+        MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
     return std::pair{r, SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera), data)};
   };
   const auto [current, current_score] = score(best.scales, start);
@@ -37,8 +44,9 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<ui
     for (int field = 0; field < 4; ++field) {
       const UserScales base = best.scales;
       for (int c = 0; c < o.candidates; ++c) {
-        const double value = o.candidates == 1 ? 0.5 * (o.min_scale + o.max_scale)
-                                               : o.min_scale + (o.max_scale - o.min_scale) * c / (o.candidates - 1);
+        const double value =
+            o.candidates == 1 ? 0.5 * (o.min_scale + o.max_scale)
+                              : o.min_scale + (o.max_scale - o.min_scale) * c / (o.candidates - 1);
         UserScales trial = base;
         Scale(trial, field) = value;
         const auto [r, trial_score] = score(trial, best.theta);

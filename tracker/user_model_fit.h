@@ -21,14 +21,15 @@ struct UserFitResult {
   UserScales scales;
   HandPose theta;  // pose found with the fitted model
   ObjectiveTerms terms;
-  double score = 0;  // silhouette IoU of the fitted model
+  double score = 0;     // silhouette IoU of the fitted model
   int evaluations = 0;  // candidate models tried
 };
 
 // `context` supplies image, camera and objective options; its model is replaced by each
 // candidate in turn. `data_silhouette` is DataSilhouette of the image the mixture was
 // built from.
-UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<uint8_t>& data_silhouette,
-                           const HandPose& start, const TrackerConfig& config);
+UserFitResult FitUserModel(const ObjectiveContext& context,
+                           const std::vector<uint8_t>& data_silhouette, const HandPose& start,
+                           const TrackerConfig& config);
 
 }  // namespace handtrack

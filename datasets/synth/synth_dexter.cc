@@ -118,7 +118,8 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
     }
     std::vector<double> residuals;  // against the labels that were really annotated
     for (size_t f = 0; f < n; ++f) {
-      if (std::count(labels[f].valid.begin(), labels[f].valid.end(), true) > 0) residuals.push_back(fits[f].mean_residual_mm);
+      if (std::count(labels[f].valid.begin(), labels[f].valid.end(), true) > 0)
+        residuals.push_back(fits[f].mean_residual_mm);
     }
 
     // Render, add noise and write every frame; frames are independent.

@@ -4,9 +4,10 @@
 //
 // Per sequence: the vendored Dexter 1 labels are converted to the canonical camera axes
 // (x and y negated: see PROVENANCE.md), markers that were not annotated are interpolated
-// from the neighbouring frames, the subject is fitted to them frame by frame (label_ik.h), each frame is ray cast (surface_renderer.h) and made noisy (tof_noise.h).
-// The ground truth written is the fitted subject's own surface points, so it is exact
-// for what is rendered, and every point is valid.
+// from the neighbouring frames, the subject is fitted to them frame by frame (label_ik.h), each
+// frame is ray cast (surface_renderer.h) and made noisy (tof_noise.h). The ground truth written is
+// the fitted subject's own surface points, so it is exact for what is rendered, and every point is
+// valid.
 #pragma once
 
 #include <cstdint>
