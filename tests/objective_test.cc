@@ -7,6 +7,7 @@
 #include <numbers>
 #include <random>
 
+#include "test_scenes.h"
 #include "tracker/preprocess.h"
 
 namespace handtrack {
@@ -14,35 +15,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// A depth image of the model itself at `theta`: each Gaussian painted as its 1-sigma
-// sphere (z-buffered), so that the mixture looks like a hand where the model is.
-DepthImage PaintModel(const HandModel& model, const HandPose& theta, const CameraIntrinsics& cam) {
-  DepthImage depth(cam.width, cam.height);
-  const std::vector<Eigen::Vector3d> c =
-      GaussianCentres(model, ForwardKinematics(model.shape, theta));
-  for (int v = 0; v < cam.height; ++v) {
-    for (int u = 0; u < cam.width; ++u) {
-      const Eigen::Vector3d dir = cam.Unproject(u, v, 1).normalized();
-      for (size_t j = 0; j < c.size(); ++j) {
-        const double r = model.gaussians[j].sigma_mm, b = dir.dot(c[j]);
-        const double disc = b * b - (c[j].squaredNorm() - r * r);
-        if (disc < 0) continue;
-        const float z = static_cast<float>((b - std::sqrt(disc)) * dir.z());
-        if (depth.at(u, v) == 0 || z < depth.at(u, v)) depth.at(u, v) = z;
-      }
-    }
-  }
-  return depth;
-}
-
-HandPose OpenHandAt(double x, double y, double z) {
-  HandPose theta = HandPose::Zero();
-  theta.head<3>() = Eigen::Vector3d(x, y, z);
-  for (int f = kIndex; f <= kLittle; ++f)
-    theta[FingerParam(f, 1)] = 0.2, theta[FingerParam(f, 2)] = 0.3;
-  theta[FingerParam(kThumb, 0)] = 0.2;
-  return theta;
-}
+using testing_scenes::OpenHandAt;
+using testing_scenes::PaintModel;
 
 class ObjectiveTest : public testing::Test {
  protected:
@@ -55,7 +29,7 @@ class ObjectiveTest : public testing::Test {
   }
 
   ObjectiveContext Context(const ObjectiveOptions& options) const {
-    return {&image_, &camera_, &model_, &options, ModelSelfOverlap(model_), {}, {}};
+    return {&image_, &camera_, &model_, &options, ModelSelfOverlap(model_, options.collision_sigma_scale), {}, {}};
   }
 
   // Checks dE/dtheta against central differences, per parameter.
@@ -96,6 +70,17 @@ TEST_F(ObjectiveTest, SimilarityGradient) {
   HandPose theta = truth_;
   theta.head<3>() += Eigen::Vector3d(4, -3, 6);
   theta[4] += 0.1, theta[FingerParam(kIndex, 1)] += 0.2, theta[FingerParam(kThumb, 2)] += 0.15;
+  ExpectGradientMatches(Context(o), theta);
+}
+
+TEST_F(ObjectiveTest, SimilarityWithClampAndModelSelfTermGradient) {
+  ObjectiveOptions o = Only(true, false, false, false, false);
+  HandPose theta = truth_;
+  theta.head<3>() += Eigen::Vector3d(3, -2, 4);
+  theta[FingerParam(kMiddle, 1)] += 0.3, theta[FingerParam(kThumb, 1)] += 0.2;
+  o.sim_model_self_term = true;
+  ExpectGradientMatches(Context(o), theta);
+  o.sim_clamp = true;
   ExpectGradientMatches(Context(o), theta);
 }
 
@@ -215,7 +200,10 @@ TEST_F(ObjectiveTest, CoincidentModelGaussiansInCollision) {
 }
 
 TEST_F(ObjectiveTest, FastEqualsReference) {
+  for (int variant = 0; variant < 4; ++variant) {
   ObjectiveOptions o;
+  o.sim_clamp = variant & 1;
+  o.sim_model_self_term = variant & 2;
   ObjectiveContext ctx = Context(o);
   ctx.previous = truth_, ctx.previous2 = truth_;
   std::mt19937 rng(11);
@@ -231,8 +219,9 @@ TEST_F(ObjectiveTest, FastEqualsReference) {
                         {fast.lim, ref.lim},
                         {fast.smo, ref.smo},
                         {fast.total, ref.total}}) {
-      EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(b))) << "trial " << trial;
+      EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(b))) << "trial " << trial << " variant " << variant;
     }
+  }
   }
 }
 

@@ -9,7 +9,10 @@
 //        projects to mu = K c, sigma_px = sigma f / c_z (f = sqrt(fx fy)), d = c_z - sigma.
 // E_col  Self-collision: sum over pairs of 3D model Gaussians on different fingers of their
 //        3D overlap, divided by E(C_h, C_h), the model's total 3D self-overlap (all pairs,
-//        self included) at the rest pose, a constant of the model.
+//        self included) at the rest pose, a constant of the model. Both use each sigma
+//        times collision_sigma_scale (kappa): at kappa = 1 fingers lying side by side, as
+//        at rest, already overlap by a third of a Gaussian's self-overlap and E_col spreads
+//        them apart; a smaller kappa penalises only their interpenetration.
 // E_dan  Dangling parts: the mean over model Gaussians of rho(g_j), where g_j is the gap
 //        between Gaussian j's 1-sigma sphere and the nearest data point (image Gaussian
 //        centres back-projected to 3D), and rho is 0 up to dan_near_mm,
@@ -45,7 +48,7 @@ struct ObjectiveContext {
   const CameraIntrinsics* camera = nullptr;
   const HandModel* model = nullptr;
   const ObjectiveOptions* options = nullptr;
-  double model_self_overlap = 1;      // E(C_h, C_h) at the rest pose: ModelSelfOverlap()
+  double model_self_overlap = 1;      // E(C_h, C_h) at the rest pose: ModelSelfOverlap(model, kappa)
   std::optional<HandPose> previous;   // theta_{t-1}
   std::optional<HandPose> previous2;  // theta_{t-2}
 };
@@ -53,8 +56,8 @@ struct ObjectiveContext {
 // 3D overlap integral of two unnormalised isotropic Gaussians (peak 1).
 double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2);
 
-// E(C_h, C_h) at the rest pose.
-double ModelSelfOverlap(const HandModel& model);
+// E(C_h, C_h) at the rest pose, every sigma times sigma_scale.
+double ModelSelfOverlap(const HandModel& model, double sigma_scale);
 
 // E and its terms at theta; the gradient dE/dtheta when `gradient` is not null.
 ObjectiveTerms EvaluateObjective(const ObjectiveContext& context, const HandPose& theta,

@@ -1,6 +1,8 @@
 // Plain reference implementation of the objective: each term on its own, straight from
 // its definition in objective.h. Slow and simple on purpose.
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <limits>
 
 #include "tracker/objective.h"
@@ -22,13 +24,28 @@ Projection Project(const CameraIntrinsics& cam, const Eigen::Vector3d& c, double
 double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
   double sum = 0;
   for (const ImageGaussian& i : ctx.image->gaussians) {
+    double explained = 0;
     for (size_t j = 0; j < centres.size(); ++j) {
       const double sigma = ctx.model->gaussians[j].sigma_mm;
       const Projection p = Project(*ctx.camera, centres[j], sigma);
       if (!p.visible) continue;
       const double delta = std::max(0.0, 1 - std::abs(i.depth_mm - p.depth_mm) / (2 * sigma));
-      sum += delta * Overlap2d(i.u_px - p.u, i.v_px - p.v, i.sigma_px, p.sigma_px);
+      explained += delta * Overlap2d(i.u_px - p.u, i.v_px - p.v, i.sigma_px, p.sigma_px);
     }
+    sum += ctx.options->sim_clamp ? std::min(explained, std::numbers::pi * i.sigma_px * i.sigma_px) : explained;
+  }
+  if (ctx.options->sim_model_self_term) {
+    double self = 0;
+    for (size_t j = 0; j < centres.size(); ++j) {
+      for (size_t k = 0; k < centres.size(); ++k) {
+        const double sj = ctx.model->gaussians[j].sigma_mm, sk = ctx.model->gaussians[k].sigma_mm;
+        const Projection a = Project(*ctx.camera, centres[j], sj), b = Project(*ctx.camera, centres[k], sk);
+        if (!a.visible || !b.visible) continue;
+        const double delta = std::max(0.0, 1 - std::abs(a.depth_mm - b.depth_mm) / (sj + sk));
+        self += delta * Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);
+      }
+    }
+    sum = 2 * sum - self;
   }
   return ctx.image->self_overlap > 0 ? sum / ctx.image->self_overlap : 0;
 }
@@ -39,7 +56,8 @@ double CollisionTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vecto
   for (size_t j = 0; j < centres.size(); ++j) {
     for (size_t k = j + 1; k < centres.size(); ++k) {
       if (g[j].finger < 0 || g[k].finger < 0 || g[j].finger == g[k].finger) continue;
-      sum += Overlap3d(centres[j] - centres[k], g[j].sigma_mm, g[k].sigma_mm);
+      const double kappa = ctx.options->collision_sigma_scale;
+      sum += Overlap3d(centres[j] - centres[k], kappa * g[j].sigma_mm, kappa * g[k].sigma_mm);
     }
   }
   return sum / ctx.model_self_overlap;

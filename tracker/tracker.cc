@@ -27,7 +27,7 @@ Tracker::Tracker(const CameraIntrinsics& camera, const TrackerConfig& config)
     : camera_(camera), config_(config), model_(MakeHandModel(UserScales{})) {
   if (auto e = camera.Check()) throw std::invalid_argument("camera: " + *e);
   if (auto e = config.Check()) throw std::invalid_argument(*e);
-  model_self_overlap_ = ModelSelfOverlap(model_);
+  model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
 }
 
 std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
@@ -144,7 +144,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       const UserFitResult fit = FitUserModel(ctx, DataSilhouette(hand), coarse.theta, config_);
       scales_ = fit.scales;
       model_ = MakeHandModel(scales_);
-      model_self_overlap_ = ModelSelfOverlap(model_);
+      model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
       ctx.model = &model_;
       ctx.model_self_overlap = model_self_overlap_;
       start = fit.theta;

@@ -22,10 +22,13 @@ void ForEachConfigField(TrackerConfig& c,
   fn("terms.dan", &c.objective.use_dan);
   fn("terms.lim", &c.objective.use_lim);
   fn("terms.smo", &c.objective.use_smo);
+  fn("sim.clamp", &c.objective.sim_clamp);
+  fn("sim.model_self_term", &c.objective.sim_model_self_term);
   fn("weights.col", &c.objective.weights.col);
   fn("weights.dan", &c.objective.weights.dan);
   fn("weights.lim", &c.objective.weights.lim);
   fn("weights.smo", &c.objective.weights.smo);
+  fn("collision.sigma_scale", &c.objective.collision_sigma_scale);
   fn("dangling.near_mm", &c.objective.dan_near_mm);
   fn("dangling.far_mm", &c.objective.dan_far_mm);
   fn("smoothness.translation_per_mm", &c.objective.smo_translation_per_mm);
@@ -110,6 +113,8 @@ std::optional<std::string> TrackerConfig::Check() const {
   }
   if (!(objective.dan_near_mm >= 0 && objective.dan_far_mm > objective.dan_near_mm))
     return bad("dangling.far_mm", objective.dan_far_mm, "must exceed dangling.near_mm >= 0");
+  if (!(objective.collision_sigma_scale > 0 && objective.collision_sigma_scale <= 2))
+    return bad("collision.sigma_scale", objective.collision_sigma_scale, "must be in (0, 2]");
   if (!(objective.smo_translation_per_mm >= 0))
     return bad("smoothness.translation_per_mm", objective.smo_translation_per_mm, "must be >= 0");
   const OptimizerOptions& o = optimizer;

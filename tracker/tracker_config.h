@@ -23,12 +23,10 @@ struct PreprocessOptions {
   double forearm_cut_mm = 40;
 };
 
-// The paper's weights, except w_d: with E_dan as defined here (a mean over the model
-// Gaussians, see objective.h) the paper's 0.1 leaves it without effect; 1.0 was chosen on
-// a development copy of the benchmark (another noise seed, first 250 frames).
+// The paper's weights.
 struct ObjectiveWeights {
   double col = 1.0;  // self-collision
-  double dan = 1.0;  // dangling parts
+  double dan = 0.1;  // dangling parts
   double lim = 0.2;  // joint limits
   double smo = 1.0;  // temporal smoothness
 };
@@ -36,11 +34,20 @@ struct ObjectiveWeights {
 struct ObjectiveOptions {
   bool use_sim = true, use_col = true, use_dan = true, use_lim = true, use_smo = true;
   ObjectiveWeights weights;
+  // Caps each image Gaussian's contribution to E_sim at its self-overlap (see objective.h).
+  bool sim_clamp = false;
+  // Subtracts the model's own projected overlap: E_sim = (2 E(C_I,C_h) - E(C_h,C_h)) / E(C_I,C_I).
+  // Without it the optimum of E_sim is biased even on noise-free renderings of the model
+  // itself (each model Gaussian is drawn towards dense data: fingertips inwards, fingers
+  // together); see objective.h.
+  bool sim_model_self_term = true;
   // Dangling-part penalty: a model Gaussian whose 1-sigma sphere is more than dan_near_mm
   // from the nearest data point starts to pay; quadratic up to dan_far_mm (where it
   // reaches 1), linear beyond.
   double dan_near_mm = 10;
   double dan_far_mm = 30;
+  // E_col uses every sigma times this (see objective.h).
+  double collision_sigma_scale = 0.5;
   // E_smo adds angle second differences in rad and translation ones in mm times this.
   double smo_translation_per_mm = 0.01;
 };

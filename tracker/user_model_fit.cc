@@ -33,7 +33,7 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<ui
     const HandModel model = MakeHandModel(scales);
     ObjectiveContext ctx = context;
     ctx.model = &model;
-    ctx.model_self_overlap = ModelSelfOverlap(model);
+    ctx.model_self_overlap = ModelSelfOverlap(model, config.objective.collision_sigma_scale);
     const AscentResult r =
         MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
     return std::pair{r, SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera), data)};

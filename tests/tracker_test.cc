@@ -1,0 +1,163 @@
+// The tracker pipeline: preprocessing, config, determinism, bad frames, tracking a known
+// motion.
+#include "tracker/tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "test_scenes.h"
+#include "tracker/silhouette.h"
+
+namespace handtrack {
+namespace {
+
+using testing_scenes::OpenHandAt;
+using testing_scenes::PaintModel;
+
+TEST(Preprocess, FlatPlaneGivesRootCellsWithTheirDepth) {
+  DepthImage depth(64, 32);
+  std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 400.f);
+  const PreprocessOptions options;  // 16 px root cells
+  const ImageMixture m = BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
+  ASSERT_EQ(m.gaussians.size(), 8u);
+  for (const ImageGaussian& g : m.gaussians) {
+    EXPECT_DOUBLE_EQ(g.sigma_px, 16 / std::numbers::sqrt2);
+    EXPECT_DOUBLE_EQ(g.depth_mm, 400);
+  }
+  EXPECT_DOUBLE_EQ(m.gaussians[0].u_px, 7.5);
+  EXPECT_DOUBLE_EQ(m.gaussians[0].v_px, 7.5);
+}
+
+TEST(Preprocess, DepthStepSplitsTheCellAndRangeCutDropsFarPixels) {
+  DepthImage depth(16, 16);
+  for (int v = 0; v < 16; ++v)
+    for (int u = 0; u < 16; ++u) depth.at(u, v) = u < 8 ? 300.f : 340.f;  // 40 mm step
+  PreprocessOptions options;
+  options.median_size = 1;
+  ImageMixture m = BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
+  ASSERT_EQ(m.gaussians.size(), 4u);  // split once into 8 px cells, each flat
+  for (const ImageGaussian& g : m.gaussians) EXPECT_DOUBLE_EQ(g.depth_mm, g.u_px < 8 ? 300 : 340);
+  options.far_mm = 320;  // the far half is cut away
+  m = BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
+  ASSERT_EQ(m.gaussians.size(), 1u);  // one 16 px leaf over the valid half
+  EXPECT_DOUBLE_EQ(m.gaussians[0].depth_mm, 300);
+}
+
+TEST(Preprocess, MedianRemovesAnIsolatedFlyingPixel) {
+  DepthImage depth(9, 9);
+  std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 300.f);
+  depth.at(4, 4) = 450.f;
+  const DepthImage filtered = FilterDepth(depth, PreprocessOptions{});
+  EXPECT_FLOAT_EQ(filtered.at(4, 4), 300.f);
+}
+
+TEST(TrackerConfig, KeysParseAndChecksReject) {
+  TrackerConfig c;
+  EXPECT_TRUE(SetConfigField(c, "weights.col", "0.5"));
+  EXPECT_DOUBLE_EQ(c.objective.weights.col, 0.5);
+  EXPECT_TRUE(SetConfigField(c, "iterations", "12"));
+  EXPECT_EQ(c.optimizer.iterations, 12);
+  EXPECT_TRUE(SetConfigField(c, "terms.dan", "false"));
+  EXPECT_FALSE(c.objective.use_dan);
+  EXPECT_FALSE(SetConfigField(c, "weights.nope", "1"));
+  EXPECT_THROW(SetConfigField(c, "iterations", "ten"), std::invalid_argument);
+  EXPECT_THROW(SetConfigField(c, "alpha", "0.5x"), std::invalid_argument);
+  EXPECT_FALSE(c.Check().has_value());
+  c.optimizer.alpha = 2;
+  ASSERT_TRUE(c.Check().has_value());
+  EXPECT_NE(c.Check()->find("alpha"), std::string::npos);
+  EXPECT_THROW(Tracker(Senz3dIntrinsics(), c), std::invalid_argument);
+}
+
+class TrackerTest : public testing::Test {
+ protected:
+  // A hand of the default model moving sideways and turning, 12 frames.
+  void SetUp() override {
+    camera_ = Senz3dIntrinsics();
+    const HandModel model = MakeHandModel();
+    for (int f = 0; f < 12; ++f) {
+      HandPose theta = OpenHandAt(-10 + 2.0 * f, 70, 340);
+      theta[5] = 0.02 * f;
+      theta[FingerParam(kIndex, 1)] = 0.2 + 0.04 * f;
+      truth_.push_back(theta);
+      frames_.push_back(PaintModel(model, theta, camera_));
+      tips_.push_back(ModelFingertips(model, ForwardKinematics(model.shape, theta)));
+    }
+    config_.user_fit.enabled = false;  // the truth is the default model
+  }
+
+  CameraIntrinsics camera_;
+  TrackerConfig config_;
+  std::vector<HandPose> truth_;
+  std::vector<DepthImage> frames_;
+  std::vector<std::array<Eigen::Vector3d, kNumFingers>> tips_;
+};
+
+TEST_F(TrackerTest, FollowsAKnownMotion) {
+  const TrackResult r = Track(frames_, camera_, config_);
+  ASSERT_EQ(r.frames.size(), frames_.size());
+  for (size_t f = 0; f < frames_.size(); ++f) {
+    double err = 0;
+    for (int i = 0; i < kNumFingers; ++i) err += (r.frames[f].fingertips_in_camera[i] - tips_[f][i]).norm() / kNumFingers;
+    EXPECT_LT(err, 15.0) << "frame " << f;
+    EXPECT_GT(r.frames[f].diagnostics.image_gaussians, 10);
+    EXPECT_FALSE(r.frames[f].diagnostics.lost);
+  }
+}
+
+TEST_F(TrackerTest, SameInputSameBits) {
+  config_.user_fit.enabled = true;
+  const TrackResult a = Track(frames_, camera_, config_);
+  const TrackResult b = Track(frames_, camera_, config_);
+  for (size_t f = 0; f < frames_.size(); ++f) {
+    EXPECT_EQ(a.frames[f].theta, b.frames[f].theta) << "frame " << f;  // exact, not near
+  }
+  EXPECT_EQ(a.scales.length, b.scales.length);
+}
+
+TEST_F(TrackerTest, EmptyAndNanFramesAreLostAndHoldThePose) {
+  Tracker tracker(camera_, config_);
+  const FrameOutput first = tracker.Step(frames_[0]);
+  DepthImage empty(camera_.width, camera_.height);
+  DepthImage nan_frame = frames_[1];
+  std::fill(nan_frame.depth_mm.begin(), nan_frame.depth_mm.end(), std::numeric_limits<float>::quiet_NaN());
+  for (const DepthImage* bad : {&empty, &nan_frame}) {
+    const FrameOutput out = tracker.Step(*bad);
+    EXPECT_TRUE(out.diagnostics.lost);
+    EXPECT_EQ(out.theta, first.theta);
+    for (const auto& tip : out.fingertips_in_camera) EXPECT_TRUE(tip.allFinite());
+  }
+  // Tracking resumes on the next good frame.
+  const FrameOutput next = tracker.Step(frames_[1]);
+  EXPECT_FALSE(next.diagnostics.lost);
+  EXPECT_TRUE(next.theta.allFinite());
+}
+
+TEST_F(TrackerTest, PartlyNanFrameGivesFiniteOutput) {
+  DepthImage frame = frames_[0];
+  for (size_t i = 0; i < frame.depth_mm.size(); i += 7) frame.depth_mm[i] = std::numeric_limits<float>::quiet_NaN();
+  Tracker tracker(camera_, config_);
+  const FrameOutput out = tracker.Step(frame);
+  EXPECT_TRUE(out.theta.allFinite());
+  EXPECT_TRUE(std::isfinite(out.diagnostics.terms.total));
+}
+
+TEST_F(TrackerTest, WrongFrameSizeThrows) {
+  Tracker tracker(camera_, config_);
+  EXPECT_THROW(tracker.Step(DepthImage(160, 120)), std::invalid_argument);
+}
+
+TEST_F(TrackerTest, ModelSilhouetteMatchesItsOwnPainting) {
+  const HandModel model = MakeHandModel();
+  const double iou = SilhouetteIoU(ModelSilhouette(model, truth_[0], camera_), DataSilhouette(frames_[0]));
+  EXPECT_GT(iou, 0.9);
+  HandPose shifted = truth_[0];
+  shifted[0] += 30;
+  EXPECT_LT(SilhouetteIoU(ModelSilhouette(model, shifted, camera_), DataSilhouette(frames_[0])), 0.6);
+}
+
+}  // namespace
+}  // namespace handtrack
