@@ -18,6 +18,10 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12 reports a false -Wrestrict inside std::string (GCC bug 105329).
+  add_compile_options(-Wno-restrict)
+endif()
 
 # Everything includes from the repository root: #include "tracker/..."
 set(HT_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})

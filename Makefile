@@ -17,7 +17,7 @@ deps:
 	@bash scripts/install_deps.sh
 
 build: deps
-	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release > $(BUILD_DIR).configure.log 2>&1 || \
+	@cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release -DHT_BUILD_TESTS=ON -DHT_BUILD_BENCHMARKS=ON > $(BUILD_DIR).configure.log 2>&1 || \
 	  (cat $(BUILD_DIR).configure.log; exit 1)
 	@cmake --build $(BUILD_DIR) -j$(JOBS)
 

@@ -3,33 +3,27 @@
 #include <chrono>
 
 #include "tracker/hand_blob.h"
-#include "tracker/hand_skeleton.h"
+#include "tracker/hand_model.h"
 
 namespace handtrack::eval {
 namespace {
 
-// Palm centre of the default shape, hand frame (half way from the wrist to the MCPs).
-const Eigen::Vector3d kPalmCentreInHand(0, -45, 0);
-constexpr double kTipRadiusMm = 7.0;
-
-std::vector<MethodFrame> Run(const datasets::Sequence& seq, const FrameProgress& progress,
-                             double near_mm, double far_mm) {
+MethodOutput Run(const datasets::Sequence& seq, const FrameProgress& progress, double near_mm,
+                 double far_mm) {
   const int n = static_cast<int>(seq.depth.size());
   std::vector<MethodFrame> frames(n);
-  if (n == 0) return frames;
+  if (n == 0) return {frames};
   const auto start = std::chrono::steady_clock::now();
   const HandBlob blob = FindHandBlob(seq.depth[0], seq.camera, near_mm, far_mm);
   HandPose theta = HandPose::Zero();
   // No blob: the rest pose at a typical distance on the optical axis.
   const Eigen::Vector3d palm =
       blob.pixels > 0 ? blob.centroid_in_camera : Eigen::Vector3d(0, 0, 350);
-  theta.head<3>() = palm - kPalmCentreInHand;
-  const SkeletonPose pose = ForwardKinematics(DefaultHandShape(), theta);
+  const HandModel model = MakeHandModel();
+  theta.head<3>() = palm - PalmCentreInHand(model);
+  const auto tips = ModelFingertips(model, ForwardKinematics(model.shape, theta));
   MethodFrame frame;
-  for (int f = 0; f < kNumFingers; ++f) {
-    const Eigen::Vector3d& c = pose.tip_in_camera[f];
-    frame.tips_in_camera[f] = c - kTipRadiusMm * c.normalized();
-  }
+  for (int f = 0; f < kNumFingers; ++f) frame.tips_in_camera[f] = tips[f];
   frame.lost = blob.pixels == 0;
   frame.preprocess_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -38,7 +32,7 @@ std::vector<MethodFrame> Run(const datasets::Sequence& seq, const FrameProgress&
     if (i > 0) frames[i].preprocess_ms = 0;
     if (progress) progress(i, n);
   }
-  return frames;
+  return {frames};
 }
 
 }  // namespace

@@ -64,7 +64,9 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
       progress.Start(methods[k].name, name);
       SequenceRun sr;
       sr.name = name;
-      sr.frames = methods[k].run(seq, [&](int i, int n) { progress.Frame(i, n); });
+      MethodOutput output = methods[k].run(seq, [&](int i, int n) { progress.Frame(i, n); });
+      sr.frames = std::move(output.frames);
+      sr.info = std::move(output.info);
       if (sr.frames.size() != seq.labels.size()) {
         throw std::logic_error(fmt::format("method {} returned {} frames for {} ({} expected)",
                                            methods[k].name, sr.frames.size(), name,

@@ -20,6 +20,7 @@ struct EvalOptions {
 struct SequenceRun {
   std::string name;
   std::vector<MethodFrame> frames;
+  nlohmann::json info;                                              // MethodOutput::info
   std::vector<std::optional<double>> errors_mm;                     // per frame, nullopt = no label
   std::vector<std::array<std::optional<double>, 5>> tip_errors_mm;  // per frame and finger
   SequenceScore score;

@@ -15,17 +15,24 @@ struct MethodFrame {
   Fingertips tips_in_camera;
   double preprocess_ms = 0;
   double optimize_ms = 0;
-  bool lost = false;  // the method itself reports it has no hand in this frame
+  bool lost = false;           // the method itself reports it has no hand in this frame
+  bool reinitialised = false;  // the method detected a failure and restarted
   double frame_ms() const { return preprocess_ms + optimize_ms; }
 };
 
 // Called after every frame with (frame index, frame count).
 using FrameProgress = std::function<void(int, int)>;
 
+struct MethodOutput {
+  std::vector<MethodFrame> frames;  // one per frame of the sequence
+  nlohmann::json info =
+      nlohmann::json::object();  // per-sequence facts, e.g. the user model's scales
+};
+
 struct Method {
   std::string name;
   nlohmann::json config;  // recorded in every result file
-  std::function<std::vector<MethodFrame>(const datasets::Sequence&, const FrameProgress&)> run;
+  std::function<MethodOutput(const datasets::Sequence&, const FrameProgress&)> run;
 };
 
 }  // namespace handtrack::eval

@@ -19,15 +19,39 @@ nlohmann::json SequenceJson(const SequenceScore& s) {
           {"frame_ms", {{"median", s.frame_ms_median}, {"p95", s.frame_ms_p95}}}};
 }
 
+struct StageTimes {
+  double preprocess_median = 0, preprocess_p95 = 0, optimize_median = 0, optimize_p95 = 0,
+         frame_p95 = 0;
+};
+
+StageTimes Stages(const MethodRun& m) {
+  std::vector<double> pre, opt, total;
+  for (const SequenceRun& s : m.sequences) {
+    for (const MethodFrame& f : s.frames) {
+      pre.push_back(f.preprocess_ms), opt.push_back(f.optimize_ms), total.push_back(f.frame_ms());
+    }
+  }
+  return {Median(pre), Percentile(pre, 0.95), Median(opt), Percentile(opt, 0.95),
+          Percentile(total, 0.95)};
+}
+
 nlohmann::json MethodJson(const MethodRun& m) {
   nlohmann::json seqs = nlohmann::json::object();
-  for (const SequenceRun& s : m.sequences) seqs[s.name] = SequenceJson(s.score);
+  for (const SequenceRun& s : m.sequences) {
+    seqs[s.name] = SequenceJson(s.score);
+    if (!s.info.empty()) seqs[s.name]["info"] = s.info;
+  }
   return {{"config", m.config},
           {"sequences", seqs},
           {"overall",
            {{"mean_error_mm", m.overall.mean_error_mm},
             {"mean_error_mm_all_frames", m.overall.mean_error_mm_all_frames},
-            {"frame_ms_median", m.overall.frame_ms_median}}}};
+            {"frame_ms_median", m.overall.frame_ms_median},
+            {"frame_ms_p95", Stages(m).frame_p95},
+            {"preprocess_ms",
+             {{"median", Stages(m).preprocess_median}, {"p95", Stages(m).preprocess_p95}}},
+            {"optimize_ms",
+             {{"median", Stages(m).optimize_median}, {"p95", Stages(m).optimize_p95}}}}}};
 }
 
 std::ofstream OpenForWriting(const std::filesystem::path& file) {
@@ -44,17 +68,17 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   // the valid fingertips, empty when the frame has no valid label); thumb_mm .. little_mm
   // (per-fingertip Euclidean error, empty when that label is missing); preprocess_ms and
   // optimize_ms (wall time of the method's two stages); lost (1 when the method reported
-  // no hand in the frame).
+  // no hand in the frame); reinitialised (1 when it detected a failure and restarted).
   out << "method,sequence,frame,error_mm,thumb_mm,index_mm,middle_mm,ring_mm,little_mm,"
-         "preprocess_ms,optimize_ms,lost\n";
+         "preprocess_ms,optimize_ms,lost,reinitialised\n";
   for (const MethodRun& m : run.methods) {
     for (const SequenceRun& s : m.sequences) {
       for (size_t f = 0; f < s.frames.size(); ++f) {
         const auto& t = s.tip_errors_mm[f];
-        out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{}\n", m.name, s.name, f,
+        out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{}\n", m.name, s.name, f,
                            Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]), Cell(t[3]),
                            Cell(t[4]), s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
-                           s.frames[f].lost ? 1 : 0);
+                           s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0);
       }
     }
   }
@@ -83,6 +107,20 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
                        m.overall.mean_error_mm, m.overall.frame_ms_median);
     out << fmt::format("| overall (all frames) | | {:.2f} | | | | | | |\n\n",
                        m.overall.mean_error_mm_all_frames);
+    const StageTimes t = Stages(m);
+    out << fmt::format(
+        "Frame time (one core): median {:.2f} ms, p95 {:.2f} ms; preprocessing median {:.2f} ms "
+        "(p95 {:.2f}), optimisation median {:.2f} ms (p95 {:.2f}). The paper: 2 ms + 18-20 ms.\n\n",
+        m.overall.frame_ms_median, t.frame_p95, t.preprocess_median, t.preprocess_p95,
+        t.optimize_median, t.optimize_p95);
+    bool has_info = false;
+    for (const SequenceRun& s : m.sequences) has_info |= !s.info.empty();
+    if (has_info) {
+      out << "| sequence | details |\n|---|---|\n";
+      for (const SequenceRun& s : m.sequences)
+        out << fmt::format("| {} | `{}` |\n", s.name, s.info.dump());
+      out << "\n";
+    }
     out << fmt::format("Config:\n\n```json\n{}\n```\n\n", m.config.dump(2));
   }
   out << "## Sequences\n\n| sequence | label axes | points agreeing with depth | warnings "

@@ -11,8 +11,10 @@ Method TrackerMethod(const TrackerConfig& config, const std::string& name) {
   m.config = ConfigToJson(config);
   m.run = [config](const datasets::Sequence& seq, const FrameProgress& progress) {
     Tracker tracker(seq.camera, config);
-    std::vector<MethodFrame> frames;
+    MethodOutput output;
+    std::vector<MethodFrame>& frames = output.frames;
     frames.reserve(seq.depth.size());
+    int reinitialised = 0, lost = 0;
     for (size_t i = 0; i < seq.depth.size(); ++i) {
       const FrameOutput out = tracker.Step(seq.depth[i]);
       MethodFrame f;
@@ -20,10 +22,19 @@ Method TrackerMethod(const TrackerConfig& config, const std::string& name) {
       f.preprocess_ms = out.diagnostics.preprocess_ms;
       f.optimize_ms = out.diagnostics.optimize_ms;
       f.lost = out.diagnostics.lost;
+      f.reinitialised = out.diagnostics.reinitialised;
+      lost += f.lost, reinitialised += f.reinitialised;
       frames.push_back(f);
       if (progress) progress(static_cast<int>(i), static_cast<int>(seq.depth.size()));
     }
-    return frames;
+    const UserScales& s = tracker.scales();
+    output.info = {
+        {"user_scales",
+         {{"length", s.length}, {"width", s.width}, {"depth", s.depth}, {"sigma", s.sigma}}},
+        {"user_fit_ms", tracker.user_fit_ms()},
+        {"lost_frames", lost},
+        {"reinitialised_frames", reinitialised}};
+    return output;
   };
   return m;
 }

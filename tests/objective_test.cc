@@ -29,7 +29,13 @@ class ObjectiveTest : public testing::Test {
   }
 
   ObjectiveContext Context(const ObjectiveOptions& options) const {
-    return {&image_, &camera_, &model_, &options, ModelSelfOverlap(model_, options.collision_sigma_scale), {}, {}};
+    return {&image_,
+            &camera_,
+            &model_,
+            &options,
+            ModelSelfOverlap(model_, options.collision_sigma_scale),
+            {},
+            {}};
   }
 
   // Checks dE/dtheta against central differences, per parameter.
@@ -201,27 +207,28 @@ TEST_F(ObjectiveTest, CoincidentModelGaussiansInCollision) {
 
 TEST_F(ObjectiveTest, FastEqualsReference) {
   for (int variant = 0; variant < 4; ++variant) {
-  ObjectiveOptions o;
-  o.sim_clamp = variant & 1;
-  o.sim_model_self_term = variant & 2;
-  ObjectiveContext ctx = Context(o);
-  ctx.previous = truth_, ctx.previous2 = truth_;
-  std::mt19937 rng(11);
-  std::normal_distribution<double> n(0, 1);
-  for (int trial = 0; trial < 20; ++trial) {
-    HandPose theta = truth_;
-    for (int p = 0; p < kNumPoseParams; ++p) theta[p] += (p < 3 ? 10.0 : 0.3) * n(rng);
-    const ObjectiveTerms fast = EvaluateObjective(ctx, theta);
-    const ObjectiveTerms ref = EvaluateObjectiveReference(ctx, theta);
-    for (auto [a, b] : {std::pair{fast.sim, ref.sim},
-                        {fast.col, ref.col},
-                        {fast.dan, ref.dan},
-                        {fast.lim, ref.lim},
-                        {fast.smo, ref.smo},
-                        {fast.total, ref.total}}) {
-      EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(b))) << "trial " << trial << " variant " << variant;
+    ObjectiveOptions o;
+    o.sim_clamp = variant & 1;
+    o.sim_model_self_term = variant & 2;
+    ObjectiveContext ctx = Context(o);
+    ctx.previous = truth_, ctx.previous2 = truth_;
+    std::mt19937 rng(11);
+    std::normal_distribution<double> n(0, 1);
+    for (int trial = 0; trial < 20; ++trial) {
+      HandPose theta = truth_;
+      for (int p = 0; p < kNumPoseParams; ++p) theta[p] += (p < 3 ? 10.0 : 0.3) * n(rng);
+      const ObjectiveTerms fast = EvaluateObjective(ctx, theta);
+      const ObjectiveTerms ref = EvaluateObjectiveReference(ctx, theta);
+      for (auto [a, b] : {std::pair{fast.sim, ref.sim},
+                          {fast.col, ref.col},
+                          {fast.dan, ref.dan},
+                          {fast.lim, ref.lim},
+                          {fast.smo, ref.smo},
+                          {fast.total, ref.total}}) {
+        EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(b)))
+            << "trial " << trial << " variant " << variant;
+      }
     }
-  }
   }
 }
 

@@ -21,7 +21,8 @@ TEST(Preprocess, FlatPlaneGivesRootCellsWithTheirDepth) {
   DepthImage depth(64, 32);
   std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 400.f);
   const PreprocessOptions options;  // 16 px root cells
-  const ImageMixture m = BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
+  const ImageMixture m =
+      BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
   ASSERT_EQ(m.gaussians.size(), 8u);
   for (const ImageGaussian& g : m.gaussians) {
     EXPECT_DOUBLE_EQ(g.sigma_px, 16 / std::numbers::sqrt2);
@@ -101,7 +102,8 @@ TEST_F(TrackerTest, FollowsAKnownMotion) {
   ASSERT_EQ(r.frames.size(), frames_.size());
   for (size_t f = 0; f < frames_.size(); ++f) {
     double err = 0;
-    for (int i = 0; i < kNumFingers; ++i) err += (r.frames[f].fingertips_in_camera[i] - tips_[f][i]).norm() / kNumFingers;
+    for (int i = 0; i < kNumFingers; ++i)
+      err += (r.frames[f].fingertips_in_camera[i] - tips_[f][i]).norm() / kNumFingers;
     EXPECT_LT(err, 15.0) << "frame " << f;
     EXPECT_GT(r.frames[f].diagnostics.image_gaussians, 10);
     EXPECT_FALSE(r.frames[f].diagnostics.lost);
@@ -123,7 +125,8 @@ TEST_F(TrackerTest, EmptyAndNanFramesAreLostAndHoldThePose) {
   const FrameOutput first = tracker.Step(frames_[0]);
   DepthImage empty(camera_.width, camera_.height);
   DepthImage nan_frame = frames_[1];
-  std::fill(nan_frame.depth_mm.begin(), nan_frame.depth_mm.end(), std::numeric_limits<float>::quiet_NaN());
+  std::fill(nan_frame.depth_mm.begin(), nan_frame.depth_mm.end(),
+            std::numeric_limits<float>::quiet_NaN());
   for (const DepthImage* bad : {&empty, &nan_frame}) {
     const FrameOutput out = tracker.Step(*bad);
     EXPECT_TRUE(out.diagnostics.lost);
@@ -138,7 +141,8 @@ TEST_F(TrackerTest, EmptyAndNanFramesAreLostAndHoldThePose) {
 
 TEST_F(TrackerTest, PartlyNanFrameGivesFiniteOutput) {
   DepthImage frame = frames_[0];
-  for (size_t i = 0; i < frame.depth_mm.size(); i += 7) frame.depth_mm[i] = std::numeric_limits<float>::quiet_NaN();
+  for (size_t i = 0; i < frame.depth_mm.size(); i += 7)
+    frame.depth_mm[i] = std::numeric_limits<float>::quiet_NaN();
   Tracker tracker(camera_, config_);
   const FrameOutput out = tracker.Step(frame);
   EXPECT_TRUE(out.theta.allFinite());
@@ -152,11 +156,13 @@ TEST_F(TrackerTest, WrongFrameSizeThrows) {
 
 TEST_F(TrackerTest, ModelSilhouetteMatchesItsOwnPainting) {
   const HandModel model = MakeHandModel();
-  const double iou = SilhouetteIoU(ModelSilhouette(model, truth_[0], camera_), DataSilhouette(frames_[0]));
+  const double iou =
+      SilhouetteIoU(ModelSilhouette(model, truth_[0], camera_), DataSilhouette(frames_[0]));
   EXPECT_GT(iou, 0.9);
   HandPose shifted = truth_[0];
   shifted[0] += 30;
-  EXPECT_LT(SilhouetteIoU(ModelSilhouette(model, shifted, camera_), DataSilhouette(frames_[0])), 0.6);
+  EXPECT_LT(SilhouetteIoU(ModelSilhouette(model, shifted, camera_), DataSilhouette(frames_[0])),
+            0.6);
 }
 
 }  // namespace

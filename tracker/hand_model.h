@@ -40,7 +40,7 @@ std::vector<Eigen::Vector3d> GaussianCentres(const HandModel& model, const Skele
 std::array<Eigen::Vector3d, kNumFingers> ModelFingertips(const HandModel& model,
                                                          const SkeletonPose& pose);
 
-// Palm centre of the model (in the hand frame): used to place the rest pose.
+// Mean of the palm bone's Gaussian centres (palm and wrist), hand frame.
 Eigen::Vector3d PalmCentreInHand(const HandModel& model);
 
 }  // namespace handtrack

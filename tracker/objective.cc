@@ -1,7 +1,6 @@
 #include "tracker/objective.h"
 
 #include <algorithm>
-
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -43,7 +42,8 @@ double ModelSelfOverlap(const HandModel& model, double sigma_scale) {
   double sum = 0;
   for (size_t j = 0; j < c.size(); ++j) {
     for (size_t k = 0; k < c.size(); ++k) {
-      sum += Overlap3d(c[j] - c[k], sigma_scale * model.gaussians[j].sigma_mm, sigma_scale * model.gaussians[k].sigma_mm);
+      sum += Overlap3d(c[j] - c[k], sigma_scale * model.gaussians[j].sigma_mm,
+                       sigma_scale * model.gaussians[k].sigma_mm);
     }
   }
   return sum;
@@ -78,8 +78,8 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
   for (int j = 0; j < n_model; ++j) {
     const Eigen::Vector3d& c = centres[j];
     const double sigma = model.gaussians[j].sigma_mm;
-    proj[j] = {c.z() >= kMinDepthMm, cam.fx * c.x() / c.z() + cam.cx, cam.fy * c.y() / c.z() + cam.cy,
-               sigma * focal / c.z(), c.z() - sigma};
+    proj[j] = {c.z() >= kMinDepthMm, cam.fx * c.x() / c.z() + cam.cx,
+               cam.fy * c.y() / c.z() + cam.cy, sigma * focal / c.z(), c.z() - sigma};
   }
   // With the clamp, image Gaussian i contributes min(sum_j Delta D_ij, D_ii): it can be
   // explained once, not once per model Gaussian stacked on it. Clamped ones pass no gradient.
@@ -93,7 +93,8 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
         const double window = 2 * model.gaussians[j].sigma_mm;
         const double abs_dd = std::abs(g.depth_mm - proj[j].d);
         if (abs_dd < window) {
-          explained += (1 - abs_dd / window) * Overlap2d(g.u_px - proj[j].u, g.v_px - proj[j].v, g.sigma_px, proj[j].s);
+          explained += (1 - abs_dd / window) *
+                       Overlap2d(g.u_px - proj[j].u, g.v_px - proj[j].v, g.sigma_px, proj[j].s);
         }
       }
       const double self = std::numbers::pi * g.sigma_px * g.sigma_px;
@@ -125,15 +126,17 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
         const double delta = 1 - abs_dd / window;
         const double du = b.u - a.u, dv = b.v - a.v, r2 = du * du + dv * dv;
         const double sum = a.s * a.s + b.s * b.s, inv_sum = 1.0 / sum;
-        const double overlap = 2 * std::numbers::pi * a.s * a.s * b.s * b.s * inv_sum * std::exp(-0.5 * r2 * inv_sum);
-        self += 2 * delta * overlap;  // ordered pairs (j, k) and (k, j)
+        const double overlap =
+            2 * std::numbers::pi * a.s * a.s * b.s * b.s * inv_sum * std::exp(-0.5 * r2 * inv_sum);
+        self += 2 * delta * overlap;                     // ordered pairs (j, k) and (k, j)
         const double k2 = -2 * self_weight * sim_scale;  // E carries -E(C_h, C_h)
-        const Eigen::Vector4d gj(delta * overlap * du * inv_sum, delta * overlap * dv * inv_sum,
-                                 delta * overlap * (2 / a.s - 2 * a.s * inv_sum + r2 * a.s * inv_sum * inv_sum),
-                                 -overlap * Sign(dd) / window);
-        const Eigen::Vector4d gk(-gj[0], -gj[1],
-                                 delta * overlap * (2 / b.s - 2 * b.s * inv_sum + r2 * b.s * inv_sum * inv_sum),
-                                 -gj[3]);
+        const Eigen::Vector4d gj(
+            delta * overlap * du * inv_sum, delta * overlap * dv * inv_sum,
+            delta * overlap * (2 / a.s - 2 * a.s * inv_sum + r2 * a.s * inv_sum * inv_sum),
+            -overlap * Sign(dd) / window);
+        const Eigen::Vector4d gk(
+            -gj[0], -gj[1],
+            delta * overlap * (2 / b.s - 2 * b.s * inv_sum + r2 * b.s * inv_sum * inv_sum), -gj[3]);
         d_self[j] += k2 * gj;
         d_self[k] += k2 * gk;
       }
@@ -165,7 +168,8 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const double si2 = g.sigma_px * g.sigma_px;
       const double sum = si2 + s2, inv_sum = 1.0 / sum;
       const double r2 = du * du + dv * dv;
-      const double overlap = 2 * std::numbers::pi * si2 * s2 * inv_sum * std::exp(-0.5 * r2 * inv_sum);
+      const double overlap =
+          2 * std::numbers::pi * si2 * s2 * inv_sum * std::exp(-0.5 * r2 * inv_sum);
       const double delta = 1 - abs_dd / window;
       sim += delta * overlap;
       g_u += delta * overlap * du * inv_sum;
@@ -183,13 +187,16 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const double dist = std::sqrt(nearest_sq);
       double rho_x;
       t.dan += dan_scale * DanglingRamp(dist - sigma, opt.dan_near_mm, opt.dan_far_mm, &rho_x);
-      if (rho_x > 0) g_dan = (-w_dan * dan_scale * rho_x / dist) * (c - *nearest);  // E = ... - w_d E_dan
+      if (rho_x > 0)
+        g_dan = (-w_dan * dan_scale * rho_x / dist) * (c - *nearest);  // E = ... - w_d E_dan
     }
     if (want_grad) {
-      d_centre[j] += Eigen::Vector3d(e_u * cam.fx * inv_z, e_v * cam.fy * inv_z,
-                                     -(e_u * cam.fx * c.x() + e_v * cam.fy * c.y() + e_s * sigma * focal) * inv_z * inv_z +
-                                         e_d) +
-                     g_dan;
+      d_centre[j] +=
+          Eigen::Vector3d(
+              e_u * cam.fx * inv_z, e_v * cam.fy * inv_z,
+              -(e_u * cam.fx * c.x() + e_v * cam.fy * c.y() + e_s * sigma * focal) * inv_z * inv_z +
+                  e_d) +
+          g_dan;
     }
   }
 

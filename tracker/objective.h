@@ -48,8 +48,8 @@ struct ObjectiveContext {
   const CameraIntrinsics* camera = nullptr;
   const HandModel* model = nullptr;
   const ObjectiveOptions* options = nullptr;
-  double model_self_overlap = 1;      // E(C_h, C_h) at the rest pose: ModelSelfOverlap(model, kappa)
-  std::optional<HandPose> previous;   // theta_{t-1}
+  double model_self_overlap = 1;     // E(C_h, C_h) at the rest pose: ModelSelfOverlap(model, kappa)
+  std::optional<HandPose> previous;  // theta_{t-1}
   std::optional<HandPose> previous2;  // theta_{t-2}
 };
 

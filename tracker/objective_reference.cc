@@ -2,8 +2,8 @@
 // its definition in objective.h. Slow and simple on purpose.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <limits>
+#include <numbers>
 
 #include "tracker/objective.h"
 
@@ -32,14 +32,16 @@ double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vect
       const double delta = std::max(0.0, 1 - std::abs(i.depth_mm - p.depth_mm) / (2 * sigma));
       explained += delta * Overlap2d(i.u_px - p.u, i.v_px - p.v, i.sigma_px, p.sigma_px);
     }
-    sum += ctx.options->sim_clamp ? std::min(explained, std::numbers::pi * i.sigma_px * i.sigma_px) : explained;
+    sum += ctx.options->sim_clamp ? std::min(explained, std::numbers::pi * i.sigma_px * i.sigma_px)
+                                  : explained;
   }
   if (ctx.options->sim_model_self_term) {
     double self = 0;
     for (size_t j = 0; j < centres.size(); ++j) {
       for (size_t k = 0; k < centres.size(); ++k) {
         const double sj = ctx.model->gaussians[j].sigma_mm, sk = ctx.model->gaussians[k].sigma_mm;
-        const Projection a = Project(*ctx.camera, centres[j], sj), b = Project(*ctx.camera, centres[k], sk);
+        const Projection a = Project(*ctx.camera, centres[j], sj),
+                         b = Project(*ctx.camera, centres[k], sk);
         if (!a.visible || !b.visible) continue;
         const double delta = std::max(0.0, 1 - std::abs(a.depth_mm - b.depth_mm) / (sj + sk));
         self += delta * Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);

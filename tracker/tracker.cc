@@ -51,7 +51,7 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
     rot.col(2) = Eigen::Vector3d::UnitZ();
     rot.col(0) = rot.col(1).cross(rot.col(2));
     const Eigen::Vector3d across = rot.col(0);
-    for (const Eigen::Vector2d shift_mm :
+    for (const Eigen::Vector2d& shift_mm :
          {Eigen::Vector2d(0, 0), Eigen::Vector2d(-25, 0), Eigen::Vector2d(25, 0),
           Eigen::Vector2d(0, -15), Eigen::Vector2d(0, 15)}) {
       HandPose theta = HandPose::Zero();

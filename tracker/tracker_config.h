@@ -81,7 +81,7 @@ struct UserFitOptions {
 struct RecoveryOptions {
   bool enabled = true;
   double sim_ratio = 0.6;  // lost when E_sim < this x its median over the last frames,
-  double iou_drop = 0.05;  // or the silhouette IoU falls this much below its median
+  double iou_drop = 0.03;  // or the silhouette IoU falls this much below its median
   int window = 15;         // frames in that median
 };
 

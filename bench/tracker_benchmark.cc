@@ -1,0 +1,172 @@
+// Speed of the tracker's stages on a realistic frame: the benchmark subject rendered with
+// time-of-flight noise (seeded), 320x240. Accuracy is measured by `handtrack eval`, not here.
+#include <benchmark/benchmark.h>
+
+#include "datasets/dexter_reader.h"
+#include "datasets/synth/surface_renderer.h"
+#include "datasets/synth/tof_noise.h"
+#include "tracker/tracker.h"
+
+namespace handtrack {
+namespace {
+
+// An open hand at 330 mm, fingers a little flexed, rotated slightly.
+HandPose SubjectPose(double phase) {
+  HandPose theta = HandPose::Zero();
+  theta.head<3>() = Eigen::Vector3d(10 + 5 * phase, 60, 330);
+  theta[5] = 0.1 + 0.05 * phase;
+  for (int f = kIndex; f <= kLittle; ++f)
+    theta[FingerParam(f, 1)] = 0.2 + 0.1 * phase, theta[FingerParam(f, 2)] = 0.3;
+  theta[FingerParam(kThumb, 0)] = 0.3;
+  return theta;
+}
+
+DepthImage NoisyFrame(double phase, uint64_t seed) {
+  const datasets::SubjectHand subject = datasets::BenchmarkSubject();
+  const datasets::SurfaceScene scene =
+      datasets::PoseSubject(subject, SubjectPose(phase), {0.08, -0.05, 1.0}, 850);
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  const std::vector<uint16_t> raw = datasets::ApplyTofNoise(datasets::RenderDepth(scene, camera),
+                                                            datasets::TofNoiseOptions{}, seed);
+  DepthImage depth(camera.width, camera.height);
+  for (size_t i = 0; i < raw.size(); ++i)
+    depth.depth_mm[i] = raw[i] < datasets::kNoDepth ? raw[i] : 0.f;
+  return depth;
+}
+
+// One frame's objective, as the tracker sees it after the first frame.
+struct Scene {
+  CameraIntrinsics camera = Senz3dIntrinsics();
+  TrackerConfig config;
+  HandModel model = MakeHandModel();
+  ImageMixture image;
+  HandPose theta;
+  double self_overlap = 0;
+
+  Scene() {
+    image = BuildImageMixture(FilterDepth(NoisyFrame(0, 1), config.preprocess), camera,
+                              config.preprocess);
+    self_overlap = ModelSelfOverlap(model, config.objective.collision_sigma_scale);
+    // The tracker's own pose on this frame, so that the objective is timed where it is used.
+    Tracker tracker(camera, config);
+    theta = tracker.Step(NoisyFrame(0, 1)).theta;
+  }
+  ObjectiveContext Context(const ObjectiveOptions& options) const {
+    return {&image, &camera, &model, &options, self_overlap, theta, theta};
+  }
+};
+
+const Scene& TheScene() {
+  static const Scene scene;  // built once: benchmarks only read it
+  return scene;
+}
+
+void Counters(benchmark::State& state, const Scene& s) {
+  state.counters["image_gaussians"] = static_cast<double>(s.image.gaussians.size());
+  state.counters["model_gaussians"] = static_cast<double>(s.model.gaussians.size());
+  state.counters["pairs"] =
+      static_cast<double>(s.image.gaussians.size() * s.model.gaussians.size());
+}
+
+void BM_Preprocess(benchmark::State& state) {
+  const DepthImage depth = NoisyFrame(0, 1);
+  const PreprocessOptions options;
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  size_t n = 0;
+  for (auto _ : state) {
+    const ImageMixture m = BuildImageMixture(FilterDepth(depth, options), camera, options);
+    n = m.gaussians.size();
+    benchmark::DoNotOptimize(m.self_overlap);
+  }
+  state.counters["image_gaussians"] = static_cast<double>(n);
+}
+BENCHMARK(BM_Preprocess)->Unit(benchmark::kMicrosecond);
+
+ObjectiveOptions OnlyTerm(int term) {
+  ObjectiveOptions o;
+  o.use_sim = term == 0, o.use_col = term == 1, o.use_dan = term == 2, o.use_lim = term == 3,
+  o.use_smo = term == 4;
+  return o;
+}
+
+void BM_SimValue(benchmark::State& state) {
+  const Scene& s = TheScene();
+  const ObjectiveOptions o = OnlyTerm(0);
+  const ObjectiveContext ctx = s.Context(o);
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateObjective(ctx, s.theta).total);
+  Counters(state, s);
+}
+BENCHMARK(BM_SimValue)->Unit(benchmark::kMicrosecond);
+
+// One term switched on, value and gradient (the shared pair loop still computes every
+// term's value, for the diagnostics).
+void BM_TermValueAndGradient(benchmark::State& state) {
+  const Scene& s = TheScene();
+  const ObjectiveOptions o = OnlyTerm(static_cast<int>(state.range(0)));
+  const ObjectiveContext ctx = s.Context(o);
+  HandPose grad;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(EvaluateObjective(ctx, s.theta, &grad).total);
+    benchmark::DoNotOptimize(grad.data());
+  }
+  static const char* kNames[] = {"sim", "col", "dan", "lim", "smo"};
+  state.SetLabel(kNames[state.range(0)]);
+  Counters(state, s);
+}
+BENCHMARK(BM_TermValueAndGradient)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+
+void BM_ObjectiveValueAndGradient(benchmark::State& state) {
+  const Scene& s = TheScene();
+  const ObjectiveOptions o;
+  const ObjectiveContext ctx = s.Context(o);
+  HandPose grad;
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateObjective(ctx, s.theta, &grad).total);
+  Counters(state, s);
+}
+BENCHMARK(BM_ObjectiveValueAndGradient)->Unit(benchmark::kMicrosecond);
+
+// The plain reference beside the fast objective (value only).
+void BM_ObjectiveValueFast(benchmark::State& state) {
+  const Scene& s = TheScene();
+  const ObjectiveOptions o;
+  const ObjectiveContext ctx = s.Context(o);
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateObjective(ctx, s.theta).total);
+  Counters(state, s);
+}
+BENCHMARK(BM_ObjectiveValueFast)->Unit(benchmark::kMicrosecond);
+
+void BM_ObjectiveValueReference(benchmark::State& state) {
+  const Scene& s = TheScene();
+  const ObjectiveOptions o;
+  const ObjectiveContext ctx = s.Context(o);
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateObjectiveReference(ctx, s.theta).total);
+  Counters(state, s);
+}
+BENCHMARK(BM_ObjectiveValueReference)->Unit(benchmark::kMicrosecond);
+
+// A whole tracked frame: preprocessing + 10 iterations (the first frame, with its
+// initialisation and model fit, is done before timing starts).
+void BM_WholeFrame(benchmark::State& state) {
+  // A slow back-and-forth motion, so that the timing is of tracking, not of recovery.
+  std::vector<DepthImage> frames;
+  for (int i = 0; i < 16; ++i) frames.push_back(NoisyFrame(0.05 * (i < 8 ? i : 16 - i), 10 + i));
+  Tracker tracker(Senz3dIntrinsics(), TrackerConfig{});
+  tracker.Step(frames[0]);
+  size_t i = 0;
+  double pre = 0, opt = 0, reinit = 0;
+  for (auto _ : state) {
+    const FrameOutput out = tracker.Step(frames[i++ % frames.size()]);
+    pre += out.diagnostics.preprocess_ms, opt += out.diagnostics.optimize_ms,
+        reinit += out.diagnostics.reinitialised;
+    benchmark::DoNotOptimize(out.theta.data());
+  }
+  state.counters["preprocess_ms"] = pre / static_cast<double>(state.iterations());
+  state.counters["optimize_ms"] = opt / static_cast<double>(state.iterations());
+  state.counters["reinitialised"] = reinit;
+}
+BENCHMARK(BM_WholeFrame)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace handtrack
+
+BENCHMARK_MAIN();
