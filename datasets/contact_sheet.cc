@@ -29,13 +29,12 @@ cv::Mat RenderTile(const ContactTile& tile, double near_mm, double far_mm) {
       img.at<cv::Vec3b>(v, u) = {g, g, g};
     }
   }
-  cv::resize(img, img, cv::Size(), 2, 2, cv::INTER_NEAREST);
   for (size_t i = 0; i < tile.points.size(); ++i) {
-    const cv::Point p(static_cast<int>(std::lround(2 * tile.points[i].x())),
-                      static_cast<int>(std::lround(2 * tile.points[i].y())));
-    cv::circle(img, p, 5, kPointColours[i % 6], 2, cv::LINE_AA);
+    const cv::Point p(static_cast<int>(std::lround(tile.points[i].x())),
+                      static_cast<int>(std::lround(tile.points[i].y())));
+    cv::circle(img, p, 3, kPointColours[i % 6], 1, cv::LINE_AA);
   }
-  cv::putText(img, tile.caption, {6, 18}, cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 255, 255}, 1,
+  cv::putText(img, tile.caption, {4, 14}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 255, 255}, 1,
               cv::LINE_AA);
   return img;
 }

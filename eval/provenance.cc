@@ -26,7 +26,11 @@ std::string GitRevision(const std::filesystem::path& source_dir) {
 std::string DatasetHash(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
-    if (e.is_regular_file()) files.push_back(e.path());
+    if (!e.is_regular_file()) continue;
+    // The data a run reads: sequence folders and camera.json, not side files such as a
+    // contact sheet or a generator's stamp.
+    const std::filesystem::path rel = std::filesystem::relative(e.path(), dir);
+    if (std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json") files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
   uint64_t h = 0xcbf29ce484222325ull;

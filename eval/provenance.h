@@ -9,8 +9,9 @@ namespace handtrack::eval {
 // `git describe --always --dirty` of the source tree, or "unknown" outside a checkout.
 std::string GitRevision(const std::filesystem::path& source_dir);
 
-// FNV-1a 64 over the relative path and bytes of every regular file under `dir`, in
-// sorted order: the same data gives the same hash wherever it is stored.
+// FNV-1a 64 over the relative path and bytes of the data files under `dir` (everything
+// inside its sub-folders, and camera.json), in sorted order: the same data gives the same
+// hash wherever it is stored.
 std::string DatasetHash(const std::filesystem::path& dir);
 
 }  // namespace handtrack::eval
