@@ -5,6 +5,7 @@ add_library(handtrack_eval
   evaluation.cc
   metrics.cc
   provenance.cc
+  regression.cc
   report.cc
   tracker_method.cc
 )

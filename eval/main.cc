@@ -4,11 +4,13 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
 
 #include "datasets/synth/synth_dexter.h"
 #include "eval/baseline.h"
 #include "eval/config_io.h"
 #include "eval/evaluation.h"
+#include "eval/regression.h"
 #include "eval/report.h"
 #include "eval/tracker_method.h"
 
@@ -75,6 +77,42 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
   return 0;
 }
 
+// The short accuracy regression: the tracker on the first frames of every sequence,
+// checked against (or, with update, written to) the reference file.
+int RunRegress(const std::string& data, const std::string& reference_file, int frames,
+               bool update) {
+  handtrack::eval::EvalOptions options;
+  options.data_dir = data;
+  options.source_dir = HT_SOURCE_DIR;
+  options.read.max_frames = frames;
+  options.progress = false;
+  const auto run = handtrack::eval::RunEvaluation(
+      options, {handtrack::eval::TrackerMethod(handtrack::TrackerConfig{})});
+  if (update) {
+    std::ofstream out(reference_file);
+    if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", reference_file));
+    out << handtrack::eval::RegressionReference(run, frames).dump(2) << "\n";
+    fmt::print("regress: wrote the reference {}\n", reference_file);
+    return 0;
+  }
+  std::ifstream in(reference_file);
+  if (!in)
+    throw std::runtime_error(fmt::format("{}: cannot open the reference file", reference_file));
+  const auto reference = nlohmann::json::parse(in);
+  const auto check = handtrack::eval::CompareWithReference(run, reference);
+  for (const std::string& line : check.lines) fmt::print("regress: {}\n", line);
+  if (!check.passed) {
+    fmt::print(stderr, "regress: FAILED against {}:\n", reference_file);
+    for (const std::string& f : check.failures) fmt::print(stderr, "  {}\n", f);
+    fmt::print(stderr,
+               "A deliberate change updates the reference in the same commit: handtrack regress "
+               "... --update\n");
+    return 1;
+  }
+  fmt::print("regress: passed ({} frames per sequence)\n", frames);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -106,8 +144,27 @@ int main(int argc, char** argv) {
                    "Tracker config (JSON); defaults to the paper's settings")
       ->check(CLI::ExistingFile);
 
+  std::string regress_data, regress_reference;
+  int regress_frames = 150;
+  bool regress_update = false;
+  CLI::App* regress =
+      app.add_subcommand("regress", "Short accuracy regression run against reference figures");
+  regress->add_option("--data", regress_data, "Dataset root")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  regress
+      ->add_option("--reference", regress_reference,
+                   "Reference JSON (results/synthdexter/regression.json)")
+      ->required();
+  regress->add_option("--frames", regress_frames, "First N frames of each sequence")
+      ->capture_default_str();
+  regress->add_flag("--update", regress_update,
+                    "Write the reference from this run instead of checking");
+
   try {
     app.parse(argc, argv);
+    if (*regress)
+      return RunRegress(regress_data, regress_reference, regress_frames, regress_update);
     if (*synth) return RunSynth(synth_out, seed, annotations, synth_sequences, synth_frames);
     if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, config_file);
   } catch (const CLI::ParseError& e) {

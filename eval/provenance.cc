@@ -30,7 +30,8 @@ std::string DatasetHash(const std::filesystem::path& dir) {
     // The data a run reads: sequence folders and camera.json, not side files such as a
     // contact sheet or a generator's stamp.
     const std::filesystem::path rel = std::filesystem::relative(e.path(), dir);
-    if (std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json") files.push_back(e.path());
+    if (std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json")
+      files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
   uint64_t h = 0xcbf29ce484222325ull;

@@ -14,5 +14,13 @@ endfunction()
 ht_add_test(dexter_reader_test handtrack::datasets ${OpenCV_LIBS} GTest::gmock)
 ht_add_test(synth_test handtrack::datasets)
 ht_add_test(metrics_test handtrack::eval)
+ht_add_test(regression_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
+
+# Accuracy regression: first 150 frames of each synthdexter sequence against the committed
+# reference figures (scripts/regression_run.sh).
+add_test(NAME accuracy_regression
+         COMMAND bash ${HT_SOURCE_ROOT}/scripts/regression_run.sh $<TARGET_FILE:handtrack>
+                 ${CMAKE_BINARY_DIR}/regression_data)
+set_tests_properties(accuracy_regression PROPERTIES TIMEOUT 600)

@@ -1,0 +1,694 @@
+#!/usr/bin/python3
+"""Plots and an HTML report for the output folder of `handtrack eval`.
+
+Usage: scripts/plot_results.py RESULTS_DIR
+
+Reads from RESULTS_DIR:
+  summary.json        (required) per-method, per-sequence accuracy and timing
+  per_frame.csv       (required) one row per method, sequence and frame
+  report.md           (optional) the markdown report written by handtrack
+  contact_sheet.png   (optional) embedded in the HTML report as it is
+  ablation/NAME/per_frame.csv, ablation/NAME/summary.json   (optional) one
+                      folder per ablation configuration; in its per_frame.csv
+                      the method column holds the configuration name
+  ablation/order.txt  (optional) the configuration names in plotting order
+  ablation/ablation.md (optional) the markdown ablation table
+
+Writes into RESULTS_DIR:
+  fig_mean_error.png       mean fingertip error per sequence and method (Fig. 5)
+  fig_pct_below.png        % of frames below an error threshold (Table 1)
+  fig_error_over_time.png  per-frame error of every sequence
+  fig_frame_time.png       histograms of the per-frame time
+  fig_ablation_flexex1.png error on flexex1 per configuration (Fig. 6),
+                           only when the ablation folder is there
+  report.html              report.md, the figures and ablation.md in one page
+
+Needs only the standard library, numpy and matplotlib (Debian's
+/usr/bin/python3 with python3-matplotlib).
+"""
+
+import base64
+import csv
+import html
+import json
+import math
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.transforms as mtransforms  # noqa: E402
+import numpy as np  # noqa: E402
+
+DPI = 110
+PAPER_MEAN_MM = 16.54
+PAPER_TIME_NOTE = "paper: 2 ms + 18-20 ms"
+SLOW_FAST_FRAME = 250
+THRESHOLDS_MM = (15, 20, 25, 30)
+ABLATION_SEQUENCE = "flexex1"
+FIXED_COLOURS = {"tracker": "tab:blue", "baseline": "tab:gray"}
+OTHER_COLOURS = ["tab:orange", "tab:green", "tab:purple", "tab:brown",
+                 "tab:pink", "tab:olive", "tab:cyan", "tab:red"]
+
+plt.rcParams.update({
+    "font.size": 10,
+    "axes.titlesize": 12,
+    "axes.labelsize": 10,
+    "legend.fontsize": 9,
+    "figure.titlesize": 13,
+    "axes.grid": True,
+    "grid.alpha": 0.35,
+})
+
+
+class InputError(Exception):
+    """A required input file is missing or unreadable."""
+
+
+# --------------------------------------------------------------------------
+# Reading the inputs
+
+def load_summary(path):
+    if not os.path.isfile(path):
+        raise InputError(f"{path} not found")
+    try:
+        with open(path, encoding="utf-8") as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        raise InputError(f"cannot read {path}: {e}") from e
+
+
+def _float_or_nan(text):
+    text = (text or "").strip()
+    if not text:
+        return math.nan
+    try:
+        return float(text)
+    except ValueError:
+        return math.nan
+
+
+def load_per_frame(path):
+    """Returns {method: {sequence: {column: numpy array}}}, rows sorted by frame."""
+    if not os.path.isfile(path):
+        raise InputError(f"{path} not found")
+    raw = {}
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.DictReader(f)
+            needed = {"method", "sequence", "frame", "error_mm"}
+            if not reader.fieldnames or not needed <= set(reader.fieldnames):
+                raise InputError(f"{path}: expected columns {sorted(needed)}, "
+                                 f"got {reader.fieldnames}")
+            for row in reader:
+                key = (row["method"], row["sequence"])
+                raw.setdefault(key, []).append(row)
+    except OSError as e:
+        raise InputError(f"cannot read {path}: {e}") from e
+
+    data = {}
+    for (method, seq), rows in raw.items():
+        rows.sort(key=lambda r: int(r["frame"]))
+        columns = {
+            "frame": np.array([int(r["frame"]) for r in rows]),
+            "error_mm": np.array([_float_or_nan(r.get("error_mm")) for r in rows]),
+            "preprocess_ms": np.array([_float_or_nan(r.get("preprocess_ms")) for r in rows]),
+            "optimize_ms": np.array([_float_or_nan(r.get("optimize_ms")) for r in rows]),
+            "reinitialised": np.array([_float_or_nan(r.get("reinitialised")) == 1 for r in rows]),
+            "lost": np.array([_float_or_nan(r.get("lost")) == 1 for r in rows]),
+        }
+        data.setdefault(method, {})[seq] = columns
+    return data
+
+
+def method_order(summary, per_frame):
+    """Primary method first, then the others in summary order, then CSV-only ones."""
+    primary = summary.get("method", "tracker")
+    names = [primary] + list(summary.get("methods", {})) + sorted(per_frame)
+    return list(dict.fromkeys(names))
+
+
+def method_sequences(summary, method):
+    """The per-sequence summary of one method ({} when unknown)."""
+    entry = summary.get("methods", {}).get(method)
+    if entry is not None:
+        return entry.get("sequences", {})
+    if method == summary.get("method", "tracker"):
+        return summary.get("sequences", {})
+    return {}
+
+
+def colour_for(method, index):
+    return FIXED_COLOURS.get(method, OTHER_COLOURS[index % len(OTHER_COLOURS)])
+
+
+def method_colours(methods):
+    others = [m for m in methods if m not in FIXED_COLOURS]
+    return {m: colour_for(m, others.index(m) if m in others else 0) for m in methods}
+
+
+# --------------------------------------------------------------------------
+# Figures
+
+def save_figure(fig, path):
+    fig.savefig(path, dpi=DPI)
+    plt.close(fig)
+    print(f"wrote {path}")
+    return path
+
+
+def add_slow_fast_line(ax, label=True):
+    ax.axvline(SLOW_FAST_FRAME, color="k", linestyle="--", linewidth=0.9, alpha=0.7)
+    if label:
+        trans = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
+        ax.text(SLOW_FAST_FRAME, 0.97, "slow | fast", transform=trans, ha="center",
+                va="top", fontsize=8,
+                bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.8))
+
+
+def plot_mean_error(summary, methods, out_path):
+    """Fig. 5: grouped bars of the mean error per sequence, plus 'overall'."""
+    sequences = sorted(summary.get("sequences", {}))
+    methods = [m for m in methods if method_sequences(summary, m)]
+    if not sequences or not methods:
+        print("note: no per-sequence means in summary.json, skipping fig_mean_error.png")
+        return None
+    groups = sequences + ["overall"]
+    colours = method_colours(methods)
+    width = 0.8 / len(methods)
+    x = np.arange(len(groups))
+
+    fig, ax = plt.subplots(figsize=(max(8, 1.1 * len(groups) + 2), 5))
+    top = 0.0
+    for i, method in enumerate(methods):
+        per_seq = method_sequences(summary, method)
+        values = [per_seq.get(s, {}).get("mean_error_mm", math.nan) for s in sequences]
+        values.append(float(np.nanmean(values)) if not all(map(math.isnan, values)) else math.nan)
+        bars = ax.bar(x - 0.4 + width * (i + 0.5), values, width, label=method,
+                      color=colours[method], edgecolor="black", linewidth=0.4)
+        if i == 0:
+            ax.bar_label(bars, fmt="%.1f", padding=2, fontsize=8,
+                         bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.5))
+        top = max(top, np.nanmax(values))
+    ax.axhline(PAPER_MEAN_MM, color="tab:red", linestyle="--", linewidth=1.2,
+               label=f"paper (Dexter 1): {PAPER_MEAN_MM:.2f} mm")
+    ax.axvline(len(sequences) - 0.5, color="k", linewidth=0.6, alpha=0.5)
+    ax.set_xticks(x)
+    ax.set_xticklabels(groups)
+    ax.set_ylabel("mean fingertip error (mm)")
+    ax.set_ylim(0, max(top, PAPER_MEAN_MM) * 1.25)
+    ax.set_title(f"Mean fingertip error per sequence ({summary.get('dataset', '?')}); "
+                 "overall = mean of sequences")
+    ax.grid(axis="x", visible=False)
+    ax.legend(loc="upper center", ncol=len(methods) + 1, frameon=True)
+    fig.tight_layout()
+    return save_figure(fig, out_path)
+
+
+def plot_pct_below(per_frame, primary, out_path):
+    """Table 1 as a curve: % of frames with error below x mm, per sequence."""
+    sequences = per_frame.get(primary, {})
+    if not sequences:
+        print(f"note: no rows for method '{primary}' in per_frame.csv, skipping fig_pct_below.png")
+        return None
+    xs = np.arange(0.0, 50.0 + 1e-9, 0.5)
+    fig, ax = plt.subplots(figsize=(9, 5.5))
+    everything = []
+    for seq in sorted(sequences):
+        errors = sequences[seq]["error_mm"]
+        errors = errors[~np.isnan(errors)]
+        if errors.size == 0:
+            continue
+        everything.append(errors)
+        ax.plot(xs, [100.0 * np.mean(errors < x) for x in xs], linewidth=1.4,
+                label=f"{seq} (n={errors.size})")
+    if everything:
+        errors = np.concatenate(everything)
+        ax.plot(xs, [100.0 * np.mean(errors < x) for x in xs], color="black",
+                linewidth=2.4, label="all frames")
+    for t in THRESHOLDS_MM:
+        ax.axvline(t, color="k", linestyle=":", linewidth=1.0)
+    trans = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
+    for t in THRESHOLDS_MM:
+        ax.text(t, 0.01, f"{t}", transform=trans, ha="center", va="bottom", fontsize=8,
+                bbox=dict(fc="white", ec="none", pad=1))
+    ax.set_xlim(0, 50)
+    ax.set_ylim(0, 101)
+    ax.set_xlabel("error threshold x (mm)")
+    ax.set_ylabel("% of labelled frames with error < x")
+    ax.set_title(f"{primary}: share of frames below an error threshold")
+    ax.legend(loc="lower right")
+    fig.tight_layout()
+    return save_figure(fig, out_path)
+
+
+def error_ylim(per_frame, methods):
+    values = [cols["error_mm"] for m in methods for cols in per_frame.get(m, {}).values()]
+    values = np.concatenate(values) if values else np.array([])
+    values = values[~np.isnan(values)]
+    if values.size == 0:
+        return 100.0
+    return float(min(100.0, np.percentile(values, 99))) * 1.05
+
+
+def plot_error_over_time(per_frame, methods, primary, out_path):
+    """Per-frame error, one subplot per sequence, re-initialisations marked."""
+    methods = [m for m in methods if m in per_frame]
+    sequences = sorted({s for m in methods for s in per_frame[m]})
+    if not sequences:
+        print("note: per_frame.csv has no rows, skipping fig_error_over_time.png")
+        return None
+    ncols = 2 if len(sequences) > 1 else 1
+    nrows = math.ceil(len(sequences) / ncols)
+    height = 2.6 * nrows + 0.6
+    fig, axes = plt.subplots(nrows, ncols, figsize=(7 * ncols, height),
+                             sharey=True, squeeze=False)
+    colours = method_colours(methods)
+    ytop = error_ylim(per_frame, methods)
+    for ax, seq in zip(axes.flat, sequences):
+        for method in methods:
+            cols = per_frame[method].get(seq)
+            if cols is None:
+                continue
+            ax.plot(cols["frame"], cols["error_mm"], color=colours[method],
+                    linewidth=0.9 if method == primary else 0.8, label=method,
+                    zorder=3 if method == primary else 2)
+        cols = per_frame.get(primary, {}).get(seq)
+        if cols is not None and cols["reinitialised"].any():
+            trans = mtransforms.blended_transform_factory(ax.transData, ax.transAxes)
+            frames = cols["frame"][cols["reinitialised"]]
+            ax.plot(frames, np.full(frames.size, 0.03), linestyle="none", marker="|",
+                    markersize=7, color="red", transform=trans,
+                    label=f"{primary} re-initialised", zorder=4)
+        add_slow_fast_line(ax)
+        ax.set_title(seq, fontsize=11)
+        ax.set_ylim(0, ytop)
+        ax.set_xlim(left=0)
+        ax.set_xlabel("frame")
+        ax.set_ylabel("error (mm)")
+    for ax in list(axes.flat)[len(sequences):]:
+        ax.set_visible(False)
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper right", ncol=len(labels), frameon=True)
+    fig.suptitle("Per-frame fingertip error (y clipped at the 99th percentile, max 100 mm)",
+                 x=0.01, ha="left")
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / height))
+    return save_figure(fig, out_path)
+
+
+def log_bins(values, count=60):
+    low, high = max(values.min(), 1e-3), values.max()
+    if high <= low:
+        high = low * 10
+    return np.logspace(np.log10(low), np.log10(high), count)
+
+
+def plot_frame_time(per_frame, primary, summary, out_path):
+    """Histograms of the per-frame time: total, and preprocessing vs optimisation."""
+    sequences = per_frame.get(primary, {})
+    if not sequences:
+        print(f"note: no rows for method '{primary}' in per_frame.csv, skipping fig_frame_time.png")
+        return None
+    pre = np.concatenate([c["preprocess_ms"] for c in sequences.values()])
+    opt = np.concatenate([c["optimize_ms"] for c in sequences.values()])
+    total = pre + opt
+    total = total[np.isfinite(total) & (total > 0)]
+    if total.size == 0:
+        print(f"note: method '{primary}' has no positive frame times, skipping fig_frame_time.png")
+        return None
+
+    fig, (ax_total, ax_parts) = plt.subplots(1, 2, figsize=(13, 5))
+    median, p95 = np.median(total), np.percentile(total, 95)
+    ax_total.hist(total, bins=log_bins(total), color="tab:blue", alpha=0.8)
+    ax_total.axvline(median, color="black", linestyle="--", label=f"median {median:.2f} ms")
+    ax_total.axvline(p95, color="tab:red", linestyle="--", label=f"p95 {p95:.2f} ms")
+    ax_total.set_xscale("log")
+    ax_total.set_xlabel("preprocess + optimise time per frame (ms, log scale)")
+    ax_total.set_ylabel("frames")
+    ax_total.set_title(f"{primary}: time per frame ({total.size} frames)")
+    ax_total.legend(loc="upper right")
+
+    for values, colour, name in ((pre, "tab:green", "preprocess"),
+                                 (opt, "tab:orange", "optimise")):
+        values = values[np.isfinite(values) & (values > 0)]
+        if values.size == 0:
+            continue
+        ax_parts.hist(values, bins=log_bins(np.concatenate([pre[pre > 0], opt[opt > 0]])),
+                      color=colour, alpha=0.6,
+                      label=f"{name}: median {np.median(values):.2f} ms, "
+                            f"p95 {np.percentile(values, 95):.2f} ms")
+    ax_parts.axvline(2.0, color="tab:green", linestyle=":", linewidth=1.5,
+                     label="paper preprocess: 2 ms")
+    ax_parts.axvspan(18.0, 20.0, color="tab:orange", alpha=0.25,
+                     label="paper optimise: 18-20 ms")
+    ax_parts.set_xscale("log")
+    ax_parts.set_xlabel("time per frame (ms, log scale)")
+    ax_parts.set_ylabel("frames")
+    ax_parts.set_title("preprocessing and optimisation")
+    ax_parts.legend(loc="upper right")
+    for ax in (ax_total, ax_parts):
+        ax.text(0.02, 0.97, PAPER_TIME_NOTE, transform=ax.transAxes, ha="left", va="top",
+                fontsize=9, bbox=dict(boxstyle="round", fc="lightyellow", ec="0.6"))
+    fig.suptitle(f"Frame time ({summary.get('dataset', '?')}, one core)")
+    fig.tight_layout()
+    return save_figure(fig, out_path)
+
+
+# --------------------------------------------------------------------------
+# Ablation
+
+def ablation_configurations(ablation_dir):
+    """Configuration folders (with a per_frame.csv), in order.txt order if given."""
+    found = sorted(d for d in os.listdir(ablation_dir)
+                   if os.path.isfile(os.path.join(ablation_dir, d, "per_frame.csv")))
+    order_path = os.path.join(ablation_dir, "order.txt")
+    if not os.path.isfile(order_path):
+        return found
+    with open(order_path, encoding="utf-8") as f:
+        listed = [line.strip() for line in f if line.strip() and not line.startswith("#")]
+    for name in listed:
+        if name not in found:
+            print(f"note: ablation/order.txt lists '{name}' but ablation/{name}/per_frame.csv is missing")
+    unlisted = [name for name in found if name not in listed]
+    if unlisted:
+        print(f"note: ablation configurations not in order.txt, plotted last: {', '.join(unlisted)}")
+    return [name for name in listed if name in found] + unlisted
+
+
+def ablation_rows(ablation_dir, name, sequence):
+    """The per-frame columns of one configuration on one sequence, or None."""
+    per_frame = load_per_frame(os.path.join(ablation_dir, name, "per_frame.csv"))
+    if name in per_frame:
+        method = name
+    else:
+        summary_path = os.path.join(ablation_dir, name, "summary.json")
+        primary = load_summary(summary_path).get("method") if os.path.isfile(summary_path) else None
+        method = primary if primary in per_frame else next(iter(sorted(per_frame)), None)
+        if method is not None:
+            print(f"note: ablation/{name}/per_frame.csv has no method '{name}', using '{method}'")
+    if method is None:
+        return None
+    return per_frame[method].get(sequence)
+
+
+def plot_ablation(ablation_dir, out_path):
+    """Fig. 6: per-frame error on flexex1, one line per configuration."""
+    names = ablation_configurations(ablation_dir)
+    if not names:
+        print("note: ablation/ has no configuration folders, skipping fig_ablation_flexex1.png")
+        return None
+    fig, ax = plt.subplots(figsize=(12, 5.5))
+    cmap = plt.get_cmap("tab10" if len(names) <= 10 else "tab20")
+    plotted, top = 0, []
+    for i, name in enumerate(names):
+        try:
+            cols = ablation_rows(ablation_dir, name, ABLATION_SEQUENCE)
+        except InputError as e:
+            print(f"note: skipping ablation configuration '{name}': {e}")
+            continue
+        if cols is None:
+            print(f"note: ablation/{name} has no sequence {ABLATION_SEQUENCE}, skipped")
+            continue
+        errors = cols["error_mm"]
+        ax.plot(cols["frame"], errors, color=cmap(i % cmap.N), linewidth=1.0, alpha=0.9,
+                label=f"{name} (mean {np.nanmean(errors):.1f} mm)")
+        top.append(errors[~np.isnan(errors)])
+        plotted += 1
+    if plotted == 0:
+        plt.close(fig)
+        print(f"note: no ablation configuration has {ABLATION_SEQUENCE}, "
+              "skipping fig_ablation_flexex1.png")
+        return None
+    values = np.concatenate(top)
+    ax.set_ylim(0, min(100.0, np.percentile(values, 99)) * 1.05 if values.size else 100)
+    ax.axhline(PAPER_MEAN_MM, color="tab:red", linestyle=":", linewidth=1,
+               label=f"paper (Dexter 1): {PAPER_MEAN_MM:.2f} mm")
+    add_slow_fast_line(ax)
+    ax.set_xlim(left=0)
+    ax.set_xlabel("frame")
+    ax.set_ylabel("fingertip error (mm)")
+    ax.set_title(f"Ablation: per-frame error on {ABLATION_SEQUENCE}")
+    ax.legend(loc="upper left", ncol=2 if plotted > 5 else 1)
+    fig.tight_layout()
+    return save_figure(fig, out_path)
+
+
+# --------------------------------------------------------------------------
+# Markdown subset -> HTML
+
+def inline_markdown(text):
+    """`code` and **bold**; everything else HTML-escaped."""
+    parts = re.split(r"(`[^`]*`)", text)
+    out = []
+    for part in parts:
+        if len(part) >= 2 and part.startswith("`") and part.endswith("`"):
+            out.append(f"<code>{html.escape(part[1:-1])}</code>")
+        else:
+            escaped = html.escape(part)
+            out.append(re.sub(r"\*\*(.+?)\*\*", r"<strong>\1</strong>", escaped))
+    return "".join(out)
+
+
+def split_table_row(line):
+    """The cells of a pipe-table row; pipes inside `code` or escaped as \\| stay."""
+    cells, current, in_code, i = [], [], False, 0
+    line = line.strip()
+    if line.startswith("|"):
+        line = line[1:]
+    if line.endswith("|") and not line.endswith("\\|"):
+        line = line[:-1]
+    while i < len(line):
+        ch = line[i]
+        if ch == "\\" and i + 1 < len(line) and line[i + 1] == "|":
+            current.append("|")
+            i += 2
+            continue
+        if ch == "`":
+            in_code = not in_code
+        if ch == "|" and not in_code:
+            cells.append("".join(current).strip())
+            current = []
+        else:
+            current.append(ch)
+        i += 1
+    cells.append("".join(current).strip())
+    return cells
+
+
+def is_table_separator(line):
+    cells = split_table_row(line)
+    return bool(cells) and all(re.fullmatch(r":?-{1,}:?", c) for c in cells)
+
+
+def table_to_html(lines):
+    header = split_table_row(lines[0])
+    aligns = []
+    for cell in split_table_row(lines[1]):
+        if cell.startswith(":") and cell.endswith(":"):
+            aligns.append("center")
+        elif cell.endswith(":"):
+            aligns.append("right")
+        else:
+            aligns.append("left")
+
+    def row(cells, tag):
+        tds = []
+        for j, cell in enumerate(cells):
+            align = aligns[j] if j < len(aligns) else "left"
+            tds.append(f'<{tag} style="text-align:{align}">{inline_markdown(cell)}</{tag}>')
+        return "<tr>" + "".join(tds) + "</tr>"
+
+    body = [row(split_table_row(line), "td") for line in lines[2:]]
+    return ("<table>\n<thead>" + row(header, "th") + "</thead>\n<tbody>\n"
+            + "\n".join(body) + "\n</tbody>\n</table>")
+
+
+def markdown_to_html(text):
+    """Converts headings, paragraphs, lists, pipe tables and fenced code blocks."""
+    lines = text.splitlines()
+    out, paragraph, i = [], [], 0
+
+    def flush_paragraph():
+        if paragraph:
+            out.append("<p>" + inline_markdown(" ".join(paragraph)) + "</p>")
+            paragraph.clear()
+
+    while i < len(lines):
+        line = lines[i]
+        stripped = line.strip()
+        if stripped.startswith("```"):
+            flush_paragraph()
+            language = stripped[3:].strip()
+            code = []
+            i += 1
+            while i < len(lines) and not lines[i].strip().startswith("```"):
+                code.append(lines[i])
+                i += 1
+            cls = f' class="language-{html.escape(language)}"' if language else ""
+            out.append(f"<pre><code{cls}>{html.escape(chr(10).join(code))}</code></pre>")
+            i += 1
+            continue
+        heading = re.match(r"(#{1,6})\s+(.*)", stripped)
+        if heading:
+            flush_paragraph()
+            level = len(heading.group(1))
+            out.append(f"<h{level}>{inline_markdown(heading.group(2).strip())}</h{level}>")
+        elif stripped.startswith("|") and i + 1 < len(lines) and is_table_separator(lines[i + 1]):
+            flush_paragraph()
+            table = [lines[i], lines[i + 1]]
+            i += 2
+            while i < len(lines) and lines[i].strip().startswith("|"):
+                table.append(lines[i])
+                i += 1
+            out.append(table_to_html(table))
+            continue
+        elif re.match(r"[-*]\s+", stripped):
+            flush_paragraph()
+            items = []
+            while i < len(lines) and re.match(r"\s*[-*]\s+", lines[i]):
+                items.append("<li>" + inline_markdown(re.sub(r"^\s*[-*]\s+", "", lines[i])) + "</li>")
+                i += 1
+            out.append("<ul>\n" + "\n".join(items) + "\n</ul>")
+            continue
+        elif not stripped:
+            flush_paragraph()
+        else:
+            paragraph.append(stripped)
+        i += 1
+    flush_paragraph()
+    return "\n".join(out)
+
+
+# --------------------------------------------------------------------------
+# HTML report
+
+CSS = """
+body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; max-width: 1200px;
+       margin: 2em auto; padding: 0 1em; color: #222; line-height: 1.45; }
+h1, h2, h3 { border-bottom: 1px solid #ddd; padding-bottom: .2em; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
+th, td { border: 1px solid #ccc; padding: 4px 8px; vertical-align: top; }
+th { background: #f0f0f0; }
+tbody tr:nth-child(even) { background: #fafafa; }
+code { font-family: Menlo, Consolas, monospace; font-size: 0.85em; background: #f4f4f4;
+       padding: 1px 3px; border-radius: 3px; word-break: break-all; }
+pre { background: #f4f4f4; padding: 0.8em; overflow: auto; max-height: 30em; border-radius: 4px; }
+pre code { background: none; padding: 0; word-break: normal; }
+figure { margin: 1.5em 0; }
+figure img { max-width: 100%; border: 1px solid #ddd; }
+figcaption { font-size: 0.9em; color: #555; margin-top: .3em; }
+"""
+
+
+def read_text(path):
+    with open(path, encoding="utf-8") as f:
+        return f.read()
+
+
+def figure_html(path, caption):
+    with open(path, "rb") as f:
+        data = base64.b64encode(f.read()).decode("ascii")
+    alt = html.escape(os.path.basename(path))
+    return (f'<figure><img src="data:image/png;base64,{data}" alt="{alt}">'
+            f"<figcaption>{html.escape(caption)}</figcaption></figure>")
+
+
+def write_html(results_dir, figures, ablation_figures, summary):
+    """figures / ablation_figures: lists of (png path, caption)."""
+    parts = []
+    report_md = os.path.join(results_dir, "report.md")
+    if os.path.isfile(report_md):
+        parts.append(markdown_to_html(read_text(report_md)))
+    else:
+        print(f"note: {report_md} not found, report.html has the figures only")
+        parts.append("<h1>Fingertip accuracy</h1>")
+    if figures:
+        parts.append("<h2>Figures</h2>")
+        parts.extend(figure_html(p, c) for p, c in figures)
+    ablation_md = os.path.join(results_dir, "ablation", "ablation.md")
+    if os.path.isfile(ablation_md) or ablation_figures:
+        parts.append('<hr>\n<section id="ablation">')
+        if os.path.isfile(ablation_md):
+            parts.append(markdown_to_html(read_text(ablation_md)))
+        else:
+            parts.append("<h1>Ablation</h1>")
+        parts.extend(figure_html(p, c) for p, c in ablation_figures)
+        parts.append("</section>")
+    title = html.escape(f"handtrack results: {summary.get('dataset', '?')} "
+                        f"({summary.get('git', '?')})")
+    page = ("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+            f"<title>{title}</title>\n<style>{CSS}</style>\n</head>\n<body>\n"
+            + "\n".join(parts) + "\n</body>\n</html>\n")
+    out_path = os.path.join(results_dir, "report.html")
+    with open(out_path, "w", encoding="utf-8") as f:
+        f.write(page)
+    print(f"wrote {out_path}")
+
+
+# --------------------------------------------------------------------------
+
+def make_figures(results_dir, summary, per_frame):
+    """Writes figures 1-4; returns [(path, caption)] of those written."""
+    primary = summary.get("method", "tracker")
+    methods = method_order(summary, per_frame)
+    jobs = [
+        (lambda p: plot_mean_error(summary, methods, p), "fig_mean_error.png",
+         "Mean fingertip error per sequence and method; the 'overall' group is the mean "
+         "over sequences. Dashed line: the paper's 16.54 mm on Dexter 1 (cf. the paper's Fig. 5)."),
+        (lambda p: plot_pct_below(per_frame, primary, p), "fig_pct_below.png",
+         f"Share of labelled frames of '{primary}' with error below x mm, per sequence; "
+         "dotted lines at the thresholds of the paper's Table 1."),
+        (lambda p: plot_error_over_time(per_frame, methods, primary, p), "fig_error_over_time.png",
+         f"Per-frame error over time; red ticks mark frames where '{primary}' re-initialised. "
+         f"Frame {SLOW_FAST_FRAME} separates the slow and fast parts."),
+        (lambda p: plot_frame_time(per_frame, primary, summary, p), "fig_frame_time.png",
+         f"Per-frame time of '{primary}' (preprocess + optimise), and the two parts "
+         f"separately. {PAPER_TIME_NOTE}."),
+    ]
+    written = []
+    for plot, name, caption in jobs:
+        path = plot(os.path.join(results_dir, name))
+        if path:
+            written.append((path, caption))
+    contact_sheet = os.path.join(results_dir, "contact_sheet.png")
+    if os.path.isfile(contact_sheet):
+        written.append((contact_sheet, "Contact sheet of the dataset."))
+    return written
+
+
+def make_ablation_figures(results_dir):
+    ablation_dir = os.path.join(results_dir, "ablation")
+    if not os.path.isdir(ablation_dir):
+        print("note: no ablation/ folder, skipping fig_ablation_flexex1.png")
+        return []
+    path = plot_ablation(ablation_dir, os.path.join(results_dir, "fig_ablation_flexex1.png"))
+    if not path:
+        return []
+    return [(path, f"Per-frame error on {ABLATION_SEQUENCE} for each ablation configuration "
+                   "(cf. the paper's Fig. 6).")]
+
+
+def main(argv):
+    if len(argv) != 2 or argv[1] in ("-h", "--help"):
+        print(__doc__.strip().splitlines()[2], file=sys.stderr)
+        return 2
+    results_dir = argv[1]
+    try:
+        if not os.path.isdir(results_dir):
+            raise InputError(f"results folder {results_dir} not found")
+        summary = load_summary(os.path.join(results_dir, "summary.json"))
+        per_frame = load_per_frame(os.path.join(results_dir, "per_frame.csv"))
+    except InputError as e:
+        print(f"plot_results: error: {e}", file=sys.stderr)
+        return 1
+    figures = make_figures(results_dir, summary, per_frame)
+    ablation_figures = make_ablation_figures(results_dir)
+    write_html(results_dir, figures, ablation_figures, summary)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
