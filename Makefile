@@ -28,6 +28,7 @@ data: build
 eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	@$(HANDTRACK) eval --data $(DATA) --out $(OUT)
 	@if [ -f $(DATA)/contact_sheet.png ]; then cp $(DATA)/contact_sheet.png $(OUT)/; fi
+	@/usr/bin/python3 scripts/plot_results.py $(OUT)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
