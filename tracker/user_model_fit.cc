@@ -1,5 +1,7 @@
 #include "tracker/user_model_fit.h"
 
+#include <cmath>
+
 #include "tracker/silhouette.h"
 
 namespace handtrack {
@@ -44,9 +46,12 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<ui
     for (int field = 0; field < 4; ++field) {
       const UserScales base = best.scales;
       for (int c = 0; c < o.candidates; ++c) {
+        // Rounded so that reports show 0.85, not 0.8500000000000001.
         const double value =
-            o.candidates == 1 ? 0.5 * (o.min_scale + o.max_scale)
-                              : o.min_scale + (o.max_scale - o.min_scale) * c / (o.candidates - 1);
+            std::round(1e6 * (o.candidates == 1 ? 0.5 * (o.min_scale + o.max_scale)
+                                                : o.min_scale + (o.max_scale - o.min_scale) * c /
+                                                                    (o.candidates - 1))) /
+            1e6;
         UserScales trial = base;
         Scale(trial, field) = value;
         const auto [r, trial_score] = score(trial, best.theta);
