@@ -9,7 +9,7 @@ OUT       ?= results/latest
 HANDTRACK := $(BUILD_DIR)/eval/handtrack
 MAKEFLAGS += --no-print-directory
 
-.PHONY: all deps build eval test bench data clean
+.PHONY: all deps build eval ablation test bench data clean
 
 all: build
 
@@ -28,6 +28,11 @@ data: build
 eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	@$(HANDTRACK) eval --data $(DATA) --out $(OUT)
 	@if [ -f $(DATA)/contact_sheet.png ]; then cp $(DATA)/contact_sheet.png $(OUT)/; fi
+	@/usr/bin/python3 scripts/plot_results.py $(OUT)
+
+# The paper's term ablation (Fig. 6) and leave-one-out, all sequences, into $(OUT)/ablation.
+ablation: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
+	@$(HANDTRACK) ablate --data $(DATA) --out $(OUT)/ablation
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
 
 test: build

@@ -1,9 +1,11 @@
 # Metrics, batch runners, reports and the command-line program.
 add_library(handtrack_eval
   baseline.cc
+  batch.cc
   config_io.cc
   evaluation.cc
   metrics.cc
+  parallel.cc
   provenance.cc
   regression.cc
   report.cc

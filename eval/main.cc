@@ -4,10 +4,12 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 
 #include "datasets/synth/synth_dexter.h"
 #include "eval/baseline.h"
+#include "eval/batch.h"
 #include "eval/config_io.h"
 #include "eval/evaluation.h"
 #include "eval/regression.h"
@@ -113,6 +115,73 @@ int RunRegress(const std::string& data, const std::string& reference_file, int f
   return 0;
 }
 
+struct BatchArgs {
+  std::string data, out, sequences, config_file;
+  int threads = 0, max_frames = -1;
+};
+
+void AddBatchOptions(CLI::App* app, BatchArgs& a) {
+  app->add_option("--data", a.data, "Dataset root")->required()->check(CLI::ExistingDirectory);
+  app->add_option("--out", a.out, "Output folder")->required();
+  app->add_option("--sequences", a.sequences, "Comma-separated sequence names (default: all)");
+  app->add_option("--config", a.config_file, "Base tracker config (JSON)")
+      ->check(CLI::ExistingFile);
+  app->add_option("--threads", a.threads, "Configurations run at once (0 = all cores)")
+      ->capture_default_str();
+  app->add_option("--max-frames", a.max_frames, "Only the first N frames of each sequence");
+}
+
+handtrack::eval::EvalOptions BatchEvalOptions(const BatchArgs& a) {
+  handtrack::eval::EvalOptions options;
+  options.data_dir = a.data;
+  options.sequences = SplitCommas(a.sequences);
+  options.source_dir = HT_SOURCE_DIR;
+  options.read.max_frames = a.max_frames;
+  return options;
+}
+
+handtrack::TrackerConfig BaseConfig(const BatchArgs& a) {
+  return a.config_file.empty() ? handtrack::TrackerConfig{}
+                               : handtrack::eval::ReadTrackerConfig(a.config_file);
+}
+
+int RunAblate(const BatchArgs& a) {
+  const auto configs = handtrack::eval::AblationConfigs(BaseConfig(a));
+  handtrack::eval::RunConfigs(BatchEvalOptions(a), configs, a.out, a.threads);
+  std::ofstream order(std::filesystem::path(a.out) / "order.txt");
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& c : configs)
+    order << c.name << "\n", dirs.push_back(std::filesystem::path(a.out) / c.name);
+  handtrack::eval::WriteCombinedTable(dirs, a.out, "ablation", "Term ablation");
+  fmt::print("ablation written to {}\n", a.out);
+  return 0;
+}
+
+int RunSweep(const BatchArgs& a, const std::vector<std::string>& params, const std::string& shard) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> grid_params;
+  for (const std::string& p : params) grid_params.push_back(handtrack::eval::ParseSweepParam(p));
+  auto grid = handtrack::eval::SweepGrid(BaseConfig(a), grid_params);
+  const size_t total = grid.size();
+  if (!shard.empty()) grid = handtrack::eval::Shard(grid, shard);
+  fmt::print(stderr, "sweep: {} of {} grid points{}\n", grid.size(), total,
+             shard.empty() ? "" : " (shard " + shard + ")");
+  handtrack::eval::RunConfigs(BatchEvalOptions(a), grid, a.out, a.threads);
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& p : grid) dirs.push_back(std::filesystem::path(a.out) / p.name);
+  handtrack::eval::WriteCombinedTable(dirs, a.out, "sweep", "Sweep");
+  fmt::print("sweep written to {}\n", a.out);
+  return 0;
+}
+
+int RunMerge(const std::vector<std::string>& dirs, const std::string& out) {
+  std::vector<std::filesystem::path> paths(dirs.begin(), dirs.end());
+  const auto configs = handtrack::eval::FindConfigDirs(paths);
+  const std::filesystem::path target = out.empty() ? paths.front() : std::filesystem::path(out);
+  handtrack::eval::WriteCombinedTable(configs, target, "sweep", "Sweep (merged)");
+  fmt::print("merged {} configurations into {}\n", configs.size(), (target / "sweep.md").string());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -161,8 +230,33 @@ int main(int argc, char** argv) {
   regress->add_flag("--update", regress_update,
                     "Write the reference from this run instead of checking");
 
+  BatchArgs ablate_args, sweep_args;
+  CLI::App* ablate =
+      app.add_subcommand("ablate", "Term ablation: progressive and leave-one-out configurations");
+  AddBatchOptions(ablate, ablate_args);
+  std::vector<std::string> sweep_params;
+  std::string sweep_shard;
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "Cartesian grid of config values, one evaluation per point");
+  AddBatchOptions(sweep, sweep_args);
+  sweep->add_option("--param", sweep_params, "KEY=v1,v2,... (repeatable), e.g. weights.col=0.5,1,2")
+      ->required();
+  sweep->add_option("--shard", sweep_shard, "Run only slice K of N of the grid: K/N");
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  CLI::App* merge =
+      app.add_subcommand("merge", "Combine the outputs of sweep shards into one table");
+  merge->add_option("dirs", merge_dirs, "Sweep output folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out", merge_out,
+                    "Where to write sweep.md / sweep.csv (default: the first folder)");
+
   try {
     app.parse(argc, argv);
+    if (*ablate) return RunAblate(ablate_args);
+    if (*sweep) return RunSweep(sweep_args, sweep_params, sweep_shard);
+    if (*merge) return RunMerge(merge_dirs, merge_out);
     if (*regress)
       return RunRegress(regress_data, regress_reference, regress_frames, regress_update);
     if (*synth) return RunSynth(synth_out, seed, annotations, synth_sequences, synth_frames);

@@ -1,0 +1,198 @@
+#include "eval/batch.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "eval/parallel.h"
+#include "eval/report.h"
+#include "eval/tracker_method.h"
+
+namespace handtrack::eval {
+namespace {
+
+TrackerConfig WithTerms(TrackerConfig c, bool sim, bool col, bool dan, bool lim, bool smo) {
+  c.objective.use_sim = sim, c.objective.use_col = col, c.objective.use_dan = dan;
+  c.objective.use_lim = lim, c.objective.use_smo = smo;
+  return c;
+}
+
+nlohmann::json ReadJson(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open", file.string()));
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+  }
+}
+
+}  // namespace
+
+std::vector<NamedConfig> AblationConfigs(const TrackerConfig& base) {
+  return {
+      {"sim", WithTerms(base, true, false, false, false, false)},
+      {"sim+lim+smo", WithTerms(base, true, false, false, true, true)},
+      {"sim+lim+smo+col", WithTerms(base, true, true, false, true, true)},
+      {"all", WithTerms(base, true, true, true, true, true)},
+      {"all-col", WithTerms(base, true, false, true, true, true)},
+      {"all-dan", WithTerms(base, true, true, false, true, true)},
+      {"all-lim", WithTerms(base, true, true, true, false, true)},
+      {"all-smo", WithTerms(base, true, true, true, true, false)},
+  };
+}
+
+std::pair<std::string, std::vector<std::string>> ParseSweepParam(const std::string& text) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
+    throw std::invalid_argument(fmt::format("--param '{}': expected KEY=v1,v2,...", text));
+  }
+  std::vector<std::string> values;
+  size_t start = eq + 1;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    const std::string v =
+        text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (v.empty()) throw std::invalid_argument(fmt::format("--param '{}': empty value", text));
+    values.push_back(v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return {text.substr(0, eq), values};
+}
+
+std::vector<NamedConfig> SweepGrid(
+    const TrackerConfig& base,
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& params) {
+  std::vector<NamedConfig> grid = {{"", base}};
+  for (const auto& [key, values] : params) {
+    std::vector<NamedConfig> next;
+    for (const NamedConfig& point : grid) {
+      for (const std::string& value : values) {
+        NamedConfig p = point;
+        if (!SetConfigField(p.config, key, value))
+          throw std::invalid_argument(fmt::format("--param: unknown config key '{}'", key));
+        p.name += (p.name.empty() ? "" : ",") + key + "=" + value;
+        next.push_back(std::move(p));
+      }
+    }
+    grid = std::move(next);
+  }
+  for (const NamedConfig& p : grid) {
+    if (auto e = p.config.Check())
+      throw std::invalid_argument(fmt::format("grid point {}: {}", p.name, *e));
+  }
+  return grid;
+}
+
+std::vector<NamedConfig> Shard(const std::vector<NamedConfig>& grid, const std::string& shard) {
+  int k = 0, n = 0;
+  char slash = 0;
+  std::istringstream in(shard);
+  if (!(in >> k >> slash >> n) || slash != '/' || !in.eof() || n < 1 || k < 1 || k > n) {
+    throw std::invalid_argument(fmt::format("--shard '{}': expected K/N with 1 <= K <= N", shard));
+  }
+  std::vector<NamedConfig> out;
+  for (size_t i = 0; i < grid.size(); ++i) {
+    if (static_cast<int>(i % n) == k - 1) out.push_back(grid[i]);
+  }
+  return out;
+}
+
+std::vector<EvalRun> RunConfigs(const EvalOptions& options, const std::vector<NamedConfig>& configs,
+                                const std::filesystem::path& out_dir, int threads) {
+  std::vector<EvalRun> runs(configs.size());
+  EvalOptions quiet = options;
+  quiet.progress = false;  // several runs at once: one line per finished configuration instead
+  RunParallel(static_cast<int>(configs.size()), threads, [&](int i) {
+    runs[i] = RunEvaluation(quiet, {TrackerMethod(configs[i].config, configs[i].name)});
+    WriteEvalOutputs(runs[i], out_dir / configs[i].name);
+    fmt::print(stderr, "[{}] mean fingertip error {:.2f} mm\n", configs[i].name,
+               runs[i].methods.front().overall.mean_error_mm);
+  });
+  return runs;
+}
+
+std::vector<std::filesystem::path> FindConfigDirs(const std::vector<std::filesystem::path>& dirs) {
+  std::map<std::string, std::filesystem::path> found;
+  for (const auto& dir : dirs) {
+    if (!std::filesystem::is_directory(dir))
+      throw std::runtime_error(fmt::format("{}: not a folder", dir.string()));
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      if (!e.is_directory() || !std::filesystem::exists(e.path() / "summary.json")) continue;
+      const std::string name = e.path().filename().string();
+      if (found.count(name)) {
+        throw std::runtime_error(fmt::format("configuration {} is in both {} and {}", name,
+                                             found[name].string(), e.path().string()));
+      }
+      found[name] = e.path();
+    }
+  }
+  std::vector<std::filesystem::path> out;
+  for (const auto& [name, path] : found) out.push_back(path);
+  return out;
+}
+
+void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
+                        const std::filesystem::path& out_dir, const std::string& stem,
+                        const std::string& title) {
+  std::vector<std::pair<std::string, nlohmann::json>> rows;
+  std::set<std::string> sequences;
+  for (const auto& dir : config_dirs) {
+    const nlohmann::json s = ReadJson(dir / "summary.json");
+    rows.emplace_back(dir.filename().string(), s);
+    for (const auto& [name, _] : s.at("sequences").items()) sequences.insert(name);
+  }
+  std::filesystem::create_directories(out_dir);
+  std::ofstream md(out_dir / (stem + ".md")), csv(out_dir / (stem + ".csv"));
+  if (!md || !csv)
+    throw std::runtime_error(fmt::format("{}: cannot write {}.md / .csv", out_dir.string(), stem));
+  // CSV columns: config; mean_error_mm (mean over sequences); pct_below_25mm (over all
+  // frames of all sequences); then per sequence <seq>_mean_error_mm and <seq>_pct_below_25mm.
+  md << "# " << title
+     << "\n\nPer cell: mean fingertip error (mm) / % of frames under 25 mm.\n\n| config | mean | "
+        "<25 mm |";
+  csv << "config,mean_error_mm,pct_below_25mm";
+  for (const std::string& s : sequences)
+    md << " " << s << " |", csv << "," << s << "_mean_error_mm," << s << "_pct_below_25mm";
+  md << "\n|---|---:|---:|";
+  for (size_t i = 0; i < sequences.size(); ++i) md << "---:|";
+  md << "\n";
+  csv << "\n";
+  for (const auto& [name, s] : rows) {
+    double below = 0, frames = 0;
+    for (const auto& [_, seq] : s.at("sequences").items()) {
+      below += seq.at("pct_below_mm").at("25").get<double>() * seq.at("valid_frames").get<double>();
+      frames += seq.at("valid_frames").get<double>();
+    }
+    const double pct = frames > 0 ? below / frames : 0;
+    const double mean = s.at("overall").at("mean_error_mm").get<double>();
+    md << fmt::format("| {} | {:.2f} | {:.1f}% |", name, mean, pct);
+    csv << fmt::format("\"{}\",{:.4f},{:.2f}", name, mean, pct);
+    for (const std::string& seq_name : sequences) {
+      if (!s.at("sequences").contains(seq_name)) {
+        md << " |", csv << ",,";
+        continue;
+      }
+      const nlohmann::json& seq = s.at("sequences").at(seq_name);
+      const double e = seq.at("mean_error_mm").get<double>(),
+                   p = seq.at("pct_below_mm").at("25").get<double>();
+      md << fmt::format(" {:.1f} / {:.0f}% |", e, p);
+      csv << fmt::format(",{:.4f},{:.2f}", e, p);
+    }
+    md << "\n";
+    csv << "\n";
+  }
+  if (!rows.empty()) {
+    const nlohmann::json& first = rows.front().second;
+    md << fmt::format("\nDataset `{}` ({}), code `{}`.\n", first.value("dataset", ""),
+                      first.value("dataset_hash", ""), first.value("git", ""));
+  }
+}
+
+}  // namespace handtrack::eval
