@@ -148,10 +148,13 @@ handtrack::TrackerConfig BaseConfig(const BatchArgs& a) {
 int RunAblate(const BatchArgs& a) {
   const auto configs = handtrack::eval::AblationConfigs(BaseConfig(a));
   handtrack::eval::RunConfigs(BatchEvalOptions(a), configs, a.out, a.threads);
+  // order.txt: the paper's Fig. 6 lines (the progressive configurations), for the plot.
   std::ofstream order(std::filesystem::path(a.out) / "order.txt");
   std::vector<std::filesystem::path> dirs;
-  for (const auto& c : configs)
-    order << c.name << "\n", dirs.push_back(std::filesystem::path(a.out) / c.name);
+  for (const auto& c : configs) {
+    if (c.name.rfind("all-", 0) != 0) order << c.name << "\n";
+    dirs.push_back(std::filesystem::path(a.out) / c.name);
+  }
   handtrack::eval::WriteCombinedTable(dirs, a.out, "ablation", "Term ablation");
   fmt::print("ablation written to {}\n", a.out);
   return 0;

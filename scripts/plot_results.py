@@ -11,7 +11,8 @@ Reads from RESULTS_DIR:
   ablation/NAME/per_frame.csv, ablation/NAME/summary.json   (optional) one
                       folder per ablation configuration; in its per_frame.csv
                       the method column holds the configuration name
-  ablation/order.txt  (optional) the configuration names in plotting order
+  ablation/order.txt  (optional) the configurations to plot in Fig. 6, in order
+                      (the others, e.g. leave-one-out, are only in the table)
   ablation/ablation.md (optional) the markdown ablation table
 
 Writes into RESULTS_DIR:
@@ -361,7 +362,7 @@ def plot_frame_time(per_frame, primary, summary, out_path):
 # Ablation
 
 def ablation_configurations(ablation_dir):
-    """Configuration folders (with a per_frame.csv), in order.txt order if given."""
+    """Configuration folders (with a per_frame.csv): those order.txt lists, in its order, or all."""
     found = sorted(d for d in os.listdir(ablation_dir)
                    if os.path.isfile(os.path.join(ablation_dir, d, "per_frame.csv")))
     order_path = os.path.join(ablation_dir, "order.txt")
@@ -372,10 +373,7 @@ def ablation_configurations(ablation_dir):
     for name in listed:
         if name not in found:
             print(f"note: ablation/order.txt lists '{name}' but ablation/{name}/per_frame.csv is missing")
-    unlisted = [name for name in found if name not in listed]
-    if unlisted:
-        print(f"note: ablation configurations not in order.txt, plotted last: {', '.join(unlisted)}")
-    return [name for name in listed if name in found] + unlisted
+    return [name for name in listed if name in found]
 
 
 def ablation_rows(ablation_dir, name, sequence):

@@ -1,0 +1,93 @@
+// Ablation and sweep configuration grids, shards, and config files.
+#include "eval/batch.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "eval/config_io.h"
+
+namespace handtrack::eval {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(Ablation, ProgressiveThenLeaveOneOut) {
+  const std::vector<NamedConfig> c = AblationConfigs(TrackerConfig{});
+  ASSERT_EQ(c.size(), 8u);
+  EXPECT_EQ(c[0].name, "sim");
+  EXPECT_FALSE(c[0].config.objective.use_col || c[0].config.objective.use_dan ||
+               c[0].config.objective.use_lim || c[0].config.objective.use_smo);
+  EXPECT_EQ(c[3].name, "all");
+  EXPECT_TRUE(c[3].config.objective.use_dan && c[3].config.objective.use_col);
+  EXPECT_EQ(c[4].name, "all-col");
+  EXPECT_FALSE(c[4].config.objective.use_col);
+  EXPECT_TRUE(c[4].config.objective.use_dan);
+}
+
+TEST(Sweep, CartesianGridLastKeyFastest) {
+  const auto grid = SweepGrid(TrackerConfig{}, {ParseSweepParam("weights.col=0.5,1"),
+                                                ParseSweepParam("iterations=5,10,20")});
+  ASSERT_EQ(grid.size(), 6u);
+  EXPECT_EQ(grid[0].name, "weights.col=0.5,iterations=5");
+  EXPECT_EQ(grid[1].name, "weights.col=0.5,iterations=10");
+  EXPECT_EQ(grid[5].name, "weights.col=1,iterations=20");
+  EXPECT_DOUBLE_EQ(grid[5].config.objective.weights.col, 1.0);
+  EXPECT_EQ(grid[5].config.optimizer.iterations, 20);
+}
+
+TEST(Sweep, ShardsPartitionTheGrid) {
+  const auto grid = SweepGrid(TrackerConfig{}, {ParseSweepParam("alpha=0,0.25,0.5,0.75,1")});
+  const auto a = Shard(grid, "1/2"), b = Shard(grid, "2/2");
+  ASSERT_EQ(a.size() + b.size(), grid.size());
+  EXPECT_EQ(a[0].name, "alpha=0");
+  EXPECT_EQ(b[0].name, "alpha=0.25");
+  EXPECT_THROW(Shard(grid, "3/2"), std::invalid_argument);
+  EXPECT_THROW(Shard(grid, "1-2"), std::invalid_argument);
+}
+
+TEST(Sweep, BadParamsThrowWithTheKey) {
+  try {
+    SweepGrid(TrackerConfig{}, {ParseSweepParam("weights.nope=1")});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("weights.nope"));
+  }
+  EXPECT_THROW(SweepGrid(TrackerConfig{}, {ParseSweepParam("alpha=2")}),
+               std::invalid_argument);  // out of range
+  EXPECT_THROW(SweepGrid(TrackerConfig{}, {ParseSweepParam("iterations=ten")}),
+               std::invalid_argument);
+  EXPECT_THROW(ParseSweepParam("alpha"), std::invalid_argument);
+  EXPECT_THROW(ParseSweepParam("alpha=1,,2"), std::invalid_argument);
+}
+
+TEST(ConfigFile, RoundTripAndErrorsNameFileAndKey) {
+  TrackerConfig c;
+  c.objective.weights.col = 0.25;
+  c.optimizer.iterations = 7;
+  TrackerConfig back;
+  ApplyConfigJson(ConfigToJson(c), back, "test");
+  EXPECT_DOUBLE_EQ(back.objective.weights.col, 0.25);
+  EXPECT_EQ(back.optimizer.iterations, 7);
+
+  const auto file = std::filesystem::temp_directory_path() / "ht_config_test.json";
+  std::ofstream(file) << R"({"weights": {"colx": 1.0}})";
+  try {
+    ReadTrackerConfig(file);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr(file.string()));
+    EXPECT_THAT(e.what(), HasSubstr("weights.colx"));
+  }
+  std::ofstream(file) << R"({"alpha": 3})";
+  EXPECT_THROW(ReadTrackerConfig(file), std::runtime_error);
+  std::ofstream(file) << R"({"iterations": 2.5})";  // wrong type
+  EXPECT_THROW(ReadTrackerConfig(file), std::runtime_error);
+  std::ofstream(file) << "{ not json";
+  EXPECT_THROW(ReadTrackerConfig(file), std::runtime_error);
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace handtrack::eval
