@@ -45,6 +45,8 @@ struct EvalRun {
   std::string git;
   std::vector<SequenceInfo> sequences;
   std::vector<MethodRun> methods;  // the first is the primary method of summary.json
+  // The paper's figures (results/paper_dexter1.json), shown beside ours; may be empty.
+  nlohmann::json paper = nlohmann::json::object();
 };
 
 EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& methods);

@@ -32,6 +32,13 @@ std::vector<std::string> SplitCommas(const std::string& s) {
   return out;
 }
 
+// The paper's published figures, shown beside ours in report.md.
+nlohmann::json PaperReference() {
+  std::ifstream in(std::filesystem::path(HT_SOURCE_DIR) / "results/paper_dexter1.json");
+  if (!in) return nlohmann::json::object();
+  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+}
+
 int RunSynth(const std::string& out, uint64_t seed, const std::string& annotations,
              const std::string& sequences, int max_frames) {
   handtrack::datasets::SynthOptions options;
@@ -68,7 +75,8 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
   const std::vector<handtrack::eval::Method> methods = {
       handtrack::eval::TrackerMethod(config),
       handtrack::eval::RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm)};
-  const auto run = handtrack::eval::RunEvaluation(options, methods);
+  auto run = handtrack::eval::RunEvaluation(options, methods);
+  run.paper = PaperReference();
   handtrack::eval::WriteEvalOutputs(run, out);
   for (const auto& m : run.methods) {
     fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",

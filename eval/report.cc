@@ -123,6 +123,43 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     }
     out << fmt::format("Config:\n\n```json\n{}\n```\n\n", m.config.dump(2));
   }
+  if (!run.methods.empty() && run.paper.contains("sequences")) {
+    // The paper's Table 1 beside ours (primary method); "–" where the paper's figure is missing.
+    const MethodRun& m = run.methods.front();
+    auto paper_value = [&](const std::string& seq, const std::string& key,
+                           const std::string& sub) -> std::string {
+      const nlohmann::json* v = &run.paper["sequences"];
+      if (!v->contains(seq) || !(*v)[seq].contains(key)) return "–";
+      v = &(*v)[seq][key];
+      if (!sub.empty()) {
+        if (!v->contains(sub)) return "–";
+        v = &(*v)[sub];
+      }
+      return v->is_number() ? fmt::format("{:.1f}", v->get<double>()) : "–";
+    };
+    out << fmt::format("## Against the paper (Table 1), {} vs paper\n\n", m.name);
+    out << "| sequence | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm "
+           "|\n|---|---:|---:|---:|---:|---:|\n";
+    for (const SequenceRun& s : m.sequences) {
+      const SequenceScore& c = s.score;
+      out << fmt::format(
+          "| {} | {:.2f} / {} | {:.1f} / {} | {:.1f} / {} | {:.1f} / {} | {:.1f} / {} |\n", s.name,
+          c.mean_error_mm, paper_value(s.name, "mean_error_mm", ""), c.pct_below[0],
+          paper_value(s.name, "pct_below_mm", "15"), c.pct_below[1],
+          paper_value(s.name, "pct_below_mm", "20"), c.pct_below[2],
+          paper_value(s.name, "pct_below_mm", "25"), c.pct_below[3],
+          paper_value(s.name, "pct_below_mm", "30"));
+    }
+    const std::string overall =
+        run.paper.contains("overall_mean_error_mm") &&
+                run.paper["overall_mean_error_mm"].is_number()
+            ? fmt::format("{:.2f}", run.paper["overall_mean_error_mm"].get<double>())
+            : "–";
+    out << fmt::format("| **overall** | **{:.2f}** / {} | | | | |\n\n", m.overall.mean_error_mm,
+                       overall);
+    out << "The paper's figures are on real Dexter 1, ours on the dataset above. '–': not in "
+           "results/paper_dexter1.json yet.\n\n";
+  }
   out << "## Sequences\n\n| sequence | label axes | points agreeing with depth | warnings "
          "|\n|---|---|---:|---|\n";
   for (const SequenceInfo& s : run.sequences) {
