@@ -57,7 +57,8 @@ int RunSynth(const std::string& out, uint64_t seed, const std::string& annotatio
 }
 
 int RunEval(const std::string& data, const std::string& out, const std::string& sequences,
-            const std::string& label_axes, int max_frames, const std::string& config_file) {
+            const std::string& label_axes, int max_frames,
+            const std::vector<std::string>& config_files) {
   handtrack::eval::EvalOptions options;
   options.data_dir = data;
   options.sequences = SplitCommas(sequences);
@@ -69,12 +70,19 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
       throw CLI::ValidationError("--label-axes", "must be one of as-is, neg-x, neg-y, neg-xy");
     }
   }
-  const handtrack::TrackerConfig config = config_file.empty()
-                                              ? handtrack::TrackerConfig{}
-                                              : handtrack::eval::ReadTrackerConfig(config_file);
-  const std::vector<handtrack::eval::Method> methods = {
-      handtrack::eval::TrackerMethod(config),
-      handtrack::eval::RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm)};
+  // The first config is the primary "tracker" (default: the paper's settings); further
+  // ones are extra rows named after their files; the baseline comes last.
+  const handtrack::TrackerConfig config =
+      config_files.empty() ? handtrack::TrackerConfig{}
+                           : handtrack::eval::ReadTrackerConfig(config_files.front());
+  std::vector<handtrack::eval::Method> methods = {handtrack::eval::TrackerMethod(config)};
+  for (size_t i = 1; i < config_files.size(); ++i) {
+    methods.push_back(
+        handtrack::eval::TrackerMethod(handtrack::eval::ReadTrackerConfig(config_files[i]),
+                                       std::filesystem::path(config_files[i]).stem().string()));
+  }
+  methods.push_back(
+      handtrack::eval::RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm));
   auto run = handtrack::eval::RunEvaluation(options, methods);
   run.paper = PaperReference();
   handtrack::eval::WriteEvalOutputs(run, out);
@@ -211,7 +219,8 @@ int main(int argc, char** argv) {
   synth->add_option("--sequences", synth_sequences, "Comma-separated subset (default: all 7)");
   synth->add_option("--max-frames", synth_frames, "Only the first N frames of each sequence");
 
-  std::string data, out, sequences, label_axes, config_file;
+  std::string data, out, sequences, label_axes;
+  std::vector<std::string> config_files;
   int max_frames = -1;
   CLI::App* eval = app.add_subcommand("eval", "Evaluate on a dataset in the Dexter 1 layout");
   eval->add_option("--data", data, "Dataset root")->required()->check(CLI::ExistingDirectory);
@@ -220,8 +229,9 @@ int main(int argc, char** argv) {
   eval->add_option("--label-axes", label_axes,
                    "Override the label axes: as-is, neg-x, neg-y, neg-xy");
   eval->add_option("--max-frames", max_frames, "Only the first N frames of each sequence");
-  eval->add_option("--config", config_file,
-                   "Tracker config (JSON); defaults to the paper's settings")
+  eval->add_option("--config", config_files,
+                   "Tracker config (JSON), default the paper's settings; repeat to add rows named "
+                   "after the files")
       ->check(CLI::ExistingFile);
 
   std::string regress_data, regress_reference;
@@ -271,7 +281,7 @@ int main(int argc, char** argv) {
     if (*regress)
       return RunRegress(regress_data, regress_reference, regress_frames, regress_update);
     if (*synth) return RunSynth(synth_out, seed, annotations, synth_sequences, synth_frames);
-    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, config_file);
+    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, config_files);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
