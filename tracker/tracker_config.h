@@ -56,8 +56,8 @@ struct OptimizerOptions {
   int iterations = 10;              // gradient-ascent iterations per frame (the paper's 10)
   int first_frame_iterations = 60;  // from the rest-pose initialisation
   double alpha = 0.5;               // start from theta(t-1) + alpha (theta(t-1) - theta(t-2))
-  // Initial step lengths per parameter group (each group moves along its own normalised
-  // gradient), grown while E improves and shrunk when it gets worse.
+  // Initial step lengths: of each parameter in its group (per-parameter steps), or of each
+  // group along its normalised gradient (per_parameter_steps = false).
   double step_translation_mm = 4.0;
   double step_global_rotation_rad = 0.05;
   double step_finger_rad = 0.15;
