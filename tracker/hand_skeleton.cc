@@ -1,5 +1,7 @@
 #include "tracker/hand_skeleton.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace handtrack {
@@ -84,6 +86,11 @@ SkeletonPose ForwardKinematics(const HandShape& shape, const HandPose& theta) {
     out.tip_in_camera[f] = bone.translation();
   }
   return out;
+}
+
+Eigen::Vector3d GlobalRotationParams(const Eigen::Matrix3d& r) {
+  return {std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)),
+          std::atan2(r(1, 0), r(0, 0))};
 }
 
 int ParamsMovingBone(int bone, std::array<int, 10>& params) {

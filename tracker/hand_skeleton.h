@@ -51,6 +51,9 @@ struct SkeletonPose {
 
 SkeletonPose ForwardKinematics(const HandShape& shape, const HandPose& theta);
 
+// The global rotation parameters theta[3..5] of a rotation camera_from_hand = Rz Ry Rx.
+Eigen::Vector3d GlobalRotationParams(const Eigen::Matrix3d& camera_from_hand);
+
 // The parameters that move bone b: 0..5 for all bones, plus the finger's joints up to b.
 // Returns their count; indices written to `params` (at most 10).
 int ParamsMovingBone(int bone, std::array<int, 10>& params);

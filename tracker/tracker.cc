@@ -55,9 +55,7 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
          {Eigen::Vector2d(0, 0), Eigen::Vector2d(-25, 0), Eigen::Vector2d(25, 0),
           Eigen::Vector2d(0, -15), Eigen::Vector2d(0, 15)}) {
       HandPose theta = HandPose::Zero();
-      theta[3] = std::atan2(rot(2, 1), rot(2, 2));
-      theta[4] = -std::asin(std::clamp(rot(2, 0), -1.0, 1.0));
-      theta[5] = std::atan2(rot(1, 0), rot(0, 0));
+      theta.segment<3>(3) = GlobalRotationParams(rot);
       // Middle fingertip near the blob's tip end, the palm's Gaussians just behind the surface.
       theta.head<3>() =
           tip + shift_mm.x() * axis + shift_mm.y() * across - rot * rest.tip_in_camera[kMiddle];

@@ -103,10 +103,7 @@ HandPose AlignedRestPose(const Problem& problem) {
   Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
   d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
   const Eigen::Matrix3d rot = svd.matrixU() * d * svd.matrixV().transpose();
-  // rot = Rz(c) Ry(b) Rx(a).
-  theta[4] = -std::asin(std::clamp(rot(2, 0), -1.0, 1.0));
-  theta[3] = std::atan2(rot(2, 1), rot(2, 2));
-  theta[5] = std::atan2(rot(1, 0), rot(0, 0));
+  theta.segment<3>(3) = GlobalRotationParams(rot);
   theta.head<3>() = md - rot * mm;
   return theta;
 }
