@@ -24,4 +24,5 @@ ht_add_test(tracker_test handtrack::tracker)
 add_test(NAME accuracy_regression
          COMMAND bash ${HT_SOURCE_ROOT}/scripts/regression_run.sh $<TARGET_FILE:handtrack>
                  ${CMAKE_BINARY_DIR}/regression_data)
-set_tests_properties(accuracy_regression PROPERTIES TIMEOUT 600)
+# Serial: its frame-time check should not compete with other tests for the two cores.
+set_tests_properties(accuracy_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
