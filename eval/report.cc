@@ -41,17 +41,16 @@ nlohmann::json MethodJson(const MethodRun& m) {
     seqs[s.name] = SequenceJson(s.score);
     if (!s.info.empty()) seqs[s.name]["info"] = s.info;
   }
+  const StageTimes t = Stages(m);
   return {{"config", m.config},
           {"sequences", seqs},
           {"overall",
            {{"mean_error_mm", m.overall.mean_error_mm},
             {"mean_error_mm_all_frames", m.overall.mean_error_mm_all_frames},
             {"frame_ms_median", m.overall.frame_ms_median},
-            {"frame_ms_p95", Stages(m).frame_p95},
-            {"preprocess_ms",
-             {{"median", Stages(m).preprocess_median}, {"p95", Stages(m).preprocess_p95}}},
-            {"optimize_ms",
-             {{"median", Stages(m).optimize_median}, {"p95", Stages(m).optimize_p95}}}}}};
+            {"frame_ms_p95", t.frame_p95},
+            {"preprocess_ms", {{"median", t.preprocess_median}, {"p95", t.preprocess_p95}}},
+            {"optimize_ms", {{"median", t.optimize_median}, {"p95", t.optimize_p95}}}}}};
 }
 
 std::ofstream OpenForWriting(const std::filesystem::path& file) {

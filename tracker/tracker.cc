@@ -121,6 +121,10 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   }
   const DepthImage hand = CutAtWrist(filtered, predicted);
   const ImageMixture image = BuildImageMixture(hand, camera_, config_.preprocess);
+  const std::vector<uint8_t> data_silhouette = DataSilhouette(hand);
+  auto silhouette_iou = [&](const HandPose& theta) {
+    return SilhouetteIoU(ModelSilhouette(model_, theta, camera_), data_silhouette);
+  };
   diag.image_gaussians = static_cast<int>(image.gaussians.size());
   diag.preprocess_ms = MsSince(t0);
 
@@ -139,7 +143,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       const auto fit_start = std::chrono::steady_clock::now();
       const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer,
                                                     config_.optimizer.first_frame_iterations);
-      const UserFitResult fit = FitUserModel(ctx, DataSilhouette(hand), coarse.theta, config_);
+      const UserFitResult fit = FitUserModel(ctx, data_silhouette, coarse.theta, config_);
       scales_ = fit.scales;
       model_ = MakeHandModel(scales_);
       model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
@@ -150,14 +154,14 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     }
     result =
         MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
+    diag.silhouette_iou = silhouette_iou(result.theta);
     initialised_ = true;
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
     result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations);
-    const double iou =
-        SilhouetteIoU(ModelSilhouette(model_, result.theta, camera_), DataSilhouette(hand));
-    if (config_.recovery.enabled && LooksLost(result.terms.sim, iou)) {
+    diag.silhouette_iou = silhouette_iou(result.theta);
+    if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou)) {
       // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
       // tracked pose, all on the blob-cut image and without the smoothness prior (the
       // motion history is what failed).
@@ -175,11 +179,10 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
                                    config_.optimizer.iterations);
         history_.clear();
         diag.reinitialised = true;
+        diag.silhouette_iou = silhouette_iou(result.theta);
       }
     }
   }
-  diag.silhouette_iou =
-      SilhouetteIoU(ModelSilhouette(model_, result.theta, camera_), DataSilhouette(hand));
   diag.terms = result.terms;
   diag.iterations = result.iterations;
   diag.accepted_steps = result.accepted;
