@@ -10,6 +10,11 @@ endif()
 
 option(HT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HT_BUILD_BENCHMARKS "Build Google Benchmark targets (when the library is found)" ON)
+# The objective's loops are written for the vector units (AVX2 where the machine has it).
+# AVX-512 stays off: with Eigen it gains little here and GCC 12 floods the build with
+# false -Warray-bounds/-Wuninitialized reports from its intrinsics. Off for a binary that
+# must run on other x86-64 machines.
+option(HT_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -18,6 +23,9 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+if(HT_NATIVE)
+  add_compile_options(-march=native -mno-avx512f)
+endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports a false -Wrestrict inside std::string (GCC bug 105329).
   add_compile_options(-Wno-restrict)

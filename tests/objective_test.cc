@@ -170,7 +170,7 @@ TEST_F(ObjectiveTest, CoincidentGaussiansAndDepthWindowEdge) {
   const std::vector<Eigen::Vector3d> c =
       GaussianCentres(model_, ForwardKinematics(model_.shape, theta));
   const double f = camera_.MeanFocal();
-  ImageMixture image;
+  std::vector<ImageGaussian> gaussians;
   auto project = [&](int j, double depth_offset_mm) {
     const Eigen::Vector2d uv = *camera_.Project(c[j]);
     const double sigma = model_.gaussians[j].sigma_mm;
@@ -179,14 +179,17 @@ TEST_F(ObjectiveTest, CoincidentGaussiansAndDepthWindowEdge) {
   };
   const int j_tip = model_.tip_gaussian[kIndex];
   const double window = 2 * model_.gaussians[j_tip].sigma_mm;
-  image.gaussians.push_back(project(j_tip, 0.0));  // coincident in (u, v) and depth
-  image.gaussians.push_back(project(model_.tip_gaussian[kMiddle], window - 1e-3));
-  image.gaussians.push_back(project(model_.tip_gaussian[kRing], -(window - 1e-3)));
-  image.gaussians.push_back(project(model_.tip_gaussian[kLittle], window + 1e-3));
-  image.gaussians.push_back(project(0, 5.0));
-  for (const auto& a : image.gaussians)
-    for (const auto& b : image.gaussians)
-      image.self_overlap += Overlap2d(a.u_px - b.u_px, a.v_px - b.v_px, a.sigma_px, b.sigma_px);
+  gaussians.push_back(project(j_tip, 0.0));  // coincident in (u, v) and depth
+  gaussians.push_back(project(model_.tip_gaussian[kMiddle], window - 1e-3));
+  gaussians.push_back(project(model_.tip_gaussian[kRing], -(window - 1e-3)));
+  gaussians.push_back(project(model_.tip_gaussian[kLittle], window + 1e-3));
+  gaussians.push_back(project(0, 5.0));
+  const ImageMixture image = MakeImageMixture(gaussians);
+  double self_overlap = 0;  // E(C_I, C_I) as the definition reads
+  for (const auto& a : gaussians)
+    for (const auto& b : gaussians)
+      self_overlap += Overlap2d(a.u_px - b.u_px, a.v_px - b.v_px, a.sigma_px, b.sigma_px);
+  EXPECT_NEAR(image.self_overlap, self_overlap, 1e-12 * self_overlap);
   ObjectiveContext ctx = Context(o);
   ctx.image = &image;
   (void)f;

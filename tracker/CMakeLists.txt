@@ -8,6 +8,7 @@ add_library(handtrack_tracker
   hand_skeleton.cc
   objective.cc
   objective_reference.cc
+  pair_sums.cc
   preprocess.cc
   silhouette.cc
   tracker.cc
@@ -17,3 +18,6 @@ add_library(handtrack_tracker
 add_library(handtrack::tracker ALIAS handtrack_tracker)
 target_include_directories(handtrack_tracker PUBLIC ${HT_SOURCE_ROOT})
 target_link_libraries(handtrack_tracker PUBLIC Eigen3::Eigen fmt::fmt)
+# The objective's inner loops: vectorised only when the compiler may reassociate sums and
+# call the vector exp (see pair_sums.h).
+set_source_files_properties(pair_sums.cc PROPERTIES COMPILE_OPTIONS "-ffast-math")

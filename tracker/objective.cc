@@ -1,9 +1,12 @@
 #include "tracker/objective.h"
 
+#include "tracker/pair_sums.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace handtrack {
 namespace {
@@ -26,8 +29,6 @@ double DanglingRamp(double x, double near_mm, double far_mm, double* derivative)
   return 1 + 2 * (t - 1);
 }
 
-double Sign(double x) { return x > 0 ? 1.0 : (x < 0 ? -1.0 : 0.0); }
-
 }  // namespace
 
 double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2) {
@@ -49,146 +50,178 @@ double ModelSelfOverlap(const HandModel& model, double sigma_scale) {
   return sum;
 }
 
+namespace {
+
+using Eigen::ArrayXd;
+using Eigen::Index;
+
+// Image Gaussians whose depth lies in (lo_mm, hi_mm): a run of the depth-sorted mixture.
+std::pair<Index, Index> DepthRun(const ImageMixture& image, double lo_mm, double hi_mm) {
+  const double* begin = image.depth_mm.data();
+  const double* end = begin + image.depth_mm.size();
+  return {std::upper_bound(begin, end, lo_mm) - begin, std::lower_bound(begin, end, hi_mm) - begin};
+}
+
+// sign(x) as arithmetic (Eigen's sign() and select() do not vectorise): exactly -1, 0 or
+// +1 for every |x| above 1e-284.
+template <typename Expr>
+auto SignOf(const Expr& x) {
+  return x / (x.abs() + 1e-300);
+}
+
+// Squared distance from c to the nearest image Gaussian centre (3D), searched first in
+// [guess_lo, guess_hi): a point at distance r from c has |depth - c_z| <= r, so the best
+// distance found there bounds the run of depths left to search.
+double NearestDataSq(const ImageMixture& image, const Eigen::Vector3d& c, Index guess_lo,
+                     Index guess_hi) {
+  const double guess_sq = NearestSqInRun(image, c, guess_lo, guess_hi);
+  if (guess_sq >= kNoDistanceSq) return NearestSqInRun(image, c, 0, image.depth_mm.size());
+  const double r = std::sqrt(guess_sq);
+  const auto [lo, hi] = DepthRun(image, c.z() - r - 1e-9, c.z() + r + 1e-9);
+  return NearestSqInRun(image, c, lo, hi);
+}
+
+// The index of the image Gaussian centre nearest to c (3D); the mixture is not empty.
+Index NearestDataPoint(const ImageMixture& image, const Eigen::Vector3d& c) {
+  Index best;
+  ((image.x_mm - c.x()).square() + (image.y_mm - c.y()).square() +
+   (image.depth_mm - c.z()).square())
+      .minCoeff(&best);
+  return best;
+}
+
+}  // namespace
+
 ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& theta,
                                  HandPose* gradient) {
   const ObjectiveOptions& opt = *ctx.options;
   const HandModel& model = *ctx.model;
   const CameraIntrinsics& cam = *ctx.camera;
-  const std::vector<ImageGaussian>& image = ctx.image->gaussians;
+  const ImageMixture& image = *ctx.image;
   const SkeletonPose pose = ForwardKinematics(model.shape, theta);
   const std::vector<Eigen::Vector3d> centres = GaussianCentres(model, pose);
   const int n_model = static_cast<int>(centres.size());
+  const Index n_image = image.depth_mm.size();
   const double focal = cam.MeanFocal();
   const bool want_grad = gradient != nullptr;
-  const double sim_scale = ctx.image->self_overlap > 0 ? 1.0 / ctx.image->self_overlap : 0.0;
+  const double sim_scale = image.self_overlap > 0 ? 1.0 / image.self_overlap : 0.0;
   const double dan_scale = 1.0 / n_model;
   const double w_sim = opt.use_sim ? 1.0 : 0.0;
   const double w_dan = opt.use_dan ? opt.weights.dan : 0.0;
   const double w_col = opt.use_col ? opt.weights.col : 0.0;
+  constexpr double kTwoPi = 2 * std::numbers::pi;
 
   ObjectiveTerms t;
   std::vector<Eigen::Vector3d> d_centre(n_model, Eigen::Vector3d::Zero());  // dE/dc_j
 
-  // Projected model Gaussians.
-  struct Projected {
-    bool visible;
-    double u, v, s, d;
-  };
-  std::vector<Projected> proj(n_model);
+  // Projected model Gaussians, as columns. An invisible one has vis = 0 and harmless values.
+  ArrayXd pu(n_model), pv(n_model), ps(n_model), pd(n_model), sig(n_model), vis(n_model);
   for (int j = 0; j < n_model; ++j) {
     const Eigen::Vector3d& c = centres[j];
     const double sigma = model.gaussians[j].sigma_mm;
-    proj[j] = {c.z() >= kMinDepthMm, cam.fx * c.x() / c.z() + cam.cx,
-               cam.fy * c.y() / c.z() + cam.cy, sigma * focal / c.z(), c.z() - sigma};
+    const bool visible = c.z() >= kMinDepthMm;
+    vis[j] = visible, sig[j] = sigma;
+    pu[j] = visible ? cam.fx * c.x() / c.z() + cam.cx : 0.0;
+    pv[j] = visible ? cam.fy * c.y() / c.z() + cam.cy : 0.0;
+    ps[j] = visible ? sigma * focal / c.z() : 1.0;
+    pd[j] = visible ? c.z() - sigma : 0.0;
   }
+  // Scratch columns for one model Gaussian against a run of Gaussians.
+  const Index scratch = std::max<Index>(n_image, n_model);
+  ArrayXd du(scratch), dv(scratch), inv(scratch), delta(scratch), ov(scratch);
+
   // With the clamp, image Gaussian i contributes min(sum_j Delta D_ij, D_ii): it can be
   // explained once, not once per model Gaussian stacked on it. Clamped ones pass no gradient.
-  std::vector<char> clamped(image.size(), 0);
+  ArrayXd keep = ArrayXd::Ones(n_image);
   if (opt.sim_clamp) {
-    for (size_t i = 0; i < image.size(); ++i) {
-      const ImageGaussian& g = image[i];
-      double explained = 0;
-      for (int j = 0; j < n_model; ++j) {
-        if (!proj[j].visible) continue;
-        const double window = 2 * model.gaussians[j].sigma_mm;
-        const double abs_dd = std::abs(g.depth_mm - proj[j].d);
-        if (abs_dd < window) {
-          explained += (1 - abs_dd / window) *
-                       Overlap2d(g.u_px - proj[j].u, g.v_px - proj[j].v, g.sigma_px, proj[j].s);
-        }
-      }
-      const double self = std::numbers::pi * g.sigma_px * g.sigma_px;
-      clamped[i] = explained > self;
-      t.sim += (opt.sim_model_self_term ? 2.0 : 1.0) * std::min(explained, self) * sim_scale;
+    ArrayXd explained = ArrayXd::Zero(n_image);
+    for (int j = 0; j < n_model; ++j) {
+      if (!vis[j]) continue;
+      const double window = 2 * sig[j], s2 = ps[j] * ps[j];
+      const auto [lo, hi] = DepthRun(image, pd[j] - window, pd[j] + window);
+      const Index n = hi - lo;
+      if (n <= 0) continue;
+      const auto s_i = image.sigma2_px2.segment(lo, n);
+      const auto r2 = (image.u_px.segment(lo, n) - pu[j]).square() +
+                      (image.v_px.segment(lo, n) - pv[j]).square();
+      explained.segment(lo, n) +=
+          (1 - (image.depth_mm.segment(lo, n) - pd[j]).abs() / window).max(0.0) *
+          (kTwoPi * s2) * s_i / (s_i + s2) * (-0.5 * r2 / (s_i + s2)).exp();
     }
+    const ArrayXd self = std::numbers::pi * image.sigma2_px2;
+    keep = (explained > self).select(ArrayXd::Zero(n_image), 1.0);
+    t.sim += (opt.sim_model_self_term ? 2.0 : 1.0) * explained.min(self).sum() * sim_scale;
   }
 
   // The model's own projected overlap (with a depth window between model Gaussians),
   // subtracted twice-weighted from E_sim when enabled: E_sim = (2 E(C_I, C_h) - E(C_h, C_h))
   // / E(C_I, C_I), an L2 distance between the mixtures up to a constant.
-  std::vector<Eigen::Vector4d> d_self(n_model, Eigen::Vector4d::Zero());  // dE/d(u, v, s, d)
-  const double self_weight = opt.sim_model_self_term ? 1.0 : 0.0;
+  // dE/d(u, v, s, d) of each projected model Gaussian from this term:
+  ArrayXd self_u = ArrayXd::Zero(n_model), self_v = ArrayXd::Zero(n_model),
+          self_s = ArrayXd::Zero(n_model), self_d = ArrayXd::Zero(n_model);
   double cross_factor = 1.0;
   if (opt.sim_model_self_term) {
     cross_factor = 2.0;
+    const double k2 = -2 * sim_scale;  // E carries -E(C_h, C_h), each pair counted twice
     double self = 0;
     for (int j = 0; j < n_model; ++j) {
-      if (!proj[j].visible) continue;
-      const Projected& a = proj[j];
-      self += std::numbers::pi * a.s * a.s;
-      d_self[j][2] -= self_weight * sim_scale * 2 * std::numbers::pi * a.s;
-      for (int k = j + 1; k < n_model; ++k) {
-        if (!proj[k].visible) continue;
-        const Projected& b = proj[k];
-        const double window = model.gaussians[j].sigma_mm + model.gaussians[k].sigma_mm;
-        const double dd = a.d - b.d, abs_dd = std::abs(dd);
-        if (abs_dd >= window) continue;
-        const double delta = 1 - abs_dd / window;
-        const double du = b.u - a.u, dv = b.v - a.v, r2 = du * du + dv * dv;
-        const double sum = a.s * a.s + b.s * b.s, inv_sum = 1.0 / sum;
-        const double overlap =
-            2 * std::numbers::pi * a.s * a.s * b.s * b.s * inv_sum * std::exp(-0.5 * r2 * inv_sum);
-        self += 2 * delta * overlap;                     // ordered pairs (j, k) and (k, j)
-        const double k2 = -2 * self_weight * sim_scale;  // E carries -E(C_h, C_h)
-        const Eigen::Vector4d gj(
-            delta * overlap * du * inv_sum, delta * overlap * dv * inv_sum,
-            delta * overlap * (2 / a.s - 2 * a.s * inv_sum + r2 * a.s * inv_sum * inv_sum),
-            -overlap * Sign(dd) / window);
-        const Eigen::Vector4d gk(
-            -gj[0], -gj[1],
-            delta * overlap * (2 / b.s - 2 * b.s * inv_sum + r2 * b.s * inv_sum * inv_sum), -gj[3]);
-        d_self[j] += k2 * gj;
-        d_self[k] += k2 * gk;
-      }
+      if (!vis[j]) continue;
+      const double sj = ps[j], sj2 = sj * sj;
+      self += std::numbers::pi * sj2;
+      self_s[j] -= sim_scale * kTwoPi * sj;
+      const Index m = n_model - j - 1;
+      if (m == 0) continue;
+      const auto sk = ps.tail(m);
+      const auto window = sig.tail(m) + sig[j];
+      const auto dd = pd[j] - pd.tail(m);
+      du.head(m) = pu.tail(m) - pu[j], dv.head(m) = pv.tail(m) - pv[j];
+      const auto r2 = du.head(m).square() + dv.head(m).square();
+      inv.head(m) = (sk.square() + sj2).inverse();
+      ov.head(m) = (kTwoPi * sj2) * sk.square() * inv.head(m) * (-0.5 * r2 * inv.head(m)).exp();
+      delta.head(m) = (1 - dd.abs() / window).max(0.0) * vis.tail(m);
+      const auto w = delta.head(m) * ov.head(m);
+      self += 2 * w.sum();
+      if (!want_grad) continue;
+      const auto g_u = w * du.head(m) * inv.head(m), g_v = w * dv.head(m) * inv.head(m);
+      // -overlap sign(dd) / window inside the window, for j; the opposite for k.
+      const auto g_d = -delta.head(m).ceil() * ov.head(m) * SignOf(dd) / window;  // 0 outside
+      self_u[j] += k2 * g_u.sum(), self_u.tail(m) -= k2 * g_u;
+      self_v[j] += k2 * g_v.sum(), self_v.tail(m) -= k2 * g_v;
+      self_s[j] += k2 * (w * (2 / sj - 2 * sj * inv.head(m) +
+                              r2 * sj * inv.head(m).square())).sum();
+      self_s.tail(m) += k2 * w * (2 / sk - 2 * sk * inv.head(m) + r2 * sk * inv.head(m).square());
+      self_d[j] += k2 * g_d.sum(), self_d.tail(m) -= k2 * g_d;
     }
     t.sim -= self * sim_scale;
   }
 
-  // E_sim and E_dan share the loop over (model, image) pairs.
+  // E_sim and E_dan: each model Gaussian against the image Gaussians in its depth window
+  // (the others contribute nothing), and its nearest data point.
   for (int j = 0; j < n_model; ++j) {
     const Eigen::Vector3d& c = centres[j];
-    if (!proj[j].visible) continue;
-    const double sigma = model.gaussians[j].sigma_mm;
-    const double inv_z = 1.0 / c.z();
-    const double u = proj[j].u, v = proj[j].v, s = proj[j].s, d = proj[j].d;
-    const double s2 = s * s;
+    if (!vis[j]) continue;
+    const double sigma = sig[j], inv_z = 1.0 / c.z();
+    const double u = pu[j], v = pv[j], s = ps[j], d = pd[j];
     const double window = 2 * sigma;
-    double sim = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;           // E_sim pieces
-    double nearest_sq = std::numeric_limits<double>::infinity();  // E_dan: nearest data point
-    const Eigen::Vector3d* nearest = nullptr;
-    for (size_t i = 0; i < image.size(); ++i) {
-      const ImageGaussian& g = image[i];
-      const double dist_sq = (g.point_in_camera - c).squaredNorm();
-      if (dist_sq < nearest_sq) nearest_sq = dist_sq, nearest = &g.point_in_camera;
-      if (clamped[i]) continue;
-      const double dd = g.depth_mm - d;
-      const double abs_dd = std::abs(dd);
-      if (abs_dd >= window) continue;
-      const double du = g.u_px - u, dv = g.v_px - v;
-      const double si2 = g.sigma_px * g.sigma_px;
-      const double sum = si2 + s2, inv_sum = 1.0 / sum;
-      const double r2 = du * du + dv * dv;
-      const double overlap =
-          2 * std::numbers::pi * si2 * s2 * inv_sum * std::exp(-0.5 * r2 * inv_sum);
-      const double delta = 1 - abs_dd / window;
-      sim += delta * overlap;
-      g_u += delta * overlap * du * inv_sum;
-      g_v += delta * overlap * dv * inv_sum;
-      g_s += delta * overlap * (2 / s - 2 * s * inv_sum + r2 * s * inv_sum * inv_sum);
-      g_d += overlap * Sign(dd) / window;
-    }
+    const auto [lo, hi] = DepthRun(image, d - window, d + window);
+    const PairSums sums = SumOverRun(image, keep.data(), lo, hi, {u, v, s, d, window}, want_grad);
+    const double sim = sums.sim, g_u = sums.d_u, g_v = sums.d_v, g_s = sums.d_s, g_d = sums.d_d;
     if (!opt.sim_clamp) t.sim += cross_factor * sim * sim_scale;
     // dE/d(u, v, s, d) of this Gaussian, then through the projection to dE/dc.
     const double k = w_sim * sim_scale * cross_factor;
-    const double e_u = k * g_u + w_sim * d_self[j][0], e_v = k * g_v + w_sim * d_self[j][1];
-    const double e_s = k * g_s + w_sim * d_self[j][2], e_d = k * g_d + w_sim * d_self[j][3];
+    const double e_u = k * g_u + w_sim * self_u[j], e_v = k * g_v + w_sim * self_v[j];
+    const double e_s = k * g_s + w_sim * self_s[j], e_d = k * g_d + w_sim * self_d[j];
     Eigen::Vector3d g_dan = Eigen::Vector3d::Zero();
-    if (nearest) {
+    if (n_image > 0) {
+      const double nearest_sq = NearestDataSq(image, c, lo, hi);
       const double dist = std::sqrt(nearest_sq);
       double rho_x;
       t.dan += dan_scale * DanglingRamp(dist - sigma, opt.dan_near_mm, opt.dan_far_mm, &rho_x);
-      if (rho_x > 0)
-        g_dan = (-w_dan * dan_scale * rho_x / dist) * (c - *nearest);  // E = ... - w_d E_dan
+      if (rho_x > 0 && want_grad) {  // E = ... - w_d E_dan
+        const Index i = NearestDataPoint(image, c);
+        g_dan = (-w_dan * dan_scale * rho_x / dist) *
+                (c - Eigen::Vector3d(image.x_mm[i], image.y_mm[i], image.depth_mm[i]));
+      }
     }
     if (want_grad) {
       d_centre[j] +=
@@ -202,22 +235,34 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
 
   // E_col: 3D overlap of Gaussians on different fingers.
   const double col_scale = 1.0 / ctx.model_self_overlap;
+  ArrayXd cx(n_model), cy(n_model), cz(n_model), finger(n_model);
+  for (int j = 0; j < n_model; ++j)
+    cx[j] = centres[j].x(), cy[j] = centres[j].y(), cz[j] = centres[j].z(),
+    finger[j] = model.gaussians[j].finger;
+  const ArrayXd sc2 = (opt.collision_sigma_scale * sig).square();
   for (int j = 0; j < n_model; ++j) {
-    const int fj = model.gaussians[j].finger;
-    if (fj < 0) continue;
-    for (int k = j + 1; k < n_model; ++k) {
-      const int fk = model.gaussians[k].finger;
-      if (fk < 0 || fk == fj) continue;
-      const double sj = opt.collision_sigma_scale * model.gaussians[j].sigma_mm;
-      const double sk = opt.collision_sigma_scale * model.gaussians[k].sigma_mm;
-      const Eigen::Vector3d diff = centres[j] - centres[k];
-      const double overlap = Overlap3d(diff, sj, sk);
-      t.col += overlap * col_scale;
-      if (want_grad) {
-        // d overlap / d c_j = -overlap (c_j - c_k) / (sj^2 + sk^2); E carries -w_c.
-        const Eigen::Vector3d g = (w_col * col_scale * overlap / (sj * sj + sk * sk)) * diff;
+    if (finger[j] < 0) continue;
+    const Index m = n_model - j - 1;
+    if (m == 0) continue;
+    const auto other = (finger.tail(m) >= 0 && finger.tail(m) != finger[j]).cast<double>();
+    du.head(m) = cx[j] - cx.tail(m), dv.head(m) = cy[j] - cy.tail(m);
+    delta.head(m) = cz[j] - cz.tail(m);  // dz
+    inv.head(m) = (sc2.tail(m) + sc2[j]).inverse();
+    const auto k3 = kTwoPi * sc2[j] * sc2.tail(m) * inv.head(m);
+    ov.head(m) = other * k3 * k3.sqrt() *
+                 (-0.5 *
+                  (du.head(m).square() + dv.head(m).square() + delta.head(m).square()) *
+                  inv.head(m))
+                     .exp();
+    t.col += ov.head(m).sum() * col_scale;
+    if (want_grad) {
+      // d overlap / d c_j = -overlap (c_j - c_k) / (sj^2 + sk^2); E carries -w_c.
+      const auto f = (w_col * col_scale) * ov.head(m) * inv.head(m);
+      for (Index i = 0; i < m; ++i) {
+        if (ov[i] == 0) continue;
+        const Eigen::Vector3d g = f[i] * Eigen::Vector3d(du[i], dv[i], delta[i]);
         d_centre[j] += g;
-        d_centre[k] -= g;
+        d_centre[j + 1 + i] -= g;
       }
     }
   }

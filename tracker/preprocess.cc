@@ -13,65 +13,163 @@ double Overlap2d(double du, double dv, double sigma1, double sigma2) {
   return 2.0 * std::numbers::pi * s1 * s2 / s * std::exp(-(du * du + dv * dv) / (2.0 * s));
 }
 
-DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options) {
-  DepthImage cut(depth.width, depth.height);
-  for (size_t i = 0; i < depth.depth_mm.size(); ++i) {
-    const float d = depth.depth_mm[i];
-    cut.depth_mm[i] = (d >= options.near_mm && d <= options.far_mm) ? d : 0.f;
-  }
-  if (options.median_size <= 1) return cut;
-  const int r = options.median_size / 2;
-  const int window = options.median_size * options.median_size;
-  DepthImage out(depth.width, depth.height);
-  std::array<float, 49> values;
+namespace {
+
+// Inclusive pixel rectangle; empty when u1 < u0.
+struct PixelBox {
+  int u0 = 0, v0 = 0, u1 = -1, v1 = -1;
+  bool empty() const { return u1 < u0 || v1 < v0; }
+};
+
+// Range cut into `out` (same size as `depth`); returns the box of the pixels kept.
+PixelBox RangeCut(const DepthImage& depth, const PreprocessOptions& o, DepthImage& out) {
+  out.width = depth.width, out.height = depth.height;
+  out.depth_mm.resize(depth.depth_mm.size());
+  const float near = static_cast<float>(o.near_mm), far = static_cast<float>(o.far_mm);
+  std::vector<uint8_t> column_valid(depth.width, 0);
+  PixelBox box;
+  box.v0 = depth.height;
   for (int v = 0; v < depth.height; ++v) {
-    for (int u = 0; u < depth.width; ++u) {
+    const float* in = &depth.depth_mm[static_cast<size_t>(v) * depth.width];
+    float* cut = &out.depth_mm[static_cast<size_t>(v) * depth.width];
+    uint8_t row_valid = 0;
+    for (int u = 0; u < depth.width; ++u) {  // branch-free, so that it vectorises
+      const bool keep = in[u] >= near && in[u] <= far;  // false for NaN
+      cut[u] = keep ? in[u] : 0.f;
+      column_valid[u] |= keep;
+      row_valid |= keep;
+    }
+    if (row_valid) box.v0 = std::min(box.v0, v), box.v1 = v;
+  }
+  if (box.v1 < box.v0) return PixelBox{};
+  box.u0 = static_cast<int>(std::find(column_valid.begin(), column_valid.end(), 1) -
+                            column_valid.begin());
+  box.u1 = static_cast<int>(column_valid.rend() -
+                            std::find(column_valid.rbegin(), column_valid.rend(), 1)) - 1;
+  return box;
+}
+
+void Sort2(float& a, float& b) {
+  const float lo = std::min(a, b), hi = std::max(a, b);
+  a = lo, b = hi;
+}
+
+// Median of nine values by a 19-exchange network (Paeth): no branches, so rows vectorise.
+float Median9(float p0, float p1, float p2, float p3, float p4, float p5, float p6, float p7,
+              float p8) {
+  Sort2(p1, p2), Sort2(p4, p5), Sort2(p7, p8), Sort2(p0, p1), Sort2(p3, p4), Sort2(p6, p7);
+  Sort2(p1, p2), Sort2(p4, p5), Sort2(p7, p8), Sort2(p0, p3), Sort2(p5, p8), Sort2(p4, p7);
+  Sort2(p3, p6), Sort2(p1, p4), Sort2(p2, p5), Sort2(p4, p7), Sort2(p4, p2), Sort2(p6, p4);
+  Sort2(p4, p2);
+  return p4;
+}
+
+// Median over the valid pixels of each window, for the pixels of `box` (outside it every
+// pixel is invalid); a pixel stays valid only when most of its window is valid.
+void MedianFilterInPlace(DepthImage& image, int size, PixelBox box) {
+  const int r = size / 2, window = size * size;
+  // A copy of the box and a border of r zeros, so that windows need no bounds checks.
+  const int w = box.u1 - box.u0 + 1 + 2 * r, h = box.v1 - box.v0 + 1 + 2 * r;
+  std::vector<float> pad(static_cast<size_t>(w) * h, 0.f);
+  for (int v = box.v0; v <= box.v1; ++v)
+    std::copy_n(&image.depth_mm[static_cast<size_t>(v) * image.width + box.u0], box.u1 - box.u0 + 1,
+                &pad[static_cast<size_t>(v - box.v0 + r) * w + r]);
+  auto at = [&](int u, int v) { return pad[static_cast<size_t>(v) * w + u]; };
+  std::vector<float> med9(w);
+  std::array<float, 49> values;
+  for (int v = r; v < h - r; ++v) {
+    float* dst = &image.depth_mm[static_cast<size_t>(v - r + box.v0) * image.width + box.u0 - r];
+    if (size == 3) {
+      const float *a = &pad[static_cast<size_t>(v - 1) * w], *b = a + w, *c = b + w;
+      for (int u = 1; u < w - 1; ++u)
+        med9[u] = Median9(a[u - 1], a[u], a[u + 1], b[u - 1], b[u], b[u + 1], c[u - 1], c[u],
+                          c[u + 1]);
+    }
+    for (int u = r; u < w - r; ++u) {
       int n = 0;
-      for (int dv = -r; dv <= r; ++dv) {
-        const int vv = v + dv;
-        if (vv < 0 || vv >= depth.height) continue;
-        for (int du = -r; du <= r; ++du) {
-          const int uu = u + du;
-          if (uu < 0 || uu >= depth.width) continue;
-          const float d = cut.at(uu, vv);
-          if (d > 0) values[n++] = d;
-        }
+      for (int dv = -r; dv <= r; ++dv)
+        for (int du = -r; du <= r; ++du) n += at(u + du, v + dv) > 0;
+      float m = 0.f;
+      if (n == window && size == 3) {
+        m = med9[u];
+      } else if (2 * n > window) {
+        n = 0;
+        for (int dv = -r; dv <= r; ++dv)
+          for (int du = -r; du <= r; ++du)
+            if (const float d = at(u + du, v + dv); d > 0) values[n++] = d;
+        std::nth_element(values.begin(), values.begin() + n / 2, values.begin() + n);
+        m = values[n / 2];
       }
-      if (2 * n <= window) continue;  // mostly invalid: stays invalid
-      std::nth_element(values.begin(), values.begin() + n / 2, values.begin() + n);
-      out.at(u, v) = values[n / 2];
+      dst[u] = m;
     }
   }
+}
+
+}  // namespace
+
+void FilterDepth(const DepthImage& depth, const PreprocessOptions& options, DepthImage& out) {
+  const PixelBox valid = RangeCut(depth, options, out);
+  if (options.median_size <= 1 || valid.empty()) return;
+  const int r = options.median_size / 2;
+  MedianFilterInPlace(out, options.median_size,
+                      {std::max(0, valid.u0 - r), std::max(0, valid.v0 - r),
+                       std::min(depth.width - 1, valid.u1 + r),
+                       std::min(depth.height - 1, valid.v1 + r)});
+}
+
+DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options) {
+  DepthImage out;
+  FilterDepth(depth, options, out);
   return out;
 }
 
 void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eigen::Vector3d& wrist,
                 const Eigen::Vector3d& towards_elbow, double margin_mm) {
+  // The point at (u, v, d) lies d (a_u + b_v) along towards_elbow.
   const double limit = wrist.dot(towards_elbow) + margin_mm;
+  std::vector<double> a(filtered.width);
+  for (int u = 0; u < filtered.width; ++u) a[u] = towards_elbow.x() * (u - camera.cx) / camera.fx;
   for (int v = 0; v < filtered.height; ++v) {
-    for (int u = 0; u < filtered.width; ++u) {
-      float& d = filtered.at(u, v);
-      if (d > 0 && camera.Unproject(u, v, d).dot(towards_elbow) > limit) d = 0;
-    }
+    const double b = towards_elbow.y() * (v - camera.cy) / camera.fy + towards_elbow.z();
+    float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
+    for (int u = 0; u < filtered.width; ++u)
+      row[u] = row[u] * (a[u] + b) > limit ? 0.f : row[u];
   }
 }
 
 namespace {
 
-// Per-cell statistics of valid pixels for one pyramid level.
+// Statistics of the valid pixels in each cell of one quadtree level, over a window of
+// cells [cu0, cu0 + cells_u) x [cv0, cv0 + cells_v) that covers every valid pixel.
 struct Level {
-  int cells_u = 0, cells_v = 0, size = 1;
+  int size = 1;  // cell side, pixels
+  int cu0 = 0, cv0 = 0, cells_u = 0, cells_v = 0;
   std::vector<float> min, max;
   std::vector<double> sum;
   std::vector<int> count;
+
+  void Resize(int s, int u0, int v0, int nu, int nv) {
+    size = s, cu0 = u0, cv0 = v0, cells_u = nu, cells_v = nv;
+    const size_t m = static_cast<size_t>(nu) * nv;
+    min.assign(m, std::numeric_limits<float>::infinity());
+    max.assign(m, -std::numeric_limits<float>::infinity());
+    sum.assign(m, 0.0);
+    count.assign(m, 0);
+  }
+  size_t Index(int cu, int cv) const {
+    return static_cast<size_t>(cv - cv0) * cells_u + (cu - cu0);
+  }
+  void Add(size_t i, float lo, float hi, double s, int n) {
+    min[i] = std::min(min[i], lo), max[i] = std::max(max[i], hi), sum[i] += s, count[i] += n;
+  }
 };
 
 void Subdivide(const std::vector<Level>& levels, int level, int cu, int cv,
                const CameraIntrinsics& camera, const PreprocessOptions& o,
                std::vector<ImageGaussian>& out) {
   const Level& l = levels[level];
-  if (cu >= l.cells_u || cv >= l.cells_v) return;
-  const size_t i = static_cast<size_t>(cv) * l.cells_u + cu;
+  if (cu >= l.cu0 + l.cells_u || cv >= l.cv0 + l.cells_v) return;
+  const size_t i = l.Index(cu, cv);
   if (l.count[i] == 0) return;
   const bool leaf = l.size <= o.min_leaf_px || l.max[i] - l.min[i] < o.quadtree_c_mm;
   if (!leaf) {
@@ -86,59 +184,91 @@ void Subdivide(const std::vector<Level>& levels, int level, int cu, int cv,
   out.push_back({u, v, a / std::numbers::sqrt2, depth, camera.Unproject(u, v, depth)});
 }
 
+// E(C_I, C_I): every ordered pair, self included.
+double MixtureSelfOverlap(const ImageMixture& m) {
+  const Eigen::Index n = m.u_px.size();
+  double twice_upper = 0;
+  for (Eigen::Index a = 0; a + 1 < n; ++a) {
+    const Eigen::Index k = n - a - 1;
+    const auto s = m.sigma2_px2.tail(k) + m.sigma2_px2[a];
+    const auto r2 = (m.u_px.tail(k) - m.u_px[a]).square() + (m.v_px.tail(k) - m.v_px[a]).square();
+    twice_upper += ((m.sigma2_px2.tail(k) / s) * (-0.5 * r2 / s).exp()).sum() * m.sigma2_px2[a];
+  }
+  // Self terms: 2 pi S S / (2 S) = pi S, with S = sigma^2.
+  return 2 * std::numbers::pi * twice_upper * 2 + std::numbers::pi * m.sigma2_px2.sum();
+}
+
 }  // namespace
+
+ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
+  ImageMixture m;
+  std::stable_sort(gaussians.begin(), gaussians.end(),
+                   [](const ImageGaussian& a, const ImageGaussian& b) {
+                     return a.depth_mm < b.depth_mm;
+                   });
+  m.gaussians = std::move(gaussians);
+  const Eigen::Index n = static_cast<Eigen::Index>(m.gaussians.size());
+  m.u_px.resize(n), m.v_px.resize(n), m.sigma2_px2.resize(n), m.depth_mm.resize(n);
+  m.x_mm.resize(n), m.y_mm.resize(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const ImageGaussian& g = m.gaussians[i];
+    m.u_px[i] = g.u_px, m.v_px[i] = g.v_px, m.sigma2_px2[i] = g.sigma_px * g.sigma_px;
+    m.depth_mm[i] = g.depth_mm;
+    m.x_mm[i] = g.point_in_camera.x(), m.y_mm[i] = g.point_in_camera.y();
+  }
+  m.self_overlap = MixtureSelfOverlap(m);
+  return m;
+}
 
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
                                const PreprocessOptions& options) {
-  // Level 0 holds single pixels; level k cells of 2^k pixels, built by decimation.
-  std::vector<Level> levels;
-  Level base;
-  base.cells_u = filtered.width, base.cells_v = filtered.height, base.size = 1;
-  const size_t n = filtered.depth_mm.size();
-  base.min.resize(n), base.max.resize(n), base.sum.resize(n), base.count.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const float d = filtered.depth_mm[i];
-    const bool valid = d > 0;
-    base.min[i] = valid ? d : std::numeric_limits<float>::infinity();
-    base.max[i] = valid ? d : -std::numeric_limits<float>::infinity();
-    base.sum[i] = valid ? d : 0.0;
-    base.count[i] = valid ? 1 : 0;
+  // The root cells (max_leaf_px wide, from the image origin) that hold valid pixels.
+  const int root = options.max_leaf_px;
+  int cu0 = std::numeric_limits<int>::max(), cv0 = cu0, cu1 = -1, cv1 = -1;
+  for (int v = 0; v < filtered.height; ++v) {
+    const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
+    const int first = static_cast<int>(std::find_if(row, row + filtered.width,
+                                                    [](float d) { return d > 0; }) - row);
+    if (first == filtered.width) continue;
+    int last = filtered.width - 1;
+    while (!(row[last] > 0)) --last;
+    cu0 = std::min(cu0, first / root), cu1 = std::max(cu1, last / root);
+    cv0 = std::min(cv0, v / root), cv1 = v / root;
   }
-  levels.push_back(std::move(base));
-  while (levels.back().size < options.max_leaf_px) {
-    const Level& f = levels.back();
-    Level c;
-    c.size = f.size * 2;
-    c.cells_u = (f.cells_u + 1) / 2, c.cells_v = (f.cells_v + 1) / 2;
-    const size_t m = static_cast<size_t>(c.cells_u) * c.cells_v;
-    c.min.assign(m, std::numeric_limits<float>::infinity());
-    c.max.assign(m, -std::numeric_limits<float>::infinity());
-    c.sum.assign(m, 0.0);
-    c.count.assign(m, 0);
-    for (int v = 0; v < f.cells_v; ++v) {
-      for (int u = 0; u < f.cells_u; ++u) {
-        const size_t src = static_cast<size_t>(v) * f.cells_u + u;
-        const size_t dst = static_cast<size_t>(v / 2) * c.cells_u + u / 2;
-        c.min[dst] = std::min(c.min[dst], f.min[src]);
-        c.max[dst] = std::max(c.max[dst], f.max[src]);
-        c.sum[dst] += f.sum[src];
-        c.count[dst] += f.count[src];
+  if (cu1 < 0) return MakeImageMixture({});
+  // Levels from the smallest cells that can be leaves up to the root cells, each over
+  // the same window of pixels; the smallest is built from the pixels themselves.
+  std::vector<Level> levels;
+  for (int size = options.min_leaf_px == 1 ? 1 : std::min(2, root); size <= root; size *= 2) {
+    const int per_root = root / size;
+    levels.emplace_back().Resize(size, cu0 * per_root, cv0 * per_root, (cu1 - cu0 + 1) * per_root,
+                                 (cv1 - cv0 + 1) * per_root);
+  }
+  Level& base = levels.front();
+  const int v_end = std::min(filtered.height, (cv1 + 1) * root);
+  const int u_end = std::min(filtered.width, (cu1 + 1) * root);
+  for (int v = cv0 * root; v < v_end; ++v) {
+    const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
+    for (int u = cu0 * root; u < u_end; ++u) {
+      const float d = row[u];
+      if (d > 0) base.Add(base.Index(u / base.size, v / base.size), d, d, d, 1);
+    }
+  }
+  for (size_t k = 1; k < levels.size(); ++k) {
+    const Level& f = levels[k - 1];
+    Level& c = levels[k];
+    for (int cv = f.cv0; cv < f.cv0 + f.cells_v; ++cv) {
+      for (int cu = f.cu0; cu < f.cu0 + f.cells_u; ++cu) {
+        const size_t src = f.Index(cu, cv);
+        c.Add(c.Index(cu / 2, cv / 2), f.min[src], f.max[src], f.sum[src], f.count[src]);
       }
     }
-    levels.push_back(std::move(c));
   }
-  ImageMixture mixture;
+  std::vector<ImageGaussian> gaussians;
   const int top = static_cast<int>(levels.size()) - 1;
-  for (int cv = 0; cv < levels[top].cells_v; ++cv) {
-    for (int cu = 0; cu < levels[top].cells_u; ++cu)
-      Subdivide(levels, top, cu, cv, camera, options, mixture.gaussians);
-  }
-  for (const ImageGaussian& a : mixture.gaussians) {
-    for (const ImageGaussian& b : mixture.gaussians) {
-      mixture.self_overlap += Overlap2d(a.u_px - b.u_px, a.v_px - b.v_px, a.sigma_px, b.sigma_px);
-    }
-  }
-  return mixture;
+  for (int cv = cv0; cv <= cv1; ++cv)
+    for (int cu = cu0; cu <= cu1; ++cu) Subdivide(levels, top, cu, cv, camera, options, gaussians);
+  return MakeImageMixture(std::move(gaussians));
 }
 
 }  // namespace handtrack

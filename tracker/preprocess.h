@@ -6,6 +6,7 @@
 // unit weight, and depth = mean depth of the leaf's valid pixels.
 #pragma once
 
+#include <Eigen/Core>
 #include <vector>
 
 #include "tracker/depth_image.h"
@@ -20,15 +21,25 @@ struct ImageGaussian {
   Eigen::Vector3d point_in_camera;  // the centre back-projected at depth_mm
 };
 
+// Built by MakeImageMixture only, which keeps the columns and the normaliser in step
+// with the list.
 struct ImageMixture {
-  std::vector<ImageGaussian> gaussians;
+  std::vector<ImageGaussian> gaussians;  // in increasing depth
+  // The same, one column per quantity, for the objective's vectorised loops.
+  Eigen::ArrayXd u_px, v_px, sigma2_px2, depth_mm, x_mm, y_mm;  // z_mm is depth_mm
   // E(C_I, C_I): the sum of all pairwise 2D overlaps (self included), E_sim's normaliser.
   double self_overlap = 0;
 };
 
+// Sorts the Gaussians by depth (stable), fills the columns and E(C_I, C_I).
+ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians);
+
 // Range cut and median filter; invalid pixels are 0. The median of a window is taken over
 // its valid pixels, and a pixel stays valid only when most of its window is valid.
+// Only the bounding box of the pixels in range (plus the window's reach) is filtered.
 DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options);
+// The same into `out`, whose storage is reused from frame to frame.
+void FilterDepth(const DepthImage& depth, const PreprocessOptions& options, DepthImage& out);
 
 // Removes the forearm: invalidates pixels whose 3D point lies more than margin_mm past
 // the wrist along towards_elbow (unit, camera frame). A model of the hand alone cannot
@@ -38,7 +49,8 @@ void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera,
                 double margin_mm);
 
 // Quadtree leaves of a filtered depth image (invalid = 0). Root cells are max_leaf_px
-// wide; cells that overhang the image border contain only the pixels inside it.
+// wide, from the image origin; cells that overhang the image border contain only the
+// pixels inside it. Only the root cells that hold valid pixels are visited.
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
                                const PreprocessOptions& options);
 

@@ -1,0 +1,32 @@
+// The inner loops of the objective: one projected model Gaussian against a run of the
+// depth-sorted image mixture. Compiled with -ffast-math (tracker/CMakeLists.txt) so that
+// the loops vectorise, exp included (glibc's libmvec); nothing here tests for inf or NaN.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "tracker/preprocess.h"
+
+namespace handtrack {
+
+struct ProjectedGaussian {
+  double u_px, v_px, sigma_px, depth_mm;
+  double window_mm;  // the depth window: Delta = max(0, 1 - |d_i - d| / window)
+};
+
+// Sums over image Gaussians i in [lo, hi), each weighted by keep[i], of Delta_i D_i (sim)
+// and of its derivatives with respect to the model Gaussian's u, v, sigma_px and depth.
+struct PairSums {
+  double sim = 0, d_u = 0, d_v = 0, d_s = 0, d_d = 0;
+};
+PairSums SumOverRun(const ImageMixture& image, const double* keep, Eigen::Index lo,
+                    Eigen::Index hi, const ProjectedGaussian& g, bool with_gradient);
+
+// Smallest squared 3D distance from c to an image Gaussian centre in [lo, hi); a huge
+// finite number when the run is empty.
+double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen::Index lo,
+                      Eigen::Index hi);
+
+inline constexpr double kNoDistanceSq = 1e300;
+
+}  // namespace handtrack
