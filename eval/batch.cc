@@ -109,6 +109,7 @@ std::vector<EvalRun> RunConfigs(const EvalOptions& options, const std::vector<Na
   std::vector<EvalRun> runs(configs.size());
   EvalOptions quiet = options;
   quiet.progress = false;  // several runs at once: one line per finished configuration instead
+  quiet.threads = 1;       // the configurations share the cores
   RunParallel(static_cast<int>(configs.size()), threads, [&](int i) {
     runs[i] = RunEvaluation(quiet, {TrackerMethod(configs[i].config, configs[i].name)});
     WriteEvalOutputs(runs[i], out_dir / configs[i].name);

@@ -57,13 +57,14 @@ int RunSynth(const std::string& out, uint64_t seed, const std::string& annotatio
 }
 
 int RunEval(const std::string& data, const std::string& out, const std::string& sequences,
-            const std::string& label_axes, int max_frames,
+            const std::string& label_axes, int max_frames, int threads,
             const std::vector<std::string>& config_files) {
   handtrack::eval::EvalOptions options;
   options.data_dir = data;
   options.sequences = SplitCommas(sequences);
   options.source_dir = HT_SOURCE_DIR;
   options.read.max_frames = max_frames;
+  options.threads = threads;
   if (!label_axes.empty()) {
     options.read.label_axes = handtrack::datasets::ParseLabelAxes(label_axes);
     if (!options.read.label_axes) {
@@ -229,6 +230,9 @@ int main(int argc, char** argv) {
   eval->add_option("--label-axes", label_axes,
                    "Override the label axes: as-is, neg-x, neg-y, neg-xy");
   eval->add_option("--max-frames", max_frames, "Only the first N frames of each sequence");
+  int eval_threads = 0;
+  eval->add_option("--threads", eval_threads, "Sequences run at once (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
   eval->add_option("--config", config_files,
                    "Tracker config (JSON), default the paper's settings; repeat to add rows named "
                    "after the files")
@@ -281,7 +285,7 @@ int main(int argc, char** argv) {
     if (*regress)
       return RunRegress(regress_data, regress_reference, regress_frames, regress_update);
     if (*synth) return RunSynth(synth_out, seed, annotations, synth_sequences, synth_frames);
-    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, config_files);
+    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, eval_threads, config_files);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

@@ -108,10 +108,13 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
                        m.overall.mean_error_mm_all_frames);
     const StageTimes t = Stages(m);
     out << fmt::format(
-        "Frame time (one core): median {:.2f} ms, p95 {:.2f} ms; preprocessing median {:.2f} ms "
-        "(p95 {:.2f}), optimisation median {:.2f} ms (p95 {:.2f}). The paper: 2 ms + 18-20 ms.\n\n",
-        m.overall.frame_ms_median, t.frame_p95, t.preprocess_median, t.preprocess_p95,
-        t.optimize_median, t.optimize_p95);
+        "Frame time (one core per sequence, {} sequence(s) at once): median {:.2f} ms, p95 {:.2f} "
+        "ms; preprocessing median {:.2f} ms (p95 {:.2f}), optimisation median {:.2f} ms (p95 "
+        "{:.2f}). The paper: 2 ms + 18-20 ms, i.e. about 20 ms a frame; the median here is {:.0f}x "
+        "faster.\n\n",
+        run.threads, m.overall.frame_ms_median, t.frame_p95, t.preprocess_median,
+        t.preprocess_p95, t.optimize_median, t.optimize_p95,
+        m.overall.frame_ms_median > 0 ? 20.0 / m.overall.frame_ms_median : 0.0);
     bool has_info = false;
     for (const SequenceRun& s : m.sequences) has_info |= !s.info.empty();
     if (has_info) {
@@ -178,7 +181,8 @@ nlohmann::json SummaryJson(const EvalRun& run) {
   nlohmann::json methods = nlohmann::json::object();
   for (const MethodRun& m : run.methods) methods[m.name] = MethodJson(m);
   nlohmann::json j = {
-      {"dataset", run.dataset}, {"dataset_hash", run.dataset_hash}, {"git", run.git}};
+      {"dataset", run.dataset}, {"dataset_hash", run.dataset_hash}, {"git", run.git},
+      {"threads", run.threads}};
   if (!run.methods.empty()) {
     const nlohmann::json primary = MethodJson(run.methods.front());
     j["method"] = run.methods.front().name;
