@@ -16,7 +16,8 @@ struct MethodFrame {
   double preprocess_ms = 0;
   double optimize_ms = 0;
   bool lost = false;           // the method itself reports it has no hand in this frame
-  bool reinitialised = false;  // the method detected a failure and restarted
+  bool recovery_tried = false;  // the method suspected a failure and tried to restart
+  bool reinitialised = false;   // ... and did restart
   double frame_ms() const { return preprocess_ms + optimize_ms; }
 };
 

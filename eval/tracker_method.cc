@@ -14,7 +14,7 @@ Method TrackerMethod(const TrackerConfig& config, const std::string& name) {
     MethodOutput output;
     std::vector<MethodFrame>& frames = output.frames;
     frames.reserve(seq.depth.size());
-    int reinitialised = 0, lost = 0;
+    int reinitialised = 0, tried = 0, lost = 0;
     for (size_t i = 0; i < seq.depth.size(); ++i) {
       const FrameOutput out = tracker.Step(seq.depth[i]);
       MethodFrame f;
@@ -22,8 +22,9 @@ Method TrackerMethod(const TrackerConfig& config, const std::string& name) {
       f.preprocess_ms = out.diagnostics.preprocess_ms;
       f.optimize_ms = out.diagnostics.optimize_ms;
       f.lost = out.diagnostics.lost;
+      f.recovery_tried = out.diagnostics.recovery_tried;
       f.reinitialised = out.diagnostics.reinitialised;
-      lost += f.lost, reinitialised += f.reinitialised;
+      lost += f.lost, tried += f.recovery_tried, reinitialised += f.reinitialised;
       frames.push_back(f);
       if (progress) progress(static_cast<int>(i), static_cast<int>(seq.depth.size()));
     }
@@ -33,6 +34,7 @@ Method TrackerMethod(const TrackerConfig& config, const std::string& name) {
          {{"length", s.length}, {"width", s.width}, {"depth", s.depth}, {"sigma", s.sigma}}},
         {"user_fit_ms", tracker.user_fit_ms()},
         {"lost_frames", lost},
+        {"recovery_tried_frames", tried},
         {"reinitialised_frames", reinitialised}};
     return output;
   };

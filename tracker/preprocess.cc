@@ -1,5 +1,7 @@
 #include "tracker/preprocess.h"
 
+#include "tracker/pair_sums.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -75,33 +77,37 @@ void MedianFilterInPlace(DepthImage& image, int size, PixelBox box) {
     std::copy_n(&image.depth_mm[static_cast<size_t>(v) * image.width + box.u0], box.u1 - box.u0 + 1,
                 &pad[static_cast<size_t>(v - box.v0 + r) * w + r]);
   auto at = [&](int u, int v) { return pad[static_cast<size_t>(v) * w + u]; };
+  // The median over the valid pixels of the window at (u, v), when most of it is valid.
+  auto partial_median = [&](int u, int v) {
+    std::array<float, 49> values;
+    int n = 0;
+    for (int dv = -r; dv <= r; ++dv)
+      for (int du = -r; du <= r; ++du)
+        if (const float d = at(u + du, v + dv); d > 0) values[n++] = d;
+    if (2 * n <= window) return 0.f;
+    std::nth_element(values.begin(), values.begin() + n / 2, values.begin() + n);
+    return values[n / 2];
+  };
   std::vector<float> med9(w);
-  std::array<float, 49> values;
+  std::vector<int> valid9(w);
   for (int v = r; v < h - r; ++v) {
     float* dst = &image.depth_mm[static_cast<size_t>(v - r + box.v0) * image.width + box.u0 - r];
-    if (size == 3) {
-      const float *a = &pad[static_cast<size_t>(v - 1) * w], *b = a + w, *c = b + w;
-      for (int u = 1; u < w - 1; ++u)
-        med9[u] = Median9(a[u - 1], a[u], a[u + 1], b[u - 1], b[u], b[u + 1], c[u - 1], c[u],
-                          c[u + 1]);
+    if (size != 3) {
+      for (int u = r; u < w - r; ++u) dst[u] = partial_median(u, v);
+      continue;
     }
-    for (int u = r; u < w - r; ++u) {
-      int n = 0;
-      for (int dv = -r; dv <= r; ++dv)
-        for (int du = -r; du <= r; ++du) n += at(u + du, v + dv) > 0;
-      float m = 0.f;
-      if (n == window && size == 3) {
-        m = med9[u];
-      } else if (2 * n > window) {
-        n = 0;
-        for (int dv = -r; dv <= r; ++dv)
-          for (int du = -r; du <= r; ++du)
-            if (const float d = at(u + du, v + dv); d > 0) values[n++] = d;
-        std::nth_element(values.begin(), values.begin() + n / 2, values.begin() + n);
-        m = values[n / 2];
-      }
-      dst[u] = m;
+    // 3x3: the network where the whole window is valid (most pixels), vectorised over the
+    // row; the windows with a few invalid pixels are done one by one.
+    const float *a = &pad[static_cast<size_t>(v - 1) * w], *b = a + w, *c = b + w;
+    for (int u = 1; u < w - 1; ++u) {
+      med9[u] = Median9(a[u - 1], a[u], a[u + 1], b[u - 1], b[u], b[u + 1], c[u - 1], c[u],
+                        c[u + 1]);
+      valid9[u] = (a[u - 1] > 0) + (a[u] > 0) + (a[u + 1] > 0) + (b[u - 1] > 0) + (b[u] > 0) +
+                  (b[u + 1] > 0) + (c[u - 1] > 0) + (c[u] > 0) + (c[u + 1] > 0);
     }
+    for (int u = 1; u < w - 1; ++u) dst[u] = valid9[u] == 9 ? med9[u] : 0.f;
+    for (int u = 1; u < w - 1; ++u)
+      if (valid9[u] > 4 && valid9[u] < 9) dst[u] = partial_median(u, v);
   }
 }
 
@@ -187,15 +193,11 @@ void Subdivide(const std::vector<Level>& levels, int level, int cu, int cv,
 // E(C_I, C_I): every ordered pair, self included.
 double MixtureSelfOverlap(const ImageMixture& m) {
   const Eigen::Index n = m.u_px.size();
-  double twice_upper = 0;
-  for (Eigen::Index a = 0; a + 1 < n; ++a) {
-    const Eigen::Index k = n - a - 1;
-    const auto s = m.sigma2_px2.tail(k) + m.sigma2_px2[a];
-    const auto r2 = (m.u_px.tail(k) - m.u_px[a]).square() + (m.v_px.tail(k) - m.v_px[a]).square();
-    twice_upper += ((m.sigma2_px2.tail(k) / s) * (-0.5 * r2 / s).exp()).sum() * m.sigma2_px2[a];
-  }
+  double upper = 0;  // pairs a < b
+  for (Eigen::Index a = 0; a + 1 < n; ++a)
+    upper += OverlapSumOverRun(m, m.u_px[a], m.v_px[a], m.sigma2_px2[a], a + 1, n);
   // Self terms: 2 pi S S / (2 S) = pi S, with S = sigma^2.
-  return 2 * std::numbers::pi * twice_upper * 2 + std::numbers::pi * m.sigma2_px2.sum();
+  return 2 * std::numbers::pi * 2 * upper + std::numbers::pi * m.sigma2_px2.sum();
 }
 
 }  // namespace

@@ -74,15 +74,15 @@ FrameOutput Tracker::Output(const HandPose& theta, FrameDiagnostics diagnostics)
   return out;
 }
 
-DepthImage Tracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose) const {
-  DepthImage cut = filtered;
+void Tracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose,
+                         DepthImage& cut) const {
+  cut = filtered;
   if (config_.preprocess.forearm_cut_mm > 0) {
     const Eigen::Isometry3d palm =
         ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
     CutForearm(cut, camera_, palm.translation(), palm.linear().col(1),
                config_.preprocess.forearm_cut_mm);
   }
-  return cut;
 }
 
 AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx,
@@ -106,7 +106,8 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   }
   FrameDiagnostics diag;
   const auto t0 = std::chrono::steady_clock::now();
-  const DepthImage filtered = FilterDepth(depth, config_.preprocess);
+  FilterDepth(depth, config_.preprocess, filtered_);
+  const DepthImage& filtered = filtered_;
   // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
   // wrist of the rest-pose hypothesis below the blob's tip end.
   std::vector<HandPose> hypotheses;
@@ -119,7 +120,8 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
     predicted = last + config_.optimizer.alpha * (last - before);
   }
-  const DepthImage hand = CutAtWrist(filtered, predicted);
+  CutAtWrist(filtered, predicted, hand_);
+  const DepthImage& hand = hand_;
   const ImageMixture image = BuildImageMixture(hand, camera_, config_.preprocess);
   const std::vector<uint8_t> data_silhouette = DataSilhouette(hand);
   auto silhouette_iou = [&](const HandPose& theta) {
@@ -165,9 +167,10 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
       // tracked pose, all on the blob-cut image and without the smoothness prior (the
       // motion history is what failed).
+      diag.recovery_tried = true;
       const std::vector<HandPose> restart = InitialPoses(filtered);
-      const ImageMixture fresh =
-          BuildImageMixture(CutAtWrist(filtered, restart.front()), camera_, config_.preprocess);
+      CutAtWrist(filtered, restart.front(), fresh_hand_);
+      const ImageMixture fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
       ObjectiveContext fresh_ctx = ctx;
       fresh_ctx.image = &fresh;
       fresh_ctx.previous.reset(), fresh_ctx.previous2.reset();

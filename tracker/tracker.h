@@ -31,7 +31,8 @@ struct FrameDiagnostics {
   double preprocess_ms = 0;
   double optimize_ms = 0;      // includes the user-model fit on the first frame
   bool lost = false;           // no hand in range: the pose was held
-  bool reinitialised = false;  // E_sim collapsed and a fresh rest-pose hypothesis won
+  bool recovery_tried = false;  // the frame looked lost and the hypotheses were tried
+  bool reinitialised = false;   // ... and a fresh rest-pose hypothesis won
 };
 
 struct FrameOutput {
@@ -61,8 +62,8 @@ class Tracker {
   // Rest-pose hypotheses on the first frame's hand blob.
   std::vector<HandPose> InitialPoses(const DepthImage& filtered) const;
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
-  // The filtered image with the forearm cut at wrist_pose's wrist (when enabled).
-  DepthImage CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose) const;
+  // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
+  void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out) const;
   AscentResult BestHypothesis(const ObjectiveContext& ctx,
                               const std::vector<HandPose>& hypotheses) const;
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
@@ -81,6 +82,8 @@ class Tracker {
   std::vector<HandPose> history_;   // the last two poses, newest last
   std::vector<double> recent_sim_;  // E_sim of the last tracked frames
   std::vector<double> recent_iou_;  // and their silhouette IoU
+  // Per-frame images, kept only so that their storage is reused (no state between frames).
+  DepthImage filtered_, hand_, fresh_hand_;
 };
 
 struct TrackResult {
