@@ -21,11 +21,17 @@ HandPose SubjectPose(double phase) {
   return theta;
 }
 
-DepthImage NoisyFrame(double phase, uint64_t seed) {
+// The Senz3D camera at `scale` times its resolution (2: 640x480).
+CameraIntrinsics ScaledCamera(int scale) {
+  CameraIntrinsics c = Senz3dIntrinsics();
+  c.width *= scale, c.height *= scale, c.fx *= scale, c.fy *= scale, c.cx *= scale, c.cy *= scale;
+  return c;
+}
+
+DepthImage NoisyFrame(double phase, uint64_t seed, const CameraIntrinsics& camera = Senz3dIntrinsics()) {
   const datasets::SubjectHand subject = datasets::BenchmarkSubject();
   const datasets::SurfaceScene scene =
       datasets::PoseSubject(subject, SubjectPose(phase), {0.08, -0.05, 1.0}, 850);
-  const CameraIntrinsics camera = Senz3dIntrinsics();
   const std::vector<uint16_t> raw = datasets::ApplyTofNoise(datasets::RenderDepth(scene, camera),
                                                             datasets::TofNoiseOptions{}, seed);
   DepthImage depth(camera.width, camera.height);
@@ -165,6 +171,102 @@ void BM_WholeFrame(benchmark::State& state) {
   state.counters["reinitialised"] = reinit;
 }
 BENCHMARK(BM_WholeFrame)->Unit(benchmark::kMillisecond);
+
+// The stages of preprocessing, one by one, on the same frame as BM_Preprocess.
+void BM_FilterDepth(benchmark::State& state) {
+  const DepthImage depth = NoisyFrame(0, 1);
+  const PreprocessOptions options;
+  DepthImage filtered;
+  for (auto _ : state) {
+    FilterDepth(depth, options, filtered);
+    benchmark::DoNotOptimize(filtered.depth_mm.data());
+  }
+}
+BENCHMARK(BM_FilterDepth)->Unit(benchmark::kMicrosecond);
+
+void BM_QuadtreeAndMixture(benchmark::State& state) {
+  const PreprocessOptions options;
+  const DepthImage filtered = FilterDepth(NoisyFrame(0, 1), options);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(BuildImageMixture(filtered, Senz3dIntrinsics(), options).self_overlap);
+}
+BENCHMARK(BM_QuadtreeAndMixture)->Unit(benchmark::kMicrosecond);
+
+// ---- How cost grows. A tracked frame (preprocessing + 10 iterations) with recovery off,
+// so that every frame does the same work; frames alternate between two nearby poses.
+void TrackedFrames(benchmark::State& state, const CameraIntrinsics& camera, TrackerConfig config) {
+  config.recovery.enabled = false;
+  const std::vector<DepthImage> frames = {NoisyFrame(0, 21, camera), NoisyFrame(0.05, 22, camera)};
+  Tracker tracker(camera, config);
+  tracker.Step(frames[0]);
+  size_t i = 0;
+  double gaussians = 0;
+  for (auto _ : state) {
+    const FrameOutput out = tracker.Step(frames[++i % 2]);
+    gaussians += out.diagnostics.image_gaussians;
+    benchmark::DoNotOptimize(out.theta.data());
+  }
+  state.counters["image_gaussians"] = gaussians / static_cast<double>(state.iterations());
+}
+
+// Image Gaussians via the quadtree threshold c (mm).
+void BM_ScaleQuadtreeC(benchmark::State& state) {
+  TrackerConfig config;
+  config.preprocess.quadtree_c_mm = static_cast<double>(state.range(0));
+  TrackedFrames(state, Senz3dIntrinsics(), config);
+  state.counters["c_mm"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_ScaleQuadtreeC)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
+
+// Image Gaussians via the resolution: 320x240 and 640x480 (the same scene).
+void BM_ScaleResolution(benchmark::State& state) {
+  TrackedFrames(state, ScaledCamera(static_cast<int>(state.range(0))), TrackerConfig{});
+  state.counters["width_px"] = 320.0 * static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_ScaleResolution)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+void BM_ScaleIterations(benchmark::State& state) {
+  TrackerConfig config;
+  config.optimizer.iterations = static_cast<int>(state.range(0));
+  TrackedFrames(state, Senz3dIntrinsics(), config);
+  state.counters["iterations"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_ScaleIterations)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMicrosecond);
+
+// Model Gaussians: the default model's 46, every other one (23), or each repeated k times
+// with its copies spread along the bone's x axis; 10 iterations on the scene's image.
+HandModel ModelWithGaussians(int per_gaussian_times_2) {
+  const HandModel base = MakeHandModel();
+  HandModel m = base;
+  m.gaussians.clear();
+  for (size_t j = 0; j < base.gaussians.size(); ++j) {
+    if (per_gaussian_times_2 == 1) {
+      if (j % 2 == 0) m.gaussians.push_back(base.gaussians[j]);
+      continue;
+    }
+    const int k = per_gaussian_times_2 / 2;
+    for (int c = 0; c < k; ++c) {
+      ModelGaussian g = base.gaussians[j];
+      g.offset_in_bone.x() += g.sigma_mm * (c - 0.5 * (k - 1)) * 0.5;
+      m.gaussians.push_back(g);
+    }
+  }
+  return m;
+}
+
+void BM_ScaleModelGaussians(benchmark::State& state) {
+  const Scene& s = TheScene();
+  const HandModel model = ModelWithGaussians(static_cast<int>(state.range(0)));
+  const ObjectiveOptions o;
+  const ObjectiveContext ctx{&s.image, &s.camera, &model, &o,
+                             ModelSelfOverlap(model, o.collision_sigma_scale), s.theta, s.theta};
+  const OptimizerOptions optimizer;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(MaximiseObjective(ctx, s.theta, optimizer, 10).terms.total);
+  state.counters["model_gaussians"] = static_cast<double>(model.gaussians.size());
+  state.counters["image_gaussians"] = static_cast<double>(s.image.gaussians.size());
+}
+BENCHMARK(BM_ScaleModelGaussians)->Arg(1)->Arg(2)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace handtrack

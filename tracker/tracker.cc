@@ -97,6 +97,22 @@ AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx,
   return best;
 }
 
+AscentResult Tracker::ScreenedBestHypothesis(const ObjectiveContext& ctx,
+                                             const std::vector<HandPose>& hypotheses) const {
+  const RecoveryOptions& r = config_.recovery;
+  if (r.finalists <= 0 || r.finalists >= static_cast<int>(hypotheses.size()))
+    return BestHypothesis(ctx, hypotheses);
+  std::vector<AscentResult> screened;
+  for (const HandPose& hypothesis : hypotheses)
+    screened.push_back(MaximiseObjective(ctx, hypothesis, config_.optimizer, r.screen_iterations));
+  std::stable_sort(screened.begin(), screened.end(), [](const auto& a, const auto& b) {
+    return a.terms.total > b.terms.total;
+  });
+  std::vector<HandPose> finalists;
+  for (int i = 0; i < r.finalists; ++i) finalists.push_back(screened[i].theta);
+  return BestHypothesis(ctx, finalists);
+}
+
 FrameOutput Tracker::Step(const DepthImage& depth) {
   if (depth.width != camera_.width || depth.height != camera_.height ||
       depth.depth_mm.size() != static_cast<size_t>(depth.width) * depth.height) {
@@ -176,7 +192,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       fresh_ctx.previous.reset(), fresh_ctx.previous2.reset();
       std::vector<HandPose> candidates = restart;
       candidates.push_back(result.theta);
-      const AscentResult best = BestHypothesis(fresh_ctx, candidates);
+      const AscentResult best = ScreenedBestHypothesis(fresh_ctx, candidates);
       if (best.terms.sim > result.terms.sim) {
         result = MaximiseObjective(fresh_ctx, best.theta, config_.optimizer,
                                    config_.optimizer.iterations);

@@ -66,6 +66,9 @@ class Tracker {
   void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out) const;
   AscentResult BestHypothesis(const ObjectiveContext& ctx,
                               const std::vector<HandPose>& hypotheses) const;
+  // The same after screening (recovery.screen_iterations, recovery.finalists).
+  AscentResult ScreenedBestHypothesis(const ObjectiveContext& ctx,
+                                      const std::vector<HandPose>& hypotheses) const;
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
   // times its median over the last frames, or the silhouette IoU fell by more than
   // recovery.iou_drop below its median.

@@ -83,6 +83,11 @@ struct RecoveryOptions {
   double sim_ratio = 0.6;  // lost when E_sim < this x its median over the last frames,
   double iou_drop = 0.03;  // or the silhouette IoU falls this much below its median
   int window = 15;         // frames in that median
+  // The re-initialisation's hypotheses are first screened: each gets screen_iterations
+  // iterations, then only the best `finalists` (by E) go on to the full iterations.
+  // finalists = 0 gives every hypothesis the full iterations (no screening).
+  int screen_iterations = 10;
+  int finalists = 0;
 };
 
 struct TrackerConfig {
