@@ -1,7 +1,10 @@
 # Data I/O (Dexter 1 layout) and the synthetic Dexter benchmark generator.
 add_library(handtrack_datasets
   contact_sheet.cc
+  depth_format.cc
   dexter_reader.cc
+  nyu_label.cc
+  real_frames.cc
   synth/label_ik.cc
   synth/subject_hand.cc
   synth/surface_renderer.cc

@@ -333,7 +333,7 @@ void WritePos2D(const fs::path& file, const std::vector<Label2dFrame>& frames) {
   FinishWriting(out, file);
 }
 
-CameraIntrinsics ReadCameraJson(const fs::path& file) {
+CameraFile ReadCameraFile(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw DataError(fmt::format("{}: cannot open camera file", file.string()));
   nlohmann::json json;
@@ -344,6 +344,18 @@ CameraIntrinsics ReadCameraJson(const fs::path& file) {
   }
   if (!json.is_object()) throw DataError(fmt::format("{}: expected a JSON object", file.string()));
 
+  static const char* const kKeys[] = {"fx",     "fy",           "cx",
+                                      "cy",     "width",        "height",
+                                      "note",   "depth_unit_mm", "depth_encoding"};
+  for (const auto& [key, value] : json.items()) {
+    if (std::find_if(std::begin(kKeys), std::end(kKeys),
+                     [&](const char* k) { return key == k; }) == std::end(kKeys)) {
+      throw DataError(fmt::format(
+          "{}: unknown key \"{}\" (known: fx, fy, cx, cy, width, height, depth_unit_mm, "
+          "depth_encoding, note)",
+          file.string(), key));
+    }
+  }
   auto get_number = [&](const char* key) {
     if (!json.contains(key))
       throw DataError(fmt::format("{}: missing key \"{}\"", file.string(), key));
@@ -366,7 +378,8 @@ CameraIntrinsics ReadCameraJson(const fs::path& file) {
     return static_cast<int>(value.get<int64_t>());
   };
 
-  CameraIntrinsics camera;
+  CameraFile result;
+  CameraIntrinsics& camera = result.camera;
   camera.fx = get_number("fx");
   camera.fy = get_number("fy");
   camera.cx = get_number("cx");
@@ -376,8 +389,33 @@ CameraIntrinsics ReadCameraJson(const fs::path& file) {
   if (const auto problem = camera.Check()) {
     throw DataError(fmt::format("{}: invalid camera: {}", file.string(), *problem));
   }
-  return camera;
+  if (json.contains("note") && !json["note"].is_string()) {
+    throw DataError(fmt::format("{}: key \"note\" must be a string, got {}", file.string(),
+                                json["note"].dump()));
+  }
+  if (json.contains("depth_unit_mm")) {
+    const double unit = get_number("depth_unit_mm");
+    if (!std::isfinite(unit) || unit <= 0) {
+      throw DataError(fmt::format(
+          "{}: key \"depth_unit_mm\" must be a positive number of millimetres, got {}",
+          file.string(), json["depth_unit_mm"].dump()));
+    }
+    result.depth.unit_mm = unit;
+  }
+  if (json.contains("depth_encoding")) {
+    const nlohmann::json& value = json["depth_encoding"];
+    const std::optional<DepthEncoding> encoding =
+        value.is_string() ? ParseDepthEncoding(value.get<std::string>()) : std::nullopt;
+    if (!encoding) {
+      throw DataError(fmt::format("{}: key \"depth_encoding\" must be one of {}, got {}",
+                                  file.string(), DepthEncodingNames(), value.dump()));
+    }
+    result.depth.encoding = *encoding;
+  }
+  return result;
 }
+
+CameraIntrinsics ReadCameraJson(const fs::path& file) { return ReadCameraFile(file).camera; }
 
 void WriteCameraJson(const fs::path& file, const CameraIntrinsics& camera) {
   // Refuse to write what ReadCameraJson would reject.
@@ -393,7 +431,8 @@ void WriteCameraJson(const fs::path& file, const CameraIntrinsics& camera) {
   FinishWriting(out, file);
 }
 
-DepthImage ReadDepthPng(const fs::path& file, const CameraIntrinsics& camera) {
+DepthImage ReadDepthPng(const fs::path& file, const CameraIntrinsics& camera,
+                        const DepthFormat& format) {
   std::error_code ec;
   if (!fs::is_regular_file(file, ec)) {
     throw DataError(fmt::format("{}: depth file does not exist", file.string()));
@@ -408,9 +447,14 @@ DepthImage ReadDepthPng(const fs::path& file, const CameraIntrinsics& camera) {
     throw DataError(
         fmt::format("{}: cannot decode image (corrupt, truncated or not a PNG)", file.string()));
   }
-  if (image.type() != CV_16UC1) {
+  const bool nyu = format.encoding == DepthEncoding::kNyuRgb;
+  if (!nyu && image.type() != CV_16UC1) {
     throw DataError(fmt::format("{}: expected 16-bit single-channel depth, got {}", file.string(),
                                 DescribeMatType(image)));
+  }
+  if (nyu && image.type() != CV_8UC3) {
+    throw DataError(fmt::format("{}: depth encoding nyu_rgb expects an 8-bit 3-channel image, got {}",
+                                file.string(), DescribeMatType(image)));
   }
   if (image.cols != camera.width || image.rows != camera.height) {
     throw DataError(fmt::format("{}: image is {}x{} but the camera is {}x{}", file.string(),
@@ -418,10 +462,15 @@ DepthImage ReadDepthPng(const fs::path& file, const CameraIntrinsics& camera) {
   }
   DepthImage depth(image.cols, image.rows);
   for (int v = 0; v < image.rows; ++v) {
-    const uint16_t* row = image.ptr<uint16_t>(v);
-    for (int u = 0; u < image.cols; ++u) {
-      const uint16_t raw = row[u];
-      depth.at(u, v) = (raw == 0 || raw >= kNoDepth) ? 0.f : static_cast<float>(raw);
+    if (nyu) {
+      const cv::Vec3b* row = image.ptr<cv::Vec3b>(v);  // B, G, R
+      for (int u = 0; u < image.cols; ++u) {
+        const unsigned raw = (static_cast<unsigned>(row[u][1]) << 8) | row[u][0];
+        depth.at(u, v) = RawToDepthMm(raw, format.unit_mm);
+      }
+    } else {
+      const uint16_t* row = image.ptr<uint16_t>(v);
+      for (int u = 0; u < image.cols; ++u) depth.at(u, v) = RawToDepthMm(row[u], format.unit_mm);
     }
   }
   return depth;
@@ -546,15 +595,19 @@ std::vector<std::string> ListSequences(const fs::path& root) {
   return names;
 }
 
-CameraIntrinsics ReadDatasetCamera(const fs::path& root) {
+CameraFile ReadDatasetCameraFile(const fs::path& root) {
   std::error_code ec;
   if (!fs::is_directory(root, ec)) {
     throw DataError(
         fmt::format("dataset root {} does not exist or is not a directory", root.string()));
   }
   const fs::path file = root / "camera.json";
-  if (fs::exists(file, ec)) return ReadCameraJson(file);
-  return Senz3dIntrinsics();
+  if (fs::exists(file, ec)) return ReadCameraFile(file);
+  return {Senz3dIntrinsics(), DepthFormat{}};
+}
+
+CameraIntrinsics ReadDatasetCamera(const fs::path& root) {
+  return ReadDatasetCameraFile(root).camera;
 }
 
 Sequence ReadSequence(const fs::path& root, const std::string& name,
@@ -562,7 +615,9 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
   Sequence seq;
   seq.name = name;
   seq.dir = root / name;
-  seq.camera = ReadDatasetCamera(root);  // also checks that root exists
+  const CameraFile camera_file = ReadDatasetCameraFile(root);  // also checks that root exists
+  seq.camera = camera_file.camera;
+  seq.depth_format = camera_file.depth;
   std::error_code ec;
   if (!fs::is_directory(seq.dir, ec)) {
     throw DataError(fmt::format("sequence {}: folder {} does not exist", name, seq.dir.string()));
@@ -592,7 +647,7 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
   seq.depth.reserve(seq.depth_files.size());
   for (size_t f = 0; f < seq.depth_files.size(); ++f) {
     try {
-      seq.depth.push_back(ReadDepthPng(seq.depth_files[f], seq.camera));
+      seq.depth.push_back(ReadDepthPng(seq.depth_files[f], seq.camera, seq.depth_format));
     } catch (const DataError& e) {
       throw DataError(fmt::format("sequence {} frame {}: {}", name, f, e.what()));
     }

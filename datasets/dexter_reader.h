@@ -1,14 +1,15 @@
 // Reader for the Dexter 1 layout (Sridhar, Oulasvirta, Theobalt, ICCV 2013), which the
 // synthetic benchmark also writes:
 //
-//   <root>/camera.json                      optional: {"fx","fy","cx","cy","width","height"}
+//   <root>/camera.json                      optional, see ReadCameraFile
 //   <root>/<seq>/tof/depth/*.png            16-bit z-depth in mm, sorted by the number in the name
 //   <root>/<seq>/annotations/Pos3D.txt      per frame 6 lines "x, y, z" (mm), then a blank line
 //   <root>/<seq>/annotations/Pos2D.txt      optional, per frame 6 lines "u, v"
 //
 // Label point order: thumb, index, middle, ring, little fingertip, palm centre.
 // A coordinate of 3.2001e7 marks a marker that was not annotated: kept as invalid.
-// Depth of 0 or >= 32001 is no measurement and becomes 0 in the DepthImage.
+// Depth of 0 or >= 32001 (mm) is no measurement and becomes 0 in the DepthImage
+// (depth_format.h: other encodings and units).
 //
 // Every function here throws DataError on bad input, with a message naming the file,
 // the frame (or line) and the problem.
@@ -23,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "datasets/depth_format.h"
 #include "tracker/depth_image.h"
 
 namespace handtrack::datasets {
@@ -59,11 +61,25 @@ std::vector<Label2dFrame> ReadPos2D(const std::filesystem::path& file);
 void WritePos3D(const std::filesystem::path& file, const std::vector<LabelFrame>& frames);
 void WritePos2D(const std::filesystem::path& file, const std::vector<Label2dFrame>& frames);
 
-CameraIntrinsics ReadCameraJson(const std::filesystem::path& file);
+// A camera.json: the intrinsics and how its depth PNGs are stored.
+struct CameraFile {
+  CameraIntrinsics camera;
+  DepthFormat depth;
+};
+
+// camera.json keys: "fx", "fy", "cx", "cy" (numbers), "width", "height" (integers), all
+// required; optional "depth_unit_mm" (number > 0, default 1), "depth_encoding" ("u16",
+// default, or "nyu_rgb"; depth_format.h) and "note" (a string, ignored: where the values
+// come from). Any other key is an error, so that a misspelt depth unit cannot pass
+// silently.
+CameraFile ReadCameraFile(const std::filesystem::path& file);
+CameraIntrinsics ReadCameraJson(const std::filesystem::path& file);  // ReadCameraFile().camera
+// Writes the six intrinsics keys (the depth keys keep their defaults).
 void WriteCameraJson(const std::filesystem::path& file, const CameraIntrinsics& camera);
 
-// Reads one 16-bit depth PNG and checks it has the camera's size.
-DepthImage ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& camera);
+// Reads one depth PNG in `format` (default: 16-bit mm) and checks it has the camera's size.
+DepthImage ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& camera,
+                        const DepthFormat& format = {});
 // Writes raw 16-bit values (kNoDepth for "no measurement"), row-major.
 void WriteDepthPng(const std::filesystem::path& file, int width, int height,
                    const std::vector<uint16_t>& raw);
@@ -98,6 +114,7 @@ struct Sequence {
   std::string name;
   std::filesystem::path dir;
   CameraIntrinsics camera;
+  DepthFormat depth_format;  // from camera.json
   std::vector<std::filesystem::path> depth_files;
   std::vector<DepthImage> depth;   // same length as labels
   std::vector<LabelFrame> labels;  // in the canonical axes
@@ -108,7 +125,9 @@ struct Sequence {
 // Sequence folders under root: sub-folders that contain tof/depth, sorted by name.
 std::vector<std::string> ListSequences(const std::filesystem::path& root);
 
-// Camera of a dataset root: camera.json when present, else the Senz3D intrinsics.
+// Camera of a dataset root: camera.json when present, else the Senz3D intrinsics (and
+// 16-bit mm depth).
+CameraFile ReadDatasetCameraFile(const std::filesystem::path& root);
 CameraIntrinsics ReadDatasetCamera(const std::filesystem::path& root);
 
 // Reads <root>/<name>. Warnings (not errors): the depth and label counts differ (the

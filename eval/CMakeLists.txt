@@ -7,6 +7,9 @@ add_library(handtrack_eval
   metrics.cc
   parallel.cc
   provenance.cc
+  real_frames.cc
+  real_frames_figure.cc
+  real_frames_report.cc
   regression.cc
   report.cc
   tracker_method.cc
@@ -15,7 +18,7 @@ add_library(handtrack::eval ALIAS handtrack_eval)
 target_include_directories(handtrack_eval PUBLIC ${HT_SOURCE_ROOT})
 target_link_libraries(handtrack_eval
   PUBLIC handtrack::tracker handtrack::datasets nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt)
+  PRIVATE fmt::fmt ${OpenCV_LIBS})
 
 add_executable(handtrack main.cc)
 target_link_libraries(handtrack PRIVATE handtrack::eval CLI11::CLI11 fmt::fmt)

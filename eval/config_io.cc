@@ -69,7 +69,7 @@ void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const st
   if (auto e = config.Check()) throw std::runtime_error(fmt::format("{}: {}", origin, *e));
 }
 
-TrackerConfig ReadTrackerConfig(const std::filesystem::path& file) {
+TrackerConfig ReadTrackerConfig(const std::filesystem::path& file, TrackerConfig base) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot open the config file", file.string()));
   nlohmann::json j;
@@ -78,9 +78,8 @@ TrackerConfig ReadTrackerConfig(const std::filesystem::path& file) {
   } catch (const nlohmann::json::parse_error& e) {
     throw std::runtime_error(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
   }
-  TrackerConfig config;
-  ApplyConfigJson(j, config, file.string());
-  return config;
+  ApplyConfigJson(j, base, file.string());
+  return base;
 }
 
 }  // namespace handtrack::eval

@@ -15,7 +15,8 @@ nlohmann::json ConfigToJson(const TrackerConfig& config);
 // Applies the keys of `json` to `config`; `origin` names the source in error messages.
 void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const std::string& origin);
 
-// Throws std::runtime_error naming the file on unreadable JSON, unknown keys or bad values.
-TrackerConfig ReadTrackerConfig(const std::filesystem::path& file);
+// The file's keys applied to `base` (default: the paper's settings). Throws
+// std::runtime_error naming the file on unreadable JSON, unknown keys or bad values.
+TrackerConfig ReadTrackerConfig(const std::filesystem::path& file, TrackerConfig base = {});
 
 }  // namespace handtrack::eval

@@ -12,6 +12,10 @@
 #include "eval/batch.h"
 #include "eval/config_io.h"
 #include "eval/evaluation.h"
+#include "eval/provenance.h"
+#include "eval/real_frames.h"
+#include "eval/real_frames_figure.h"
+#include "eval/real_frames_report.h"
 #include "eval/regression.h"
 #include "eval/report.h"
 #include "eval/tracker_method.h"
@@ -201,6 +205,42 @@ int RunMerge(const std::vector<std::string>& dirs, const std::string& out) {
   return 0;
 }
 
+// Single real frames of other sensors: tracked from the rest pose, scored, reported.
+int RunRealFrames(const std::string& data, const std::string& out, const std::string& config_file) {
+  namespace ev = handtrack::eval;
+  const auto sensors = handtrack::datasets::ReadRealFrames(data);
+  const handtrack::TrackerConfig base =
+      config_file.empty() ? handtrack::TrackerConfig{} : ev::ReadTrackerConfig(config_file);
+  ev::RealFramesRun run;
+  run.git_revision = ev::GitRevision(HT_SOURCE_DIR);
+  run.data_dir = data;
+  run.data_hash = ev::DatasetHash(data);
+  run.config = ev::ConfigToJson(base);
+  for (const auto& sensor : sensors) {
+    const handtrack::TrackerConfig config = ev::SensorConfig(sensor, base);
+    if (sensor.tracker_config) {
+      std::ifstream in(*sensor.tracker_config);
+      run.sensor_overrides[sensor.name] = nlohmann::json::parse(in);
+    }
+    for (const auto& frame : sensor.frames) {
+      const ev::RealFrameScore s = ev::TrackRealFrame(sensor, frame, config);
+      fmt::print(stderr, "real-frames: {}/{}: {}{} image Gaussians, {:.0f} ms{}\n", s.sensor,
+                 s.frame, s.lost ? "LOST, " : "",
+                 s.image_gaussians, s.time_ms,
+                 s.mask_iou ? fmt::format(", mask IoU {:.3f}", *s.mask_iou) : std::string());
+      run.frames.push_back(s);
+    }
+  }
+  ev::WriteRealFramesReport(run, out);
+  for (const auto& sensor : sensors) {
+    ev::WriteRealFramesFigure(std::filesystem::path(out) / ("fig_" + sensor.name + ".png"), sensor,
+                              run.frames);
+  }
+  fmt::print("real-frames: {} frames of {} sensors; report written to {}\n", run.frames.size(),
+             sensors.size(), out);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -273,8 +313,20 @@ int main(int argc, char** argv) {
   merge->add_option("--out", merge_out,
                     "Where to write sweep.md / sweep.csv (default: the first folder)");
 
+  std::string real_data, real_out, real_config;
+  CLI::App* real = app.add_subcommand(
+      "real-frames", "Track single real frames of other sensors and report IoU and fingertips");
+  real->add_option("--data", real_data, "Real frames root (e.g. tests/data/real_frames)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  real->add_option("--out", real_out, "Output folder")->required();
+  real->add_option("--config", real_config,
+                   "Base tracker config (JSON); each sensor's tracker.json is applied over it")
+      ->check(CLI::ExistingFile);
+
   try {
     app.parse(argc, argv);
+    if (*real) return RunRealFrames(real_data, real_out, real_config);
     if (*ablate) return RunAblate(ablate_args);
     if (*sweep) return RunSweep(sweep_args, sweep_params, sweep_shard);
     if (*merge) return RunMerge(merge_dirs, merge_out);

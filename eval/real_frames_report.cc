@@ -1,0 +1,189 @@
+#include "eval/real_frames_report.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+namespace handtrack::eval {
+namespace {
+
+constexpr const char* kFingerNames[kNumFingers] = {"thumb", "index", "middle", "ring", "little"};
+
+nlohmann::json Vec(const Eigen::VectorXd& v, int decimals) {
+  nlohmann::json out = nlohmann::json::array();
+  const double scale = std::pow(10.0, decimals);
+  for (int i = 0; i < v.size(); ++i) out.push_back(std::round(v[i] * scale) / scale);
+  return out;
+}
+
+double Round(double x, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(x * scale) / scale;
+}
+
+std::string Optional(const std::optional<double>& x, const char* format = "{:.3f}") {
+  return x ? fmt::format(fmt::runtime(format), *x) : std::string("-");
+}
+
+void WriteFile(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream out(file, std::ios::trunc);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(fmt::format("{}: write failed", file.string()));
+}
+
+}  // namespace
+
+nlohmann::json RealFramesJson(const RealFramesRun& run) {
+  nlohmann::json frames = nlohmann::json::array();
+  for (const RealFrameScore& s : run.frames) {
+    nlohmann::json tips = nlohmann::json::object();
+    for (int f = 0; f < kNumFingers; ++f) {
+      tips[kFingerNames[f]] = {{"camera_mm", Vec(s.tips_mm[f], 1)}, {"pixel", Vec(s.tips_px[f], 1)}};
+    }
+    nlohmann::json j = {
+        {"sensor", s.sensor},
+        {"frame", s.frame},
+        {"range_mm", {s.near_mm, s.far_mm}},
+        {"lost", s.lost},
+        {"image_gaussians", s.image_gaussians},
+        {"time_ms", Round(s.time_ms, 1)},
+        {"data_iou", Round(s.data_iou, 4)},
+        {"mask_iou", s.mask_iou ? nlohmann::json(Round(*s.mask_iou, 4)) : nlohmann::json()},
+        {"control_mask_iou",
+         s.control_mask_iou ? nlohmann::json(Round(*s.control_mask_iou, 4)) : nlohmann::json()},
+        {"fingertips", tips},
+        {"tips_in_image", s.tips_in_image},
+        {"tips_in_range", s.tips_in_range},
+        {"user_scales",
+         {{"length", s.scales.length},
+          {"width", s.scales.width},
+          {"depth", s.scales.depth},
+          {"sigma", s.scales.sigma}}},
+        {"theta", Vec(s.theta, 5)}};
+    if (s.nyu) {
+      nlohmann::json per_tip = nlohmann::json::object();
+      for (int f = 0; f < kNumFingers; ++f) {
+        per_tip[kFingerNames[f]] = {{"label_mm", Vec(s.nyu->label_mm[f], 1)},
+                                    {"error_mm", Round(s.nyu->error_mm[f], 1)},
+                                    {"error_px", Round(s.nyu->error_px[f], 1)},
+                                    {"label_behind_surface_mm",
+                                     std::isfinite(s.nyu->label_behind_surface_mm[f])
+                                         ? nlohmann::json(Round(s.nyu->label_behind_surface_mm[f], 1))
+                                         : nlohmann::json()}};
+      }
+      j["nyu_label"] = {{"mean_error_mm", Round(s.nyu->mean_error_mm, 2)},
+                        {"mean_error_px", Round(s.nyu->mean_error_px, 2)},
+                        {"fingertips", per_tip}};
+    }
+    frames.push_back(j);
+  }
+  return {{"git_revision", run.git_revision}, {"data_dir", run.data_dir},
+          {"data_hash", run.data_hash},       {"config", run.config},
+          {"sensor_overrides", run.sensor_overrides}, {"frames", frames}};
+}
+
+std::string RealFramesMarkdown(const RealFramesRun& run) {
+  std::string md = "# Real sensor frames\n\n";
+  md += fmt::format(
+      "Produced by `handtrack real-frames` at `{}` on `{}` ({}). Each frame is tracked on its "
+      "own from the rest-pose initialisation (the tracker's first-frame path: rest-pose "
+      "hypotheses on the hand blob, user-model fit, {} iterations), with the paper's default "
+      "config",
+      run.git_revision, run.data_dir, run.data_hash,
+      run.config.value("/first_frame_iterations"_json_pointer, 0));
+  if (run.sensor_overrides.empty()) {
+    md += ".\n\n";
+  } else {
+    md += " and these per-sensor settings (`<sensor>/tracker.json`):";
+    for (const auto& [sensor, overrides] : run.sensor_overrides.items()) {
+      md += fmt::format(" {} `{}`;", sensor, overrides.dump());
+    }
+    md.back() = '.';
+    md += "\n\n";
+  }
+  md +=
+      "The tracker never sees the masks or labels. *mask IoU*: the model's projected 1-sigma "
+      "disks (silhouette.h) against `mask.png`; *control*: the same for the default model's "
+      "rest pose with its palm centre at the hand blob's centroid (what doing nothing "
+      "scores); *data IoU*: the tracker's own, against its range- and forearm-cut data. "
+      "Time: the whole first-frame step on one core.\n\n";
+
+  // Frames with a mask.
+  bool any_mask = false;
+  for (const auto& s : run.frames) any_mask = any_mask || s.mask_iou;
+  if (any_mask) {
+    md += "## Silhouette IoU against the hand mask\n\n";
+    md += "| frame | mask IoU | control | data IoU | image Gaussians | time (ms) | scales (l, w, d, s) |\n";
+    md += "|---|---|---|---|---|---|---|\n";
+    double sum = 0, min = 1;
+    int n = 0;
+    for (const auto& s : run.frames) {
+      if (!s.mask_iou) continue;
+      md += fmt::format("| {}/{} | {:.3f} | {} | {:.3f} | {} | {:.0f} | {:.2f}, {:.2f}, {:.2f}, {:.2f} |\n",
+                        s.sensor, s.frame, *s.mask_iou, Optional(s.control_mask_iou), s.data_iou,
+                        s.image_gaussians, s.time_ms, s.scales.length, s.scales.width,
+                        s.scales.depth, s.scales.sigma);
+      sum += *s.mask_iou, min = std::min(min, *s.mask_iou), ++n;
+    }
+    md += fmt::format("\nMean mask IoU {:.3f}, lowest {:.3f} ({} frames).\n\n", sum / n, min, n);
+  }
+
+  md += "## All frames\n\n";
+  md += "| frame | range (mm) | lost | image Gaussians | tips in image | tips in range | data IoU | time (ms) |\n";
+  md += "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& s : run.frames) {
+    md += fmt::format("| {}/{} | {:.0f}-{:.0f} | {} | {} | {} | {} | {:.3f} | {:.0f} |\n", s.sensor,
+                      s.frame, s.near_mm, s.far_mm, s.lost ? "yes" : "no", s.image_gaussians,
+                      s.tips_in_image ? "yes" : "no", s.tips_in_range ? "yes" : "no", s.data_iou,
+                      s.time_ms);
+  }
+
+  md += "\n## Fingertips found\n\nCamera frame (x right, y down, z forward), mm, and pixel (u, v).\n\n";
+  md += "| frame | thumb | index | middle | ring | little |\n|---|---|---|---|---|---|\n";
+  for (const auto& s : run.frames) {
+    md += fmt::format("| {}/{} |", s.sensor, s.frame);
+    for (int f = 0; f < kNumFingers; ++f) {
+      md += fmt::format(" ({:.0f}, {:.0f}, {:.0f}) mm<br>({:.0f}, {:.0f}) px |", s.tips_mm[f].x(),
+                        s.tips_mm[f].y(), s.tips_mm[f].z(), s.tips_px[f].x(), s.tips_px[f].y());
+    }
+    md += "\n";
+  }
+
+  for (const auto& s : run.frames) {
+    if (!s.nyu) continue;
+    md += fmt::format("\n## {}/{}: fingertips against the NYU label\n\n", s.sensor, s.frame);
+    md +=
+        "The label's fingertip joints (u, v, d unprojected with the NYU intrinsics) are joints "
+        "of NYU's fitted hand model, inside the finger (the last row: how far each lies behind "
+        "the measured surface at its pixel), while the model's fingertip is the point of its "
+        "fingertip sphere nearest the camera: part of the error is this difference of "
+        "definitions.\n\n";
+    md += "| | thumb | index | middle | ring | little | mean |\n|---|---|---|---|---|---|---|\n";
+    md += "| error (mm) |";
+    for (int f = 0; f < kNumFingers; ++f) md += fmt::format(" {:.1f} |", s.nyu->error_mm[f]);
+    md += fmt::format(" {:.1f} |\n| error (px) |", s.nyu->mean_error_mm);
+    for (int f = 0; f < kNumFingers; ++f) md += fmt::format(" {:.1f} |", s.nyu->error_px[f]);
+    md += fmt::format(" {:.1f} |\n| label behind surface (mm) |", s.nyu->mean_error_px);
+    for (int f = 0; f < kNumFingers; ++f) md += fmt::format(" {:.1f} |", s.nyu->label_behind_surface_mm[f]);
+    md += " |\n";
+  }
+  return md;
+}
+
+void WriteRealFramesReport(const RealFramesRun& run, const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) {
+    throw std::runtime_error(
+        fmt::format("{}: cannot create the output folder: {}", out_dir.string(), ec.message()));
+  }
+  WriteFile(out_dir / "report.json", RealFramesJson(run).dump(2) + "\n");
+  WriteFile(out_dir / "report.md", RealFramesMarkdown(run));
+}
+
+}  // namespace handtrack::eval
