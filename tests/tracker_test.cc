@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "test_scenes.h"
+#include "tracker/largest_component.h"
 #include "tracker/silhouette.h"
 
 namespace handtrack {
@@ -163,6 +164,68 @@ TEST_F(TrackerTest, ModelSilhouetteMatchesItsOwnPainting) {
   shifted[0] += 30;
   EXPECT_LT(SilhouetteIoU(ModelSilhouette(model, shifted, camera_), DataSilhouette(frames_[0])),
             0.6);
+}
+
+
+TEST(LargestComponent, KeepsTheLargestSurfaceAndSplitsAtDepthSteps) {
+  DepthImage depth(20, 10);
+  for (int v = 0; v < 10; ++v) {
+    for (int u = 0; u < 8; ++u) depth.at(u, v) = 400.f + u;  // 80 px, a gentle slope
+    for (int u = 12; u < 20; ++u) depth.at(u, v) = v < 5 ? 300.f : 350.f;  // 2 x 40 px
+  }
+  DepthImage kept = depth;
+  KeepLargestComponent(kept, 30);
+  for (int v = 0; v < 10; ++v) {
+    for (int u = 0; u < 20; ++u) EXPECT_EQ(kept.at(u, v), u < 8 ? depth.at(u, v) : 0.f);
+  }
+  // Without the 50 mm step the right block (80 px) ties with the left; the first met wins.
+  for (int v = 5; v < 10; ++v)
+    for (int u = 12; u < 20; ++u) depth.at(u, v) = 310.f;
+  depth.at(19, 0) = 0.f;  // now 79 px on the right
+  kept = depth;
+  KeepLargestComponent(kept, 30);
+  EXPECT_EQ(kept.at(3, 3), depth.at(3, 3));
+  EXPECT_EQ(kept.at(15, 7), 0.f);
+  depth.at(0, 0) = depth.at(1, 0) = 0.f;  // the left one smaller: 78 px
+  kept = depth;
+  KeepLargestComponent(kept, 30);
+  EXPECT_EQ(kept.at(3, 3), 0.f);
+  EXPECT_EQ(kept.at(15, 7), 310.f);
+}
+
+TEST(LargestComponent, OffByDefaultAndConfigurable) {
+  TrackerConfig c;
+  EXPECT_EQ(c.preprocess.component_step_mm, 0);
+  EXPECT_FALSE(c.optimizer.palm_away_hypotheses);
+  EXPECT_TRUE(SetConfigField(c, "preprocess.component_step_mm", "30"));
+  EXPECT_TRUE(SetConfigField(c, "init.palm_away", "true"));
+  EXPECT_FALSE(c.Check().has_value());
+  c.preprocess.component_step_mm = -1;
+  ASSERT_TRUE(c.Check().has_value());
+  EXPECT_NE(c.Check()->find("component_step_mm"), std::string::npos);
+}
+
+TEST(Tracker, PalmAwayHypothesesFindTheBackOfTheHand) {
+  // The hand turned 180 degrees about its long axis: the back towards the camera, the
+  // thumb on the other side of the image.
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  const HandModel model = MakeHandModel();
+  HandPose truth = OpenHandAt(-20, 60, 380);
+  truth[4] = std::numbers::pi;  // about the hand's y axis
+  const DepthImage frame = PaintModel(model, truth, camera);
+  const auto tips = ModelFingertips(model, ForwardKinematics(model.shape, truth));
+  auto error = [&](bool palm_away) {
+    TrackerConfig config;
+    config.user_fit.enabled = false;
+    config.optimizer.palm_away_hypotheses = palm_away;
+    const FrameOutput out = Tracker(camera, config).Step(frame);
+    double err = 0;
+    for (int i = 0; i < kNumFingers; ++i) err += (out.fingertips_in_camera[i] - tips[i]).norm() / 5;
+    return err;
+  };
+  const double with_away = error(true);
+  EXPECT_LT(with_away, 25.0);  // measured 19 mm (the fingers flex towards the camera)
+  EXPECT_GT(error(false), with_away + 20.0);  // measured 75 mm: thumb on the wrong side
 }
 
 }  // namespace

@@ -6,6 +6,7 @@ add_library(handtrack_tracker
   hand_model.cc
   hand_pose.cc
   hand_skeleton.cc
+  largest_component.cc
   objective.cc
   objective_reference.cc
   preprocess.cc

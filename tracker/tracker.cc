@@ -7,9 +7,11 @@
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <utility>
 
 #include "tracker/gradient_ascent.h"
 #include "tracker/hand_blob.h"
+#include "tracker/largest_component.h"
 #include "tracker/preprocess.h"
 #include "tracker/silhouette.h"
 
@@ -42,13 +44,23 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
   const SkeletonPose rest = ForwardKinematics(model_.shape, HandPose::Zero());
   const double palm_sigma = model_.gaussians.front().sigma_mm;
   std::vector<HandPose> poses;
-  for (const double turn_deg : {0.0, -20.0, 20.0, -40.0, 40.0}) {
+  // (facing, in-plane turn): the palm towards the camera (+1); with init.palm_away also
+  // the back of the hand (-1), after all the palm-towards ones so that the first
+  // hypothesis stays the same.
+  std::vector<std::pair<double, double>> orientations;
+  for (const double facing : {1.0, -1.0}) {
+    if (facing < 0 && !config_.optimizer.palm_away_hypotheses) break;
+    for (const double turn_deg : {0.0, -20.0, 20.0, -40.0, 40.0})
+      orientations.emplace_back(facing, turn_deg);
+  }
+  for (const auto& [facing, turn_deg] : orientations) {
     const Eigen::Vector3d fingers =
         Eigen::AngleAxisd(turn_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) * axis;
-    // Hand frame: y from the fingers to the wrist, z away from the camera (palm facing it).
+    // Hand frame: y from the fingers to the wrist, z away from the camera (palm facing it)
+    // or, palm away, towards it.
     Eigen::Matrix3d rot;
     rot.col(1) = -fingers;
-    rot.col(2) = Eigen::Vector3d::UnitZ();
+    rot.col(2) = facing * Eigen::Vector3d::UnitZ();
     rot.col(0) = rot.col(1).cross(rot.col(2));
     const Eigen::Vector3d across = rot.col(0);
     for (const Eigen::Vector2d& shift_mm :
@@ -106,7 +118,10 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   }
   FrameDiagnostics diag;
   const auto t0 = std::chrono::steady_clock::now();
-  const DepthImage filtered = FilterDepth(depth, config_.preprocess);
+  DepthImage filtered = FilterDepth(depth, config_.preprocess);
+  if (config_.preprocess.component_step_mm > 0) {
+    KeepLargestComponent(filtered, config_.preprocess.component_step_mm);
+  }
   // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
   // wrist of the rest-pose hypothesis below the blob's tip end.
   std::vector<HandPose> hypotheses;

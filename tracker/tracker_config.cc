@@ -17,6 +17,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("quadtree.max_leaf_px", &c.preprocess.max_leaf_px);
   fn("quadtree.min_leaf_px", &c.preprocess.min_leaf_px);
   fn("preprocess.forearm_cut_mm", &c.preprocess.forearm_cut_mm);
+  fn("preprocess.component_step_mm", &c.preprocess.component_step_mm);
   fn("terms.sim", &c.objective.use_sim);
   fn("terms.col", &c.objective.use_col);
   fn("terms.dan", &c.objective.use_dan);
@@ -35,6 +36,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("iterations", &c.optimizer.iterations);
   fn("first_frame_iterations", &c.optimizer.first_frame_iterations);
   fn("alpha", &c.optimizer.alpha);
+  fn("init.palm_away", &c.optimizer.palm_away_hypotheses);
   fn("step.translation_mm", &c.optimizer.step_translation_mm);
   fn("step.global_rotation_rad", &c.optimizer.step_global_rotation_rad);
   fn("step.finger_rad", &c.optimizer.step_finger_rad);
@@ -99,6 +101,9 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (p.median_size < 1 || p.median_size > 7 || p.median_size % 2 == 0)
     return bad("preprocess.median_size", p.median_size, "must be 1, 3, 5 or 7");
   if (!(p.quadtree_c_mm > 0)) return bad("quadtree.c_mm", p.quadtree_c_mm, "must be positive");
+  if (!(p.component_step_mm >= 0 && std::isfinite(p.component_step_mm)))
+    return bad("preprocess.component_step_mm", p.component_step_mm,
+               "must be a finite value >= 0 (0 = off)");
   auto power_of_two = [](int v) { return v > 0 && (v & (v - 1)) == 0; };
   if (!power_of_two(p.max_leaf_px) || p.max_leaf_px > 256)
     return bad("quadtree.max_leaf_px", p.max_leaf_px, "must be a power of two up to 256");

@@ -21,6 +21,11 @@ struct PreprocessOptions {
   // Data further than this past the wrist of the predicted pose (along the forearm) is
   // dropped; <= 0 keeps the forearm.
   double forearm_cut_mm = 40;
+  // > 0: after the median, only the largest connected region of valid pixels is kept
+  // (neighbours connected when their depths differ by less than this; largest_component.h),
+  // for real scenes with other surfaces in range. 0 = off, the default: the paper does
+  // not do it and synthdexter has nothing else in range.
+  double component_step_mm = 0;
 };
 
 // The paper's weights.
@@ -56,6 +61,10 @@ struct OptimizerOptions {
   int iterations = 10;              // gradient-ascent iterations per frame (the paper's 10)
   int first_frame_iterations = 60;  // from the rest-pose initialisation
   double alpha = 0.5;               // start from theta(t-1) + alpha (theta(t-1) - theta(t-2))
+  // Rest-pose hypotheses (first frame, recovery) with the back of the hand towards the
+  // camera besides the palm-towards ones; doubles their number. Off by default: Dexter 1
+  // shows the palm.
+  bool palm_away_hypotheses = false;
   // Initial step lengths: of each parameter in its group (per-parameter steps), or of each
   // group along its normalised gradient (per_parameter_steps = false).
   double step_translation_mm = 4.0;
