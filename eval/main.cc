@@ -229,6 +229,7 @@ int RunRealFrames(const std::string& data, const std::string& out, const std::st
                  s.image_gaussians, s.time_ms,
                  s.mask_iou ? fmt::format(", mask IoU {:.3f}", *s.mask_iou) : std::string());
       run.frames.push_back(s);
+      if (sensor.tracker_config) run.base_config_frames.push_back(ev::TrackRealFrame(sensor, frame, base));
     }
   }
   ev::WriteRealFramesReport(run, out);

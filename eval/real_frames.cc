@@ -42,6 +42,23 @@ double MedianDepthAround(const DepthImage& depth, double u, double v) {
   return values[values.size() / 2];
 }
 
+// Some valid pixel within radius_mm of the point (across the image plane) has a depth
+// within depth_tolerance_mm of the point's.
+bool OnData(const DepthImage& depth, const CameraIntrinsics& camera, const Eigen::Vector3d& p,
+            const Eigen::Vector2d& px, double radius_mm, double depth_tolerance_mm) {
+  if (p.z() <= 0) return false;
+  const int r = static_cast<int>(std::ceil(radius_mm * camera.MeanFocal() / p.z()));
+  const int u0 = static_cast<int>(std::lround(px.x())), v0 = static_cast<int>(std::lround(px.y()));
+  for (int v = std::max(0, v0 - r); v <= std::min(camera.height - 1, v0 + r); ++v) {
+    for (int u = std::max(0, u0 - r); u <= std::min(camera.width - 1, u0 + r); ++u) {
+      if ((u - u0) * (u - u0) + (v - v0) * (v - v0) > r * r) continue;
+      const float d = depth.at(u, v);
+      if (d > 0 && std::abs(d - p.z()) < depth_tolerance_mm) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 RealFrameScore TrackRealFrame(const datasets::RealSensor& sensor,
@@ -74,6 +91,8 @@ RealFrameScore TrackRealFrame(const datasets::RealSensor& sensor,
                           px->x() <= camera.width - 1 && px->y() <= camera.height - 1;
     score.tips_in_range =
         score.tips_in_range && tip.z() >= score.near_mm && tip.z() <= score.far_mm;
+    score.tip_on_data[f] = px && OnData(frame.depth, camera, tip, *px, 15, 40);
+    score.tips_on_data += score.tip_on_data[f];
   }
 
   if (!frame.mask.empty()) {

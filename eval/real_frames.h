@@ -47,6 +47,10 @@ struct RealFrameScore {
   std::array<Eigen::Vector2d, kNumFingers> tips_px;
   bool tips_in_image = false;  // all five project inside the image
   bool tips_in_range = false;  // all five have a depth inside [near_mm, far_mm]
+  // Per fingertip: it lies on measured depth, i.e. some valid pixel within 15 mm of it
+  // (across the image plane, at its depth) has a depth within 40 mm of its own.
+  std::array<bool, kNumFingers> tip_on_data{};
+  int tips_on_data = 0;
   std::optional<NyuTipScore> nyu;
   UserScales scales;
   HandPose theta = HandPose::Zero();

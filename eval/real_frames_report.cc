@@ -36,6 +36,13 @@ void WriteFile(const std::filesystem::path& file, const std::string& text) {
   if (!out) throw std::runtime_error(fmt::format("{}: write failed", file.string()));
 }
 
+const RealFrameScore* Find(const std::vector<RealFrameScore>& scores, const RealFrameScore& s) {
+  for (const RealFrameScore& x : scores) {
+    if (x.sensor == s.sensor && x.frame == s.frame) return &x;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 nlohmann::json RealFramesJson(const RealFramesRun& run) {
@@ -59,12 +66,21 @@ nlohmann::json RealFramesJson(const RealFramesRun& run) {
         {"fingertips", tips},
         {"tips_in_image", s.tips_in_image},
         {"tips_in_range", s.tips_in_range},
+        {"tips_on_data", s.tips_on_data},
         {"user_scales",
          {{"length", s.scales.length},
           {"width", s.scales.width},
           {"depth", s.scales.depth},
           {"sigma", s.scales.sigma}}},
         {"theta", Vec(s.theta, 5)}};
+    if (const RealFrameScore* b = Find(run.base_config_frames, s)) {
+      j["base_config"] = {
+          {"lost", b->lost},
+          {"image_gaussians", b->image_gaussians},
+          {"mask_iou", b->mask_iou ? nlohmann::json(Round(*b->mask_iou, 4)) : nlohmann::json()},
+          {"nyu_mean_error_mm",
+           b->nyu ? nlohmann::json(Round(b->nyu->mean_error_mm, 2)) : nlohmann::json()}};
+    }
     if (s.nyu) {
       nlohmann::json per_tip = nlohmann::json::object();
       for (int f = 0; f < kNumFingers; ++f) {
@@ -110,7 +126,8 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
       "The tracker never sees the masks or labels. *mask IoU*: the model's projected 1-sigma "
       "disks (silhouette.h) against `mask.png`; *control*: the same for the default model's "
       "rest pose with its palm centre at the hand blob's centroid (what doing nothing "
-      "scores); *data IoU*: the tracker's own, against its range- and forearm-cut data. "
+      "scores); *base config only*: the tracker without the sensor's tracker.json; *data IoU*: "
+      "the tracker's own, against its range- and forearm-cut data. "
       "Time: the whole first-frame step on one core.\n\n";
 
   // Frames with a mask.
@@ -118,29 +135,46 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
   for (const auto& s : run.frames) any_mask = any_mask || s.mask_iou;
   if (any_mask) {
     md += "## Silhouette IoU against the hand mask\n\n";
-    md += "| frame | mask IoU | control | data IoU | image Gaussians | time (ms) | scales (l, w, d, s) |\n";
-    md += "|---|---|---|---|---|---|---|\n";
-    double sum = 0, min = 1;
-    int n = 0;
+    md += "| frame | mask IoU | base config only | control | data IoU | image Gaussians | time (ms) | scales (l, w, d, s) |\n";
+    md += "|---|---|---|---|---|---|---|---|\n";
+    double sum = 0, min = 1, base_sum = 0, control_sum = 0;
+    int n = 0, base_n = 0;
     for (const auto& s : run.frames) {
       if (!s.mask_iou) continue;
-      md += fmt::format("| {}/{} | {:.3f} | {} | {:.3f} | {} | {:.0f} | {:.2f}, {:.2f}, {:.2f}, {:.2f} |\n",
-                        s.sensor, s.frame, *s.mask_iou, Optional(s.control_mask_iou), s.data_iou,
-                        s.image_gaussians, s.time_ms, s.scales.length, s.scales.width,
-                        s.scales.depth, s.scales.sigma);
+      const RealFrameScore* b = Find(run.base_config_frames, s);
+      std::optional<double> base_iou;
+      if (b != nullptr && b->mask_iou.has_value()) base_iou = b->mask_iou.value();
+      md += fmt::format(
+          "| {}/{} | {:.3f} | {} | {} | {:.3f} | {} | {:.0f} | {:.2f}, {:.2f}, {:.2f}, {:.2f} |\n",
+          s.sensor, s.frame, *s.mask_iou, Optional(base_iou), Optional(s.control_mask_iou),
+          s.data_iou, s.image_gaussians, s.time_ms, s.scales.length, s.scales.width,
+          s.scales.depth, s.scales.sigma);
       sum += *s.mask_iou, min = std::min(min, *s.mask_iou), ++n;
+      control_sum += s.control_mask_iou.value_or(0);
+      if (base_iou) base_sum += *base_iou, ++base_n;
     }
-    md += fmt::format("\nMean mask IoU {:.3f}, lowest {:.3f} ({} frames).\n\n", sum / n, min, n);
+    md += fmt::format("\nMean mask IoU {:.3f}, lowest {:.3f} ({} frames); control {:.3f}", sum / n,
+                      min, n, control_sum / n);
+    if (base_n > 0) md += fmt::format("; with the base config only {:.3f}", base_sum / base_n);
+    md += ".\n\n";
   }
 
   md += "## All frames\n\n";
-  md += "| frame | range (mm) | lost | image Gaussians | tips in image | tips in range | data IoU | time (ms) |\n";
-  md += "|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "*tips on data*: fingertips with measured depth within 15 mm of them (across the image) "
+      "and 40 mm (in depth); the others float off the hand.\n\n";
+  md += "| frame | range (mm) | lost | image Gaussians | tips in image | tips in range | tips on data | data IoU | time (ms) |\n";
+  md += "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : run.frames) {
-    md += fmt::format("| {}/{} | {:.0f}-{:.0f} | {} | {} | {} | {} | {:.3f} | {:.0f} |\n", s.sensor,
-                      s.frame, s.near_mm, s.far_mm, s.lost ? "yes" : "no", s.image_gaussians,
-                      s.tips_in_image ? "yes" : "no", s.tips_in_range ? "yes" : "no", s.data_iou,
-                      s.time_ms);
+    std::string off;
+    for (int f = 0; f < kNumFingers; ++f) {
+      if (!s.tip_on_data[f]) off += std::string(off.empty() ? " (off: " : ", ") + kFingerNames[f];
+    }
+    if (!off.empty()) off += ")";
+    md += fmt::format("| {}/{} | {:.0f}-{:.0f} | {} | {} | {} | {} | {}/5{} | {:.3f} | {:.0f} |\n",
+                      s.sensor, s.frame, s.near_mm, s.far_mm, s.lost ? "yes" : "no",
+                      s.image_gaussians, s.tips_in_image ? "yes" : "no",
+                      s.tips_in_range ? "yes" : "no", s.tips_on_data, off, s.data_iou, s.time_ms);
   }
 
   md += "\n## Fingertips found\n\nCamera frame (x right, y down, z forward), mm, and pixel (u, v).\n\n";

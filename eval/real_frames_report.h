@@ -18,6 +18,9 @@ struct RealFramesRun {
   nlohmann::json config;  // the base tracker config
   nlohmann::json sensor_overrides = nlohmann::json::object();  // sensor -> its tracker.json
   std::vector<RealFrameScore> frames;
+  // The same frames with the base config alone (no tracker.json), when run: shows what
+  // the per-sensor settings change.
+  std::vector<RealFrameScore> base_config_frames;
 };
 
 nlohmann::json RealFramesJson(const RealFramesRun& run);

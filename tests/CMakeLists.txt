@@ -18,6 +18,7 @@ ht_add_test(regression_test handtrack::eval)
 ht_add_test(batch_test handtrack::eval GTest::gmock)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
+ht_add_test(real_frames_test handtrack::eval ${OpenCV_LIBS} GTest::gmock)
 
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed
 # reference figures (scripts/regression_run.sh).

@@ -1,6 +1,7 @@
 // Dexter 1 reader tests on tiny hand-made fixtures, each in its own temporary folder.
 #include "datasets/dexter_reader.h"
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -281,6 +282,95 @@ TEST_F(DexterReaderTest, CameraJsonInvalidValuesOrSyntaxThrow) {
   EXPECT_THAT(ErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
   WriteText("camera.json", "[1, 2]");
   EXPECT_THAT(ErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
+}
+
+constexpr const char* kTinyIntrinsics =
+    R"("fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": 32, "height": 24)";
+
+TEST_F(DexterReaderTest, CameraJsonDepthKeysDefaultToSixteenBitMillimetres) {
+  const CameraFile file = ReadCameraFile(root_ / "camera.json");  // written without them
+  EXPECT_EQ(file.depth.encoding, DepthEncoding::kU16);
+  EXPECT_EQ(file.depth.unit_mm, 1.0);
+  WriteText("camera.json", fmt::format(R"({{{}, "depth_unit_mm": 0.125, "depth_encoding":
+      "nyu_rgb", "note": "where the numbers come from"}})", kTinyIntrinsics));
+  const CameraFile read = ReadDatasetCameraFile(root_);
+  EXPECT_EQ(read.depth.encoding, DepthEncoding::kNyuRgb);
+  EXPECT_EQ(read.depth.unit_mm, 0.125);
+  EXPECT_EQ(read.camera.width, 32);
+}
+
+TEST_F(DexterReaderTest, CameraJsonBadDepthKeysThrowNamingFileKeyAndValue) {
+  struct Case {
+    std::string extra, expected;
+  };
+  for (const Case& c : std::vector<Case>{
+           {R"("depth_encoding": "u32")", "\"depth_encoding\" must be one of u16, nyu_rgb"},
+           {R"("depth_encoding": 16)", "\"depth_encoding\""},
+           {R"("depth_unit_mm": 0)", "\"depth_unit_mm\" must be a positive"},
+           {R"("depth_unit_mm": -0.125)", "-0.125"},
+           {R"("depth_unit_mm": "0.125")", "\"depth_unit_mm\" must be a number"},
+           {R"("depth_units": 0.125)", "unknown key \"depth_units\""},
+           {R"("note": 3)", "\"note\" must be a string"}}) {
+    const fs::path file =
+        WriteText("camera.json", fmt::format("{{{}, {}}}", kTinyIntrinsics, c.extra));
+    const std::string message = ErrorOf([&] { ReadCameraFile(file); });
+    EXPECT_THAT(message, HasSubstr(file.string())) << c.extra;
+    EXPECT_THAT(message, HasSubstr(c.expected)) << c.extra;
+  }
+}
+
+TEST_F(DexterReaderTest, DepthUnitScalesAndDexterCodesStayInMillimetres) {
+  const CameraIntrinsics cam = TinyCamera();
+  std::vector<uint16_t> raw(cam.width * cam.height, 4000);
+  raw[1] = 32001;  // Dexter's "no measurement" at 1 mm; 4000.125 mm at 0.125 mm
+  raw[2] = 65535;
+  const fs::path file = root_ / "d.png";
+  WriteDepthPng(file, cam.width, cam.height, raw);
+  const DepthImage mm = ReadDepthPng(file, cam);
+  EXPECT_EQ(mm.at(0, 0), 4000.f);
+  EXPECT_EQ(mm.at(1, 0), 0.f);
+  EXPECT_EQ(mm.at(2, 0), 0.f);
+  const DepthImage fine = ReadDepthPng(file, cam, {DepthEncoding::kU16, 0.125});
+  EXPECT_EQ(fine.at(0, 0), 500.f);
+  EXPECT_EQ(fine.at(1, 0), 4000.125f);
+  EXPECT_FLOAT_EQ(fine.at(2, 0), 8191.875f);
+}
+
+TEST_F(DexterReaderTest, NyuRgbDepthIsGreenHighByteBlueLowByte) {
+  const CameraIntrinsics cam = TinyCamera();
+  cv::Mat bgr(cam.height, cam.width, CV_8UC3, cv::Scalar(0, 0, 0));
+  bgr.at<cv::Vec3b>(0, 1) = {0xDF, 0x02, 0x77};  // B, G, R: (2 << 8) | 223 = 735; R unused
+  bgr.at<cv::Vec3b>(2, 3) = {0xD1, 0x07, 0x00};  // 2001, the NYU background
+  bgr.at<cv::Vec3b>(4, 5) = {0x01, 0x7D, 0x00};  // 32001: no measurement
+  const fs::path file = root_ / "nyu.png";
+  ASSERT_TRUE(cv::imwrite(file.string(), bgr));
+  const DepthFormat nyu{DepthEncoding::kNyuRgb, 1.0};
+  const DepthImage depth = ReadDepthPng(file, cam, nyu);
+  EXPECT_EQ(depth.at(1, 0), 735.f);
+  EXPECT_EQ(depth.at(3, 2), 2001.f);
+  EXPECT_EQ(depth.at(5, 4), 0.f);
+  EXPECT_EQ(depth.at(0, 0), 0.f);
+
+  // Each encoding refuses the other's images, naming the file and the encoding.
+  std::string message = ErrorOf([&] { ReadDepthPng(file, cam); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("16-bit single-channel"));
+  const fs::path u16 = root_ / "u16.png";
+  WriteDepthPng(u16, cam.width, cam.height, std::vector<uint16_t>(cam.width * cam.height, 500));
+  message = ErrorOf([&] { ReadDepthPng(u16, cam, nyu); });
+  EXPECT_THAT(message, HasSubstr(u16.string()));
+  EXPECT_THAT(message, HasSubstr("nyu_rgb expects an 8-bit 3-channel image"));
+}
+
+TEST_F(DexterReaderTest, SequenceUsesTheCameraJsonDepthFormat) {
+  WriteText("camera.json", fmt::format(R"({{{}, "depth_unit_mm": 0.5}})", kTinyIntrinsics));
+  const CameraIntrinsics cam = TinyCamera();
+  WriteDepthPng(DepthDir("seq") / "0.png", cam.width, cam.height,
+                std::vector<uint16_t>(cam.width * cam.height, 800));
+  WritePos3D(LabelFile("seq"), {FrameAt(400)});
+  const Sequence seq = ReadSequence(root_, "seq");
+  EXPECT_EQ(seq.depth_format.unit_mm, 0.5);
+  EXPECT_EQ(seq.depth.at(0).at(7, 7), 400.f);
 }
 
 // ---------------------------------------------------------------- depth PNGs

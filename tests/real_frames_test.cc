@@ -1,0 +1,243 @@
+// The tracker on real frames of other sensors (tests/data/real_frames, PROVENANCE.md
+// there): the files read as they should, and the first-frame path (rest-pose hypotheses,
+// user-model fit, iterations) finds the hand on every frame, with each sensor's
+// tracker.json. The masks and the NYU label are only used here, for scoring.
+//
+// The floors are guards, not targets: they sit well below what the tracker measured when
+// they were set (results/real_frames/report.md) and above what the control scores, the
+// default model's rest pose at the hand blob's centroid, so that a tracker which stops
+// fitting fails them.
+#include "eval/real_frames.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+
+#include "datasets/real_frames.h"
+#include "tracker/silhouette.h"
+
+namespace handtrack::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using datasets::DataError;
+using testing::HasSubstr;
+
+const fs::path kRoot = fs::path(HT_TEST_DATA_DIR) / "real_frames";
+
+// Silhouette IoU against mask.png on the 8 SR300 frames, measured 0.526-0.705 (mean
+// 0.593) with the settings of sr300/tracker.json; the control scores 0.240-0.425.
+constexpr double kSr300FrameIouFloor = 0.45;
+constexpr double kSr300MeanIouFloor = 0.53;
+// NYU frame 1: mean fingertip distance to the label's fingertip joints, measured 11.6 mm.
+constexpr double kNyuTipErrorCeilingMm = 25;
+
+class RealFramesTest : public testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    sensors_ = new std::vector<datasets::RealSensor>(datasets::ReadRealFrames(kRoot));
+    scores_ = new std::vector<RealFrameScore>(TrackRealFrames(*sensors_, TrackerConfig{}));
+  }
+  static void TearDownTestSuite() {
+    delete sensors_;
+    delete scores_;
+  }
+
+  static const datasets::RealSensor& Sensor(const std::string& name) {
+    for (const auto& s : *sensors_)
+      if (s.name == name) return s;
+    throw std::runtime_error("no sensor " + name);
+  }
+  static std::vector<const RealFrameScore*> Scores(const std::string& sensor) {
+    std::vector<const RealFrameScore*> out;
+    for (const auto& s : *scores_)
+      if (s.sensor == sensor) out.push_back(&s);
+    return out;
+  }
+
+  static std::vector<datasets::RealSensor>* sensors_;
+  static std::vector<RealFrameScore>* scores_;
+};
+
+std::vector<datasets::RealSensor>* RealFramesTest::sensors_ = nullptr;
+std::vector<RealFrameScore>* RealFramesTest::scores_ = nullptr;
+
+TEST_F(RealFramesTest, ReadsEverySensorWithItsCameraAndDepthFormat) {
+  ASSERT_EQ(sensors_->size(), 4u);
+  const auto& sr300 = Sensor("sr300");
+  ASSERT_EQ(sr300.frames.size(), 8u);
+  EXPECT_EQ(sr300.camera.camera.width, 320);
+  EXPECT_DOUBLE_EQ(sr300.camera.camera.fx, 287.26);
+  for (const auto& f : sr300.frames) EXPECT_EQ(f.mask.size(), 320u * 240u) << f.name;
+  const auto& sr305 = Sensor("sr305");
+  EXPECT_EQ(sr305.camera.depth.unit_mm, 0.125);
+  EXPECT_EQ(sr305.frames.size(), 4u);
+  const auto& nyu = Sensor("nyu");
+  EXPECT_EQ(nyu.camera.depth.encoding, datasets::DepthEncoding::kNyuRgb);
+  ASSERT_EQ(nyu.frames.size(), 1u);
+  ASSERT_TRUE(nyu.frames[0].nyu_joints.has_value());
+  ASSERT_TRUE(nyu.tracker_config.has_value());
+  EXPECT_EQ(SensorConfig(nyu, TrackerConfig{}).preprocess.near_mm, 600);
+  EXPECT_EQ(Sensor("hands17").camera.camera.height, 480);
+}
+
+TEST_F(RealFramesTest, DepthIsDecodedInMillimetres) {
+  // Where the hand is, as the raw files say: SR305 codes x 0.125; NYU (G << 8) | B, e.g.
+  // 731 mm at the little fingertip joint's pixel (u 169, v 200; label d 736.4).
+  const auto& nyu = Sensor("nyu").frames[0];
+  EXPECT_EQ(nyu.depth.at(169, 200), 731.f);
+  int valid = 0;
+  double sum = 0;
+  for (const float d : Sensor("sr305").frames[0].depth.depth_mm) {
+    if (d > 0) ++valid, sum += d;
+  }
+  ASSERT_GT(valid, 10000);
+  EXPECT_GT(sum / valid, 500);  // the body, 0.5-1 m away (in raw units it would be 8x)
+  EXPECT_LT(sum / valid, 1000);
+}
+
+TEST_F(RealFramesTest, Sr300SilhouetteIouFloorOnEveryFrame) {
+  const auto scores = Scores("sr300");
+  ASSERT_EQ(scores.size(), 8u);
+  double mean = 0;
+  for (const RealFrameScore* s : scores) {
+    ASSERT_TRUE(s->mask_iou && s->control_mask_iou) << s->frame;
+    EXPECT_FALSE(s->lost) << s->frame;
+    EXPECT_GE(*s->mask_iou, kSr300FrameIouFloor) << "frame " << s->frame;
+    // The floor means something: a rest pose sitting on the hand blob stays below it.
+    EXPECT_LT(*s->control_mask_iou, kSr300FrameIouFloor) << "frame " << s->frame;
+    mean += *s->mask_iou / scores.size();
+  }
+  EXPECT_GE(mean, kSr300MeanIouFloor);
+}
+
+TEST_F(RealFramesTest, Sr300RestPoseAtTheImageCentreScoresBelowTheFloor) {
+  const auto& sr300 = Sensor("sr300");
+  const HandModel model = MakeHandModel();
+  for (const auto& frame : sr300.frames) {
+    HandPose theta = HandPose::Zero();
+    theta.head<3>() = Eigen::Vector3d(0, 0, 450) - PalmCentreInHand(model);
+    const double iou =
+        SilhouetteIoU(ModelSilhouette(model, theta, sr300.camera.camera), frame.mask);
+    EXPECT_LT(iou, kSr300FrameIouFloor) << "frame " << frame.name;
+  }
+}
+
+TEST_F(RealFramesTest, OtherSensorsFindTheHand) {
+  for (const std::string sensor : {"sr305", "nyu", "hands17"}) {
+    const auto scores = Scores(sensor);
+    ASSERT_FALSE(scores.empty()) << sensor;
+    for (const RealFrameScore* s : scores) {
+      const std::string what = sensor + "/" + s->frame;
+      EXPECT_FALSE(s->lost) << what;
+      EXPECT_GE(s->image_gaussians, 30) << what;
+      EXPECT_TRUE(s->tips_in_image) << what;
+      EXPECT_TRUE(s->tips_in_range) << what;
+      // At least four of the five fingertips lie on measured depth (measured: all five on
+      // each of these frames; the thumb of sr305/230536_090 only just, at the hand's edge).
+      EXPECT_GE(s->tips_on_data, 4) << what;
+    }
+  }
+}
+
+TEST_F(RealFramesTest, NyuFingertipsNearTheLabel) {
+  const auto scores = Scores("nyu");
+  ASSERT_EQ(scores.size(), 1u);
+  ASSERT_TRUE(scores[0]->nyu.has_value());
+  const NyuTipScore& nyu = *scores[0]->nyu;
+  EXPECT_LT(nyu.mean_error_mm, kNyuTipErrorCeilingMm);
+  // The label's tips unprojected: fingers up, thumb on the image's right (index side).
+  EXPECT_LT(nyu.label_mm[2].y(), nyu.label_mm[4].y());  // middle tip above the little one
+  EXPECT_GT(nyu.label_mm[0].x(), nyu.label_mm[1].x());  // thumb right of the index
+  // The control's fingertips are far off: the ceiling is not met by sitting on the hand.
+  const auto& sensor = Sensor("nyu");
+  const TrackerConfig config = SensorConfig(sensor, TrackerConfig{});
+  const HandModel model = MakeHandModel();
+  const HandPose control = RestPoseOnBlob(sensor.frames[0].depth, sensor.camera.camera,
+                                          config.preprocess.near_mm, config.preprocess.far_mm);
+  const auto tips = ModelFingertips(model, ForwardKinematics(model.shape, control));
+  double control_error = 0;
+  for (int f = 0; f < kNumFingers; ++f) control_error += (tips[f] - nyu.label_mm[f]).norm() / 5;
+  EXPECT_GT(control_error, kNyuTipErrorCeilingMm);
+}
+
+// ---------------------------------------------------------------- file errors
+
+class RealFramesFilesTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    root_ = fs::temp_directory_path() / ("real_frames_test_" + std::to_string(rd()));
+    fs::create_directories(root_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+  fs::path Write(const fs::path& relative, const std::string& text) {
+    const fs::path file = root_ / relative;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << text;
+    return file;
+  }
+  template <typename Fn>
+  static std::string ErrorOf(Fn&& fn) {
+    try {
+      fn();
+    } catch (const DataError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "expected a DataError";
+    return "";
+  }
+  fs::path root_;
+};
+
+TEST_F(RealFramesFilesTest, NyuJointFileErrorsNameTheFile) {
+  std::string line;
+  for (int j = 0; j < 14; ++j) line += "100.5 200.25 750 ";
+  const fs::path good = Write("good.txt", line + "\n");
+  const datasets::NyuJointsUvd joints = datasets::ReadNyuJointsUvd(good);
+  EXPECT_DOUBLE_EQ(joints[13].y(), 200.25);
+  for (const auto& [text, expected] : std::vector<std::pair<std::string, std::string>>{
+           {"1 2 3", "expected 42 numbers"},
+           {line + "7", "got 43"},
+           {"abc" + line.substr(5), "cannot parse \"abc"},
+           {"100 200 -5 " + line.substr(18), "joint 0 has depth -5"}}) {
+    const fs::path file = Write("bad.txt", text);
+    const std::string message = ErrorOf([&] { datasets::ReadNyuJointsUvd(file); });
+    EXPECT_THAT(message, HasSubstr(file.string())) << text;
+    EXPECT_THAT(message, HasSubstr(expected)) << text;
+  }
+  EXPECT_THAT(ErrorOf([&] { datasets::ReadNyuJointsUvd(root_ / "none.txt"); }),
+              HasSubstr("none.txt"));
+}
+
+TEST_F(RealFramesFilesTest, LayoutErrorsNameTheFolderOrFile) {
+  EXPECT_THAT(ErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("no sensor folder"));
+  Write("cam/camera.json",
+        R"({"fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": 32, "height": 24})");
+  EXPECT_THAT(ErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("no frame folder"));
+  const fs::path png = Write("cam/1/depth.png", "not a png");
+  EXPECT_THAT(ErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr(png.string()));
+  datasets::WriteDepthPng(png, 32, 24, std::vector<uint16_t>(32 * 24, 400));
+  const fs::path mask = root_ / "cam/1/mask.png";
+  ASSERT_TRUE(cv::imwrite(mask.string(), cv::Mat(12, 16, CV_8UC1, cv::Scalar(255))));
+  std::string message = ErrorOf([&] { datasets::ReadRealFrames(root_); });
+  EXPECT_THAT(message, HasSubstr(mask.string()));
+  EXPECT_THAT(message, HasSubstr("16x12"));
+  ASSERT_TRUE(cv::imwrite(mask.string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(255))));
+  ASSERT_EQ(datasets::ReadRealFrames(root_).at(0).frames.at(0).mask.size(), 32u * 24u);
+  Write("cam/camera.json",
+        R"({"fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": 32, "height": 24,
+            "depth_encoding": "rgb"})");
+  EXPECT_THAT(ErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("camera.json"));
+}
+
+}  // namespace
+}  // namespace handtrack::eval
