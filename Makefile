@@ -9,7 +9,7 @@ OUT       ?= results/latest
 HANDTRACK := $(BUILD_DIR)/eval/handtrack
 MAKEFLAGS += --no-print-directory
 
-.PHONY: all deps build eval ablation test bench data clean
+.PHONY: all deps build eval ablation real-frames test bench data clean
 
 all: build
 
@@ -34,6 +34,11 @@ eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 ablation: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	@$(HANDTRACK) ablate --data $(DATA) --out $(OUT)/ablation
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
+
+# Single real frames of other sensors (tests/data/real_frames), into results/real_frames.
+REAL_OUT ?= results/real_frames
+real-frames: build
+	@$(HANDTRACK) real-frames --data tests/data/real_frames --out $(REAL_OUT)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
