@@ -128,7 +128,12 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
       "rest pose with its palm centre at the hand blob's centroid (what doing nothing "
       "scores); *base config only*: the tracker without the sensor's tracker.json; *data IoU*: "
       "the tracker's own, against its range- and forearm-cut data. "
-      "Time: the whole first-frame step on one core.\n\n";
+      "Time: the whole first-frame step on one core (of a shared machine: noisy).\n\n"
+      "The per-sensor settings were chosen while looking at these frames (there is no other "
+      "real data with masks here): the figures are in-sample, and the base-config column "
+      "shows what the settings change. Figures: `fig_<sensor>.png` (mask outline green, the "
+      "model's projected 1-sigma circles, fingertips as dots, thumb red .. little magenta; "
+      "NYU label tips as crosses).\n\n";
 
   // Frames with a mask.
   bool any_mask = false;
