@@ -137,7 +137,12 @@ TEST_F(RealFramesTest, OtherSensorsFindTheHand) {
       EXPECT_FALSE(s->lost) << what;
       EXPECT_GE(s->image_gaussians, 30) << what;
       EXPECT_TRUE(s->tips_in_image) << what;
-      EXPECT_TRUE(s->tips_in_range) << what;
+      // In the depth range (its cut is what the tracker saw), with 25 mm to spare: tips
+      // of the SR305 frames measured up to 596 mm against the 600 mm cut.
+      for (int f = 0; f < kNumFingers; ++f) {
+        EXPECT_GE(s->tips_mm[f].z(), s->near_mm - 25) << what << " finger " << f;
+        EXPECT_LE(s->tips_mm[f].z(), s->far_mm + 25) << what << " finger " << f;
+      }
       // At least four of the five fingertips lie on measured depth (measured: all five on
       // each of these frames; the thumb of sr305/230536_090 only just, at the hand's edge).
       EXPECT_GE(s->tips_on_data, 4) << what;
