@@ -9,7 +9,7 @@ OUT       ?= results/latest
 HANDTRACK := $(BUILD_DIR)/eval/handtrack
 MAKEFLAGS += --no-print-directory
 
-.PHONY: all deps build eval ablation real-frames test bench data clean
+.PHONY: all deps build eval ablation real-frames test bench scaling data clean
 
 all: build
 
@@ -45,6 +45,13 @@ test: build
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/*_benchmark; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done; true
+
+# How the frame time grows with image Gaussians, iterations and model Gaussians
+# (committed as results/scaling/).
+scaling: build
+	@$(BUILD_DIR)/bench/tracker_benchmark --benchmark_filter='BM_Scale' --benchmark_min_time=0.3 \
+	  --benchmark_repetitions=3 --benchmark_out=results/scaling/scaling.json --benchmark_out_format=json
+	@/usr/bin/python3 scripts/plot_scaling.py results/scaling/scaling.json results/scaling/scaling.png
 
 clean:
 	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log

@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct MethodFrame {
   bool lost = false;           // the method itself reports it has no hand in this frame
   bool recovery_tried = false;  // the method suspected a failure and tried to restart
   bool reinitialised = false;   // ... and did restart
+  std::optional<double> silhouette_iou;  // the method's own fit to the data, when it has one
   double frame_ms() const { return preprocess_ms + optimize_ms; }
 };
 

@@ -68,18 +68,19 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   // (per-fingertip Euclidean error, empty when that label is missing); preprocess_ms and
   // optimize_ms (wall time of the method's two stages); lost (1 when the method reported
   // no hand in the frame); reinitialised (1 when it detected a failure and restarted);
-  // recovery_tried (1 when it suspected a failure and tried to restart).
+  // recovery_tried (1 when it suspected a failure and tried to restart); silhouette_iou
+  // (the method's own model-data silhouette IoU, empty when it has none).
   out << "method,sequence,frame,error_mm,thumb_mm,index_mm,middle_mm,ring_mm,little_mm,"
-         "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried\n";
+         "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried,silhouette_iou\n";
   for (const MethodRun& m : run.methods) {
     for (const SequenceRun& s : m.sequences) {
       for (size_t f = 0; f < s.frames.size(); ++f) {
         const auto& t = s.tip_errors_mm[f];
-        out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{}\n", m.name, s.name, f,
+        out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}\n", m.name, s.name, f,
                            Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]), Cell(t[3]),
                            Cell(t[4]), s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
                            s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0,
-                           s.frames[f].recovery_tried ? 1 : 0);
+                           s.frames[f].recovery_tried ? 1 : 0, Cell(s.frames[f].silhouette_iou));
       }
     }
   }

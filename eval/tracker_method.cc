@@ -24,6 +24,7 @@ Method TrackerMethod(const TrackerConfig& config, const std::string& name) {
       f.lost = out.diagnostics.lost;
       f.recovery_tried = out.diagnostics.recovery_tried;
       f.reinitialised = out.diagnostics.reinitialised;
+      if (!f.lost) f.silhouette_iou = out.diagnostics.silhouette_iou;
       lost += f.lost, tried += f.recovery_tried, reinitialised += f.reinitialised;
       frames.push_back(f);
       if (progress) progress(static_cast<int>(i), static_cast<int>(seq.depth.size()));

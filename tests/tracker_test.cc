@@ -111,6 +111,33 @@ TEST_F(TrackerTest, FollowsAKnownMotion) {
   }
 }
 
+// Started from a deliberately wrong first pose (turned by 1.5 rad in the image plane,
+// 40 mm aside), the tracker notices from its own signals and re-initialises within a few
+// frames; with recovery off it stays lost.
+TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
+  HandPose wrong = truth_[0];
+  wrong[5] += 1.5, wrong[0] += 40;
+  auto errors = [&](bool recovery) {
+    TrackerConfig config = config_;
+    config.recovery.enabled = recovery;
+    Tracker tracker(camera_, config);
+    tracker.SetInitialPose(wrong);
+    std::vector<double> err;
+    for (size_t f = 0; f < frames_.size(); ++f) {
+      const FrameOutput out = tracker.Step(frames_[f]);
+      double e = 0;
+      for (int i = 0; i < kNumFingers; ++i)
+        e += (out.fingertips_in_camera[i] - tips_[f][i]).norm() / kNumFingers;
+      err.push_back(e);
+    }
+    return err;
+  };
+  const std::vector<double> with = errors(true), without = errors(false);
+  EXPECT_GT(with[0], 100.0);  // the start really is wrong
+  for (size_t f = 3; f < with.size(); ++f) EXPECT_LT(with[f], 25.0) << "frame " << f;
+  EXPECT_GT(without.back(), 100.0);
+}
+
 TEST_F(TrackerTest, SameInputSameBits) {
   config_.user_fit.enabled = true;
   const TrackResult a = Track(frames_, camera_, config_);

@@ -106,8 +106,20 @@ void MedianFilterInPlace(DepthImage& image, int size, PixelBox box) {
                   (b[u + 1] > 0) + (c[u - 1] > 0) + (c[u] > 0) + (c[u + 1] > 0);
     }
     for (int u = 1; u < w - 1; ++u) dst[u] = valid9[u] == 9 ? med9[u] : 0.f;
-    for (int u = 1; u < w - 1; ++u)
-      if (valid9[u] > 4 && valid9[u] < 9) dst[u] = partial_median(u, v);
+    // With n valid pixels (5..8), the median of the valid ones is the median of all nine
+    // once 4 - n/2 invalid ones are set to -inf and the rest to +inf.
+    for (int u = 1; u < w - 1; ++u) {
+      if (valid9[u] <= 4 || valid9[u] == 9) continue;
+      std::array<float, 9> x = {a[u - 1], a[u], a[u + 1], b[u - 1], b[u], b[u + 1],
+                                c[u - 1], c[u], c[u + 1]};
+      int low = 4 - valid9[u] / 2;
+      for (float& p : x) {
+        if (p > 0) continue;
+        p = low-- > 0 ? -std::numeric_limits<float>::infinity()
+                      : std::numeric_limits<float>::infinity();
+      }
+      dst[u] = Median9(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]);
+    }
   }
 }
 
@@ -249,11 +261,44 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
   Level& base = levels.front();
   const int v_end = std::min(filtered.height, (cv1 + 1) * root);
   const int u_end = std::min(filtered.width, (cu1 + 1) * root);
-  for (int v = cv0 * root; v < v_end; ++v) {
-    const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
-    for (int u = cu0 * root; u < u_end; ++u) {
-      const float d = row[u];
-      if (d > 0) base.Add(base.Index(u / base.size, v / base.size), d, d, d, 1);
+  int u_fast = cu0 * root, v_fast = cv0 * root;  // pixels before these are done
+  if (base.size == 2) {
+    // 2x2 cells wholly inside the image, without branches (the common case).
+    const float inf = std::numeric_limits<float>::infinity();
+    const int cells_u = (u_end - u_fast) / 2, cells_v = (v_end - v_fast) / 2;
+    for (int k = 0; k < cells_v; ++k) {
+      const int v = v_fast + 2 * k;
+      const float* r0 = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width + u_fast];
+      const float* r1 = r0 + filtered.width;
+      const size_t out = base.Index(u_fast / 2, v / 2);
+      for (int i = 0; i < cells_u; ++i) {
+        const float p[4] = {r0[2 * i], r0[2 * i + 1], r1[2 * i], r1[2 * i + 1]};
+        float lo = inf, hi = -inf;
+        double sum = 0;
+        int n = 0;
+        for (const float d : p) {
+          lo = std::min(lo, d > 0 ? d : inf), hi = std::max(hi, d > 0 ? d : -inf);
+          sum += d, n += d > 0;  // invalid pixels are 0
+        }
+        base.min[out + i] = lo, base.max[out + i] = hi, base.sum[out + i] = sum;
+        base.count[out + i] = n;
+      }
+    }
+    // What is left: a last odd column or row of pixels at the image border.
+    for (int v = v_fast; v < v_end; ++v) {
+      const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
+      const bool in_rows = v < v_fast + 2 * cells_v;
+      for (int u = in_rows ? u_fast + 2 * cells_u : u_fast; u < u_end; ++u) {
+        if (const float d = row[u]; d > 0) base.Add(base.Index(u / 2, v / 2), d, d, d, 1);
+      }
+    }
+  } else {
+    for (int v = v_fast; v < v_end; ++v) {
+      const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
+      for (int u = u_fast; u < u_end; ++u) {
+        const float d = row[u];
+        if (d > 0) base.Add(base.Index(u / base.size, v / base.size), d, d, d, 1);
+      }
     }
   }
   for (size_t k = 1; k < levels.size(); ++k) {

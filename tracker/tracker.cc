@@ -235,6 +235,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
 }
 
 bool Tracker::LooksLost(double sim, double iou) const {
+  if (iou < config_.recovery.min_iou) return true;
   if (recent_sim_.size() < 3) return false;
   auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());

@@ -73,7 +73,7 @@ class Tracker {
                                       const std::vector<HandPose>& hypotheses) const;
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
   // times its median over the last frames, or the silhouette IoU fell by more than
-  // recovery.iou_drop below its median.
+  // recovery.iou_drop below its median, or below recovery.min_iou whatever the history.
   bool LooksLost(double sim, double iou) const;
 
   CameraIntrinsics camera_;

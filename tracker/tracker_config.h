@@ -92,6 +92,9 @@ struct RecoveryOptions {
   double sim_ratio = 0.6;  // lost when E_sim < this x its median over the last frames,
   double iou_drop = 0.03;  // or the silhouette IoU falls this much below its median
   int window = 15;         // frames in that median
+  // or, whatever the history, the silhouette IoU is below this: a track that went wrong
+  // from the start has no good past to fall from.
+  double min_iou = 0.5;
   // The re-initialisation's hypotheses are first screened: each gets screen_iterations
   // iterations, then only the best `finalists` (by E) go on to the full iterations.
   // finalists = 0 gives every hypothesis the full iterations (no screening).
