@@ -26,7 +26,8 @@ data: build
 	@bash scripts/make_synthdexter.sh $(HANDTRACK) $(SYNTH_DIR) $(SEED)
 
 eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
-	@$(HANDTRACK) eval --data $(DATA) --out $(OUT)
+	@$(HANDTRACK) eval --data $(DATA) --out $(OUT) \
+	  --config eval/configs/paper.json --config eval/configs/no_recovery.json
 	@if [ -f $(DATA)/contact_sheet.png ]; then cp $(DATA)/contact_sheet.png $(OUT)/; fi
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
 

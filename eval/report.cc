@@ -93,6 +93,22 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
   out << "Error: per frame the mean Euclidean distance of the valid fingertips (mm); "
          "% = share of frames with error below 15/20/25/30 mm (the paper's Table 1). "
          "The paper reports 16.54 mm overall on real Dexter 1.\n\n";
+  // Every method side by side: mean error per sequence, and how often it restarted.
+  out << "## Summary (mean error, mm)\n\n| method |";
+  for (const SequenceInfo& s : run.sequences) out << " " << s.name << " |";
+  out << " overall | frames tried recovery | re-initialised |\n|---|";
+  for (size_t i = 0; i < run.sequences.size() + 3; ++i) out << "---:|";
+  out << "\n";
+  for (const MethodRun& m : run.methods) {
+    out << "| " << m.name << " |";
+    int tried = 0, reinitialised = 0;
+    for (const SequenceRun& s : m.sequences) {
+      out << fmt::format(" {:.2f} |", s.score.mean_error_mm);
+      for (const MethodFrame& f : s.frames) tried += f.recovery_tried, reinitialised += f.reinitialised;
+    }
+    out << fmt::format(" **{:.2f}** | {} | {} |\n", m.overall.mean_error_mm, tried, reinitialised);
+  }
+  out << "\n";
   for (const MethodRun& m : run.methods) {
     out << fmt::format("## {}\n\n", m.name);
     out << "| sequence | frames | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm | frame ms "
@@ -110,7 +126,8 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     out << fmt::format("| overall (all frames) | | {:.2f} | | | | | | |\n\n",
                        m.overall.mean_error_mm_all_frames);
     const StageTimes t = Stages(m);
-    out << fmt::format(
+    if (m.overall.frame_ms_median > 0)
+      out << fmt::format(
         "Frame time (one core per sequence, {} sequence(s) at once): median {:.2f} ms, p95 {:.2f} "
         "ms; preprocessing median {:.2f} ms (p95 {:.2f}), optimisation median {:.2f} ms (p95 "
         "{:.2f}). The paper: 2 ms + 18-20 ms, i.e. about 20 ms a frame; the median here is {:.0f}x "
