@@ -56,6 +56,42 @@ TEST(Preprocess, MedianRemovesAnIsolatedFlyingPixel) {
   EXPECT_FLOAT_EQ(filtered.at(4, 4), 300.f);
 }
 
+// The filter against the definition: the median of the valid pixels of each window
+// (nth_element), kept only when most of the window is valid; random depths with a fifth
+// of the pixels invalid, so that every count of valid pixels occurs.
+TEST(Preprocess, MedianMatchesThePlainDefinition) {
+  for (const int size : {3, 5}) {
+    DepthImage depth(41, 29);
+    uint64_t state = 12345;
+    for (float& d : depth.depth_mm) {
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      const uint32_t x = static_cast<uint32_t>(state >> 33);
+      d = x % 5 == 0 ? 0.f : 200.f + static_cast<float>(x % 300);
+    }
+    PreprocessOptions options;
+    options.median_size = size;
+    const DepthImage filtered = FilterDepth(depth, options);
+    const int r = size / 2;
+    for (int v = 0; v < depth.height; ++v) {
+      for (int u = 0; u < depth.width; ++u) {
+        std::vector<float> values;
+        for (int dv = -r; dv <= r; ++dv)
+          for (int du = -r; du <= r; ++du) {
+            const int uu = u + du, vv = v + dv;
+            if (uu >= 0 && vv >= 0 && uu < depth.width && vv < depth.height && depth.at(uu, vv) > 0)
+              values.push_back(depth.at(uu, vv));
+          }
+        float expected = 0;
+        if (2 * static_cast<int>(values.size()) > size * size) {
+          std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+          expected = values[values.size() / 2];
+        }
+        ASSERT_EQ(filtered.at(u, v), expected) << "size " << size << " at " << u << ", " << v;
+      }
+    }
+  }
+}
+
 TEST(TrackerConfig, KeysParseAndChecksReject) {
   TrackerConfig c;
   EXPECT_TRUE(SetConfigField(c, "weights.col", "0.5"));

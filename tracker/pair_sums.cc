@@ -84,17 +84,14 @@ double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen
   return best;
 }
 
-double OverlapSumOverRun(const ImageMixture& image, double u, double v, double s2,
-                         Eigen::Index lo, Eigen::Index hi) {
-  const double* __restrict u_i = image.u_px.data();
-  const double* __restrict v_i = image.v_px.data();
-  const double* __restrict s2_i = image.sigma2_px2.data();
+double GaussSumOverRun(const double* __restrict u_i, const double* __restrict v_i,
+                       Eigen::Index lo, Eigen::Index hi, double u, double v, double k) {
   double sum = 0;
   for (Eigen::Index i = lo; i < hi; ++i) {
-    const double du = u_i[i] - u, dv = v_i[i] - v, inv = 1 / (s2_i[i] + s2);
-    sum += s2_i[i] * inv * ExpNonPositive(-0.5 * (du * du + dv * dv) * inv);
+    const double du = u_i[i] - u, dv = v_i[i] - v;
+    sum += ExpNonPositive(-(du * du + dv * dv) * k);
   }
-  return sum * s2;
+  return sum;
 }
 
 }  // namespace handtrack

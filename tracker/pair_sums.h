@@ -29,9 +29,9 @@ double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen
 
 inline constexpr double kNoDistanceSq = 1e300;
 
-// Sum over image Gaussians b in [lo, hi) of the 2D overlap of a (centre u, v, squared
-// sigma s2) with b, without the 2 pi factor: s2 s2_b / (s2 + s2_b) exp(-r^2 / (2 (s2 + s2_b))).
-double OverlapSumOverRun(const ImageMixture& image, double u, double v, double s2,
-                         Eigen::Index lo, Eigen::Index hi);
+// Sum over i in [lo, hi) of exp(-((u_i - u)^2 + (v_i - v)^2) k): the 2D overlaps of one
+// Gaussian with a run of Gaussians that all have the same sigma.
+double GaussSumOverRun(const double* u_i, const double* v_i, Eigen::Index lo, Eigen::Index hi,
+                       double u, double v, double k);
 
 }  // namespace handtrack

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -56,14 +58,17 @@ void Sort2(float& a, float& b) {
   a = lo, b = hi;
 }
 
-// Median of nine values by a 19-exchange network (Paeth): no branches, so rows vectorise.
-float Median9(float p0, float p1, float p2, float p3, float p4, float p5, float p6, float p7,
-              float p8) {
-  Sort2(p1, p2), Sort2(p4, p5), Sort2(p7, p8), Sort2(p0, p1), Sort2(p3, p4), Sort2(p6, p7);
-  Sort2(p1, p2), Sort2(p4, p5), Sort2(p7, p8), Sort2(p0, p3), Sort2(p5, p8), Sort2(p4, p7);
-  Sort2(p3, p6), Sort2(p1, p4), Sort2(p2, p5), Sort2(p4, p7), Sort2(p4, p2), Sort2(p6, p4);
-  Sort2(p4, p2);
-  return p4;
+// Sorts nine values in place by a 25-exchange network (rows, columns, then diagonals of
+// the 3x3 window; valid by the 0-1 principle, and tests/tracker_test.cc compares the
+// filter with a plain median). No branches, so the rows of an image vectorise.
+void Sort9(float& x0, float& x1, float& x2, float& x3, float& x4, float& x5, float& x6,
+           float& x7, float& x8) {
+  Sort2(x0, x1), Sort2(x3, x4), Sort2(x6, x7), Sort2(x1, x2), Sort2(x4, x5), Sort2(x7, x8);
+  Sort2(x0, x1), Sort2(x3, x4), Sort2(x6, x7);  // rows
+  Sort2(x0, x3), Sort2(x3, x6), Sort2(x0, x3), Sort2(x1, x4), Sort2(x4, x7), Sort2(x1, x4);
+  Sort2(x2, x5), Sort2(x5, x8), Sort2(x2, x5);  // columns
+  Sort2(x1, x3), Sort2(x5, x7), Sort2(x2, x6), Sort2(x4, x6), Sort2(x2, x4), Sort2(x2, x3);
+  Sort2(x5, x6);
 }
 
 // Median over the valid pixels of each window, for the pixels of `box` (outside it every
@@ -88,37 +93,25 @@ void MedianFilterInPlace(DepthImage& image, int size, PixelBox box) {
     std::nth_element(values.begin(), values.begin() + n / 2, values.begin() + n);
     return values[n / 2];
   };
-  std::vector<float> med9(w);
-  std::vector<int> valid9(w);
   for (int v = r; v < h - r; ++v) {
     float* dst = &image.depth_mm[static_cast<size_t>(v - r + box.v0) * image.width + box.u0 - r];
     if (size != 3) {
       for (int u = r; u < w - r; ++u) dst[u] = partial_median(u, v);
       continue;
     }
-    // 3x3: the network where the whole window is valid (most pixels), vectorised over the
-    // row; the windows with a few invalid pixels are done one by one.
+    // 3x3, vectorised over the row: invalid pixels become +inf and the window is sorted;
+    // with n valid pixels the median of the valid ones is then the n/2-th value.
     const float *a = &pad[static_cast<size_t>(v - 1) * w], *b = a + w, *c = b + w;
+    const float inf = std::numeric_limits<float>::infinity();
     for (int u = 1; u < w - 1; ++u) {
-      med9[u] = Median9(a[u - 1], a[u], a[u + 1], b[u - 1], b[u], b[u + 1], c[u - 1], c[u],
-                        c[u + 1]);
-      valid9[u] = (a[u - 1] > 0) + (a[u] > 0) + (a[u + 1] > 0) + (b[u - 1] > 0) + (b[u] > 0) +
-                  (b[u + 1] > 0) + (c[u - 1] > 0) + (c[u] > 0) + (c[u + 1] > 0);
-    }
-    for (int u = 1; u < w - 1; ++u) dst[u] = valid9[u] == 9 ? med9[u] : 0.f;
-    // With n valid pixels (5..8), the median of the valid ones is the median of all nine
-    // once 4 - n/2 invalid ones are set to -inf and the rest to +inf.
-    for (int u = 1; u < w - 1; ++u) {
-      if (valid9[u] <= 4 || valid9[u] == 9) continue;
-      std::array<float, 9> x = {a[u - 1], a[u], a[u + 1], b[u - 1], b[u], b[u + 1],
-                                c[u - 1], c[u], c[u + 1]};
-      int low = 4 - valid9[u] / 2;
-      for (float& p : x) {
-        if (p > 0) continue;
-        p = low-- > 0 ? -std::numeric_limits<float>::infinity()
-                      : std::numeric_limits<float>::infinity();
-      }
-      dst[u] = Median9(x[0], x[1], x[2], x[3], x[4], x[5], x[6], x[7], x[8]);
+      const int n = (a[u - 1] > 0) + (a[u] > 0) + (a[u + 1] > 0) + (b[u - 1] > 0) + (b[u] > 0) +
+                    (b[u + 1] > 0) + (c[u - 1] > 0) + (c[u] > 0) + (c[u + 1] > 0);
+      auto or_inf = [inf](float d) { return d > 0 ? d : inf; };
+      float x0 = or_inf(a[u - 1]), x1 = or_inf(a[u]), x2 = or_inf(a[u + 1]);
+      float x3 = or_inf(b[u - 1]), x4 = or_inf(b[u]), x5 = or_inf(b[u + 1]);
+      float x6 = or_inf(c[u - 1]), x7 = or_inf(c[u]), x8 = or_inf(c[u + 1]);
+      Sort9(x0, x1, x2, x3, x4, x5, x6, x7, x8);
+      dst[u] = 2 * n <= window ? 0.f : (n >= 8 ? x4 : (n >= 6 ? x3 : x2));
     }
   }
 }
@@ -202,14 +195,43 @@ void Subdivide(const std::vector<Level>& levels, int level, int cu, int cv,
   out.push_back({u, v, a / std::numbers::sqrt2, depth, camera.Unproject(u, v, depth)});
 }
 
-// E(C_I, C_I): every ordered pair, self included.
+// E(C_I, C_I): every ordered pair, self included. The quadtree gives a few distinct
+// sigmas (one per level), so the pairs are summed per pair of levels, each level's
+// Gaussians sorted by u: the overlap factor is then a constant, and pairs further apart
+// in u than sqrt(80 (s_a + s_b)) are skipped (exp(-40) = 4e-18 of the pair's peak, so the
+// sum changes by less than 1e-15 relative).
 double MixtureSelfOverlap(const ImageMixture& m) {
-  const Eigen::Index n = m.u_px.size();
-  double upper = 0;  // pairs a < b
-  for (Eigen::Index a = 0; a + 1 < n; ++a)
-    upper += OverlapSumOverRun(m, m.u_px[a], m.v_px[a], m.sigma2_px2[a], a + 1, n);
-  // Self terms: 2 pi S S / (2 S) = pi S, with S = sigma^2.
-  return 2 * std::numbers::pi * 2 * upper + std::numbers::pi * m.sigma2_px2.sum();
+  struct Level {
+    double s2;
+    std::vector<double> u, v;  // sorted by u
+  };
+  std::vector<std::pair<double, Eigen::Index>> order;  // (sigma^2, index), then by u
+  for (Eigen::Index i = 0; i < m.u_px.size(); ++i) order.emplace_back(m.sigma2_px2[i], i);
+  std::sort(order.begin(), order.end(), [&](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : m.u_px[a.second] < m.u_px[b.second];
+  });
+  std::vector<Level> levels;
+  for (const auto& [s2, i] : order) {
+    if (levels.empty() || levels.back().s2 != s2) levels.push_back({s2, {}, {}});
+    levels.back().u.push_back(m.u_px[i]), levels.back().v.push_back(m.v_px[i]);
+  }
+  double pairs = 0;  // sum over unordered pairs of distinct Gaussians, without 2 pi
+  for (size_t la = 0; la < levels.size(); ++la) {
+    for (size_t lb = la; lb < levels.size(); ++lb) {
+      const Level &a = levels[la], &b = levels[lb];
+      const double s = a.s2 + b.s2, reach = std::sqrt(80 * s);
+      double sum = 0;
+      for (size_t i = 0; i < a.u.size(); ++i) {
+        auto lo = std::lower_bound(b.u.begin(), b.u.end(), a.u[i] - reach) - b.u.begin();
+        const auto hi = std::upper_bound(b.u.begin(), b.u.end(), a.u[i] + reach) - b.u.begin();
+        if (la == lb) lo = std::max<Eigen::Index>(lo, i + 1);
+        if (lo < hi) sum += GaussSumOverRun(b.u.data(), b.v.data(), lo, hi, a.u[i], a.v[i], 0.5 / s);
+      }
+      pairs += a.s2 * b.s2 / s * sum;
+    }
+  }
+  // Self terms: 2 pi S S / (2 S) = pi S, with S = sigma^2; each unordered pair twice.
+  return std::numbers::pi * m.sigma2_px2.sum() + 2 * 2 * std::numbers::pi * pairs;
 }
 
 }  // namespace
@@ -238,17 +260,21 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
                                const PreprocessOptions& options) {
   // The root cells (max_leaf_px wide, from the image origin) that hold valid pixels.
   const int root = options.max_leaf_px;
+  // (Pixels are 0 or positive, so a pixel is valid exactly when its bits are not all 0:
+  // ORs of the bits, which vectorise, find the box.)
+  std::vector<uint32_t> column_bits(filtered.width, 0);
   int cu0 = std::numeric_limits<int>::max(), cv0 = cu0, cu1 = -1, cv1 = -1;
   for (int v = 0; v < filtered.height; ++v) {
     const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
-    const int first = static_cast<int>(std::find_if(row, row + filtered.width,
-                                                    [](float d) { return d > 0; }) - row);
-    if (first == filtered.width) continue;
-    int last = filtered.width - 1;
-    while (!(row[last] > 0)) --last;
-    cu0 = std::min(cu0, first / root), cu1 = std::max(cu1, last / root);
-    cv0 = std::min(cv0, v / root), cv1 = v / root;
+    uint32_t row_bits = 0;
+    for (int u = 0; u < filtered.width; ++u) {
+      const uint32_t bits = std::bit_cast<uint32_t>(row[u]);
+      column_bits[u] |= bits, row_bits |= bits;
+    }
+    if (row_bits) cv0 = std::min(cv0, v / root), cv1 = v / root;
   }
+  for (int u = 0; u < filtered.width; ++u)
+    if (column_bits[u]) cu0 = std::min(cu0, u / root), cu1 = u / root;
   if (cu1 < 0) return MakeImageMixture({});
   // Levels from the smallest cells that can be leaves up to the root cells, each over
   // the same window of pixels; the smallest is built from the pixels themselves.
@@ -301,13 +327,20 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
       }
     }
   }
+  // Each cell from its four children: every level covers the same whole root cells, so
+  // the children always exist.
   for (size_t k = 1; k < levels.size(); ++k) {
     const Level& f = levels[k - 1];
     Level& c = levels[k];
-    for (int cv = f.cv0; cv < f.cv0 + f.cells_v; ++cv) {
-      for (int cu = f.cu0; cu < f.cu0 + f.cells_u; ++cu) {
-        const size_t src = f.Index(cu, cv);
-        c.Add(c.Index(cu / 2, cv / 2), f.min[src], f.max[src], f.sum[src], f.count[src]);
+    for (int j = 0; j < c.cells_v; ++j) {
+      const size_t top = static_cast<size_t>(2 * j) * f.cells_u, bottom = top + f.cells_u;
+      const size_t out = static_cast<size_t>(j) * c.cells_u;
+      for (int i = 0; i < c.cells_u; ++i) {
+        const size_t a = top + 2 * i, b = bottom + 2 * i;
+        c.min[out + i] = std::min(std::min(f.min[a], f.min[a + 1]), std::min(f.min[b], f.min[b + 1]));
+        c.max[out + i] = std::max(std::max(f.max[a], f.max[a + 1]), std::max(f.max[b], f.max[b + 1]));
+        c.sum[out + i] = f.sum[a] + f.sum[a + 1] + f.sum[b] + f.sum[b + 1];
+        c.count[out + i] = f.count[a] + f.count[a + 1] + f.count[b] + f.count[b + 1];
       }
     }
   }
