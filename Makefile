@@ -27,7 +27,8 @@ data: build
 
 eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	@$(HANDTRACK) eval --data $(DATA) --out $(OUT) \
-	  --config eval/configs/paper.json --config eval/configs/no_recovery.json
+	  --config eval/configs/paper.json --config eval/configs/no_recovery.json \
+	  --config eval/configs/wrong_start.json
 	@if [ -f $(DATA)/contact_sheet.png ]; then cp $(DATA)/contact_sheet.png $(OUT)/; fi
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
 

@@ -144,7 +144,15 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   std::vector<HandPose> hypotheses;
   HandPose predicted;
   if (!initialised_) {
-    hypotheses = initial_pose_ ? std::vector<HandPose>{*initial_pose_} : InitialPoses(filtered);
+    if (initial_pose_) {
+      hypotheses = {*initial_pose_};
+    } else if (config_.optimizer.wrong_start) {
+      HandPose wrong = HandPose::Zero();
+      wrong[2] = 400, wrong[5] = std::numbers::pi / 2;
+      hypotheses = {wrong};
+    } else {
+      hypotheses = InitialPoses(filtered);
+    }
     predicted = hypotheses.front();
   } else {
     const HandPose& last = history_.back();

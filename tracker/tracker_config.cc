@@ -37,6 +37,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("first_frame_iterations", &c.optimizer.first_frame_iterations);
   fn("alpha", &c.optimizer.alpha);
   fn("init.palm_away", &c.optimizer.palm_away_hypotheses);
+  fn("init.wrong_start", &c.optimizer.wrong_start);
   fn("step.translation_mm", &c.optimizer.step_translation_mm);
   fn("step.global_rotation_rad", &c.optimizer.step_global_rotation_rad);
   fn("step.finger_rad", &c.optimizer.step_finger_rad);

@@ -65,6 +65,10 @@ struct OptimizerOptions {
   // camera besides the palm-towards ones; doubles their number. Off by default: Dexter 1
   // shows the palm.
   bool palm_away_hypotheses = false;
+  // An experiment of recovery: the first frame starts from a fixed, deliberately wrong
+  // pose (the rest pose at the optical axis, 400 mm away, turned 90 degrees in the image)
+  // instead of the hypotheses on the hand blob; the user model is fitted from there.
+  bool wrong_start = false;
   // Initial step lengths: of each parameter in its group (per-parameter steps), or of each
   // group along its normalised gradient (per_parameter_steps = false).
   double step_translation_mm = 4.0;
