@@ -2,6 +2,7 @@
 add_library(handtrack_datasets
   contact_sheet.cc
   dexter_reader.cc
+  png_header.cc
   synth/label_ik.cc
   synth/subject_hand.cc
   synth/surface_renderer.cc

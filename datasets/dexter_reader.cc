@@ -6,12 +6,16 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <sstream>
 #include <system_error>
+#include <variant>
+
+#include "datasets/png_header.h"
 
 // Frame indices in messages are 0-based (the index into the returned vectors); line
 // numbers are 1-based (what an editor shows).
@@ -24,20 +28,32 @@ namespace {
 // Coordinates at or beyond this magnitude are Dexter's "not annotated" marker (3.2001e7).
 constexpr double kMarkerThreshold = 3.2e7;
 
-std::string Trim(const std::string& s) {
+std::string_view Trim(std::string_view s) {
   const char* ws = " \t\r\n\f\v";
   const size_t begin = s.find_first_not_of(ws);
-  if (begin == std::string::npos) return "";
+  if (begin == std::string_view::npos) return {};
   const size_t end = s.find_last_not_of(ws);
   return s.substr(begin, end - begin + 1);
 }
 
+// A line as quoted in messages: cut after 80 characters, so that a binary file read as
+// labels does not flood the terminal.
+std::string Quote(std::string_view line) {
+  constexpr size_t kMax = 80;
+  if (line.size() <= kMax) return std::string(line);
+  return fmt::format("{}... ({} characters)", line.substr(0, kMax), line.size());
+}
+
 // Parses the whole of `text` as a double; nullopt when anything is left over.
-// from_chars is locale-independent and accepts "3.2001e+007"; it rejects a leading '+'.
-std::optional<double> ParseDouble(const std::string& text) {
+// from_chars is locale-independent and accepts "3.2001e+007"; it rejects a leading '+',
+// which is skipped here (but not "+-1").
+std::optional<double> ParseDouble(std::string_view text) {
   const char* begin = text.data();
   const char* end = text.data() + text.size();
-  if (begin != end && *begin == '+') ++begin;
+  if (begin != end && *begin == '+') {
+    ++begin;
+    if (begin != end && *begin == '-') return std::nullopt;
+  }
   double value = 0;
   const auto [ptr, ec] = std::from_chars(begin, end, value);
   if (ec != std::errc() || ptr != end || begin == end) return std::nullopt;
@@ -52,31 +68,33 @@ struct LabelLine {
 };
 
 template <int N>
-LabelLine<N> ParseLabelLine(const fs::path& file, int line_number, int frame,
-                            const std::string& line) {
+LabelLine<N> ParseLabelLine(const std::string& source, int line_number, int frame,
+                            std::string_view line) {
   const char* format = N == 3 ? "x, y, z" : "u, v";
-  std::vector<std::string> fields;
-  std::stringstream stream(line);
-  std::string field;
-  while (std::getline(stream, field, ',')) fields.push_back(Trim(field));
-  if (!line.empty() && line.back() == ',') fields.push_back("");  // getline drops it
+  std::vector<std::string_view> fields;
+  for (size_t start = 0;;) {
+    const size_t comma = line.find(',', start);
+    fields.push_back(Trim(line.substr(start, comma == std::string_view::npos ? comma : comma - start)));
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
 
   if (static_cast<int>(fields.size()) != N) {
     throw DataError(
         fmt::format("{}: line {} (frame {}): expected {} comma-separated values \"{}\", got \"{}\"",
-                    file.string(), line_number, frame, N, format, line));
+                    source, line_number, frame, N, format, Quote(line)));
   }
   LabelLine<N> result;
   for (int i = 0; i < N; ++i) {
     const std::optional<double> value = ParseDouble(fields[i]);
     if (!value) {
       throw DataError(
-          fmt::format("{}: line {} (frame {}): cannot parse \"{}\" as a number in \"{}\"",
-                      file.string(), line_number, frame, fields[i], line));
+          fmt::format("{}: line {} (frame {}): cannot parse \"{}\" as a number in \"{}\"", source,
+                      line_number, frame, Quote(fields[i]), Quote(line)));
     }
     if (!std::isfinite(*value)) {
       throw DataError(fmt::format("{}: line {} (frame {}): value \"{}\" is not finite in \"{}\"",
-                                  file.string(), line_number, frame, fields[i], line));
+                                  source, line_number, frame, fields[i], Quote(line)));
     }
     result.values[i] = *value;
     if (std::abs(*value) >= kMarkerThreshold) result.valid = false;
@@ -85,49 +103,59 @@ LabelLine<N> ParseLabelLine(const fs::path& file, int line_number, int frame,
   return result;
 }
 
-// Reads a label file as frames of kNumLabelPoints lines of N values. Blank lines separate
+// Parses label text as frames of kNumLabelPoints lines of N values. Blank lines separate
 // frames; any number of them is accepted between frames, but not inside a frame.
 template <int N>
-std::vector<std::array<LabelLine<N>, kNumLabelPoints>> ReadLabelFile(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) throw DataError(fmt::format("{}: file does not exist", file.string()));
-  if (!fs::is_regular_file(file, ec)) {
-    throw DataError(fmt::format("{}: not a regular file", file.string()));
-  }
-  std::ifstream in(file);
-  if (!in) throw DataError(fmt::format("{}: cannot open for reading", file.string()));
-
+std::vector<std::array<LabelLine<N>, kNumLabelPoints>> ParseLabelText(std::string_view text,
+                                                                      const std::string& source) {
   std::vector<std::array<LabelLine<N>, kNumLabelPoints>> frames;
   std::array<LabelLine<N>, kNumLabelPoints> current;
   int points_in_frame = 0;
   int line_number = 0;
-  std::string raw;
-  while (std::getline(in, raw)) {
+  // Lines as std::getline splits them: a final newline does not start another line.
+  for (size_t start = 0; start < text.size();) {
+    const size_t newline = text.find('\n', start);
+    const std::string_view raw =
+        text.substr(start, newline == std::string_view::npos ? newline : newline - start);
+    start = newline == std::string_view::npos ? text.size() : newline + 1;
     ++line_number;
-    const std::string line = Trim(raw);
+    const std::string_view line = Trim(raw);
     const int frame = static_cast<int>(frames.size());
     if (line.empty()) {
       if (points_in_frame != 0) {
         throw DataError(
             fmt::format("{}: line {}: frame {} has only {} of {} points before the blank line",
-                        file.string(), line_number, frame, points_in_frame, kNumLabelPoints));
+                        source, line_number, frame, points_in_frame, kNumLabelPoints));
       }
       continue;
     }
-    current[points_in_frame++] = ParseLabelLine<N>(file, line_number, frame, line);
+    current[points_in_frame++] = ParseLabelLine<N>(source, line_number, frame, line);
     // A frame ends after its sixth point even when the blank line after it is missing.
     if (points_in_frame == kNumLabelPoints) {
       frames.push_back(current);
       points_in_frame = 0;
     }
   }
-  if (in.bad()) throw DataError(fmt::format("{}: read error", file.string()));
   if (points_in_frame != 0) {
     throw DataError(
         fmt::format("{}: last frame {} is partial: {} of {} points at end of file (line {})",
-                    file.string(), frames.size(), points_in_frame, kNumLabelPoints, line_number));
+                    source, frames.size(), points_in_frame, kNumLabelPoints, line_number));
   }
   return frames;
+}
+
+// The whole content of `file`; throws naming it when it cannot be read.
+std::string ReadWholeFile(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw DataError(fmt::format("{}: file does not exist", file.string()));
+  if (!fs::is_regular_file(file, ec)) {
+    throw DataError(fmt::format("{}: not a regular file", file.string()));
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw DataError(fmt::format("{}: cannot open for reading", file.string()));
+  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw DataError(fmt::format("{}: read error", file.string()));
+  return content;
 }
 
 // Opens `file` for writing and throws when that is impossible.
@@ -242,8 +270,10 @@ std::vector<fs::path> ListDepthFiles(const fs::path& depth_dir, const std::strin
   long long missing_count = 0;
   long long previous = by_number.begin()->first;
   for (const auto& [number, path] : by_number) {
-    for (long long m = previous + 1; m < number; ++m, ++missing_count) {
-      if (missing.size() < 10) missing.push_back(m);  // keep the message short
+    // Counted, not enumerated: "depth_0.png" beside "depth_99999999999.png" is one gap.
+    if (number > previous + 1) missing_count += number - previous - 1;
+    for (long long m = previous + 1; m < number && missing.size() < 10; ++m) {
+      missing.push_back(m);  // keep the message short
     }
     previous = number;
     files.push_back(path);
@@ -273,9 +303,9 @@ bool DepthAgrees(const DepthImage& depth, int u, int v, double z, double toleran
 
 }  // namespace
 
-std::vector<LabelFrame> ReadPos3D(const fs::path& file) {
+std::vector<LabelFrame> ParsePos3D(std::string_view text, const std::string& source_name) {
   std::vector<LabelFrame> frames;
-  for (const auto& lines : ReadLabelFile<3>(file)) {
+  for (const auto& lines : ParseLabelText<3>(text, source_name)) {
     LabelFrame frame;
     for (int i = 0; i < kNumLabelPoints; ++i) {
       frame.point_mm[i] = {lines[i].values[0], lines[i].values[1], lines[i].values[2]};
@@ -286,9 +316,9 @@ std::vector<LabelFrame> ReadPos3D(const fs::path& file) {
   return frames;
 }
 
-std::vector<Label2dFrame> ReadPos2D(const fs::path& file) {
+std::vector<Label2dFrame> ParsePos2D(std::string_view text, const std::string& source_name) {
   std::vector<Label2dFrame> frames;
-  for (const auto& lines : ReadLabelFile<2>(file)) {
+  for (const auto& lines : ParseLabelText<2>(text, source_name)) {
     Label2dFrame frame;
     for (int i = 0; i < kNumLabelPoints; ++i) {
       frame.uv[i] = {lines[i].values[0], lines[i].values[1]};
@@ -297,6 +327,14 @@ std::vector<Label2dFrame> ReadPos2D(const fs::path& file) {
     frames.push_back(frame);
   }
   return frames;
+}
+
+std::vector<LabelFrame> ReadPos3D(const fs::path& file) {
+  return ParsePos3D(ReadWholeFile(file), file.string());
+}
+
+std::vector<Label2dFrame> ReadPos2D(const fs::path& file) {
+  return ParsePos2D(ReadWholeFile(file), file.string());
 }
 
 void WritePos3D(const fs::path& file, const std::vector<LabelFrame>& frames) {
@@ -393,27 +431,40 @@ void WriteCameraJson(const fs::path& file, const CameraIntrinsics& camera) {
   FinishWriting(out, file);
 }
 
-DepthImage ReadDepthPng(const fs::path& file, const CameraIntrinsics& camera) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) {
-    throw DataError(fmt::format("{}: depth file does not exist", file.string()));
+DepthImage DecodeDepthPng(std::span<const uint8_t> bytes, const CameraIntrinsics& camera,
+                          const std::string& source_name) {
+  const auto header = ReadPngHeader(bytes);
+  if (const std::string* problem = std::get_if<std::string>(&header)) {
+    throw DataError(fmt::format("{}: cannot decode image: {}", source_name, *problem));
+  }
+  const PngHeader& png = std::get<PngHeader>(header);
+  if (png.width != static_cast<uint32_t>(camera.width) ||
+      png.height != static_cast<uint32_t>(camera.height)) {
+    throw DataError(fmt::format("{}: image is {}x{} but the camera is {}x{}", source_name,
+                                png.width, png.height, camera.width, camera.height));
+  }
+  if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max())) {
+    throw DataError(fmt::format("{}: cannot decode image: {} bytes is too large", source_name,
+                                bytes.size()));
   }
   cv::Mat image;
   try {
-    image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
+    // imdecode only reads the buffer.
+    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
+                         const_cast<uint8_t*>(bytes.data()));
+    image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
-    throw DataError(fmt::format("{}: cannot decode image: {}", file.string(), e.err));
+    throw DataError(fmt::format("{}: cannot decode image: {}", source_name, e.err));
   }
   if (image.empty()) {
-    throw DataError(
-        fmt::format("{}: cannot decode image (corrupt, truncated or not a PNG)", file.string()));
+    throw DataError(fmt::format("{}: cannot decode image (corrupt or truncated PNG)", source_name));
   }
   if (image.type() != CV_16UC1) {
-    throw DataError(fmt::format("{}: expected 16-bit single-channel depth, got {}", file.string(),
+    throw DataError(fmt::format("{}: expected 16-bit single-channel depth, got {}", source_name,
                                 DescribeMatType(image)));
   }
   if (image.cols != camera.width || image.rows != camera.height) {
-    throw DataError(fmt::format("{}: image is {}x{} but the camera is {}x{}", file.string(),
+    throw DataError(fmt::format("{}: image decodes to {}x{} but the camera is {}x{}", source_name,
                                 image.cols, image.rows, camera.width, camera.height));
   }
   DepthImage depth(image.cols, image.rows);
@@ -425,6 +476,13 @@ DepthImage ReadDepthPng(const fs::path& file, const CameraIntrinsics& camera) {
     }
   }
   return depth;
+}
+
+DepthImage ReadDepthPng(const fs::path& file, const CameraIntrinsics& camera) {
+  const std::string bytes = ReadWholeFile(file);
+  return DecodeDepthPng(
+      std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()),
+      camera, file.string());
 }
 
 void WriteDepthPng(const fs::path& file, int width, int height, const std::vector<uint16_t>& raw) {
@@ -568,12 +626,13 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
     throw DataError(fmt::format("sequence {}: folder {} does not exist", name, seq.dir.string()));
   }
 
+  // The depth first: an empty sequence folder is reported as such, not as missing labels.
+  seq.depth_files = ListDepthFiles(seq.dir / "tof" / "depth", name, seq.warnings);
   const fs::path label_file = seq.dir / "annotations" / "Pos3D.txt";
   std::vector<LabelFrame> raw_labels = ReadPos3D(label_file);
   if (raw_labels.empty()) {
     throw DataError(fmt::format("sequence {}: {} contains no frames", name, label_file.string()));
   }
-  seq.depth_files = ListDepthFiles(seq.dir / "tof" / "depth", name, seq.warnings);
 
   if (options.max_frames >= 0) {
     const size_t limit = static_cast<size_t>(options.max_frames);

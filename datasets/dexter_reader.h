@@ -19,8 +19,10 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tracker/depth_image.h"
@@ -55,6 +57,10 @@ struct Label2dFrame {
 
 std::vector<LabelFrame> ReadPos3D(const std::filesystem::path& file);
 std::vector<Label2dFrame> ReadPos2D(const std::filesystem::path& file);
+// The same on text in memory (what ReadPos3D/ReadPos2D call after reading the file);
+// `source_name` names the text in messages.
+std::vector<LabelFrame> ParsePos3D(std::string_view text, const std::string& source_name);
+std::vector<Label2dFrame> ParsePos2D(std::string_view text, const std::string& source_name);
 // Invalid points are written as kMissingMarker, like the real files.
 void WritePos3D(const std::filesystem::path& file, const std::vector<LabelFrame>& frames);
 void WritePos2D(const std::filesystem::path& file, const std::vector<Label2dFrame>& frames);
@@ -64,6 +70,10 @@ void WriteCameraJson(const std::filesystem::path& file, const CameraIntrinsics& 
 
 // Reads one 16-bit depth PNG and checks it has the camera's size.
 DepthImage ReadDepthPng(const std::filesystem::path& file, const CameraIntrinsics& camera);
+// The same on the bytes of a PNG file in memory (what ReadDepthPng calls). The size in the
+// PNG header is checked before decoding; `source_name` names the bytes in messages.
+DepthImage DecodeDepthPng(std::span<const uint8_t> bytes, const CameraIntrinsics& camera,
+                          const std::string& source_name);
 // Writes raw 16-bit values (kNoDepth for "no measurement"), row-major.
 void WriteDepthPng(const std::filesystem::path& file, int width, int height,
                    const std::vector<uint16_t>& raw);

@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
+#include <span>
 #include <sstream>
 
 namespace handtrack::datasets {
@@ -222,6 +223,63 @@ TEST_F(DexterReaderTest, NanOrInfInLabelsThrows) {
   }
 }
 
+TEST_F(DexterReaderTest, NanOrInfInPos2DThrows) {
+  for (const char* bad : {"nan", "inf", "-inf", "infinity"}) {
+    SCOPED_TRACE(bad);
+    const fs::path file = WriteText("Pos2D.txt", std::string("1, 2\n") + bad + ", 3\n");
+    const std::string message = ErrorOf([&] { ReadPos2D(file); });
+    EXPECT_THAT(message, HasSubstr(file.string()));
+    EXPECT_THAT(message, HasSubstr("line 2 (frame 0)"));
+    EXPECT_THAT(message, HasSubstr("not finite"));
+  }
+}
+
+TEST_F(DexterReaderTest, MalformedNumbersThrowNamingTheField) {
+  // Each as the second field of the first line.
+  for (const char* bad : {"1e999", "+-5", "--5", "0x10", "1.2.3", "5mm", "", "1 2"}) {
+    SCOPED_TRACE(bad);
+    const std::string text = std::string("1, ") + bad + ", 3\n";
+    const std::string message = ErrorOf([&] { ParsePos3D(text, "labels.txt"); });
+    EXPECT_THAT(message, HasSubstr("labels.txt: line 1 (frame 0): cannot parse \"" +
+                                   std::string(bad) + "\""));
+  }
+}
+
+TEST_F(DexterReaderTest, PartialLastFrameOfPos2DThrows) {
+  const fs::path file = WriteText("Pos2D.txt", "1, 2\n1, 2\n1, 2\n");
+  const std::string message = ErrorOf([&] { ReadPos2D(file); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("last frame 0 is partial: 3 of 6 points"));
+}
+
+TEST_F(DexterReaderTest, LongGarbageLineIsCutInTheMessage) {
+  const std::string garbage(100000, 'x');
+  const std::string message = ErrorOf([&] { ParsePos3D(garbage, "binary.txt"); });
+  EXPECT_THAT(message, HasSubstr("binary.txt: line 1"));
+  EXPECT_THAT(message, HasSubstr("(100000 characters)"));
+  EXPECT_LT(message.size(), 400u);
+}
+
+TEST_F(DexterReaderTest, InMemoryParsersMatchTheFileReadersAndNameTheSource) {
+  std::vector<LabelFrame> frames = {FrameAt(300), FrameAt(310, 5, 6)};
+  frames[1].valid[4] = false;
+  frames[1].point_mm[4].setZero();
+  const fs::path file = root_ / "Pos3D.txt";
+  WritePos3D(file, frames);
+  std::stringstream text;
+  text << std::ifstream(file, std::ios::binary).rdbuf();
+  const std::vector<LabelFrame> parsed = ParsePos3D(text.str(), "memory");
+  const std::vector<LabelFrame> read = ReadPos3D(file);
+  ASSERT_EQ(parsed.size(), read.size());
+  for (size_t f = 0; f < read.size(); ++f) {
+    EXPECT_EQ(parsed[f].valid, read[f].valid);
+    for (int i = 0; i < kNumLabelPoints; ++i) EXPECT_EQ(parsed[f].point_mm[i], read[f].point_mm[i]);
+  }
+  EXPECT_EQ(ParsePos2D("", "empty").size(), 0u);
+  EXPECT_THAT(ErrorOf([&] { ParsePos2D("1, 2\nx, 2\n", "in-memory 2D"); }),
+              HasSubstr("in-memory 2D: line 2 (frame 0)"));
+}
+
 TEST_F(DexterReaderTest, MissingLabelFileThrows) {
   const fs::path file = root_ / "nope" / "Pos3D.txt";
   EXPECT_THAT(ErrorOf([&] { ReadPos3D(file); }), HasSubstr(file.string()));
@@ -371,6 +429,62 @@ TEST_F(DexterReaderTest, WrongSizeThrowsWithBothSizes) {
   EXPECT_THAT(message, HasSubstr("32x24"));
 }
 
+// The bytes of a 16-bit depth PNG of the tiny camera, as written by WriteDepthPng.
+std::string TinyPngBytes(const fs::path& dir) {
+  const CameraIntrinsics cam = TinyCamera();
+  std::vector<uint16_t> raw(cam.width * cam.height);
+  for (size_t i = 0; i < raw.size(); ++i) raw[i] = static_cast<uint16_t>(200 + i);
+  const fs::path file = dir / "tiny_bytes.png";
+  WriteDepthPng(file, cam.width, cam.height, raw);
+  std::stringstream content;
+  content << std::ifstream(file, std::ios::binary).rdbuf();
+  return content.str();
+}
+
+std::span<const uint8_t> AsBytes(const std::string& s) {
+  return {reinterpret_cast<const uint8_t*>(s.data()), s.size()};
+}
+
+TEST_F(DexterReaderTest, DecodeDepthPngMatchesReadDepthPng) {
+  const std::string png = TinyPngBytes(root_);
+  const DepthImage decoded = DecodeDepthPng(AsBytes(png), TinyCamera(), "memory");
+  const DepthImage read = ReadDepthPng(root_ / "tiny_bytes.png", TinyCamera());
+  EXPECT_EQ(decoded.depth_mm, read.depth_mm);
+  EXPECT_EQ(decoded.at(3, 0), 203.f);
+  EXPECT_THAT(ErrorOf([&] { DecodeDepthPng(AsBytes(png.substr(0, 40)), TinyCamera(), "cut"); }),
+              HasSubstr("cut: cannot decode"));
+}
+
+TEST_F(DexterReaderTest, HugeSizeInPngHeaderIsRejectedBeforeDecoding) {
+  std::string png = TinyPngBytes(root_);
+  // IHDR width at bytes 16..19 (big-endian): 100000 x 24 (the CRC is now wrong, too).
+  png[16] = 0, png[17] = 0x01, png[18] = static_cast<char>(0x86), png[19] = static_cast<char>(0xa0);
+  const std::string message = ErrorOf([&] { DecodeDepthPng(AsBytes(png), TinyCamera(), "big"); });
+  EXPECT_THAT(message, HasSubstr("big: image is 100000x24 but the camera is 32x24"));
+}
+
+TEST_F(DexterReaderTest, OtherImageFormatsNamedPngAreRejected) {
+  // A 16-bit single-channel TIFF would decode to exactly the expected type.
+  const fs::path tiff = root_ / "depth.tiff";
+  ASSERT_TRUE(cv::imwrite(tiff.string(), cv::Mat(24, 32, CV_16UC1, cv::Scalar(300))));
+  const fs::path file = root_ / "depth_0.png";
+  fs::rename(tiff, file);
+  const std::string message = ErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
+  EXPECT_THAT(message, HasSubstr(file.string()));
+  EXPECT_THAT(message, HasSubstr("not a PNG"));
+}
+
+TEST_F(DexterReaderTest, PngWithoutIhdrFirstIsRejected) {
+  std::string png = TinyPngBytes(root_);
+  png[12] = 'X';  // chunk type IHDR -> XHDR
+  EXPECT_THAT(ErrorOf([&] { DecodeDepthPng(AsBytes(png), TinyCamera(), "m"); }),
+              HasSubstr("m: cannot decode image: corrupt PNG header"));
+  EXPECT_THAT(ErrorOf([&] { DecodeDepthPng(AsBytes(png.substr(0, 20)), TinyCamera(), "m"); }),
+              HasSubstr("m: cannot decode image: truncated PNG header"));
+  EXPECT_THAT(ErrorOf([&] { DecodeDepthPng({}, TinyCamera(), "m"); }),
+              HasSubstr("m: cannot decode image: the file is empty"));
+}
+
 TEST_F(DexterReaderTest, WriteDepthPngChecksSizeAndFolder) {
   const fs::path file = root_ / "x.png";
   EXPECT_THAT(ErrorOf([&] { WriteDepthPng(file, 4, 4, std::vector<uint16_t>(15)); }),
@@ -445,6 +559,21 @@ TEST_F(DexterReaderTest, GapInNumberingWarns) {
   EXPECT_THAT(seq.warnings[0], HasSubstr(": 3;"));
 }
 
+TEST_F(DexterReaderTest, HugeGapInNumberingIsCountedNotEnumerated) {
+  const fs::path dir = DepthDir("seq");
+  const CameraIntrinsics cam = TinyCamera();
+  for (const char* name : {"depth_0.png", "depth_999999999999999.png"}) {
+    WriteDepthPng(dir / name, cam.width, cam.height,
+                  std::vector<uint16_t>(cam.width * cam.height, 300));
+  }
+  WritePos3D(LabelFile("seq"), std::vector<LabelFrame>(2, FrameAt(300)));
+  const Sequence seq = ReadSequence(root_, "seq");
+  ASSERT_EQ(seq.depth.size(), 2u);
+  ASSERT_FALSE(seq.warnings.empty());
+  EXPECT_THAT(seq.warnings[0], HasSubstr("999999999999998 frame number(s) missing"));
+  EXPECT_THAT(seq.warnings[0], HasSubstr(": 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, ...;"));
+}
+
 TEST_F(DexterReaderTest, DepthFileWithoutNumberOrDuplicateNumberThrows) {
   MakeSequence("seq", 2, 2);
   const CameraIntrinsics cam = TinyCamera();
@@ -473,6 +602,22 @@ TEST_F(DexterReaderTest, EmptySequenceFolderThrows) {
   const std::string message = ErrorOf([&] { ReadSequence(root_, "seq"); });
   EXPECT_THAT(message, HasSubstr("no depth PNGs"));
   EXPECT_THAT(message, HasSubstr((root_ / "seq").string()));
+}
+
+TEST_F(DexterReaderTest, EmptySequenceFolderWithoutLabelsReportsTheMissingDepth) {
+  DepthDir("seq");
+  std::string message = ErrorOf([&] { ReadSequence(root_, "seq"); });
+  EXPECT_THAT(message, HasSubstr("sequence seq: no depth PNGs in"));
+  fs::remove_all(root_ / "seq" / "tof");
+  message = ErrorOf([&] { ReadSequence(root_, "seq"); });
+  EXPECT_THAT(message, HasSubstr("depth folder " + (root_ / "seq" / "tof" / "depth").string() +
+                                 " does not exist"));
+}
+
+TEST_F(DexterReaderTest, EmptyLabelFileThrows) {
+  MakeSequence("seq", 2, 2);
+  WriteText(fs::path("seq") / "annotations" / "Pos3D.txt", "\n\n");
+  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr("contains no frames"));
 }
 
 TEST_F(DexterReaderTest, MissingLabelsOrSequenceThrows) {
