@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace handtrack::eval {
@@ -53,8 +55,22 @@ void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const st
               if (!value.is_boolean()) return false;
             } else if constexpr (std::is_same_v<T, int>) {
               if (!value.is_number_integer()) return false;
+              // get<int>() would wrap: 4294967306 would become 10.
+              const bool fits = value.is_number_unsigned()
+                                    ? value.get<uint64_t>() <= std::numeric_limits<int>::max()
+                                    : value.get<int64_t>() >= std::numeric_limits<int>::min() &&
+                                          value.get<int64_t>() <= std::numeric_limits<int>::max();
+              if (!fits) {
+                throw std::runtime_error(fmt::format(
+                    "{}: config key {} = {}: out of range for an integer", origin, key,
+                    value.dump()));
+              }
             } else {
               if (!value.is_number()) return false;
+              if (!std::isfinite(value.get<double>())) {
+                throw std::runtime_error(fmt::format("{}: config key {} = {}: not a finite number",
+                                                     origin, key, value.get<double>()));
+              }
             }
             *p = value.get<T>();
             return true;
@@ -75,7 +91,7 @@ TrackerConfig ReadTrackerConfig(const std::filesystem::path& file) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw std::runtime_error(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
   }
   TrackerConfig config;

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "eval/config_io.h"
@@ -87,6 +88,49 @@ TEST(ConfigFile, RoundTripAndErrorsNameFileAndKey) {
   std::ofstream(file) << "{ not json";
   EXPECT_THROW(ReadTrackerConfig(file), std::runtime_error);
   std::filesystem::remove(file);
+}
+
+// Runs ReadTrackerConfig on `text` and returns the message of what it throws.
+std::string ConfigErrorOf(const std::string& text) {
+  const auto file = std::filesystem::temp_directory_path() / "ht_config_error_test.json";
+  std::ofstream(file) << text;
+  try {
+    ReadTrackerConfig(file);
+  } catch (const std::runtime_error& e) {
+    std::filesystem::remove(file);
+    return e.what();
+  }
+  std::filesystem::remove(file);
+  ADD_FAILURE() << "no error for " << text;
+  return "";
+}
+
+TEST(ConfigFile, OutOfRangeValuesNameFileKeyAndValue) {
+  const std::string file =
+      (std::filesystem::temp_directory_path() / "ht_config_error_test.json").string();
+  EXPECT_THAT(ConfigErrorOf(R"({"alpha": 3})"),
+              HasSubstr(file + ": config key alpha = 3: must be in [0, 1]"));
+  // An integer that does not fit an int is not wrapped round into the valid range.
+  EXPECT_THAT(ConfigErrorOf(R"({"iterations": 4294967306})"),
+              HasSubstr(file + ": config key iterations = 4294967306: out of range"));
+  EXPECT_THAT(ConfigErrorOf(R"({"iterations": -4294967286})"),
+              HasSubstr("config key iterations = -4294967286: out of range"));
+  // A number too large for a double is a JSON error naming the file.
+  EXPECT_THAT(ConfigErrorOf(R"({"weights": {"col": 1e400}})"), HasSubstr(file + ": not valid JSON"));
+  EXPECT_THAT(ConfigErrorOf(R"({"terms": {"dan": 1}})"),
+              HasSubstr(file + ": config key terms.dan has the wrong type: 1"));
+  EXPECT_THAT(ConfigErrorOf("[1, 2]"), HasSubstr(file + ": a config must be a JSON object"));
+}
+
+TEST(ConfigFile, NonFiniteValueFromCodeIsRejected) {
+  TrackerConfig c;
+  try {
+    ApplyConfigJson({{"smoothness", {{"translation_per_mm", INFINITY}}}}, c, "code");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("code: config key smoothness.translation_per_mm"));
+    EXPECT_THAT(e.what(), HasSubstr("not a finite number"));
+  }
 }
 
 }  // namespace
