@@ -75,6 +75,7 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
   const handtrack::TrackerConfig config =
       config_files.empty() ? handtrack::TrackerConfig{}
                            : handtrack::eval::ReadTrackerConfig(config_files.front());
+  handtrack::eval::PrepareOutputFolder(out);
   std::vector<handtrack::eval::Method> methods = {handtrack::eval::TrackerMethod(config)};
   for (size_t i = 1; i < config_files.size(); ++i) {
     methods.push_back(
@@ -163,6 +164,7 @@ handtrack::TrackerConfig BaseConfig(const BatchArgs& a) {
 
 int RunAblate(const BatchArgs& a) {
   const auto configs = handtrack::eval::AblationConfigs(BaseConfig(a));
+  handtrack::eval::PrepareOutputFolder(a.out);
   handtrack::eval::RunConfigs(BatchEvalOptions(a), configs, a.out, a.threads);
   // order.txt: the paper's Fig. 6 lines (the progressive configurations), for the plot.
   std::ofstream order(std::filesystem::path(a.out) / "order.txt");
@@ -182,6 +184,7 @@ int RunSweep(const BatchArgs& a, const std::vector<std::string>& params, const s
   auto grid = handtrack::eval::SweepGrid(BaseConfig(a), grid_params);
   const size_t total = grid.size();
   if (!shard.empty()) grid = handtrack::eval::Shard(grid, shard);
+  handtrack::eval::PrepareOutputFolder(a.out);
   fmt::print(stderr, "sweep: {} of {} grid points{}\n", grid.size(), total,
              shard.empty() ? "" : " (shard " + shard + ")");
   handtrack::eval::RunConfigs(BatchEvalOptions(a), grid, a.out, a.threads);
@@ -196,6 +199,7 @@ int RunMerge(const std::vector<std::string>& dirs, const std::string& out) {
   std::vector<std::filesystem::path> paths(dirs.begin(), dirs.end());
   const auto configs = handtrack::eval::FindConfigDirs(paths);
   const std::filesystem::path target = out.empty() ? paths.front() : std::filesystem::path(out);
+  handtrack::eval::PrepareOutputFolder(target);
   handtrack::eval::WriteCombinedTable(configs, target, "sweep", "Sweep (merged)");
   fmt::print("merged {} configurations into {}\n", configs.size(), (target / "sweep.md").string());
   return 0;

@@ -190,12 +190,27 @@ nlohmann::json SummaryJson(const EvalRun& run) {
   return j;
 }
 
-void WriteEvalOutputs(const EvalRun& run, const std::filesystem::path& out_dir) {
+void PrepareOutputFolder(const std::filesystem::path& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
-  if (ec)
+  if (ec) {
     throw std::runtime_error(
         fmt::format("{}: cannot create the output folder: {}", out_dir.string(), ec.message()));
+  }
+  if (!std::filesystem::is_directory(out_dir, ec)) {
+    throw std::runtime_error(
+        fmt::format("{}: the output folder is not a directory", out_dir.string()));
+  }
+  const std::filesystem::path probe = out_dir / ".handtrack_write_test";
+  if (!std::ofstream(probe)) {
+    throw std::runtime_error(
+        fmt::format("{}: cannot write in the output folder", out_dir.string()));
+  }
+  std::filesystem::remove(probe, ec);
+}
+
+void WriteEvalOutputs(const EvalRun& run, const std::filesystem::path& out_dir) {
+  PrepareOutputFolder(out_dir);
   OpenForWriting(out_dir / "summary.json") << SummaryJson(run).dump(2) << "\n";
   WritePerFrameCsv(run, out_dir / "per_frame.csv");
   WriteReportMd(run, out_dir / "report.md");

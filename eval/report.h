@@ -15,6 +15,11 @@ namespace handtrack::eval {
 // (first) method's; "methods" repeats them for every method, the primary included.
 nlohmann::json SummaryJson(const EvalRun& run);
 
+// Creates out_dir (and its parents) and checks that a file can be written in it; throws
+// std::runtime_error naming the folder and the problem. The commands call it before they
+// start, so that an unwritable output folder stops a run before its work, not after.
+void PrepareOutputFolder(const std::filesystem::path& out_dir);
+
 // Writes summary.json, per_frame.csv and report.md into out_dir (created if missing).
 // Throws std::runtime_error naming the file when it cannot be written.
 void WriteEvalOutputs(const EvalRun& run, const std::filesystem::path& out_dir);

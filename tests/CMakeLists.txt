@@ -19,6 +19,11 @@ ht_add_test(batch_test handtrack::eval GTest::gmock)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
 
+# The handtrack program on bad input (it runs the binary).
+ht_add_test(cli_test handtrack::datasets ${OpenCV_LIBS} GTest::gmock)
+target_compile_definitions(cli_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
+add_dependencies(cli_test handtrack)
+
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed
 # reference figures (scripts/regression_run.sh).
 add_test(NAME accuracy_regression

@@ -1,0 +1,355 @@
+// The handtrack program on bad input: each case runs the real binary on a tiny dataset
+// written to a temporary folder, with one thing broken, and checks the exit code and what
+// it says on stderr (the file, the frame and the problem), and that it did not crash.
+#include <fcntl.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "datasets/dexter_reader.h"
+
+extern char** environ;
+
+namespace handtrack {
+namespace {
+
+namespace fs = std::filesystem;
+using datasets::LabelFrame;
+using testing::HasSubstr;
+using testing::Not;
+
+struct RunResult {
+  int exit_code = -1;  // when the program exited
+  int signal = 0;      // when a signal ended it
+  std::string out, err;
+};
+
+std::string ReadText(const fs::path& file) {
+  std::stringstream s;
+  s << std::ifstream(file, std::ios::binary).rdbuf();
+  return s.str();
+}
+
+CameraIntrinsics TinyCamera() {
+  CameraIntrinsics camera;
+  camera.width = 32;
+  camera.height = 24;
+  camera.fx = camera.fy = 30;
+  camera.cx = 16;
+  camera.cy = 12;
+  return camera;
+}
+
+class CliTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::temp_directory_path() / ("cli_test_" + test + "_" + std::to_string(rd()));
+    data_ = dir_ / "data";
+    fs::create_directories(data_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  // Runs build/eval/handtrack with `args`, stdout and stderr captured.
+  RunResult Run(std::vector<std::string> args) {
+    args.insert(args.begin(), HT_HANDTRACK_BINARY);
+    const fs::path out_file = dir_ / "stdout.txt", err_file = dir_ / "stderr.txt";
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC,
+                                     0644);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    RunResult result;
+    if (spawned != 0) {
+      ADD_FAILURE() << "cannot start " << args[0];
+      return result;
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
+    result.out = ReadText(out_file);
+    result.err = ReadText(err_file);
+    return result;
+  }
+
+  RunResult Eval(std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"eval", "--data", data_.string(), "--out", Out().string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return Run(args);
+  }
+
+  fs::path Out() const { return dir_ / "out"; }
+  fs::path DepthDir() const { return data_ / "seq" / "tof" / "depth"; }
+  fs::path DepthFile(int i) const { return DepthDir() / ("depth_" + std::to_string(i) + ".png"); }
+  fs::path LabelFile() const { return data_ / "seq" / "annotations" / "Pos3D.txt"; }
+
+  // A valid dataset: camera.json, one sequence "seq" of `frames` frames, each a 300 mm
+  // block in the middle of the image, and labels on it.
+  void MakeDataset(int frames) {
+    const CameraIntrinsics cam = TinyCamera();
+    datasets::WriteCameraJson(data_ / "camera.json", cam);
+    fs::create_directories(DepthDir());
+    fs::create_directories(LabelFile().parent_path());
+    std::vector<uint16_t> raw(cam.width * cam.height, 0);
+    for (int v = 4; v < 20; ++v)
+      for (int u = 10; u < 22; ++u) raw[v * cam.width + u] = 300;
+    for (int i = 0; i < frames; ++i) datasets::WriteDepthPng(DepthFile(i), cam.width, cam.height, raw);
+    LabelFrame label;
+    for (int i = 0; i < datasets::kNumLabelPoints; ++i) {
+      label.point_mm[i] = {-20.0 + 8 * i, -30.0, 300};
+      label.valid[i] = true;
+    }
+    datasets::WritePos3D(LabelFile(), std::vector<LabelFrame>(frames, label));
+  }
+
+  // Replaces line `line` (1-based) of the label file.
+  void SetLabelLine(int line, const std::string& text) {
+    std::stringstream in(ReadText(LabelFile()));
+    std::string content, l;
+    for (int n = 1; std::getline(in, l); ++n) content += (n == line ? text : l) + "\n";
+    std::ofstream(LabelFile(), std::ios::binary) << content;
+  }
+
+  fs::path WriteFile(const fs::path& file, const std::string& bytes) {
+    fs::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << bytes;
+    return file;
+  }
+
+  fs::path dir_, data_;
+};
+
+// An error the program reports: exit code 1, no crash and no sanitizer report, and each
+// of `parts` on stderr.
+void ExpectReportedError(const RunResult& r, const std::vector<std::string>& parts) {
+  EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal << "\n" << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("error: "));
+  for (const std::string& part : parts) EXPECT_THAT(r.err, HasSubstr(part));
+  for (const char* crash : {"Sanitizer", "runtime error", "terminate called", "Aborted"}) {
+    EXPECT_THAT(r.err, Not(HasSubstr(crash)));
+  }
+}
+
+// A command-line usage error (CLI11's own exit codes, 100 and up).
+void ExpectUsageError(const RunResult& r, const std::vector<std::string>& parts) {
+  EXPECT_EQ(r.signal, 0) << r.err;
+  EXPECT_GE(r.exit_code, 100) << r.err;
+  for (const std::string& part : parts) EXPECT_THAT(r.err, HasSubstr(part));
+}
+
+TEST_F(CliTest, HelpListsTheSubcommands) {
+  const RunResult r = Run({"--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* sub : {"synth", "eval", "regress", "ablate", "sweep", "merge"})
+    EXPECT_THAT(r.out, HasSubstr(sub));
+  const RunResult e = Run({"eval", "--help"});
+  EXPECT_EQ(e.exit_code, 0);
+  EXPECT_THAT(e.out, HasSubstr("--data"));
+}
+
+// The fixture itself is fine: each failure below comes from what the test broke.
+TEST_F(CliTest, ValidDatasetRuns) {
+  MakeDataset(3);
+  const RunResult r = Eval();
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, Not(HasSubstr("error")));
+  EXPECT_TRUE(fs::exists(Out() / "summary.json"));
+}
+
+TEST_F(CliTest, CorruptPng) {
+  MakeDataset(3);
+  std::mt19937 rng(3);
+  std::string noise(400, '\0');
+  for (char& c : noise) c = static_cast<char>(rng());
+  WriteFile(DepthFile(1), noise);
+  ExpectReportedError(Eval(), {"sequence seq frame 1: " + DepthFile(1).string() +
+                                   ": cannot decode image: not a PNG"});
+}
+
+TEST_F(CliTest, TruncatedPng) {
+  MakeDataset(3);
+  const std::string png = ReadText(DepthFile(2));
+  WriteFile(DepthFile(2), png.substr(0, png.size() / 2));
+  ExpectReportedError(Eval(), {"sequence seq frame 2: " + DepthFile(2).string() +
+                                   ": cannot decode image (corrupt or truncated PNG)"});
+}
+
+TEST_F(CliTest, EmptyPngFile) {
+  MakeDataset(3);
+  WriteFile(DepthFile(0), "");
+  ExpectReportedError(Eval(), {"sequence seq frame 0: " + DepthFile(0).string() +
+                                   ": cannot decode image: the file is empty"});
+}
+
+TEST_F(CliTest, EightBitPng) {
+  MakeDataset(3);
+  ASSERT_TRUE(cv::imwrite(DepthFile(1).string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(100))));
+  ExpectReportedError(Eval(), {"sequence seq frame 1: " + DepthFile(1).string() +
+                                   ": expected 16-bit single-channel depth, got 8-bit unsigned "
+                                   "with 1 channel"});
+}
+
+TEST_F(CliTest, ColourPng) {
+  MakeDataset(3);
+  ASSERT_TRUE(cv::imwrite(DepthFile(0).string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3))));
+  ExpectReportedError(Eval(), {"sequence seq frame 0: " + DepthFile(0).string() +
+                                   ": expected 16-bit single-channel depth, got 8-bit unsigned "
+                                   "with 3 channels"});
+}
+
+TEST_F(CliTest, WrongImageSize) {
+  MakeDataset(3);
+  datasets::WriteDepthPng(DepthFile(2), 16, 12, std::vector<uint16_t>(16 * 12, 300));
+  ExpectReportedError(Eval(), {"sequence seq frame 2: " + DepthFile(2).string() +
+                                   ": image is 16x12 but the camera is 32x24"});
+}
+
+TEST_F(CliTest, MissingFrameInNumberedRunWarnsAndRuns) {
+  MakeDataset(4);
+  fs::remove(DepthFile(2));
+  const RunResult r = Eval();
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: sequence seq: 1 frame number(s) missing in " +
+                               DepthDir().string() + ": 2; frames are taken in sorted order"));
+  // Three depth frames, four label frames: the common prefix, also with a warning.
+  EXPECT_THAT(r.err, HasSubstr("warning: sequence seq: 3 depth frames but 4 label frames; using "
+                               "the first 3"));
+  EXPECT_THAT(ReadText(Out() / "report.md"), HasSubstr("frame number(s) missing"));
+}
+
+TEST_F(CliTest, NanInLabels) {
+  MakeDataset(3);
+  SetLabelLine(9, "1, nan, 300");  // frame 1 (lines 8-13), its second point
+  ExpectReportedError(Eval(), {LabelFile().string() +
+                               ": line 9 (frame 1): value \"nan\" is not finite in \"1, nan, 300\""});
+}
+
+TEST_F(CliTest, InfInLabels) {
+  MakeDataset(3);
+  SetLabelLine(1, "-inf, 2, 300");
+  ExpectReportedError(Eval(), {LabelFile().string() + ": line 1 (frame 0): value \"-inf\" is not "
+                                                      "finite"});
+}
+
+TEST_F(CliTest, GarbageInLabels) {
+  MakeDataset(3);
+  SetLabelLine(16, "12.5, 4.0, abc");  // frame 2
+  ExpectReportedError(Eval(), {LabelFile().string() +
+                               ": line 16 (frame 2): cannot parse \"abc\" as a number"});
+  SetLabelLine(16, "12.5, 4.0");
+  ExpectReportedError(Eval(), {LabelFile().string() +
+                               ": line 16 (frame 2): expected 3 comma-separated values"});
+}
+
+TEST_F(CliTest, LabelFileWithPartialLastFrame) {
+  MakeDataset(3);
+  std::string text = ReadText(LabelFile());
+  text += "1, 2, 300\n1, 2, 300\n";
+  WriteFile(LabelFile(), text);
+  ExpectReportedError(Eval(), {LabelFile().string() +
+                               ": last frame 3 is partial: 2 of 6 points at end of file"});
+}
+
+TEST_F(CliTest, EmptySequenceFolder) {
+  MakeDataset(2);
+  for (int i = 0; i < 2; ++i) fs::remove(DepthFile(i));
+  ExpectReportedError(Eval(), {"sequence seq: no depth PNGs in " + DepthDir().string()});
+}
+
+TEST_F(CliTest, DatasetWithoutSequences) {
+  fs::create_directories(data_ / "not_a_sequence");
+  ExpectReportedError(Eval(), {data_.string() + ": no sequence folders (<seq>/tof/depth) found"});
+}
+
+TEST_F(CliTest, NonExistentDataPath) {
+  const fs::path missing = dir_ / "no_such_dataset";
+  ExpectUsageError(Run({"eval", "--data", missing.string(), "--out", Out().string()}),
+                   {"--data: Directory does not exist: " + missing.string()});
+}
+
+TEST_F(CliTest, NonExistentSequence) {
+  MakeDataset(2);
+  ExpectReportedError(Eval({"--sequences", "nope"}),
+                      {"sequence nope: folder " + (data_ / "nope").string() + " does not exist"});
+}
+
+TEST_F(CliTest, BadCameraJson) {
+  MakeDataset(2);
+  WriteFile(data_ / "camera.json", R"({"fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": 32})");
+  ExpectReportedError(Eval(), {(data_ / "camera.json").string() + ": missing key \"height\""});
+}
+
+// Tests may run as root, where a read-only folder is still writable: the output folder's
+// parent is a regular file instead, which nobody can create a folder in.
+TEST_F(CliTest, UnwritableOutputFolder) {
+  MakeDataset(2);
+  const fs::path file = WriteFile(dir_ / "file.txt", "a file, not a folder");
+  const fs::path out = file / "out";
+  const RunResult r = Run({"eval", "--data", data_.string(), "--out", out.string()});
+  ExpectReportedError(r, {out.string() + ": cannot create the output folder: Not a directory"});
+  // Before the run, not after it.
+  EXPECT_THAT(r.err, Not(HasSubstr("[tracker]")));
+  ExpectReportedError(Run({"eval", "--data", data_.string(), "--out", "/proc/version/out"}),
+                      {"/proc/version/out: cannot create the output folder"});
+  ExpectReportedError(
+      Run({"sweep", "--data", data_.string(), "--out", out.string(), "--param", "alpha=0.5"}),
+      {out.string() + ": cannot create the output folder"});
+}
+
+TEST_F(CliTest, ConfigWithUnknownKey) {
+  MakeDataset(2);
+  const fs::path config = WriteFile(dir_ / "bad.json", R"({"weights": {"colx": 1.0}})");
+  ExpectReportedError(Eval({"--config", config.string()}),
+                      {config.string() + ": unknown config key 'weights.colx'"});
+}
+
+TEST_F(CliTest, ConfigWithValueOutOfRange) {
+  MakeDataset(2);
+  const fs::path config = WriteFile(dir_ / "range.json", R"({"alpha": 3})");
+  ExpectReportedError(Eval({"--config", config.string()}),
+                      {config.string() + ": config key alpha = 3: must be in [0, 1]"});
+  WriteFile(config, R"({"iterations": 4294967306})");
+  ExpectReportedError(Eval({"--config", config.string()}),
+                      {config.string() + ": config key iterations = 4294967306: out of range"});
+}
+
+TEST_F(CliTest, ConfigNotJsonOrMissing) {
+  MakeDataset(2);
+  const fs::path config = WriteFile(dir_ / "broken.json", "{ not json");
+  ExpectReportedError(Eval({"--config", config.string()}), {config.string() + ": not valid JSON"});
+  const fs::path missing = dir_ / "missing.json";
+  ExpectUsageError(Eval({"--config", missing.string()}),
+                   {"--config: File does not exist: " + missing.string()});
+}
+
+TEST_F(CliTest, BadLabelAxes) {
+  MakeDataset(2);
+  ExpectUsageError(Eval({"--label-axes", "sideways"}),
+                   {"--label-axes", "must be one of as-is, neg-x, neg-y, neg-xy"});
+}
+
+}  // namespace
+}  // namespace handtrack
