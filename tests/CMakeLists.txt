@@ -16,6 +16,7 @@ ht_add_test(synth_test handtrack::datasets)
 ht_add_test(metrics_test handtrack::eval)
 ht_add_test(regression_test handtrack::eval)
 ht_add_test(batch_test handtrack::eval GTest::gmock)
+ht_add_test(evaluation_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
 

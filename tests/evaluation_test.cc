@@ -1,0 +1,211 @@
+// The evaluation runner and the report writer on frames without a hand: all pixels
+// invalid (0, or the sensor's no-measurement code), everything out of range, or NaN. The
+// tracker must keep its last pose, mark the frame lost and carry on, and no NaN or inf may
+// reach a pose, an error figure or a result file.
+#include "eval/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <random>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "datasets/dexter_reader.h"
+#include "eval/baseline.h"
+#include "eval/report.h"
+#include "eval/tracker_method.h"
+#include "test_scenes.h"
+
+namespace handtrack::eval {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_scenes::OpenHandAt;
+using testing_scenes::PaintModel;
+
+// What each frame of a test sequence holds.
+enum class Frame { kHand, kZero, kNoMeasurement, kFar, kNan };
+
+bool HasHand(Frame f) { return f == Frame::kHand; }
+
+// NaN cannot be stored in a 16-bit PNG: the sequence is written with an empty frame there
+// and this method wrapper puts the NaN in before the method sees it.
+Method WithNanFrames(Method inner, std::map<std::string, std::set<size_t>> nan_frames) {
+  Method m = inner;
+  m.run = [inner, nan_frames](const datasets::Sequence& seq, const FrameProgress& progress) {
+    datasets::Sequence copy = seq;
+    if (const auto it = nan_frames.find(seq.name); it != nan_frames.end()) {
+      for (size_t f : it->second) {
+        std::fill(copy.depth[f].depth_mm.begin(), copy.depth[f].depth_mm.end(),
+                  std::numeric_limits<float>::quiet_NaN());
+      }
+    }
+    return inner.run(copy, progress);
+  };
+  return m;
+}
+
+std::string ReadText(const fs::path& file) {
+  std::stringstream s;
+  s << std::ifstream(file).rdbuf();
+  return s.str();
+}
+
+// Every number in `j` is finite and nothing is null (nlohmann writes NaN and inf as null).
+void ExpectAllFinite(const nlohmann::json& j, const std::string& where) {
+  if (j.is_null()) ADD_FAILURE() << where << " is null";
+  if (j.is_number_float()) {
+    EXPECT_TRUE(std::isfinite(j.get<double>())) << where;
+  }
+  if (j.is_structured()) {
+    for (const auto& [key, value] : j.items()) ExpectAllFinite(value, where + "/" + key);
+  }
+}
+
+class BadFramesTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device rd;
+    root_ = fs::temp_directory_path() / ("evaluation_test_" + std::to_string(rd()));
+    fs::create_directories(root_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(root_, ec);
+  }
+
+  // A sequence in the Dexter layout (Senz3D camera): the default hand model moving
+  // sideways where the frame has a hand, labels on its fingertips in every frame.
+  void WriteSequence(const std::string& name, const std::vector<Frame>& frames) {
+    const CameraIntrinsics camera = Senz3dIntrinsics();
+    const HandModel model = MakeHandModel();
+    const fs::path depth_dir = root_ / "data" / name / "tof" / "depth";
+    fs::create_directories(depth_dir);
+    fs::create_directories(root_ / "data" / name / "annotations");
+    std::vector<datasets::LabelFrame> labels;
+    for (size_t f = 0; f < frames.size(); ++f) {
+      const HandPose theta = OpenHandAt(-10 + 2.0 * f, 70, 340);
+      const auto tips = ModelFingertips(model, ForwardKinematics(model.shape, theta));
+      datasets::LabelFrame label;
+      for (int i = 0; i < kNumFingers; ++i) label.point_mm[i] = tips[i], label.valid[i] = true;
+      labels.push_back(label);
+
+      std::vector<uint16_t> raw(camera.width * camera.height, 0);
+      if (frames[f] == Frame::kHand) {
+        const DepthImage depth = PaintModel(model, theta, camera);
+        for (size_t p = 0; p < raw.size(); ++p)
+          raw[p] = static_cast<uint16_t>(std::lround(depth.depth_mm[p]));
+      } else if (frames[f] == Frame::kNoMeasurement) {
+        std::fill(raw.begin(), raw.end(), 65535);
+      } else if (frames[f] == Frame::kFar) {
+        std::fill(raw.begin(), raw.end(), 2000);  // beyond the 600 mm range cut
+      }
+      datasets::WriteDepthPng(depth_dir / ("depth_" + std::to_string(f) + ".png"), camera.width,
+                              camera.height, raw);
+    }
+    datasets::WritePos3D(root_ / "data" / name / "annotations" / "Pos3D.txt", labels);
+    frames_[name] = frames;
+  }
+
+  std::map<std::string, std::set<size_t>> NanFrames() const {
+    std::map<std::string, std::set<size_t>> nan;
+    for (const auto& [name, frames] : frames_) {
+      for (size_t f = 0; f < frames.size(); ++f)
+        if (frames[f] == Frame::kNan) nan[name].insert(f);
+    }
+    return nan;
+  }
+
+  fs::path root_;
+  std::map<std::string, std::vector<Frame>> frames_;
+};
+
+TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) {
+  using F = Frame;
+  WriteSequence("lost_middle", {F::kHand, F::kHand, F::kHand, F::kZero, F::kFar, F::kHand,
+                                F::kHand, F::kNoMeasurement, F::kHand, F::kNan, F::kHand});
+  WriteSequence("lost_first", {F::kNan, F::kZero, F::kHand, F::kHand, F::kHand, F::kFar});
+
+  EvalOptions options;
+  options.data_dir = root_ / "data";
+  options.source_dir = HT_SOURCE_DIR;
+  options.progress = false;
+  const TrackerConfig config;
+  const std::vector<Method> methods = {
+      WithNanFrames(TrackerMethod(config), NanFrames()),
+      WithNanFrames(RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm),
+                    NanFrames())};
+  const EvalRun run = RunEvaluation(options, methods);
+
+  ASSERT_EQ(run.methods.size(), 2u);
+  for (const MethodRun& m : run.methods) {
+    ASSERT_EQ(m.sequences.size(), 2u);
+    EXPECT_TRUE(std::isfinite(m.overall.mean_error_mm)) << m.name;
+    EXPECT_TRUE(std::isfinite(m.overall.mean_error_mm_all_frames)) << m.name;
+    for (const SequenceRun& s : m.sequences) {
+      EXPECT_TRUE(std::isfinite(s.score.mean_error_mm)) << m.name << " " << s.name;
+      for (size_t f = 0; f < s.frames.size(); ++f) {
+        SCOPED_TRACE(m.name + " " + s.name + " frame " + std::to_string(f));
+        for (const Eigen::Vector3d& tip : s.frames[f].tips_in_camera)
+          EXPECT_TRUE(tip.allFinite());
+        ASSERT_TRUE(s.errors_mm[f].has_value());
+        EXPECT_TRUE(std::isfinite(*s.errors_mm[f]));
+        EXPECT_TRUE(std::isfinite(s.frames[f].frame_ms()));
+      }
+    }
+  }
+
+  // The tracker: lost where there is no hand, the last pose held, tracking resumed.
+  const MethodRun& tracker = run.methods[0];
+  for (const SequenceRun& s : tracker.sequences) {
+    const std::vector<Frame>& kinds = frames_.at(s.name);
+    ASSERT_EQ(s.frames.size(), kinds.size());
+    for (size_t f = 0; f < kinds.size(); ++f) {
+      SCOPED_TRACE(s.name + " frame " + std::to_string(f));
+      EXPECT_EQ(s.frames[f].lost, !HasHand(kinds[f]));
+      const bool tracked_before =
+          std::any_of(kinds.begin(), kinds.begin() + f, [](Frame k) { return HasHand(k); });
+      if (!HasHand(kinds[f]) && tracked_before) {
+        for (int i = 0; i < 5; ++i)
+          EXPECT_EQ(s.frames[f].tips_in_camera[i], s.frames[f - 1].tips_in_camera[i]);
+      }
+      if (HasHand(kinds[f])) {
+        EXPECT_LT(*s.errors_mm[f], 25.0);  // carried on tracking
+      }
+    }
+  }
+
+  const fs::path out = root_ / "out";
+  WriteEvalOutputs(run, out);
+  ExpectAllFinite(nlohmann::json::parse(ReadText(out / "summary.json")), "summary.json");
+  const std::regex non_finite("(^|[^a-z])(nan|inf|infinity)([^a-z]|$)", std::regex::icase);
+  for (const char* file : {"per_frame.csv", "report.md"}) {
+    std::stringstream text(ReadText(out / file));
+    std::string line;
+    for (int n = 1; std::getline(text, line); ++n) {
+      EXPECT_FALSE(std::regex_search(line, non_finite)) << file << " line " << n << ": " << line;
+    }
+  }
+  // The lost frames are marked in per_frame.csv (column "lost", the 12th).
+  std::stringstream csv(ReadText(out / "per_frame.csv"));
+  std::string row;
+  int lost_rows = 0;
+  while (std::getline(csv, row)) {
+    if (row.rfind("tracker,", 0) != 0) continue;
+    std::vector<std::string> cells;
+    std::stringstream cell_stream(row);
+    for (std::string cell; std::getline(cell_stream, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 13u) << row;
+    lost_rows += cells[11] == "1";
+  }
+  EXPECT_EQ(lost_rows, 4 + 3);
+}
+
+}  // namespace
+}  // namespace handtrack::eval
