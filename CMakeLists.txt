@@ -10,6 +10,8 @@ endif()
 
 option(HT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HT_BUILD_BENCHMARKS "Build Google Benchmark targets (when the library is found)" ON)
+option(HT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HT_FUZZ "Build the libFuzzer targets (tests/fuzz); needs clang++" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -23,6 +25,23 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)
 endif()
 
+# Sanitizers: every target, so that the tests, the handtrack binary and the libraries are
+# all instrumented. An error stops the program (-fno-sanitize-recover).
+set(HT_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+                       -fno-sanitize-recover=undefined)
+if(HT_SANITIZE)
+  add_compile_options(${HT_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HT_FUZZ=ON needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ ...")
+  endif()
+  # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link ${HT_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Everything includes from the repository root: #include "tracker/..."
 set(HT_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -34,6 +53,10 @@ if(HT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+
+if(HT_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(HT_BUILD_BENCHMARKS)

@@ -9,7 +9,15 @@ OUT       ?= results/latest
 HANDTRACK := $(BUILD_DIR)/eval/handtrack
 MAKEFLAGS += --no-print-directory
 
-.PHONY: all deps build eval ablation test bench data clean
+SAN_DIR   ?= build-asan
+FUZZ_DIR  ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS := fuzz_labels fuzz_depth_png
+# A sanitizer error stops the test that hit it, with a stack trace.
+SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
+             UBSAN_OPTIONS=print_stacktrace=1
+
+.PHONY: all deps build eval ablation test test-sanitize fuzz bench data clean
 
 all: build
 
@@ -38,8 +46,34 @@ ablation: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
+# The unit tests (all but the long accuracy regression) built with AddressSanitizer and
+# UndefinedBehaviorSanitizer, in their own build folder: -O1 with line tables (-g1) and
+# assertions on (Eigen's index checks included); -O2 -g takes 1.5x as long to build.
+test-sanitize: deps
+	@cmake -S . -B $(SAN_DIR) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DHT_SANITIZE=ON -DHT_BUILD_TESTS=ON -DHT_BUILD_BENCHMARKS=OFF > $(SAN_DIR).configure.log 2>&1 || \
+	  (cat $(SAN_DIR).configure.log; exit 1)
+	@cmake --build $(SAN_DIR) -j$(JOBS)
+	@cd $(SAN_DIR) && $(SAN_ENV) ctest --output-on-failure -j$(JOBS) -LE accuracy
+
+# Each libFuzzer target (tests/fuzz) for FUZZ_SECONDS, from the committed seed corpus;
+# new inputs go to $(FUZZ_DIR)/corpus, a crashing input to $(FUZZ_DIR)/artifacts.
+fuzz:
+	@bash scripts/install_deps.sh fuzz
+	@cmake -S . -B $(FUZZ_DIR) -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHT_FUZZ=ON -DHT_BUILD_TESTS=OFF -DHT_BUILD_BENCHMARKS=OFF > $(FUZZ_DIR).configure.log 2>&1 || \
+	  (cat $(FUZZ_DIR).configure.log; exit 1)
+	@cmake --build $(FUZZ_DIR) -j$(JOBS) --target $(FUZZ_TARGETS)
+	@for t in $(FUZZ_TARGETS); do \
+	  mkdir -p $(FUZZ_DIR)/corpus/$$t $(FUZZ_DIR)/artifacts && \
+	  echo "fuzz: $$t for $(FUZZ_SECONDS) s" && \
+	  $(SAN_ENV) $(FUZZ_DIR)/tests/fuzz/$$t -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_DIR)/artifacts/$$t- $(FUZZ_DIR)/corpus/$$t tests/fuzz/corpus/$$t \
+	    > $(FUZZ_DIR)/$$t.log 2>&1 || { tail -n 60 $(FUZZ_DIR)/$$t.log; echo "fuzz: $$t FAILED (log: $(FUZZ_DIR)/$$t.log)"; exit 1; }; \
+	  grep -E "^(stat::number_of_executed_units|Done)" $(FUZZ_DIR)/$$t.log; \
+	done
+
 bench: build
 	@for b in $(BUILD_DIR)/bench/*_benchmark; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done; true
 
 clean:
-	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log
+	rm -rf $(BUILD_DIR) $(BUILD_DIR).configure.log $(SAN_DIR) $(SAN_DIR).configure.log \
+	  $(FUZZ_DIR) $(FUZZ_DIR).configure.log

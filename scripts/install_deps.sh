@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs, only those that are missing.
 # Called by the Makefile before every target; a no-op once everything is there.
+# Usage: install_deps.sh [fuzz]   (fuzz: also clang and its libFuzzer runtime, for make fuzz)
 set -euo pipefail
 
 packages=(
@@ -9,6 +10,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib
 )
+if [ "${1:-}" = fuzz ]; then
+  packages+=(clang libclang-rt-14-dev)  # Debian 12: clang 14, libclang_rt.fuzzer in -rt-14-dev
+fi
 
 missing=()
 for p in "${packages[@]}"; do

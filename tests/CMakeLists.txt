@@ -31,4 +31,14 @@ add_test(NAME accuracy_regression
          COMMAND bash ${HT_SOURCE_ROOT}/scripts/regression_run.sh $<TARGET_FILE:handtrack>
                  ${CMAKE_BINARY_DIR}/regression_data)
 # Serial: its frame-time check should not compete with other tests for the two cores.
-set_tests_properties(accuracy_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# Labelled "accuracy" so that make test-sanitize can leave it out (ctest -LE accuracy).
+set_tests_properties(accuracy_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS accuracy)
+
+# The fuzz targets' committed corpus (tests/fuzz/corpus/<target>/: seeds and crash
+# regressions), replayed without libFuzzer in every build, the sanitizer build included.
+foreach(target fuzz_labels fuzz_depth_png)
+  add_executable(${target}_replay fuzz/${target}.cc fuzz/replay_main.cc)
+  target_link_libraries(${target}_replay PRIVATE handtrack::datasets)
+  add_test(NAME ${target}_corpus
+           COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+endforeach()
