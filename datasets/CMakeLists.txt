@@ -5,6 +5,7 @@ add_library(handtrack_datasets
   dexter_reader.cc
   nyu_label.cc
   real_frames.cc
+  png_header.cc
   synth/label_ik.cc
   synth/subject_hand.cc
   synth/surface_renderer.cc

@@ -16,9 +16,15 @@ ht_add_test(synth_test handtrack::datasets)
 ht_add_test(metrics_test handtrack::eval)
 ht_add_test(regression_test handtrack::eval)
 ht_add_test(batch_test handtrack::eval GTest::gmock)
+ht_add_test(evaluation_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
 ht_add_test(real_frames_test handtrack::eval ${OpenCV_LIBS} GTest::gmock)
+
+# The handtrack program on bad input (it runs the binary).
+ht_add_test(cli_test handtrack::datasets ${OpenCV_LIBS} GTest::gmock)
+target_compile_definitions(cli_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
+add_dependencies(cli_test handtrack)
 
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed
 # reference figures (scripts/regression_run.sh).
@@ -26,4 +32,14 @@ add_test(NAME accuracy_regression
          COMMAND bash ${HT_SOURCE_ROOT}/scripts/regression_run.sh $<TARGET_FILE:handtrack>
                  ${CMAKE_BINARY_DIR}/regression_data)
 # Serial: its frame-time check should not compete with other tests for the two cores.
-set_tests_properties(accuracy_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# Labelled "accuracy" so that make test-sanitize can leave it out (ctest -LE accuracy).
+set_tests_properties(accuracy_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS accuracy)
+
+# The fuzz targets' committed corpus (tests/fuzz/corpus/<target>/: seeds and crash
+# regressions), replayed without libFuzzer in every build, the sanitizer build included.
+foreach(target fuzz_labels fuzz_depth_png)
+  add_executable(${target}_replay fuzz/${target}.cc fuzz/replay_main.cc)
+  target_link_libraries(${target}_replay PRIVATE handtrack::datasets)
+  add_test(NAME ${target}_corpus
+           COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target})
+endforeach()
