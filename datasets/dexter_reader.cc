@@ -385,7 +385,8 @@ CameraFile ReadCameraFile(const fs::path& file) {
   static const char* const kKeys[] = {"fx",     "fy",           "cx",
                                       "cy",     "width",        "height",
                                       "note",   "depth_unit_mm", "depth_encoding"};
-  for (const auto& [key, value] : json.items()) {
+  for (const auto& item : json.items()) {
+    const std::string& key = item.key();  // (clang 14 cannot capture a structured binding)
     if (std::find_if(std::begin(kKeys), std::end(kKeys),
                      [&](const char* k) { return key == k; }) == std::end(kKeys)) {
       throw DataError(fmt::format(
