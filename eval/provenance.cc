@@ -10,9 +10,9 @@
 
 namespace handtrack::eval {
 
-std::string GitRevision(const std::filesystem::path& source_dir) {
-  const std::string cmd = fmt::format(
-      "git -C '{}' describe --always --dirty --abbrev=12 2>/dev/null", source_dir.string());
+namespace {
+
+std::string CommandOutput(const std::string& cmd) {
   std::string out;
   if (FILE* pipe = popen(cmd.c_str(), "r")) {
     std::array<char, 128> buf{};
@@ -20,7 +20,22 @@ std::string GitRevision(const std::filesystem::path& source_dir) {
     pclose(pipe);
   }
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out.empty() ? "unknown" : out;
+  return out;
+}
+
+}  // namespace
+
+std::string GitRevision(const std::filesystem::path& source_dir) {
+  const std::string dir = source_dir.string();
+  const std::string rev =
+      CommandOutput(fmt::format("git -C '{}' describe --always --abbrev=12 2>/dev/null", dir));
+  if (rev.empty()) return "unknown";
+  // "-dirty" when a tracked file outside results/ differs from the commit: the results a
+  // run writes into results/ do not make the code that wrote them dirty.
+  const std::string changed = CommandOutput(fmt::format(
+      "git -C '{}' status --porcelain --untracked-files=no -- . ':(exclude)results' 2>/dev/null",
+      dir));
+  return changed.empty() ? rev : rev + "-dirty";
 }
 
 std::string DatasetHash(const std::filesystem::path& dir) {

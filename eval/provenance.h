@@ -6,7 +6,8 @@
 
 namespace handtrack::eval {
 
-// `git describe --always --dirty` of the source tree, or "unknown" outside a checkout.
+// `git describe --always` of the source tree, with "-dirty" when a tracked file outside
+// results/ differs from the commit; "unknown" outside a checkout.
 std::string GitRevision(const std::filesystem::path& source_dir);
 
 // FNV-1a 64 over the relative path and bytes of the data files under `dir` (everything
