@@ -19,6 +19,6 @@ add_library(handtrack_tracker
 add_library(handtrack::tracker ALIAS handtrack_tracker)
 target_include_directories(handtrack_tracker PUBLIC ${HT_SOURCE_ROOT})
 target_link_libraries(handtrack_tracker PUBLIC Eigen3::Eigen fmt::fmt)
-# The objective's inner loops: vectorised only when the compiler may reassociate sums and
-# call the vector exp (see pair_sums.h).
+# The objective's inner loops: vectorised only when the compiler may reassociate the sums
+# (see pair_sums.h).
 set_source_files_properties(pair_sums.cc PROPERTIES COMPILE_OPTIONS "-ffast-math")

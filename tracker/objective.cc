@@ -1,12 +1,12 @@
 #include "tracker/objective.h"
 
-#include "tracker/pair_sums.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <utility>
+
+#include "tracker/pair_sums.h"
 
 namespace handtrack {
 namespace {

@@ -1,6 +1,7 @@
-// The inner loops of the objective: one projected model Gaussian against a run of the
-// depth-sorted image mixture. Compiled with -ffast-math (tracker/CMakeLists.txt) so that
-// the loops vectorise, exp included (glibc's libmvec); nothing here tests for inf or NaN.
+// The inner loops of the objective (one projected model Gaussian against a run of the
+// depth-sorted image mixture) and of E(C_I, C_I). Compiled with -ffast-math
+// (tracker/CMakeLists.txt) so that the sums vectorise; exp is our own, with bounded error
+// (pair_sums.cc). Nothing here tests for inf or NaN.
 #pragma once
 
 #include <Eigen/Core>
