@@ -11,12 +11,12 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "datasets/dexter_reader.h"
+#include "test_files.h"
 
 extern char** environ;
 
@@ -34,35 +34,12 @@ struct RunResult {
   std::string out, err;
 };
 
-std::string ReadText(const fs::path& file) {
-  std::stringstream s;
-  s << std::ifstream(file, std::ios::binary).rdbuf();
-  return s.str();
-}
-
-CameraIntrinsics TinyCamera() {
-  CameraIntrinsics camera;
-  camera.width = 32;
-  camera.height = 24;
-  camera.fx = camera.fy = 30;
-  camera.cx = 16;
-  camera.cy = 12;
-  return camera;
-}
+using testing_files::ReadText;
+using testing_files::TinyCamera;
 
 class CliTest : public testing::Test {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
-    dir_ = fs::temp_directory_path() / ("cli_test_" + test + "_" + std::to_string(rd()));
-    data_ = dir_ / "data";
-    fs::create_directories(data_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
+  void SetUp() override { fs::create_directories(data_); }
 
   // Runs build/eval/handtrack with `args`, stdout and stderr captured.
   RunResult Run(std::vector<std::string> args) {
@@ -133,12 +110,11 @@ class CliTest : public testing::Test {
   }
 
   fs::path WriteFile(const fs::path& file, const std::string& bytes) {
-    fs::create_directories(file.parent_path());
-    std::ofstream(file, std::ios::binary) << bytes;
-    return file;
+    return folder_.Write(file, bytes);
   }
 
-  fs::path dir_, data_;
+  const testing_files::TempFolder folder_{"cli_test"};
+  const fs::path dir_ = folder_.path(), data_ = dir_ / "data";
 };
 
 // An error the program reports: exit code 1, no crash and no sanitizer report, and each

@@ -10,9 +10,10 @@
 #include <limits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <random>
 #include <span>
 #include <sstream>
+
+#include "test_files.h"
 
 namespace handtrack::datasets {
 namespace {
@@ -20,28 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::HasSubstr;
 
-CameraIntrinsics TinyCamera() {
-  CameraIntrinsics camera;
-  camera.width = 32;
-  camera.height = 24;
-  camera.fx = 30;
-  camera.fy = 30;
-  camera.cx = 16;
-  camera.cy = 12;
-  return camera;
-}
-
-// Runs `fn`, expects a DataError and returns its message ("" when nothing was thrown).
-template <typename Fn>
-std::string ErrorOf(Fn&& fn) {
-  try {
-    fn();
-  } catch (const DataError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected a DataError";
-  return "";
-}
+using testing_files::DataErrorOf;
+using testing_files::TinyCamera;
 
 LabelFrame FrameAt(double z, double x0 = 0, double y0 = 0) {
   LabelFrame frame;
@@ -54,23 +35,10 @@ LabelFrame FrameAt(double z, double x0 = 0, double y0 = 0) {
 
 class DexterReaderTest : public testing::Test {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    const std::string test = testing::UnitTest::GetInstance()->current_test_info()->name();
-    root_ = fs::temp_directory_path() / ("dexter_reader_test_" + test + "_" + std::to_string(rd()));
-    fs::create_directories(root_);
-    WriteCameraJson(root_ / "camera.json", TinyCamera());
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
+  void SetUp() override { WriteCameraJson(root_ / "camera.json", TinyCamera()); }
 
   fs::path WriteText(const fs::path& relative, const std::string& text) {
-    const fs::path file = root_ / relative;
-    fs::create_directories(file.parent_path());
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
+    return folder_.Write(relative, text);
   }
 
   fs::path DepthDir(const std::string& seq) {
@@ -95,7 +63,8 @@ class DexterReaderTest : public testing::Test {
     WritePos3D(LabelFile(seq), std::vector<LabelFrame>(label_frames, FrameAt(300)));
   }
 
-  fs::path root_;
+  const testing_files::TempFolder folder_{"dexter_reader_test"};
+  const fs::path root_ = folder_.path();
 };
 
 // ---------------------------------------------------------------- labels
@@ -184,7 +153,7 @@ TEST_F(DexterReaderTest, PartialLastFrameThrowsNamingTheFile) {
   const fs::path file = WriteText("Pos3D.txt",
                                   "1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n\n"
                                   "1, 2, 3\n1, 2, 3\n");
-  const std::string message = ErrorOf([&] { ReadPos3D(file); });
+  const std::string message = DataErrorOf([&] { ReadPos3D(file); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("partial"));
   EXPECT_THAT(message, HasSubstr("frame 1"));
@@ -192,7 +161,7 @@ TEST_F(DexterReaderTest, PartialLastFrameThrowsNamingTheFile) {
 
 TEST_F(DexterReaderTest, BlankLineInsideAFrameThrows) {
   const fs::path file = WriteText("Pos3D.txt", "1, 2, 3\n1, 2, 3\n\n1, 2, 3\n");
-  const std::string message = ErrorOf([&] { ReadPos3D(file); });
+  const std::string message = DataErrorOf([&] { ReadPos3D(file); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("line 3"));
 }
@@ -201,7 +170,7 @@ TEST_F(DexterReaderTest, GarbageLineThrowsWithLineNumberAndText) {
   const fs::path file = WriteText("Pos3D.txt",
                                   "1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n1, 2, 3\n\n"
                                   "1, 2, 3\nhello, 2, 3\n");
-  const std::string message = ErrorOf([&] { ReadPos3D(file); });
+  const std::string message = DataErrorOf([&] { ReadPos3D(file); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("line 9"));
   EXPECT_THAT(message, HasSubstr("hello, 2, 3"));
@@ -209,16 +178,16 @@ TEST_F(DexterReaderTest, GarbageLineThrowsWithLineNumberAndText) {
 
 TEST_F(DexterReaderTest, WrongNumberOfValuesThrows) {
   const fs::path file = WriteText("Pos3D.txt", "1, 2\n");
-  EXPECT_THAT(ErrorOf([&] { ReadPos3D(file); }), HasSubstr("line 1"));
+  EXPECT_THAT(DataErrorOf([&] { ReadPos3D(file); }), HasSubstr("line 1"));
   const fs::path file2 = WriteText("Pos2D.txt", "1, 2, 3\n");
-  EXPECT_THAT(ErrorOf([&] { ReadPos2D(file2); }), HasSubstr("line 1"));
+  EXPECT_THAT(DataErrorOf([&] { ReadPos2D(file2); }), HasSubstr("line 1"));
 }
 
 TEST_F(DexterReaderTest, NanOrInfInLabelsThrows) {
   for (const char* bad : {"nan", "inf", "-inf", "NaN"}) {
     SCOPED_TRACE(bad);
     const fs::path file = WriteText("Pos3D.txt", std::string("1, 2, 3\n1, ") + bad + ", 3\n");
-    const std::string message = ErrorOf([&] { ReadPos3D(file); });
+    const std::string message = DataErrorOf([&] { ReadPos3D(file); });
     EXPECT_THAT(message, HasSubstr(file.string()));
     EXPECT_THAT(message, HasSubstr("line 2"));
   }
@@ -228,7 +197,7 @@ TEST_F(DexterReaderTest, NanOrInfInPos2DThrows) {
   for (const char* bad : {"nan", "inf", "-inf", "infinity"}) {
     SCOPED_TRACE(bad);
     const fs::path file = WriteText("Pos2D.txt", std::string("1, 2\n") + bad + ", 3\n");
-    const std::string message = ErrorOf([&] { ReadPos2D(file); });
+    const std::string message = DataErrorOf([&] { ReadPos2D(file); });
     EXPECT_THAT(message, HasSubstr(file.string()));
     EXPECT_THAT(message, HasSubstr("line 2 (frame 0)"));
     EXPECT_THAT(message, HasSubstr("not finite"));
@@ -240,7 +209,7 @@ TEST_F(DexterReaderTest, MalformedNumbersThrowNamingTheField) {
   for (const char* bad : {"1e999", "+-5", "--5", "0x10", "1.2.3", "5mm", "", "1 2"}) {
     SCOPED_TRACE(bad);
     const std::string text = std::string("1, ") + bad + ", 3\n";
-    const std::string message = ErrorOf([&] { ParsePos3D(text, "labels.txt"); });
+    const std::string message = DataErrorOf([&] { ParsePos3D(text, "labels.txt"); });
     EXPECT_THAT(message, HasSubstr("labels.txt: line 1 (frame 0): cannot parse \"" +
                                    std::string(bad) + "\""));
   }
@@ -248,14 +217,14 @@ TEST_F(DexterReaderTest, MalformedNumbersThrowNamingTheField) {
 
 TEST_F(DexterReaderTest, PartialLastFrameOfPos2DThrows) {
   const fs::path file = WriteText("Pos2D.txt", "1, 2\n1, 2\n1, 2\n");
-  const std::string message = ErrorOf([&] { ReadPos2D(file); });
+  const std::string message = DataErrorOf([&] { ReadPos2D(file); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("last frame 0 is partial: 3 of 6 points"));
 }
 
 TEST_F(DexterReaderTest, LongGarbageLineIsCutInTheMessage) {
   const std::string garbage(100000, 'x');
-  const std::string message = ErrorOf([&] { ParsePos3D(garbage, "binary.txt"); });
+  const std::string message = DataErrorOf([&] { ParsePos3D(garbage, "binary.txt"); });
   EXPECT_THAT(message, HasSubstr("binary.txt: line 1"));
   EXPECT_THAT(message, HasSubstr("(100000 characters)"));
   EXPECT_LT(message.size(), 400u);
@@ -277,21 +246,21 @@ TEST_F(DexterReaderTest, InMemoryParsersMatchTheFileReadersAndNameTheSource) {
     for (int i = 0; i < kNumLabelPoints; ++i) EXPECT_EQ(parsed[f].point_mm[i], read[f].point_mm[i]);
   }
   EXPECT_EQ(ParsePos2D("", "empty").size(), 0u);
-  EXPECT_THAT(ErrorOf([&] { ParsePos2D("1, 2\nx, 2\n", "in-memory 2D"); }),
+  EXPECT_THAT(DataErrorOf([&] { ParsePos2D("1, 2\nx, 2\n", "in-memory 2D"); }),
               HasSubstr("in-memory 2D: line 2 (frame 0)"));
 }
 
 TEST_F(DexterReaderTest, MissingLabelFileThrows) {
   const fs::path file = root_ / "nope" / "Pos3D.txt";
-  EXPECT_THAT(ErrorOf([&] { ReadPos3D(file); }), HasSubstr(file.string()));
-  EXPECT_THAT(ErrorOf([&] { ReadPos2D(file); }), HasSubstr(file.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadPos3D(file); }), HasSubstr(file.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadPos2D(file); }), HasSubstr(file.string()));
 }
 
 TEST_F(DexterReaderTest, WritingANonFiniteValidPointThrows) {
   LabelFrame frame = FrameAt(300);
   frame.point_mm[3].x() = std::numeric_limits<double>::quiet_NaN();
   const fs::path file = root_ / "Pos3D.txt";
-  const std::string message = ErrorOf([&] { WritePos3D(file, {frame}); });
+  const std::string message = DataErrorOf([&] { WritePos3D(file, {frame}); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("point 3"));
 }
@@ -319,7 +288,7 @@ TEST_F(DexterReaderTest, NoCameraJsonMeansSenz3d) {
 TEST_F(DexterReaderTest, CameraJsonMissingKeyThrowsNamingFileAndKey) {
   const fs::path file =
       WriteText("camera.json", R"({"fx": 30, "cx": 16, "cy": 12, "width": 32, "height": 24})");
-  const std::string message = ErrorOf([&] { ReadDatasetCamera(root_); });
+  const std::string message = DataErrorOf([&] { ReadDatasetCamera(root_); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("\"fy\""));
 }
@@ -327,7 +296,7 @@ TEST_F(DexterReaderTest, CameraJsonMissingKeyThrowsNamingFileAndKey) {
 TEST_F(DexterReaderTest, CameraJsonWrongTypeThrowsNamingTheKey) {
   const fs::path file = WriteText(
       "camera.json", R"({"fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": "32", "height": 24})");
-  const std::string message = ErrorOf([&] { ReadCameraJson(file); });
+  const std::string message = DataErrorOf([&] { ReadCameraJson(file); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("\"width\""));
 }
@@ -335,11 +304,11 @@ TEST_F(DexterReaderTest, CameraJsonWrongTypeThrowsNamingTheKey) {
 TEST_F(DexterReaderTest, CameraJsonInvalidValuesOrSyntaxThrow) {
   const fs::path file = WriteText(
       "camera.json", R"({"fx": -1, "fy": 30, "cx": 16, "cy": 12, "width": 32, "height": 24})");
-  EXPECT_THAT(ErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
   WriteText("camera.json", R"({"fx": 30, )");
-  EXPECT_THAT(ErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
   WriteText("camera.json", "[1, 2]");
-  EXPECT_THAT(ErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadCameraJson(file); }), HasSubstr(file.string()));
 }
 
 constexpr const char* kTinyIntrinsics =
@@ -371,7 +340,7 @@ TEST_F(DexterReaderTest, CameraJsonBadDepthKeysThrowNamingFileKeyAndValue) {
            {R"("note": 3)", "\"note\" must be a string"}}) {
     const fs::path file =
         WriteText("camera.json", fmt::format("{{{}, {}}}", kTinyIntrinsics, c.extra));
-    const std::string message = ErrorOf([&] { ReadCameraFile(file); });
+    const std::string message = DataErrorOf([&] { ReadCameraFile(file); });
     EXPECT_THAT(message, HasSubstr(file.string())) << c.extra;
     EXPECT_THAT(message, HasSubstr(c.expected)) << c.extra;
   }
@@ -410,12 +379,12 @@ TEST_F(DexterReaderTest, NyuRgbDepthIsGreenHighByteBlueLowByte) {
   EXPECT_EQ(depth.at(0, 0), 0.f);
 
   // Each encoding refuses the other's images, naming the file and the encoding.
-  std::string message = ErrorOf([&] { ReadDepthPng(file, cam); });
+  std::string message = DataErrorOf([&] { ReadDepthPng(file, cam); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("16-bit single-channel"));
   const fs::path u16 = root_ / "u16.png";
   WriteDepthPng(u16, cam.width, cam.height, std::vector<uint16_t>(cam.width * cam.height, 500));
-  message = ErrorOf([&] { ReadDepthPng(u16, cam, nyu); });
+  message = DataErrorOf([&] { ReadDepthPng(u16, cam, nyu); });
   EXPECT_THAT(message, HasSubstr(u16.string()));
   EXPECT_THAT(message, HasSubstr("nyu_rgb expects an 8-bit 3-channel image"));
 }
@@ -462,7 +431,7 @@ TEST_F(DexterReaderTest, CorruptPngThrowsNamingTheFile) {
   std::string bytes(500, '\0');
   for (char& c : bytes) c = static_cast<char>(rng() & 0xff);
   const fs::path random_file = WriteText("random.png", bytes);
-  std::string message = ErrorOf([&] { ReadDepthPng(random_file, TinyCamera()); });
+  std::string message = DataErrorOf([&] { ReadDepthPng(random_file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(random_file.string()));
   EXPECT_THAT(message, HasSubstr("cannot decode"));
 
@@ -476,22 +445,22 @@ TEST_F(DexterReaderTest, CorruptPngThrowsNamingTheFile) {
   content << std::ifstream(good, std::ios::binary).rdbuf();
   const std::string png = content.str();
   const fs::path truncated = WriteText("truncated.png", png.substr(0, png.size() / 2));
-  message = ErrorOf([&] { ReadDepthPng(truncated, cam); });
+  message = DataErrorOf([&] { ReadDepthPng(truncated, cam); });
   EXPECT_THAT(message, HasSubstr(truncated.string()));
 
   const fs::path empty = WriteText("empty.png", "");
-  EXPECT_THAT(ErrorOf([&] { ReadDepthPng(empty, cam); }), HasSubstr(empty.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadDepthPng(empty, cam); }), HasSubstr(empty.string()));
 }
 
 TEST_F(DexterReaderTest, MissingPngThrowsNamingTheFile) {
   const fs::path file = root_ / "missing.png";
-  EXPECT_THAT(ErrorOf([&] { ReadDepthPng(file, TinyCamera()); }), HasSubstr(file.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); }), HasSubstr(file.string()));
 }
 
 TEST_F(DexterReaderTest, EightBitPngThrows) {
   const fs::path file = root_ / "gray8.png";
   ASSERT_TRUE(cv::imwrite(file.string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(100))));
-  const std::string message = ErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
+  const std::string message = DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("8-bit"));
 }
@@ -499,13 +468,13 @@ TEST_F(DexterReaderTest, EightBitPngThrows) {
 TEST_F(DexterReaderTest, ColourPngThrows) {
   const fs::path file = root_ / "colour.png";
   ASSERT_TRUE(cv::imwrite(file.string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3))));
-  std::string message = ErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
+  std::string message = DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("3 channels"));
 
   const fs::path file16 = root_ / "colour16.png";
   ASSERT_TRUE(cv::imwrite(file16.string(), cv::Mat(24, 32, CV_16UC3, cv::Scalar(1, 2, 3))));
-  message = ErrorOf([&] { ReadDepthPng(file16, TinyCamera()); });
+  message = DataErrorOf([&] { ReadDepthPng(file16, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr("16-bit"));
   EXPECT_THAT(message, HasSubstr("3 channels"));
 }
@@ -513,7 +482,7 @@ TEST_F(DexterReaderTest, ColourPngThrows) {
 TEST_F(DexterReaderTest, WrongSizeThrowsWithBothSizes) {
   const fs::path file = root_ / "small.png";
   WriteDepthPng(file, 16, 12, std::vector<uint16_t>(16 * 12, 300));
-  const std::string message = ErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
+  const std::string message = DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("16x12"));
   EXPECT_THAT(message, HasSubstr("32x24"));
@@ -541,7 +510,7 @@ TEST_F(DexterReaderTest, DecodeDepthPngMatchesReadDepthPng) {
   const DepthImage read = ReadDepthPng(root_ / "tiny_bytes.png", TinyCamera());
   EXPECT_EQ(decoded.depth_mm, read.depth_mm);
   EXPECT_EQ(decoded.at(3, 0), 203.f);
-  EXPECT_THAT(ErrorOf([&] { DecodeDepthPng(AsBytes(png.substr(0, 40)), TinyCamera(), "cut"); }),
+  EXPECT_THAT(DataErrorOf([&] { DecodeDepthPng(AsBytes(png.substr(0, 40)), TinyCamera(), "cut"); }),
               HasSubstr("cut: cannot decode"));
 }
 
@@ -549,7 +518,7 @@ TEST_F(DexterReaderTest, HugeSizeInPngHeaderIsRejectedBeforeDecoding) {
   std::string png = TinyPngBytes(root_);
   // IHDR width at bytes 16..19 (big-endian): 100000 x 24 (the CRC is now wrong, too).
   png[16] = 0, png[17] = 0x01, png[18] = static_cast<char>(0x86), png[19] = static_cast<char>(0xa0);
-  const std::string message = ErrorOf([&] { DecodeDepthPng(AsBytes(png), TinyCamera(), "big"); });
+  const std::string message = DataErrorOf([&] { DecodeDepthPng(AsBytes(png), TinyCamera(), "big"); });
   EXPECT_THAT(message, HasSubstr("big: image is 100000x24 but the camera is 32x24"));
 }
 
@@ -559,7 +528,7 @@ TEST_F(DexterReaderTest, OtherImageFormatsNamedPngAreRejected) {
   ASSERT_TRUE(cv::imwrite(tiff.string(), cv::Mat(24, 32, CV_16UC1, cv::Scalar(300))));
   const fs::path file = root_ / "depth_0.png";
   fs::rename(tiff, file);
-  const std::string message = ErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
+  const std::string message = DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("not a PNG"));
 }
@@ -567,20 +536,20 @@ TEST_F(DexterReaderTest, OtherImageFormatsNamedPngAreRejected) {
 TEST_F(DexterReaderTest, PngWithoutIhdrFirstIsRejected) {
   std::string png = TinyPngBytes(root_);
   png[12] = 'X';  // chunk type IHDR -> XHDR
-  EXPECT_THAT(ErrorOf([&] { DecodeDepthPng(AsBytes(png), TinyCamera(), "m"); }),
+  EXPECT_THAT(DataErrorOf([&] { DecodeDepthPng(AsBytes(png), TinyCamera(), "m"); }),
               HasSubstr("m: cannot decode image: corrupt PNG header"));
-  EXPECT_THAT(ErrorOf([&] { DecodeDepthPng(AsBytes(png.substr(0, 20)), TinyCamera(), "m"); }),
+  EXPECT_THAT(DataErrorOf([&] { DecodeDepthPng(AsBytes(png.substr(0, 20)), TinyCamera(), "m"); }),
               HasSubstr("m: cannot decode image: truncated PNG header"));
-  EXPECT_THAT(ErrorOf([&] { DecodeDepthPng({}, TinyCamera(), "m"); }),
+  EXPECT_THAT(DataErrorOf([&] { DecodeDepthPng({}, TinyCamera(), "m"); }),
               HasSubstr("m: cannot decode image: the file is empty"));
 }
 
 TEST_F(DexterReaderTest, WriteDepthPngChecksSizeAndFolder) {
   const fs::path file = root_ / "x.png";
-  EXPECT_THAT(ErrorOf([&] { WriteDepthPng(file, 4, 4, std::vector<uint16_t>(15)); }),
+  EXPECT_THAT(DataErrorOf([&] { WriteDepthPng(file, 4, 4, std::vector<uint16_t>(15)); }),
               HasSubstr(file.string()));
   const fs::path unwritable = root_ / "no_such_folder" / "x.png";
-  EXPECT_THAT(ErrorOf([&] { WriteDepthPng(unwritable, 4, 4, std::vector<uint16_t>(16)); }),
+  EXPECT_THAT(DataErrorOf([&] { WriteDepthPng(unwritable, 4, 4, std::vector<uint16_t>(16)); }),
               HasSubstr(unwritable.string()));
 }
 
@@ -669,18 +638,18 @@ TEST_F(DexterReaderTest, DepthFileWithoutNumberOrDuplicateNumberThrows) {
   const CameraIntrinsics cam = TinyCamera();
   const fs::path unnumbered = DepthDir("seq") / "depth.png";
   WriteDepthPng(unnumbered, cam.width, cam.height, std::vector<uint16_t>(cam.width * cam.height));
-  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr(unnumbered.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr(unnumbered.string()));
 
   fs::remove(unnumbered);
   const fs::path duplicate = DepthDir("seq") / "depth_01.png";
   WriteDepthPng(duplicate, cam.width, cam.height, std::vector<uint16_t>(cam.width * cam.height));
-  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr(duplicate.string()));
+  EXPECT_THAT(DataErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr(duplicate.string()));
 }
 
 TEST_F(DexterReaderTest, BadDepthFrameInSequenceNamesFrameAndFile) {
   MakeSequence("seq", 3, 3);
   const fs::path bad = WriteText(fs::path("seq") / "tof" / "depth" / "depth_1.png", "not a png");
-  const std::string message = ErrorOf([&] { ReadSequence(root_, "seq"); });
+  const std::string message = DataErrorOf([&] { ReadSequence(root_, "seq"); });
   EXPECT_THAT(message, HasSubstr(bad.string()));
   EXPECT_THAT(message, HasSubstr("frame 1"));
 }
@@ -689,17 +658,17 @@ TEST_F(DexterReaderTest, EmptySequenceFolderThrows) {
   DepthDir("seq");
   WritePos3D(LabelFile("seq"), {FrameAt(300)});
   WriteText(fs::path("seq") / "tof" / "depth" / "notes.txt", "not a depth image");
-  const std::string message = ErrorOf([&] { ReadSequence(root_, "seq"); });
+  const std::string message = DataErrorOf([&] { ReadSequence(root_, "seq"); });
   EXPECT_THAT(message, HasSubstr("no depth PNGs"));
   EXPECT_THAT(message, HasSubstr((root_ / "seq").string()));
 }
 
 TEST_F(DexterReaderTest, EmptySequenceFolderWithoutLabelsReportsTheMissingDepth) {
   DepthDir("seq");
-  std::string message = ErrorOf([&] { ReadSequence(root_, "seq"); });
+  std::string message = DataErrorOf([&] { ReadSequence(root_, "seq"); });
   EXPECT_THAT(message, HasSubstr("sequence seq: no depth PNGs in"));
   fs::remove_all(root_ / "seq" / "tof");
-  message = ErrorOf([&] { ReadSequence(root_, "seq"); });
+  message = DataErrorOf([&] { ReadSequence(root_, "seq"); });
   EXPECT_THAT(message, HasSubstr("depth folder " + (root_ / "seq" / "tof" / "depth").string() +
                                  " does not exist"));
 }
@@ -707,21 +676,21 @@ TEST_F(DexterReaderTest, EmptySequenceFolderWithoutLabelsReportsTheMissingDepth)
 TEST_F(DexterReaderTest, EmptyLabelFileThrows) {
   MakeSequence("seq", 2, 2);
   WriteText(fs::path("seq") / "annotations" / "Pos3D.txt", "\n\n");
-  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr("contains no frames"));
+  EXPECT_THAT(DataErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr("contains no frames"));
 }
 
 TEST_F(DexterReaderTest, MissingLabelsOrSequenceThrows) {
   MakeSequence("seq", 2, 2);
   fs::remove(LabelFile("seq"));
-  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr("Pos3D.txt"));
-  EXPECT_THAT(ErrorOf([&] { ReadSequence(root_, "other"); }), HasSubstr("other"));
+  EXPECT_THAT(DataErrorOf([&] { ReadSequence(root_, "seq"); }), HasSubstr("Pos3D.txt"));
+  EXPECT_THAT(DataErrorOf([&] { ReadSequence(root_, "other"); }), HasSubstr("other"));
 }
 
 TEST_F(DexterReaderTest, NonExistentRootThrows) {
   const fs::path missing = root_ / "does_not_exist";
-  EXPECT_THAT(ErrorOf([&] { ReadSequence(missing, "seq"); }), HasSubstr(missing.string()));
-  EXPECT_THAT(ErrorOf([&] { ListSequences(missing); }), HasSubstr(missing.string()));
-  EXPECT_THAT(ErrorOf([&] { ListSequences(root_ / "camera.json"); }), HasSubstr("camera.json"));
+  EXPECT_THAT(DataErrorOf([&] { ReadSequence(missing, "seq"); }), HasSubstr(missing.string()));
+  EXPECT_THAT(DataErrorOf([&] { ListSequences(missing); }), HasSubstr(missing.string()));
+  EXPECT_THAT(DataErrorOf([&] { ListSequences(root_ / "camera.json"); }), HasSubstr("camera.json"));
 }
 
 TEST_F(DexterReaderTest, ListSequencesFindsFoldersWithDepth) {

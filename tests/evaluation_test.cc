@@ -11,7 +11,6 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <random>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -20,12 +19,14 @@
 #include "eval/baseline.h"
 #include "eval/report.h"
 #include "eval/tracker_method.h"
+#include "test_files.h"
 #include "test_scenes.h"
 
 namespace handtrack::eval {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_files::ReadText;
 using testing_scenes::OpenHandAt;
 using testing_scenes::PaintModel;
 
@@ -51,12 +52,6 @@ Method WithNanFrames(Method inner, std::map<std::string, std::set<size_t>> nan_f
   return m;
 }
 
-std::string ReadText(const fs::path& file) {
-  std::stringstream s;
-  s << std::ifstream(file).rdbuf();
-  return s.str();
-}
-
 // Every number in `j` is finite and nothing is null (nlohmann writes NaN and inf as null).
 void ExpectAllFinite(const nlohmann::json& j, const std::string& where) {
   if (j.is_null()) ADD_FAILURE() << where << " is null";
@@ -70,16 +65,6 @@ void ExpectAllFinite(const nlohmann::json& j, const std::string& where) {
 
 class BadFramesTest : public testing::Test {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    root_ = fs::temp_directory_path() / ("evaluation_test_" + std::to_string(rd()));
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
-
   // A sequence in the Dexter layout (Senz3D camera): the default hand model moving
   // sideways where the frame has a hand, labels on its fingertips in every frame.
   void WriteSequence(const std::string& name, const std::vector<Frame>& frames) {
@@ -122,7 +107,8 @@ class BadFramesTest : public testing::Test {
     return nan;
   }
 
-  fs::path root_;
+  const testing_files::TempFolder folder_{"evaluation_test"};
+  const fs::path root_ = folder_.path();
   std::map<std::string, std::vector<Frame>> frames_;
 };
 

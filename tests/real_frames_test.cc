@@ -16,17 +16,17 @@
 #include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <random>
 
 #include "datasets/real_frames.h"
+#include "test_files.h"
 #include "tracker/silhouette.h"
 
 namespace handtrack::eval {
 namespace {
 
 namespace fs = std::filesystem;
-using datasets::DataError;
 using testing::HasSubstr;
+using testing_files::DataErrorOf;
 
 const fs::path kRoot = fs::path(HT_TEST_DATA_DIR) / "real_frames";
 
@@ -175,32 +175,11 @@ TEST_F(RealFramesTest, NyuFingertipsNearTheLabel) {
 
 class RealFramesFilesTest : public testing::Test {
  protected:
-  void SetUp() override {
-    std::random_device rd;
-    root_ = fs::temp_directory_path() / ("real_frames_test_" + std::to_string(rd()));
-    fs::create_directories(root_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(root_, ec);
-  }
   fs::path Write(const fs::path& relative, const std::string& text) {
-    const fs::path file = root_ / relative;
-    fs::create_directories(file.parent_path());
-    std::ofstream(file, std::ios::binary) << text;
-    return file;
+    return folder_.Write(relative, text);
   }
-  template <typename Fn>
-  static std::string ErrorOf(Fn&& fn) {
-    try {
-      fn();
-    } catch (const DataError& e) {
-      return e.what();
-    }
-    ADD_FAILURE() << "expected a DataError";
-    return "";
-  }
-  fs::path root_;
+  const testing_files::TempFolder folder_{"real_frames_test"};
+  const fs::path root_ = folder_.path();
 };
 
 TEST_F(RealFramesFilesTest, NyuJointFileErrorsNameTheFile) {
@@ -215,25 +194,25 @@ TEST_F(RealFramesFilesTest, NyuJointFileErrorsNameTheFile) {
            {"abc" + line.substr(5), "cannot parse \"abc"},
            {"100 200 -5 " + line.substr(18), "joint 0 has depth -5"}}) {
     const fs::path file = Write("bad.txt", text);
-    const std::string message = ErrorOf([&] { datasets::ReadNyuJointsUvd(file); });
+    const std::string message = DataErrorOf([&] { datasets::ReadNyuJointsUvd(file); });
     EXPECT_THAT(message, HasSubstr(file.string())) << text;
     EXPECT_THAT(message, HasSubstr(expected)) << text;
   }
-  EXPECT_THAT(ErrorOf([&] { datasets::ReadNyuJointsUvd(root_ / "none.txt"); }),
+  EXPECT_THAT(DataErrorOf([&] { datasets::ReadNyuJointsUvd(root_ / "none.txt"); }),
               HasSubstr("none.txt"));
 }
 
 TEST_F(RealFramesFilesTest, LayoutErrorsNameTheFolderOrFile) {
-  EXPECT_THAT(ErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("no sensor folder"));
+  EXPECT_THAT(DataErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("no sensor folder"));
   Write("cam/camera.json",
         R"({"fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": 32, "height": 24})");
-  EXPECT_THAT(ErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("no frame folder"));
+  EXPECT_THAT(DataErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("no frame folder"));
   const fs::path png = Write("cam/1/depth.png", "not a png");
-  EXPECT_THAT(ErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr(png.string()));
+  EXPECT_THAT(DataErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr(png.string()));
   datasets::WriteDepthPng(png, 32, 24, std::vector<uint16_t>(32 * 24, 400));
   const fs::path mask = root_ / "cam/1/mask.png";
   ASSERT_TRUE(cv::imwrite(mask.string(), cv::Mat(12, 16, CV_8UC1, cv::Scalar(255))));
-  std::string message = ErrorOf([&] { datasets::ReadRealFrames(root_); });
+  std::string message = DataErrorOf([&] { datasets::ReadRealFrames(root_); });
   EXPECT_THAT(message, HasSubstr(mask.string()));
   EXPECT_THAT(message, HasSubstr("16x12"));
   ASSERT_TRUE(cv::imwrite(mask.string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(255))));
@@ -241,7 +220,7 @@ TEST_F(RealFramesFilesTest, LayoutErrorsNameTheFolderOrFile) {
   Write("cam/camera.json",
         R"({"fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": 32, "height": 24,
             "depth_encoding": "rgb"})");
-  EXPECT_THAT(ErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("camera.json"));
+  EXPECT_THAT(DataErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr("camera.json"));
 }
 
 }  // namespace
