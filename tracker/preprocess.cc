@@ -287,44 +287,36 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
   Level& base = levels.front();
   const int v_end = std::min(filtered.height, (cv1 + 1) * root);
   const int u_end = std::min(filtered.width, (cu1 + 1) * root);
-  int u_fast = cu0 * root, v_fast = cv0 * root;  // pixels before these are done
-  if (base.size == 2) {
-    // 2x2 cells wholly inside the image, without branches (the common case).
-    const float inf = std::numeric_limits<float>::infinity();
-    const int cells_u = (u_end - u_fast) / 2, cells_v = (v_end - v_fast) / 2;
-    for (int k = 0; k < cells_v; ++k) {
-      const int v = v_fast + 2 * k;
-      const float* r0 = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width + u_fast];
-      const float* r1 = r0 + filtered.width;
-      const size_t out = base.Index(u_fast / 2, v / 2);
-      for (int i = 0; i < cells_u; ++i) {
-        const float p[4] = {r0[2 * i], r0[2 * i + 1], r1[2 * i], r1[2 * i + 1]};
-        float lo = inf, hi = -inf;
-        double sum = 0;
-        int n = 0;
-        for (const float d : p) {
-          lo = std::min(lo, d > 0 ? d : inf), hi = std::max(hi, d > 0 ? d : -inf);
-          sum += d, n += d > 0;  // invalid pixels are 0
-        }
-        base.min[out + i] = lo, base.max[out + i] = hi, base.sum[out + i] = sum;
-        base.count[out + i] = n;
+  const int u_begin = cu0 * root, v_begin = cv0 * root;
+  // 2x2 cells wholly inside the image, without branches (the common case); none when the
+  // smallest cells are single pixels.
+  const bool pairs = base.size == 2;
+  const int cells_u = pairs ? (u_end - u_begin) / 2 : 0, cells_v = pairs ? (v_end - v_begin) / 2 : 0;
+  const float inf = std::numeric_limits<float>::infinity();
+  for (int k = 0; k < cells_v; ++k) {
+    const int v = v_begin + 2 * k;
+    const float* r0 = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width + u_begin];
+    const float* r1 = r0 + filtered.width;
+    const size_t out = base.Index(u_begin / 2, v / 2);
+    for (int i = 0; i < cells_u; ++i) {
+      const float p[4] = {r0[2 * i], r0[2 * i + 1], r1[2 * i], r1[2 * i + 1]};
+      float lo = inf, hi = -inf;
+      double sum = 0;
+      int n = 0;
+      for (const float d : p) {
+        lo = std::min(lo, d > 0 ? d : inf), hi = std::max(hi, d > 0 ? d : -inf);
+        sum += d, n += d > 0;  // invalid pixels are 0
       }
+      base.min[out + i] = lo, base.max[out + i] = hi, base.sum[out + i] = sum;
+      base.count[out + i] = n;
     }
-    // What is left: a last odd column or row of pixels at the image border.
-    for (int v = v_fast; v < v_end; ++v) {
-      const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
-      const bool in_rows = v < v_fast + 2 * cells_v;
-      for (int u = in_rows ? u_fast + 2 * cells_u : u_fast; u < u_end; ++u) {
-        if (const float d = row[u]; d > 0) base.Add(base.Index(u / 2, v / 2), d, d, d, 1);
-      }
-    }
-  } else {
-    for (int v = v_fast; v < v_end; ++v) {
-      const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
-      for (int u = u_fast; u < u_end; ++u) {
-        const float d = row[u];
-        if (d > 0) base.Add(base.Index(u / base.size, v / base.size), d, d, d, 1);
-      }
+  }
+  // The pixels left, one by one: a last odd column or row at the image border, or all of
+  // them for single-pixel cells.
+  for (int v = v_begin; v < v_end; ++v) {
+    const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
+    for (int u = v < v_begin + 2 * cells_v ? u_begin + 2 * cells_u : u_begin; u < u_end; ++u) {
+      if (const float d = row[u]; d > 0) base.Add(base.Index(u / base.size, v / base.size), d, d, d, 1);
     }
   }
   // Each cell from its four children: every level covers the same whole root cells, so
