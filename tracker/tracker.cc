@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 #include <numbers>
@@ -32,7 +33,7 @@ Tracker::Tracker(const CameraIntrinsics& camera, const TrackerConfig& config)
   model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
 }
 
-std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
+std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered, int turns) const {
   const HandBlob blob =
       FindHandBlob(filtered, camera_, config_.preprocess.near_mm, config_.preprocess.far_mm);
   // Fingers towards the upper end of the blob (in the image) along its principal axis.
@@ -46,12 +47,12 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered) const {
   std::vector<HandPose> poses;
   // (facing, in-plane turn): the palm towards the camera (+1); with init.palm_away also
   // the back of the hand (-1), after all the palm-towards ones so that the first
-  // hypothesis stays the same.
+  // hypothesis stays the same. The first `turns` of the turns, nearest the axis first.
+  constexpr std::array<double, kMaxHypothesisTurns> kTurnsDeg = {0.0, -20.0, 20.0, -40.0, 40.0};
   std::vector<std::pair<double, double>> orientations;
   for (const double facing : {1.0, -1.0}) {
     if (facing < 0 && !config_.optimizer.palm_away_hypotheses) break;
-    for (const double turn_deg : {0.0, -20.0, 20.0, -40.0, 40.0})
-      orientations.emplace_back(facing, turn_deg);
+    for (int i = 0; i < turns; ++i) orientations.emplace_back(facing, kTurnsDeg[i]);
   }
   for (const auto& [facing, turn_deg] : orientations) {
     const Eigen::Vector3d fingers =
@@ -109,22 +110,6 @@ AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx,
   return best;
 }
 
-AscentResult Tracker::ScreenedBestHypothesis(const ObjectiveContext& ctx,
-                                             const std::vector<HandPose>& hypotheses) const {
-  const RecoveryOptions& r = config_.recovery;
-  if (r.finalists <= 0 || r.finalists >= static_cast<int>(hypotheses.size()))
-    return BestHypothesis(ctx, hypotheses);
-  std::vector<AscentResult> screened;
-  for (const HandPose& hypothesis : hypotheses)
-    screened.push_back(MaximiseObjective(ctx, hypothesis, config_.optimizer, r.screen_iterations));
-  std::stable_sort(screened.begin(), screened.end(), [](const auto& a, const auto& b) {
-    return a.terms.total > b.terms.total;
-  });
-  std::vector<HandPose> finalists;
-  for (int i = 0; i < r.finalists; ++i) finalists.push_back(screened[i].theta);
-  return BestHypothesis(ctx, finalists);
-}
-
 FrameOutput Tracker::Step(const DepthImage& depth) {
   if (depth.width != camera_.width || depth.height != camera_.height ||
       depth.depth_mm.size() != static_cast<size_t>(depth.width) * depth.height) {
@@ -151,7 +136,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       wrong[2] = 400, wrong[5] = std::numbers::pi / 2;
       hypotheses = {wrong};
     } else {
-      hypotheses = InitialPoses(filtered);
+      hypotheses = InitialPoses(filtered, kMaxHypothesisTurns);
     }
     predicted = hypotheses.front();
   } else {
@@ -207,7 +192,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       // tracked pose, all on the blob-cut image and without the smoothness prior (the
       // motion history is what failed).
       diag.recovery_tried = true;
-      const std::vector<HandPose> restart = InitialPoses(filtered);
+      const std::vector<HandPose> restart = InitialPoses(filtered, config_.recovery.turns);
       CutAtWrist(filtered, restart.front(), fresh_hand_);
       const ImageMixture fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
       ObjectiveContext fresh_ctx = ctx;
@@ -215,7 +200,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       fresh_ctx.previous.reset(), fresh_ctx.previous2.reset();
       std::vector<HandPose> candidates = restart;
       candidates.push_back(result.theta);
-      const AscentResult best = ScreenedBestHypothesis(fresh_ctx, candidates);
+      const AscentResult best = BestHypothesis(fresh_ctx, candidates);
       if (best.terms.sim > result.terms.sim) {
         result = MaximiseObjective(fresh_ctx, best.theta, config_.optimizer,
                                    config_.optimizer.iterations);

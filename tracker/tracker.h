@@ -61,16 +61,14 @@ class Tracker {
   double user_fit_ms() const { return user_fit_ms_; }
 
  private:
-  // Rest-pose hypotheses on the first frame's hand blob.
-  std::vector<HandPose> InitialPoses(const DepthImage& filtered) const;
+  // Rest-pose hypotheses on the hand blob: `turns` in-plane turns about its principal
+  // axis (1 to kMaxHypothesisTurns) times 5 shifts, times 2 with init.palm_away.
+  std::vector<HandPose> InitialPoses(const DepthImage& filtered, int turns) const;
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
   // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
   void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out) const;
   AscentResult BestHypothesis(const ObjectiveContext& ctx,
                               const std::vector<HandPose>& hypotheses) const;
-  // The same after screening (recovery.screen_iterations, recovery.finalists).
-  AscentResult ScreenedBestHypothesis(const ObjectiveContext& ctx,
-                                      const std::vector<HandPose>& hypotheses) const;
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
   // times its median over the last frames, or the silhouette IoU fell by more than
   // recovery.iou_drop below its median, or below recovery.min_iou whatever the history.

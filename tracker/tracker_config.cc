@@ -55,8 +55,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("recovery.iou_drop", &c.recovery.iou_drop);
   fn("recovery.window", &c.recovery.window);
   fn("recovery.min_iou", &c.recovery.min_iou);
-  fn("recovery.screen_iterations", &c.recovery.screen_iterations);
-  fn("recovery.finalists", &c.recovery.finalists);
+  fn("recovery.turns", &c.recovery.turns);
 }
 
 bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view text) {
@@ -157,10 +156,8 @@ std::optional<std::string> TrackerConfig::Check() const {
     return bad("recovery.window", recovery.window, "must be in 3..1000");
   if (!(recovery.min_iou >= 0 && recovery.min_iou <= 1))
     return bad("recovery.min_iou", recovery.min_iou, "must be in [0, 1]");
-  if (recovery.screen_iterations < 0 || recovery.screen_iterations > 1000)
-    return bad("recovery.screen_iterations", recovery.screen_iterations, "must be in 0..1000");
-  if (recovery.finalists < 0 || recovery.finalists > 1000)
-    return bad("recovery.finalists", recovery.finalists, "must be in 0..1000");
+  if (recovery.turns < 1 || recovery.turns > kMaxHypothesisTurns)
+    return bad("recovery.turns", recovery.turns, fmt::format("must be in 1..{}", kMaxHypothesisTurns));
   return std::nullopt;
 }
 

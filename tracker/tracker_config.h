@@ -91,6 +91,8 @@ struct UserFitOptions {
   int iterations_per_candidate = 10;  // pose iterations before E is compared
 };
 
+inline constexpr int kMaxHypothesisTurns = 5;
+
 struct RecoveryOptions {
   bool enabled = true;
   double sim_ratio = 0.6;  // lost when E_sim < this x its median over the last frames,
@@ -99,11 +101,10 @@ struct RecoveryOptions {
   // or, whatever the history, the silhouette IoU is below this: a track that went wrong
   // from the start has no good past to fall from.
   double min_iou = 0.5;
-  // The re-initialisation's hypotheses are first screened: each gets screen_iterations
-  // iterations, then only the best `finalists` (by E) go on to the full iterations.
-  // finalists = 0 gives every hypothesis the full iterations (no screening).
-  int screen_iterations = 10;
-  int finalists = 0;
+  // In-plane turns of the re-initialisation's rest-pose hypotheses about the blob's
+  // principal axis, each with 5 shifts: 1 = along the axis only (0 deg), up to
+  // kMaxHypothesisTurns (0, -20, 20, -40, 40 deg; the first frame always uses all).
+  int turns = 1;
 };
 
 struct TrackerConfig {
