@@ -25,10 +25,14 @@ namespace {
 // when it flips (the last step overshot). Every evaluation is a step; the best pose seen
 // is returned.
 AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& start,
-                                const OptimizerOptions& options, int iterations) {
+                                const OptimizerOptions& options, int iterations,
+                                const HandPose* carried_steps) {
   AscentResult r;
   HandPose theta = start, grad, last_grad = HandPose::Zero(), step;
   for (const Group& g : Groups(options)) step.segment(g.first, g.count).setConstant(g.base_step);
+  if (carried_steps && !carried_steps->isZero(0)) {
+    step = carried_steps->cwiseMax(options.carry_floor * step).cwiseMin(step);
+  }
   r.theta = start;
   r.terms = EvaluateObjective(ctx, theta, &grad);
   for (int it = 0; it < iterations; ++it) {
@@ -43,14 +47,17 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
     ++r.iterations;
     if (terms.total > r.terms.total) r.theta = theta, r.terms = terms, ++r.accepted;
   }
+  r.steps = step;
   return r;
 }
 
 }  // namespace
 
 AscentResult MaximiseObjective(const ObjectiveContext& ctx, const HandPose& start,
-                               const OptimizerOptions& options, int iterations) {
-  if (options.per_parameter_steps) return PerParameterAscent(ctx, start, options, iterations);
+                               const OptimizerOptions& options, int iterations,
+                               const HandPose* carried_steps) {
+  if (options.per_parameter_steps)
+    return PerParameterAscent(ctx, start, options, iterations, carried_steps);
   AscentResult r;
   r.theta = start;
   HandPose grad;

@@ -15,9 +15,14 @@ struct AscentResult {
   ObjectiveTerms terms;
   int iterations = 0;
   int accepted = 0;  // steps that improved E
+  // Per-parameter steps: each parameter's step length after the last iteration.
+  HandPose steps = HandPose::Zero();
 };
 
+// carried_steps (per-parameter steps only; null or zero for the base steps): the steps a
+// previous run ended with, clamped to [step.carry_floor, 1] x the base steps.
 AscentResult MaximiseObjective(const ObjectiveContext& context, const HandPose& start,
-                               const OptimizerOptions& options, int iterations);
+                               const OptimizerOptions& options, int iterations,
+                               const HandPose* carried_steps = nullptr);
 
 }  // namespace handtrack

@@ -185,7 +185,9 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
-    result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations);
+    result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations,
+                               config_.optimizer.carry_steps ? &carried_steps_ : nullptr);
+    const HandPose tracked_steps = result.steps;
     diag.silhouette_iou = silhouette_iou(result.theta);
     if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou)) {
       // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
@@ -209,6 +211,9 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
         diag.silhouette_iou = silhouette_iou(result.theta);
       }
     }
+    // The next frame starts from this frame's steps; after a re-initialisation, or on
+    // the first frame, from the initial steps.
+    carried_steps_ = diag.reinitialised ? HandPose::Zero() : tracked_steps;
   }
   diag.terms = result.terms;
   diag.iterations = result.iterations;

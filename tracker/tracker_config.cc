@@ -44,6 +44,8 @@ void ForEachConfigField(TrackerConfig& c,
   fn("step.per_parameter", &c.optimizer.per_parameter_steps);
   fn("step.grow", &c.optimizer.step_grow);
   fn("step.shrink", &c.optimizer.step_shrink);
+  fn("step.carry", &c.optimizer.carry_steps);
+  fn("step.carry_floor", &c.optimizer.carry_floor);
   fn("user_fit.enabled", &c.user_fit.enabled);
   fn("user_fit.min_scale", &c.user_fit.min_scale);
   fn("user_fit.max_scale", &c.user_fit.max_scale);
@@ -139,6 +141,8 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (!(o.step_grow >= 1)) return bad("step.grow", o.step_grow, "must be >= 1");
   if (!(o.step_shrink > 0 && o.step_shrink < 1))
     return bad("step.shrink", o.step_shrink, "must be in (0, 1)");
+  if (!(o.carry_floor > 0 && o.carry_floor <= 1))
+    return bad("step.carry_floor", o.carry_floor, "must be in (0, 1]");
   const UserFitOptions& u = user_fit;
   if (!(u.min_scale > 0 && u.max_scale >= u.min_scale && u.max_scale < 10))
     return bad("user_fit.max_scale", u.max_scale, "needs 0 < min_scale <= max_scale < 10");

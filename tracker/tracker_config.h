@@ -80,6 +80,12 @@ struct OptimizerOptions {
   bool per_parameter_steps = true;
   double step_grow = 1.2;
   double step_shrink = 0.5;
+  // Per-parameter steps: each frame starts from the steps the last frame ended with,
+  // clamped to [carry_floor, 1] x the initial steps, instead of the initial steps (a
+  // parameter that has settled starts small, one that moves keeps its pace); the first
+  // frame and a re-initialisation start from the initial steps.
+  bool carry_steps = true;
+  double carry_floor = 0.25;
 };
 
 struct UserFitOptions {
