@@ -291,5 +291,24 @@ TEST(Tracker, PalmAwayHypothesesFindTheBackOfTheHand) {
   EXPECT_GT(error(false), with_away + 20.0);  // measured 75 mm: thumb on the wrong side
 }
 
+TEST(TrackerConfig, RecoveryTurnsAndStepCarryAreChecked) {
+  TrackerConfig c;
+  EXPECT_EQ(c.recovery.turns, 1);
+  EXPECT_FALSE(c.optimizer.carry_steps);
+  EXPECT_TRUE(SetConfigField(c, "recovery.turns", "5"));
+  EXPECT_TRUE(SetConfigField(c, "step.carry", "true"));
+  EXPECT_TRUE(SetConfigField(c, "step.carry_floor", "0.5"));
+  EXPECT_FALSE(c.Check().has_value());
+  for (const int bad : {0, kMaxHypothesisTurns + 1}) {
+    c.recovery.turns = bad;
+    ASSERT_TRUE(c.Check().has_value());
+    EXPECT_NE(c.Check()->find("recovery.turns"), std::string::npos);
+  }
+  c.recovery.turns = 1;
+  c.optimizer.carry_floor = 0;
+  ASSERT_TRUE(c.Check().has_value());
+  EXPECT_NE(c.Check()->find("step.carry_floor"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace handtrack

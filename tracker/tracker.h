@@ -34,7 +34,9 @@ struct FrameDiagnostics {
   double optimize_ms = 0;      // includes the user-model fit on the first frame
   bool lost = false;           // no hand in range: the pose was held
   bool recovery_tried = false;  // the frame looked lost and the hypotheses were tried
-  bool reinitialised = false;   // ... and a fresh rest-pose hypothesis won
+  // ... and the winner (a rest-pose hypothesis, or the tracked pose re-optimised without
+  // the motion prior) beat the tracked pose's E_sim: its pose is taken, the history reset.
+  bool reinitialised = false;
 };
 
 struct FrameOutput {
