@@ -294,9 +294,9 @@ TEST(Tracker, PalmAwayHypothesesFindTheBackOfTheHand) {
 TEST(TrackerConfig, RecoveryTurnsAndStepCarryAreChecked) {
   TrackerConfig c;
   EXPECT_EQ(c.recovery.turns, 1);
-  EXPECT_FALSE(c.optimizer.carry_steps);
+  EXPECT_TRUE(c.optimizer.carry_steps);
   EXPECT_TRUE(SetConfigField(c, "recovery.turns", "5"));
-  EXPECT_TRUE(SetConfigField(c, "step.carry", "true"));
+  EXPECT_TRUE(SetConfigField(c, "step.carry", "false"));
   EXPECT_TRUE(SetConfigField(c, "step.carry_floor", "0.5"));
   EXPECT_FALSE(c.Check().has_value());
   for (const int bad : {0, kMaxHypothesisTurns + 1}) {

@@ -83,11 +83,12 @@ struct OptimizerOptions {
   // Per-parameter steps: each frame starts from the steps the last frame ended with,
   // clamped to [carry_floor, 1] x the initial steps, instead of the initial steps (a
   // parameter that has settled starts small, one that moves keeps its pace); the first
-  // frame and a re-initialisation start from the initial steps. Off by default: 0.7 mm
-  // better on the development data, but on TrackerTest.RecoversFromAWrongFirstPose the
-  // error creeps from 12 to 25 mm over 9 frames after the recovery, where it stays at 12.
-  bool carry_steps = false;
-  double carry_floor = 0.25;
+  // frame and a re-initialisation start from the initial steps. On the development data
+  // 0.3-0.5 mm better than without, and recovery tried on 27% of frames instead of 30%.
+  // A floor of 0.25 was better still there, but on TrackerTest.RecoversFromAWrongFirstPose
+  // the error then creeps from 12 to 25 mm over the 9 frames after the recovery.
+  bool carry_steps = true;
+  double carry_floor = 0.5;
 };
 
 struct UserFitOptions {
