@@ -291,9 +291,10 @@ TEST(Tracker, PalmAwayHypothesesFindTheBackOfTheHand) {
   EXPECT_GT(error(false), with_away + 20.0);  // measured 75 mm: thumb on the wrong side
 }
 
-TEST(TrackerConfig, RecoveryTurnsAndStepCarryAreChecked) {
+TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
   TrackerConfig c;
   EXPECT_EQ(c.recovery.turns, 1);
+  EXPECT_EQ(c.recovery.shifts, 3);
   EXPECT_TRUE(c.optimizer.carry_steps);
   EXPECT_TRUE(SetConfigField(c, "recovery.turns", "5"));
   EXPECT_TRUE(SetConfigField(c, "step.carry", "false"));
@@ -305,6 +306,12 @@ TEST(TrackerConfig, RecoveryTurnsAndStepCarryAreChecked) {
     EXPECT_NE(c.Check()->find("recovery.turns"), std::string::npos);
   }
   c.recovery.turns = 1;
+  for (const int bad : {0, kMaxHypothesisShifts + 1}) {
+    c.recovery.shifts = bad;
+    ASSERT_TRUE(c.Check().has_value());
+    EXPECT_NE(c.Check()->find("recovery.shifts"), std::string::npos);
+  }
+  c.recovery.shifts = 3;
   c.optimizer.carry_floor = 0;
   ASSERT_TRUE(c.Check().has_value());
   EXPECT_NE(c.Check()->find("step.carry_floor"), std::string::npos);

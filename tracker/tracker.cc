@@ -33,7 +33,8 @@ Tracker::Tracker(const CameraIntrinsics& camera, const TrackerConfig& config)
   model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
 }
 
-std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered, int turns) const {
+std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered, int turns,
+                                           int shifts) const {
   const HandBlob blob =
       FindHandBlob(filtered, camera_, config_.preprocess.near_mm, config_.preprocess.far_mm);
   // Fingers towards the upper end of the blob (in the image) along its principal axis.
@@ -49,6 +50,11 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered, int turn
   // the back of the hand (-1), after all the palm-towards ones so that the first
   // hypothesis stays the same. The first `turns` of the turns, nearest the axis first.
   constexpr std::array<double, kMaxHypothesisTurns> kTurnsDeg = {0.0, -20.0, 20.0, -40.0, 40.0};
+  // Shifts (mm along the axis towards the fingers, and across it along the hand's x), the
+  // ones that won re-initialisations most often on the development data first.
+  const std::array<Eigen::Vector2d, kMaxHypothesisShifts> kShiftsMm = {
+      Eigen::Vector2d(0, 0), Eigen::Vector2d(25, 0), Eigen::Vector2d(0, 15),
+      Eigen::Vector2d(-25, 0), Eigen::Vector2d(0, -15)};
   std::vector<std::pair<double, double>> orientations;
   for (const double facing : {1.0, -1.0}) {
     if (facing < 0 && !config_.optimizer.palm_away_hypotheses) break;
@@ -64,9 +70,8 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered, int turn
     rot.col(2) = facing * Eigen::Vector3d::UnitZ();
     rot.col(0) = rot.col(1).cross(rot.col(2));
     const Eigen::Vector3d across = rot.col(0);
-    for (const Eigen::Vector2d& shift_mm :
-         {Eigen::Vector2d(0, 0), Eigen::Vector2d(-25, 0), Eigen::Vector2d(25, 0),
-          Eigen::Vector2d(0, -15), Eigen::Vector2d(0, 15)}) {
+    for (int i = 0; i < shifts; ++i) {
+      const Eigen::Vector2d& shift_mm = kShiftsMm[i];
       HandPose theta = HandPose::Zero();
       theta.segment<3>(3) = GlobalRotationParams(rot);
       // Middle fingertip near the blob's tip end, the palm's Gaussians just behind the surface.
@@ -136,7 +141,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       wrong[2] = 400, wrong[5] = std::numbers::pi / 2;
       hypotheses = {wrong};
     } else {
-      hypotheses = InitialPoses(filtered, kMaxHypothesisTurns);
+      hypotheses = InitialPoses(filtered, kMaxHypothesisTurns, kMaxHypothesisShifts);
     }
     predicted = hypotheses.front();
   } else {
@@ -194,7 +199,8 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       // tracked pose, all on the blob-cut image and without the smoothness prior (the
       // motion history is what failed).
       diag.recovery_tried = true;
-      const std::vector<HandPose> restart = InitialPoses(filtered, config_.recovery.turns);
+      const std::vector<HandPose> restart =
+          InitialPoses(filtered, config_.recovery.turns, config_.recovery.shifts);
       CutAtWrist(filtered, restart.front(), fresh_hand_);
       const ImageMixture fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
       ObjectiveContext fresh_ctx = ctx;

@@ -64,8 +64,9 @@ class Tracker {
 
  private:
   // Rest-pose hypotheses on the hand blob: `turns` in-plane turns about its principal
-  // axis (1 to kMaxHypothesisTurns) times 5 shifts, times 2 with init.palm_away.
-  std::vector<HandPose> InitialPoses(const DepthImage& filtered, int turns) const;
+  // axis (1 to kMaxHypothesisTurns) times `shifts` shifts (1 to kMaxHypothesisShifts),
+  // times 2 with init.palm_away.
+  std::vector<HandPose> InitialPoses(const DepthImage& filtered, int turns, int shifts) const;
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
   // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
   void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out) const;

@@ -58,6 +58,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("recovery.window", &c.recovery.window);
   fn("recovery.min_iou", &c.recovery.min_iou);
   fn("recovery.turns", &c.recovery.turns);
+  fn("recovery.shifts", &c.recovery.shifts);
 }
 
 bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view text) {
@@ -162,6 +163,9 @@ std::optional<std::string> TrackerConfig::Check() const {
     return bad("recovery.min_iou", recovery.min_iou, "must be in [0, 1]");
   if (recovery.turns < 1 || recovery.turns > kMaxHypothesisTurns)
     return bad("recovery.turns", recovery.turns, fmt::format("must be in 1..{}", kMaxHypothesisTurns));
+  if (recovery.shifts < 1 || recovery.shifts > kMaxHypothesisShifts)
+    return bad("recovery.shifts", recovery.shifts,
+               fmt::format("must be in 1..{}", kMaxHypothesisShifts));
   return std::nullopt;
 }
 

@@ -101,6 +101,7 @@ struct UserFitOptions {
 };
 
 inline constexpr int kMaxHypothesisTurns = 5;
+inline constexpr int kMaxHypothesisShifts = 5;
 
 struct RecoveryOptions {
   bool enabled = true;
@@ -110,10 +111,13 @@ struct RecoveryOptions {
   // or, whatever the history, the silhouette IoU is below this: a track that went wrong
   // from the start has no good past to fall from.
   double min_iou = 0.5;
-  // In-plane turns of the re-initialisation's rest-pose hypotheses about the blob's
-  // principal axis, each with 5 shifts: 1 = along the axis only (0 deg), up to
-  // kMaxHypothesisTurns (0, -20, 20, -40, 40 deg; the first frame always uses all).
+  // The re-initialisation's rest-pose hypotheses (the first frame always uses them all):
+  // in-plane turns about the blob's principal axis, 1 = along the axis only (0 deg), up
+  // to kMaxHypothesisTurns (0, -20, 20, -40, 40 deg); and shifts of each, 3 = none, 25 mm
+  // towards the fingers and 15 mm across, up to kMaxHypothesisShifts (also 25 mm back and
+  // 15 mm across the other way).
   int turns = 1;
+  int shifts = 3;
 };
 
 struct TrackerConfig {
