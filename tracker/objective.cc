@@ -62,13 +62,6 @@ std::pair<Index, Index> DepthRun(const ImageMixture& image, double lo_mm, double
   return {std::upper_bound(begin, end, lo_mm) - begin, std::lower_bound(begin, end, hi_mm) - begin};
 }
 
-// sign(x) as arithmetic (Eigen's sign() and select() do not vectorise): exactly -1, 0 or
-// +1 for every |x| above 1e-284.
-template <typename Expr>
-auto SignOf(const Expr& x) {
-  return x / (x.abs() + 1e-300);
-}
-
 // Squared distance from c to the nearest image Gaussian centre (3D), searched first in
 // [guess_lo, guess_hi): a point at distance r from c has |depth - c_z| <= r, so the best
 // distance found there bounds the run of depths left to search.
@@ -126,9 +119,6 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     ps[j] = visible ? sigma * focal / c.z() : 1.0;
     pd[j] = visible ? c.z() - sigma : 0.0;
   }
-  // Scratch columns for one model Gaussian against a run of Gaussians.
-  const Index scratch = std::max<Index>(n_image, n_model);
-  ArrayXd du(scratch), dv(scratch), inv(scratch), delta(scratch), ov(scratch);
 
   // With the clamp, image Gaussian i contributes min(sum_j Delta D_ij, D_ii): it can be
   // explained once, not once per model Gaussian stacked on it. Clamped ones pass no gradient.
@@ -162,36 +152,17 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
   double cross_factor = 1.0;
   if (opt.sim_model_self_term) {
     cross_factor = 2.0;
-    const double k2 = -2 * sim_scale;  // E carries -E(C_h, C_h), each pair counted twice
-    double self = 0;
+    double self = 0;  // the diagonal, pi s_j^2 each; E carries -E(C_h, C_h)
     for (int j = 0; j < n_model; ++j) {
       if (!vis[j]) continue;
-      const double sj = ps[j], sj2 = sj * sj;
-      self += std::numbers::pi * sj2;
-      self_s[j] -= sim_scale * kTwoPi * sj;
-      const Index m = n_model - j - 1;
-      if (m == 0) continue;
-      const auto sk = ps.tail(m);
-      const auto window = sig.tail(m) + sig[j];
-      const auto dd = pd[j] - pd.tail(m);
-      du.head(m) = pu.tail(m) - pu[j], dv.head(m) = pv.tail(m) - pv[j];
-      const auto r2 = du.head(m).square() + dv.head(m).square();
-      inv.head(m) = (sk.square() + sj2).inverse();
-      ov.head(m) = (kTwoPi * sj2) * sk.square() * inv.head(m) * (-0.5 * r2 * inv.head(m)).exp();
-      delta.head(m) = (1 - dd.abs() / window).max(0.0) * vis.tail(m);
-      const auto w = delta.head(m) * ov.head(m);
-      self += 2 * w.sum();
-      if (!want_grad) continue;
-      const auto g_u = w * du.head(m) * inv.head(m), g_v = w * dv.head(m) * inv.head(m);
-      // -overlap sign(dd) / window inside the window, for j; the opposite for k.
-      const auto g_d = -delta.head(m).ceil() * ov.head(m) * SignOf(dd) / window;  // 0 outside
-      self_u[j] += k2 * g_u.sum(), self_u.tail(m) -= k2 * g_u;
-      self_v[j] += k2 * g_v.sum(), self_v.tail(m) -= k2 * g_v;
-      self_s[j] += k2 * (w * (2 / sj - 2 * sj * inv.head(m) +
-                              r2 * sj * inv.head(m).square())).sum();
-      self_s.tail(m) += k2 * w * (2 / sk - 2 * sk * inv.head(m) + r2 * sk * inv.head(m).square());
-      self_d[j] += k2 * g_d.sum(), self_d.tail(m) -= k2 * g_d;
+      self += std::numbers::pi * ps[j] * ps[j];
+      self_s[j] -= sim_scale * kTwoPi * ps[j];
     }
+    const ModelColumns columns{n_model, pu.data(), pv.data(), ps.data(), pd.data(), sig.data(),
+                               vis.data()};
+    // Each pair counted twice.
+    self += 2 * ModelPairOverlaps(columns, want_grad, -2 * sim_scale, self_u.data(),
+                                  self_v.data(), self_s.data(), self_d.data());
     t.sim -= self * sim_scale;
   }
 
@@ -240,31 +211,13 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     cx[j] = centres[j].x(), cy[j] = centres[j].y(), cz[j] = centres[j].z(),
     finger[j] = model.gaussians[j].finger;
   const ArrayXd sc2 = (opt.collision_sigma_scale * sig).square();
-  for (int j = 0; j < n_model; ++j) {
-    if (finger[j] < 0) continue;
-    const Index m = n_model - j - 1;
-    if (m == 0) continue;
-    const auto other = (finger.tail(m) >= 0 && finger.tail(m) != finger[j]).cast<double>();
-    du.head(m) = cx[j] - cx.tail(m), dv.head(m) = cy[j] - cy.tail(m);
-    delta.head(m) = cz[j] - cz.tail(m);  // dz
-    inv.head(m) = (sc2.tail(m) + sc2[j]).inverse();
-    const auto k3 = kTwoPi * sc2[j] * sc2.tail(m) * inv.head(m);
-    ov.head(m) = other * k3 * k3.sqrt() *
-                 (-0.5 *
-                  (du.head(m).square() + dv.head(m).square() + delta.head(m).square()) *
-                  inv.head(m))
-                     .exp();
-    t.col += ov.head(m).sum() * col_scale;
-    if (want_grad) {
-      // d overlap / d c_j = -overlap (c_j - c_k) / (sj^2 + sk^2); E carries -w_c.
-      const auto f = (w_col * col_scale) * ov.head(m) * inv.head(m);
-      for (Index i = 0; i < m; ++i) {
-        if (ov[i] == 0) continue;
-        const Eigen::Vector3d g = f[i] * Eigen::Vector3d(du[i], dv[i], delta[i]);
-        d_centre[j] += g;
-        d_centre[j + 1 + i] -= g;
-      }
-    }
+  ArrayXd col_x = ArrayXd::Zero(n_model), col_y = ArrayXd::Zero(n_model),
+          col_z = ArrayXd::Zero(n_model);  // dE/dc from E_col (E carries -w_c)
+  t.col = col_scale * CollisionOverlaps(n_model, cx.data(), cy.data(), cz.data(), sc2.data(),
+                                        finger.data(), want_grad, -w_col * col_scale,
+                                        col_x.data(), col_y.data(), col_z.data());
+  if (want_grad) {
+    for (int j = 0; j < n_model; ++j) d_centre[j] += Eigen::Vector3d(col_x[j], col_y[j], col_z[j]);
   }
 
   if (want_grad) {

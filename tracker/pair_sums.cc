@@ -84,6 +84,101 @@ double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen
   return best;
 }
 
+namespace {
+
+// The inner loops, with and without the gradient as separate loops so that each vectorises.
+template <bool kGradient>
+double ModelPairLoops(const ModelColumns& m, double grad_scale, double* __restrict d_u,
+                      double* __restrict d_v, double* __restrict d_s, double* __restrict d_d) {
+  const double* __restrict u = m.u_px;
+  const double* __restrict v = m.v_px;
+  const double* __restrict s = m.sigma_px;
+  const double* __restrict d = m.depth_mm;
+  const double* __restrict sigma = m.sigma_mm;
+  const double* __restrict vis = m.vis;
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  double total = 0;
+  for (int j = 0; j < m.n; ++j) {
+    if (!vis[j]) continue;
+    const double uj = u[j], vj = v[j], sj = s[j], sj2 = sj * sj, dj = d[j], sigj = sigma[j];
+    double sum = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;
+    for (int k = j + 1; k < m.n; ++k) {
+      const double du = u[k] - uj, dv = v[k] - vj, dd = dj - d[k];
+      const double sk = s[k], inv = 1 / (sk * sk + sj2), r2 = du * du + dv * dv;
+      const double inv_window = 1 / (sigma[k] + sigj);
+      const double overlap = kTwoPi * sj2 * sk * sk * inv * ExpNonPositive(-0.5 * r2 * inv);
+      const double delta = std::max(0.0, 1 - std::abs(dd) * inv_window) * vis[k];
+      const double w = delta * overlap;
+      sum += w;
+      if constexpr (kGradient) {
+        // dw/du_j = w du inv (du = u_k - u_j), dw/du_k the opposite; the same for v.
+        const double wu = grad_scale * w * du * inv, wv = grad_scale * w * dv * inv;
+        g_u += wu, d_u[k] -= wu;
+        g_v += wv, d_v[k] -= wv;
+        g_s += w * (2 / sj - 2 * sj * inv + r2 * sj * inv * inv);
+        d_s[k] += grad_scale * w * (2 / sk - 2 * sk * inv + r2 * sk * inv * inv);
+        // d Delta / d d_j = -sign(d_j - d_k) / window inside the window, 0 outside.
+        const double sign = dd > 0 ? 1.0 : (dd < 0 ? -1.0 : 0.0);
+        const double wd = delta > 0 ? -grad_scale * overlap * sign * inv_window : 0.0;
+        g_d += wd, d_d[k] -= wd;
+      }
+    }
+    total += sum;
+    if constexpr (kGradient) d_u[j] += g_u, d_v[j] += g_v, d_s[j] += grad_scale * g_s, d_d[j] += g_d;
+  }
+  return total;
+}
+
+template <bool kGradient>
+double CollisionLoops(int n, const double* __restrict x, const double* __restrict y,
+                      const double* __restrict z, const double* __restrict var,
+                      const double* __restrict finger, double grad_scale,
+                      double* __restrict g_x, double* __restrict g_y, double* __restrict g_z) {
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  double total = 0;
+  for (int j = 0; j < n; ++j) {
+    if (finger[j] < 0) continue;
+    const double xj = x[j], yj = y[j], zj = z[j], vj = var[j], fj = finger[j];
+    double sum = 0, gx = 0, gy = 0, gz = 0;
+    for (int k = j + 1; k < n; ++k) {
+      const double fk = finger[k];
+      const double other = fk >= 0 && fk != fj ? 1.0 : 0.0;
+      const double dx = xj - x[k], dy = yj - y[k], dz = zj - z[k];
+      const double inv = 1 / (vj + var[k]);
+      const double k3 = kTwoPi * vj * var[k] * inv;
+      const double overlap =
+          other * k3 * std::sqrt(k3) * ExpNonPositive(-0.5 * (dx * dx + dy * dy + dz * dz) * inv);
+      sum += overlap;
+      if constexpr (kGradient) {
+        // d overlap / d c_j = -overlap (c_j - c_k) inv; the opposite for c_k.
+        const double f = -grad_scale * overlap * inv;
+        gx += f * dx, g_x[k] -= f * dx;
+        gy += f * dy, g_y[k] -= f * dy;
+        gz += f * dz, g_z[k] -= f * dz;
+      }
+    }
+    total += sum;
+    if constexpr (kGradient) g_x[j] += gx, g_y[j] += gy, g_z[j] += gz;
+  }
+  return total;
+}
+
+}  // namespace
+
+double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_scale,
+                         double* d_u, double* d_v, double* d_s, double* d_d) {
+  return with_gradient ? ModelPairLoops<true>(m, grad_scale, d_u, d_v, d_s, d_d)
+                       : ModelPairLoops<false>(m, grad_scale, d_u, d_v, d_s, d_d);
+}
+
+double CollisionOverlaps(int n, const double* x, const double* y, const double* z,
+                         const double* var, const double* finger, bool with_gradient,
+                         double grad_scale, double* g_x, double* g_y, double* g_z) {
+  return with_gradient
+             ? CollisionLoops<true>(n, x, y, z, var, finger, grad_scale, g_x, g_y, g_z)
+             : CollisionLoops<false>(n, x, y, z, var, finger, grad_scale, g_x, g_y, g_z);
+}
+
 double GaussSumOverRun(const double* __restrict u_i, const double* __restrict v_i,
                        Eigen::Index lo, Eigen::Index hi, double u, double v, double k) {
   double sum = 0;

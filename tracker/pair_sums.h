@@ -30,6 +30,28 @@ double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen
 
 inline constexpr double kNoDistanceSq = 1e300;
 
+// The projected model Gaussians as columns (n of each; an invisible one has vis = 0).
+struct ModelColumns {
+  int n;
+  const double *u_px, *v_px, *sigma_px, *depth_mm;
+  const double* sigma_mm;  // of the 3D Gaussian: the depth window of a pair is the sum
+  const double* vis;
+};
+
+// The pairs of E(C_h, C_h): the sum over visible j < k of the 2D overlap of their
+// projections times (1 - |d_j - d_k| / (sigma_j + sigma_k))+. With gradient, adds
+// grad_scale x its derivatives with respect to each Gaussian's u, v, sigma_px and depth
+// to d_u, d_v, d_s and d_d.
+double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_scale,
+                         double* d_u, double* d_v, double* d_s, double* d_d);
+
+// E_col's pairs: the sum over j < k on different fingers (finger >= 0; as doubles) of the
+// 3D overlap of Gaussians at (x, y, z) with variances var. With gradient, adds grad_scale
+// x its derivatives with respect to each centre to g_x, g_y and g_z.
+double CollisionOverlaps(int n, const double* x, const double* y, const double* z,
+                         const double* var, const double* finger, bool with_gradient,
+                         double grad_scale, double* g_x, double* g_y, double* g_z);
+
 // Sum over i in [lo, hi) of exp(-((u_i - u)^2 + (v_i - v)^2) k): the 2D overlaps of one
 // Gaussian with a run of Gaussians that all have the same sigma.
 double GaussSumOverRun(const double* u_i, const double* v_i, Eigen::Index lo, Eigen::Index hi,
