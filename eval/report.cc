@@ -22,17 +22,26 @@ nlohmann::json SequenceJson(const SequenceScore& s) {
 struct StageTimes {
   double preprocess_median = 0, preprocess_p95 = 0, optimize_median = 0, optimize_p95 = 0,
          frame_p95 = 0;
+  // The frames where the method tried to recover from a failure, and the others: the
+  // recovery attempts are what sets the tail.
+  int frames = 0, recovery_frames = 0;
+  double recovery_median = 0, other_median = 0, other_p95 = 0;
 };
 
 StageTimes Stages(const MethodRun& m) {
-  std::vector<double> pre, opt, total;
+  std::vector<double> pre, opt, total, recovery, other;
   for (const SequenceRun& s : m.sequences) {
     for (const MethodFrame& f : s.frames) {
       pre.push_back(f.preprocess_ms), opt.push_back(f.optimize_ms), total.push_back(f.frame_ms());
+      (f.recovery_tried ? recovery : other).push_back(f.frame_ms());
     }
   }
-  return {Median(pre), Percentile(pre, 0.95), Median(opt), Percentile(opt, 0.95),
-          Percentile(total, 0.95)};
+  StageTimes t{Median(pre), Percentile(pre, 0.95), Median(opt), Percentile(opt, 0.95),
+               Percentile(total, 0.95)};
+  t.frames = static_cast<int>(total.size()), t.recovery_frames = static_cast<int>(recovery.size());
+  if (!recovery.empty()) t.recovery_median = Median(recovery);
+  if (!other.empty()) t.other_median = Median(other), t.other_p95 = Percentile(other, 0.95);
+  return t;
 }
 
 nlohmann::json MethodJson(const MethodRun& m) {
@@ -50,7 +59,13 @@ nlohmann::json MethodJson(const MethodRun& m) {
             {"frame_ms_median", m.overall.frame_ms_median},
             {"frame_ms_p95", t.frame_p95},
             {"preprocess_ms", {{"median", t.preprocess_median}, {"p95", t.preprocess_p95}}},
-            {"optimize_ms", {{"median", t.optimize_median}, {"p95", t.optimize_p95}}}}}};
+            {"optimize_ms", {{"median", t.optimize_median}, {"p95", t.optimize_p95}}},
+            {"frame_ms_recovery_tried",
+             {{"frames", t.recovery_frames}, {"median", t.recovery_median}}},
+            {"frame_ms_no_recovery_attempt",
+             {{"frames", t.frames - t.recovery_frames},
+              {"median", t.other_median},
+              {"p95", t.other_p95}}}}}};
 }
 
 std::ofstream OpenForWriting(const std::filesystem::path& file) {
@@ -135,6 +150,12 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
         run.threads, m.overall.frame_ms_median, t.frame_p95, t.preprocess_median,
         t.preprocess_p95, t.optimize_median, t.optimize_p95,
         m.overall.frame_ms_median > 0 ? 20.0 / m.overall.frame_ms_median : 0.0);
+    if (t.recovery_frames > 0)
+      out << fmt::format(
+          "Frames with a recovery attempt: {} of {} ({:.0f}%), median {:.2f} ms; the others: "
+          "median {:.2f} ms, p95 {:.2f} ms.\n\n",
+          t.recovery_frames, t.frames, 100.0 * t.recovery_frames / t.frames, t.recovery_median,
+          t.other_median, t.other_p95);
     bool has_info = false;
     for (const SequenceRun& s : m.sequences) has_info |= !s.info.empty();
     if (has_info) {

@@ -4,6 +4,7 @@
 // reach a pose, an error figure or a result file.
 #include "eval/evaluation.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -191,6 +192,35 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
     lost_rows += cells[11] == "1";
   }
   EXPECT_EQ(lost_rows, 4 + 3);
+}
+
+// The report splits the frame time into the frames with a recovery attempt and the others.
+TEST(Report, FrameTimeOfRecoveryAttemptsApart) {
+  const testing_files::TempFolder folder("report_test");
+  EvalRun run;
+  MethodRun m;
+  m.name = "tracker";
+  SequenceRun s;
+  s.name = "seq";
+  for (const auto& [ms, tried] : {std::pair{1.0, false}, {1.0, false}, {10.0, true}, {2.0, false}}) {
+    MethodFrame f;
+    f.tips_in_camera.fill(Eigen::Vector3d::Zero());
+    f.optimize_ms = ms, f.recovery_tried = tried;
+    s.frames.push_back(f);
+    s.errors_mm.push_back(5.0);
+    s.tip_errors_mm.push_back({5.0, 5.0, 5.0, 5.0, 5.0});
+  }
+  m.sequences.push_back(s);
+  m.overall.frame_ms_median = 1.5;
+  run.methods.push_back(m);
+  WriteEvalOutputs(run, folder.path());
+  EXPECT_THAT(ReadText(folder.path() / "report.md"),
+              testing::HasSubstr("Frames with a recovery attempt: 1 of 4 (25%), median 10.00 ms; "
+                                 "the others: median 1.00 ms"));
+  const nlohmann::json overall =
+      nlohmann::json::parse(ReadText(folder.path() / "summary.json"))["methods"]["tracker"]["overall"];
+  EXPECT_EQ(overall["frame_ms_recovery_tried"]["frames"], 1);
+  EXPECT_EQ(overall["frame_ms_no_recovery_attempt"]["frames"], 3);
 }
 
 }  // namespace
