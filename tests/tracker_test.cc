@@ -174,6 +174,24 @@ TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   EXPECT_GT(without.back(), 100.0);
 }
 
+// A pose far off the hand puts its wrist where the forearm cut drops all of the hand.
+// The hand is then not lost, the pose is: the tracker cuts at the wrist of the rest pose
+// on the blob instead, and recovers.
+TEST_F(TrackerTest, APoseFarOffTheHandDoesNotCutTheHandAway) {
+  HandPose far = truth_[0];
+  far[1] -= 300;  // 300 mm towards the fingers: all of the hand lies past its wrist
+  Tracker tracker(camera_, config_);
+  tracker.SetInitialPose(far);
+  for (size_t f = 0; f < frames_.size(); ++f) {
+    const FrameOutput out = tracker.Step(frames_[f]);
+    EXPECT_FALSE(out.diagnostics.lost) << "frame " << f;
+    double e = 0;
+    for (int i = 0; i < kNumFingers; ++i)
+      e += (out.fingertips_in_camera[i] - tips_[f][i]).norm() / kNumFingers;
+    if (f >= 3) EXPECT_LT(e, 25.0) << "frame " << f;
+  }
+}
+
 TEST_F(TrackerTest, SameInputSameBits) {
   config_.user_fit.enabled = true;
   const TrackResult a = Track(frames_, camera_, config_);

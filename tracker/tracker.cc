@@ -150,8 +150,14 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     predicted = last + config_.optimizer.alpha * (last - before);
   }
   CutAtWrist(filtered, predicted, hand_);
+  ImageMixture image = BuildImageMixture(hand_, camera_, config_.preprocess);
+  if (image.gaussians.empty()) {
+    // A predicted wrist far off the hand can cut all of it away: then the prediction is
+    // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
+    CutAtWrist(filtered, InitialPoses(filtered, 1, 1).front(), hand_);
+    image = BuildImageMixture(hand_, camera_, config_.preprocess);
+  }
   const DepthImage& hand = hand_;
-  const ImageMixture image = BuildImageMixture(hand, camera_, config_.preprocess);
   const std::vector<uint8_t> data_silhouette = DataSilhouette(hand);
   auto silhouette_iou = [&](const HandPose& theta) {
     return SilhouetteIoU(ModelSilhouette(model_, theta, camera_), data_silhouette);
@@ -209,7 +215,11 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       std::vector<HandPose> candidates = restart;
       candidates.push_back(result.theta);
       const AscentResult best = BestHypothesis(fresh_ctx, candidates);
-      if (best.terms.sim > result.terms.sim) {
+      // Taken when it explains the data better and does not fit the data's silhouette
+      // worse. (Without E_dan, as in the ablation, a candidate whose E_sim is below 0
+      // drifts away from the camera, where E_sim rises towards 0 as the model shrinks.)
+      if (best.terms.sim > result.terms.sim &&
+          silhouette_iou(best.theta) >= diag.silhouette_iou) {
         result = MaximiseObjective(fresh_ctx, best.theta, config_.optimizer,
                                    config_.optimizer.iterations);
         history_.clear();
