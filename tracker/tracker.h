@@ -35,7 +35,8 @@ struct FrameDiagnostics {
   bool lost = false;           // no hand in range: the pose was held
   bool recovery_tried = false;  // the frame looked lost and the hypotheses were tried
   // ... and the winner (a rest-pose hypothesis, or the tracked pose re-optimised without
-  // the motion prior) beat the tracked pose's E_sim: its pose is taken, the history reset.
+  // the motion prior) beat the tracked pose's E_sim with no lower silhouette IoU: its
+  // pose is taken, the history reset.
   bool reinitialised = false;
 };
 
