@@ -188,7 +188,9 @@ TEST_F(TrackerTest, APoseFarOffTheHandDoesNotCutTheHandAway) {
     double e = 0;
     for (int i = 0; i < kNumFingers; ++i)
       e += (out.fingertips_in_camera[i] - tips_[f][i]).norm() / kNumFingers;
-    if (f >= 3) EXPECT_LT(e, 25.0) << "frame " << f;
+    if (f >= 3) {
+      EXPECT_LT(e, 25.0) << "frame " << f;
+    }
   }
 }
 

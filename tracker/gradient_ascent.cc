@@ -30,9 +30,7 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
   AscentResult r;
   HandPose theta = start, grad, last_grad = HandPose::Zero(), step;
   for (const Group& g : Groups(options)) step.segment(g.first, g.count).setConstant(g.base_step);
-  if (carried_steps && !carried_steps->isZero(0)) {
-    step = carried_steps->cwiseMax(options.carry_floor * step).cwiseMin(step);
-  }
+  if (carried_steps) step = carried_steps->cwiseMax(options.carry_floor * step).cwiseMin(step);
   r.theta = start;
   r.terms = EvaluateObjective(ctx, theta, &grad);
   for (int it = 0; it < iterations; ++it) {

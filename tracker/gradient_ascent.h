@@ -19,7 +19,7 @@ struct AscentResult {
   HandPose steps = HandPose::Zero();
 };
 
-// carried_steps (per-parameter steps only; null or zero for the base steps): the steps a
+// carried_steps (per-parameter steps only; null for the base steps): the steps a
 // previous run ended with, clamped to [step.carry_floor, 1] x the base steps.
 AscentResult MaximiseObjective(const ObjectiveContext& context, const HandPose& start,
                                const OptimizerOptions& options, int iterations,

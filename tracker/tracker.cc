@@ -197,8 +197,9 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
     result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations,
-                               config_.optimizer.carry_steps ? &carried_steps_ : nullptr);
-    const HandPose tracked_steps = result.steps;
+                               config_.optimizer.carry_steps && carried_steps_
+                                   ? &*carried_steps_
+                                   : nullptr);
     diag.silhouette_iou = silhouette_iou(result.theta);
     if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou)) {
       // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
@@ -229,7 +230,8 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     }
     // The next frame starts from this frame's steps; after a re-initialisation, or on
     // the first frame, from the initial steps.
-    carried_steps_ = diag.reinitialised ? HandPose::Zero() : tracked_steps;
+    carried_steps_.reset();
+    if (!diag.reinitialised) carried_steps_ = result.steps;
   }
   diag.terms = result.terms;
   diag.iterations = result.iterations;

@@ -87,7 +87,7 @@ class Tracker {
   bool initialised_ = false;
   std::optional<HandPose> initial_pose_;
   std::vector<HandPose> history_;   // the last two poses, newest last
-  HandPose carried_steps_ = HandPose::Zero();  // step.carry: the last tracked frame's steps
+  std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
   std::vector<double> recent_sim_;  // E_sim of the last tracked frames
   std::vector<double> recent_iou_;  // and their silhouette IoU
   // Per-frame images, kept only so that their storage is reused (no state between frames).
