@@ -27,6 +27,16 @@ find_package(CLI11 CONFIG REQUIRED)
 add_compile_options(-Wall -Wextra)
 if(HT_NATIVE)
   add_compile_options(-march=native -mno-avx512f)
+  # Whether this machine has AVX-512 (F, DQ, VL): the objective's pair loops use it
+  # (tracker/CMakeLists.txt), nothing else does.
+  include(CheckCXXSourceCompiles)
+  set(CMAKE_REQUIRED_FLAGS -march=native)
+  check_cxx_source_compiles([[
+#if !defined(__AVX512F__) || !defined(__AVX512DQ__) || !defined(__AVX512VL__)
+#error no AVX-512
+#endif
+int main() { return 0; }]] HT_HAVE_AVX512)
+  unset(CMAKE_REQUIRED_FLAGS)
 endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports a false -Wrestrict inside std::string (GCC bug 105329).

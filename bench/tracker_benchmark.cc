@@ -5,6 +5,8 @@
 #include "datasets/dexter_reader.h"
 #include "datasets/synth/surface_renderer.h"
 #include "datasets/synth/tof_noise.h"
+#include "tracker/hand_blob.h"
+#include "tracker/silhouette.h"
 #include "tracker/tracker.h"
 
 namespace handtrack {
@@ -131,6 +133,23 @@ void BM_ObjectiveValueAndGradient(benchmark::State& state) {
 }
 BENCHMARK(BM_ObjectiveValueAndGradient)->Unit(benchmark::kMicrosecond);
 
+// Value and gradient on coarser mixtures of the scene's frame (the quadtree's smallest
+// leaf, pixels), as recovery's candidates see it.
+void BM_ObjectiveCoarse(benchmark::State& state) {
+  const Scene& s = TheScene();
+  PreprocessOptions coarse = s.config.preprocess;
+  coarse.min_leaf_px = static_cast<int>(state.range(0));
+  const ImageMixture image =
+      BuildImageMixture(FilterDepth(NoisyFrame(0, 1), coarse), s.camera, coarse);
+  const ObjectiveOptions o;
+  ObjectiveContext ctx = s.Context(o);
+  ctx.image = &image;
+  HandPose grad;
+  for (auto _ : state) benchmark::DoNotOptimize(EvaluateObjective(ctx, s.theta, &grad).total);
+  state.counters["image_gaussians"] = static_cast<double>(image.gaussians.size());
+}
+BENCHMARK(BM_ObjectiveCoarse)->Arg(2)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMicrosecond);
+
 // The plain reference beside the fast objective (value only).
 void BM_ObjectiveValueFast(benchmark::State& state) {
   const Scene& s = TheScene();
@@ -191,6 +210,35 @@ void BM_QuadtreeAndMixture(benchmark::State& state) {
     benchmark::DoNotOptimize(BuildImageMixture(filtered, Senz3dIntrinsics(), options).self_overlap);
 }
 BENCHMARK(BM_QuadtreeAndMixture)->Unit(benchmark::kMicrosecond);
+
+// The hand blob (centroid, axes, ends) that places the rest-pose hypotheses of the first
+// frame and of each recovery.
+void BM_FindHandBlob(benchmark::State& state) {
+  const PreprocessOptions options;
+  const DepthImage filtered = FilterDepth(NoisyFrame(0, 1), options);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        FindHandBlob(filtered, Senz3dIntrinsics(), options.near_mm, options.far_mm).pixels);
+  }
+}
+BENCHMARK(BM_FindHandBlob)->Unit(benchmark::kMicrosecond);
+
+// The silhouette IoU of a pose against the data, as the tracker's recovery test takes it
+// (the data's mask once per frame, the model's for each pose tested).
+void BM_SilhouetteIoU(benchmark::State& state) {
+  const Scene& s = TheScene();
+  const std::vector<uint8_t> data =
+      DataSilhouette(FilterDepth(NoisyFrame(0, 1), s.config.preprocess));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(SilhouetteIoU(ModelSilhouette(s.model, s.theta, s.camera), data));
+}
+BENCHMARK(BM_SilhouetteIoU)->Unit(benchmark::kMicrosecond);
+
+void BM_DataSilhouette(benchmark::State& state) {
+  const DepthImage filtered = FilterDepth(NoisyFrame(0, 1), PreprocessOptions{});
+  for (auto _ : state) benchmark::DoNotOptimize(DataSilhouette(filtered).data());
+}
+BENCHMARK(BM_DataSilhouette)->Unit(benchmark::kMicrosecond);
 
 // ---- How cost grows. A tracked frame (preprocessing + 10 iterations) with recovery off,
 // so that every frame does the same work; frames alternate between two nearby poses.

@@ -20,5 +20,11 @@ add_library(handtrack::tracker ALIAS handtrack_tracker)
 target_include_directories(handtrack_tracker PUBLIC ${HT_SOURCE_ROOT})
 target_link_libraries(handtrack_tracker PUBLIC Eigen3::Eigen fmt::fmt)
 # The objective's inner loops: vectorised only when the compiler may reassociate the sums
-# (see pair_sums.h).
-set_source_files_properties(pair_sums.cc PROPERTIES COMPILE_OPTIONS "-ffast-math")
+# (see pair_sums.h). With AVX-512 (only here: see CMakeLists.txt) 8 lanes, and 32 registers
+# for the gradient loop's sums, which spill in its 16-register AVX2 form: value and
+# gradient of E 44 -> 28 us on this machine (bench BM_ObjectiveValueAndGradient).
+set(HT_PAIR_SUMS_OPTIONS -ffast-math)
+if(HT_HAVE_AVX512)
+  list(APPEND HT_PAIR_SUMS_OPTIONS -mavx512f -mavx512dq -mavx512vl -mprefer-vector-width=512)
+endif()
+set_source_files_properties(pair_sums.cc PROPERTIES COMPILE_OPTIONS "${HT_PAIR_SUMS_OPTIONS}")

@@ -41,7 +41,9 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
       theta[p] += grad[p] > 0 ? step[p] : (grad[p] < 0 ? -step[p] : 0.0);
     }
     last_grad = grad;
-    const ObjectiveTerms terms = EvaluateObjective(ctx, theta, &grad);
+    // The last evaluation's gradient would go unused.
+    const ObjectiveTerms terms =
+        EvaluateObjective(ctx, theta, it + 1 < iterations ? &grad : nullptr);
     ++r.iterations;
     if (terms.total > r.terms.total) r.theta = theta, r.terms = terms, ++r.accepted;
   }

@@ -5,23 +5,30 @@
 
 namespace handtrack {
 
+// (The loops go through raw pointers: a uint8_t store may alias anything, so through a
+// std::vector the compiler reloads its data pointer and size after every store.)
+
 std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta,
                                      const CameraIntrinsics& camera) {
   std::vector<uint8_t> mask(static_cast<size_t>(camera.width) * camera.height, 0);
+  uint8_t* const out = mask.data();
   const std::vector<Eigen::Vector3d> centres =
       GaussianCentres(model, ForwardKinematics(model.shape, theta));
   for (size_t j = 0; j < centres.size(); ++j) {
     const auto uv = camera.Project(centres[j]);
     if (!uv) continue;
+    const double uc = uv->x(), vc = uv->y();
     const double r = model.gaussians[j].sigma_mm * camera.MeanFocal() / centres[j].z();
-    const int v0 = std::max(0, static_cast<int>(std::floor(uv->y() - r)));
-    const int v1 = std::min(camera.height - 1, static_cast<int>(std::ceil(uv->y() + r)));
-    const int u0 = std::max(0, static_cast<int>(std::floor(uv->x() - r)));
-    const int u1 = std::min(camera.width - 1, static_cast<int>(std::ceil(uv->x() + r)));
+    const int v0 = std::max(0, static_cast<int>(std::floor(vc - r)));
+    const int v1 = std::min(camera.height - 1, static_cast<int>(std::ceil(vc + r)));
+    const int u0 = std::max(0, static_cast<int>(std::floor(uc - r)));
+    const int u1 = std::min(camera.width - 1, static_cast<int>(std::ceil(uc + r)));
     for (int v = v0; v <= v1; ++v) {
+      const double dv = v - vc;
+      uint8_t* row = out + static_cast<size_t>(v) * camera.width;
       for (int u = u0; u <= u1; ++u) {
-        const double du = u - uv->x(), dv = v - uv->y();
-        if (du * du + dv * dv <= r * r) mask[static_cast<size_t>(v) * camera.width + u] = 1;
+        const double du = u - uc;
+        row[u] |= static_cast<uint8_t>(du * du + dv * dv <= r * r);
       }
     }
   }
@@ -29,16 +36,27 @@ std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& the
 }
 
 std::vector<uint8_t> DataSilhouette(const DepthImage& filtered) {
-  std::vector<uint8_t> mask(filtered.depth_mm.size(), 0);
-  for (size_t i = 0; i < mask.size(); ++i) mask[i] = filtered.depth_mm[i] > 0;
+  std::vector<uint8_t> mask(filtered.depth_mm.size());
+  const float* depth = filtered.depth_mm.data();
+  uint8_t* out = mask.data();
+  for (size_t i = 0; i < mask.size(); ++i) out[i] = depth[i] > 0;
   return mask;
 }
 
 double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b) {
+  const uint8_t* pa = a.data();
+  const uint8_t* pb = b.data();
+  const size_t n = std::min(a.size(), b.size());
+  // Counted in 32-bit sums per block (they vectorise; 64-bit ones do not, well).
+  constexpr size_t kBlock = size_t{1} << 24;
   size_t inter = 0, uni = 0;
-  for (size_t i = 0; i < a.size() && i < b.size(); ++i) {
-    inter += a[i] & b[i];
-    uni += a[i] | b[i];
+  for (size_t start = 0; start < n; start += kBlock) {
+    uint32_t block_inter = 0, block_uni = 0;
+    for (size_t i = start; i < std::min(n, start + kBlock); ++i) {
+      block_inter += pa[i] & pb[i];
+      block_uni += pa[i] | pb[i];
+    }
+    inter += block_inter, uni += block_uni;
   }
   return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
 }

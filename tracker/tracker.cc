@@ -103,14 +103,14 @@ void Tracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose,
   }
 }
 
-AscentResult Tracker::BestHypothesis(const ObjectiveContext& ctx,
-                                     const std::vector<HandPose>& hypotheses) const {
-  AscentResult best;
-  best.terms.total = -std::numeric_limits<double>::infinity();
-  for (const HandPose& hypothesis : hypotheses) {
+Tracker::Winner Tracker::BestHypothesis(const ObjectiveContext& ctx,
+                                        const std::vector<HandPose>& hypotheses) const {
+  Winner best;
+  best.result.terms.total = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < hypotheses.size(); ++i) {
     AscentResult r =
-        MaximiseObjective(ctx, hypothesis, config_.optimizer, config_.optimizer.iterations);
-    if (r.terms.total > best.terms.total) best = r;
+        MaximiseObjective(ctx, hypotheses[i], config_.optimizer, config_.optimizer.iterations);
+    if (r.terms.total > best.result.terms.total) best = {std::move(r), i};
   }
   return best;
 }
@@ -175,7 +175,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   AscentResult result;
   if (!initialised_) {
     // The hypotheses compete for a few iterations each; the best by E goes on.
-    HandPose start = BestHypothesis(ctx, hypotheses).theta;
+    HandPose start = BestHypothesis(ctx, hypotheses).result.theta;
     if (config_.user_fit.enabled) {
       const auto fit_start = std::chrono::steady_clock::now();
       const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer,
@@ -203,25 +203,37 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     diag.silhouette_iou = silhouette_iou(result.theta);
     if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou)) {
       // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
-      // tracked pose, all on the blob-cut image and without the smoothness prior (the
-      // motion history is what failed).
+      // tracked pose without the smoothness prior (the motion history is what failed), on
+      // a coarse mixture of the frame cut at the blob's wrist (recovery.min_leaf_px).
       diag.recovery_tried = true;
-      const std::vector<HandPose> restart =
+      const std::vector<HandPose> restarts =
           InitialPoses(filtered, config_.recovery.turns, config_.recovery.shifts);
-      CutAtWrist(filtered, restart.front(), fresh_hand_);
-      const ImageMixture fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
-      ObjectiveContext fresh_ctx = ctx;
-      fresh_ctx.image = &fresh;
-      fresh_ctx.previous.reset(), fresh_ctx.previous2.reset();
-      std::vector<HandPose> candidates = restart;
-      candidates.push_back(result.theta);
-      const AscentResult best = BestHypothesis(fresh_ctx, candidates);
-      // Taken when it explains the data better and does not fit the data's silhouette
-      // worse. (Without E_dan, as in the ablation, a candidate whose E_sim is below 0
-      // drifts away from the camera, where E_sim rises towards 0 as the model shrinks.)
-      if (best.terms.sim > result.terms.sim &&
-          silhouette_iou(best.theta) >= diag.silhouette_iou) {
-        result = MaximiseObjective(fresh_ctx, best.theta, config_.optimizer,
+      CutAtWrist(filtered, restarts.front(), fresh_hand_);
+      PreprocessOptions coarse_options = config_.preprocess;
+      coarse_options.min_leaf_px = config_.recovery.min_leaf_px;
+      const ImageMixture coarse = BuildImageMixture(fresh_hand_, camera_, coarse_options);
+      ObjectiveContext coarse_ctx = ctx;
+      coarse_ctx.image = &coarse;
+      coarse_ctx.previous.reset(), coarse_ctx.previous2.reset();
+      std::vector<HandPose> candidates = restarts;
+      candidates.push_back(result.theta);  // last
+      const Winner best = BestHypothesis(coarse_ctx, candidates);
+      // Taken when it explains the coarse data better than the tracked pose and does not
+      // fit the data's silhouette worse. (Without E_dan, as in the ablation, a candidate
+      // whose E_sim is below 0 drifts away from the camera, where E_sim rises towards 0
+      // as the model shrinks.)
+      if (best.result.terms.sim > EvaluateObjective(coarse_ctx, result.theta).sim &&
+          silhouette_iou(best.result.theta) >= diag.silhouette_iou) {
+        // Refined on the full mixture: a restart on the blob-cut frame's, the tracked pose
+        // on the one it was tracked on.
+        ImageMixture fresh;
+        ObjectiveContext refine_ctx = coarse_ctx;
+        refine_ctx.image = &image;
+        if (best.index + 1 < candidates.size()) {
+          fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
+          refine_ctx.image = &fresh;
+        }
+        result = MaximiseObjective(refine_ctx, best.result.theta, config_.optimizer,
                                    config_.optimizer.iterations);
         history_.clear();
         diag.reinitialised = true;

@@ -71,8 +71,12 @@ class Tracker {
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
   // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
   void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out) const;
-  AscentResult BestHypothesis(const ObjectiveContext& ctx,
-                              const std::vector<HandPose>& hypotheses) const;
+  // The hypothesis that reaches the highest E after optimizer.iterations iterations.
+  struct Winner {
+    AscentResult result;
+    size_t index = 0;  // in the hypotheses
+  };
+  Winner BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
   // times its median over the last frames, or the silhouette IoU fell by more than
   // recovery.iou_drop below its median, or below recovery.min_iou whatever the history.

@@ -59,6 +59,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("recovery.min_iou", &c.recovery.min_iou);
   fn("recovery.turns", &c.recovery.turns);
   fn("recovery.shifts", &c.recovery.shifts);
+  fn("recovery.min_leaf_px", &c.recovery.min_leaf_px);
 }
 
 bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view text) {
@@ -166,6 +167,10 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (recovery.shifts < 1 || recovery.shifts > kMaxHypothesisShifts)
     return bad("recovery.shifts", recovery.shifts,
                fmt::format("must be in 1..{}", kMaxHypothesisShifts));
+  if (!power_of_two(recovery.min_leaf_px) || recovery.min_leaf_px < p.min_leaf_px ||
+      recovery.min_leaf_px > p.max_leaf_px)
+    return bad("recovery.min_leaf_px", recovery.min_leaf_px,
+               "must be a power of two from quadtree.min_leaf_px to quadtree.max_leaf_px");
   return std::nullopt;
 }
 

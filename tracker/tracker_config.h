@@ -118,6 +118,10 @@ struct RecoveryOptions {
   // 15 mm across the other way).
   int turns = 1;
   int shifts = 3;
+  // The candidates compete on a mixture of the frame whose quadtree stops at leaves this
+  // big (pixels; 2 = the tracking mixture itself, preprocess.min_leaf_px). 8 gives about
+  // a third of the Gaussians, and an E and gradient about 60% as costly.
+  int min_leaf_px = 8;
 };
 
 struct TrackerConfig {
