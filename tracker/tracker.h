@@ -34,9 +34,9 @@ struct FrameDiagnostics {
   double optimize_ms = 0;      // includes the user-model fit on the first frame
   bool lost = false;           // no hand in range: the pose was held
   bool recovery_tried = false;  // the frame looked lost and the hypotheses were tried
-  // ... and the winner (a rest-pose hypothesis, or the tracked pose re-optimised without
-  // the motion prior) beat the tracked pose's E_sim with no lower silhouette IoU: its
-  // pose is taken, the history reset.
+  // ... and the winner on the coarse mixture (a rest-pose hypothesis, or the tracked pose
+  // re-optimised without the motion prior) beat the tracked pose's E_sim there with no
+  // lower silhouette IoU: it is refined on the full mixture and taken, the history reset.
   bool reinitialised = false;
 };
 
