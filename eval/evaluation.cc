@@ -92,11 +92,11 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
     throw datasets::DataError(
         fmt::format("{}: no sequence folders (<seq>/tof/depth) found", options.data_dir.string()));
   }
-  run.dataset_hash = DatasetHash(options.data_dir);
   for (const Method& m : methods) run.methods.push_back({m.name, m.config, {}, {}});
 
   // Each sequence is read, run and scored on its own, in parallel; results are gathered
-  // in the order of `names`.
+  // in the order of `names`. The dataset's hash is one more job, the last: it fills the
+  // time that a thread would otherwise wait for the last sequence.
   const int threads = std::min<int>(static_cast<int>(names.size()),
                                     options.threads > 0 ? options.threads
                                                         : std::max(1u, std::thread::hardware_concurrency()));
@@ -104,7 +104,11 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
   ProgressLine progress(options.progress, /*in_place=*/threads == 1);
   std::vector<SequenceInfo> infos(names.size());
   std::vector<std::vector<SequenceRun>> per_sequence(names.size());
-  RunParallel(static_cast<int>(names.size()), threads, [&](int s) {
+  RunParallel(static_cast<int>(names.size()) + 1, threads, [&](int s) {
+    if (s == static_cast<int>(names.size())) {
+      run.dataset_hash = DatasetHash(options.data_dir);
+      return;
+    }
     const std::string& name = names[s];
     const datasets::Sequence seq = datasets::ReadSequence(options.data_dir, name, options.read);
     infos[s] = {name, seq.axis_check, seq.warnings};

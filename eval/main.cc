@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <malloc.h>
+
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -250,6 +252,14 @@ int RunRealFrames(const std::string& data, const std::string& out, const std::st
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A sequence is read into memory whole (a few hundred frame buffers of 300 KB) and freed
+  // after its run. By default glibc maps each such buffer afresh and returns the memory
+  // after the run, so every frame of every sequence paid page faults and the kernel's
+  // zeroing: a quarter of an eval's time, and memory traffic that kept two threads from
+  // scaling. Buffers up to 64 MB now come from the heap, which keeps up to 1 GB of freed
+  // memory for the next sequence.
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"handtrack: hand tracking benchmark and evaluation harness"};
   app.require_subcommand(1);
 

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <vector>
 
@@ -44,23 +46,33 @@ std::string DatasetHash(const std::filesystem::path& dir) {
     if (!e.is_regular_file()) continue;
     // The data a run reads: sequence folders and camera.json, not side files such as a
     // contact sheet or a generator's stamp.
-    const std::filesystem::path rel = std::filesystem::relative(e.path(), dir);
+    const std::filesystem::path rel = e.path().lexically_relative(dir);
     if (std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json")
-      files.push_back(e.path());
+      files.push_back(rel);
   }
   std::sort(files.begin(), files.end());
+  // FNV-1a 64 over 8-byte words (little-endian; a last partial word byte by byte): a
+  // byte at a time, its multiply chain made the hash of synthdexter's 250 MB the largest
+  // serial part of an eval.
   uint64_t h = 0xcbf29ce484222325ull;
+  constexpr uint64_t kPrime = 0x100000001b3ull;
   auto mix = [&h](const char* data, size_t n) {
-    for (size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001b3ull;
+    size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      uint64_t word;
+      std::memcpy(&word, data + i, 8);
+      h = (h ^ word) * kPrime;
+    }
+    for (; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * kPrime;
   };
   std::vector<char> buf(1 << 16);
-  for (const auto& f : files) {
-    const std::string rel = std::filesystem::relative(f, dir).generic_string();
-    mix(rel.data(), rel.size() + 1);
-    std::ifstream in(f, std::ios::binary);
+  for (const auto& rel : files) {
+    const std::string name = rel.generic_string();
+    mix(name.data(), name.size() + 1);
+    std::ifstream in(dir / rel, std::ios::binary);
     while (in.read(buf.data(), buf.size()) || in.gcount() > 0) mix(buf.data(), in.gcount());
   }
-  return fmt::format("fnv1a64:{:016x}", h);
+  return fmt::format("fnv1a64w:{:016x}", h);
 }
 
 }  // namespace handtrack::eval

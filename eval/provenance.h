@@ -10,9 +10,9 @@ namespace handtrack::eval {
 // results/ differs from the commit; "unknown" outside a checkout.
 std::string GitRevision(const std::filesystem::path& source_dir);
 
-// FNV-1a 64 over the relative path and bytes of the data files under `dir` (everything
-// inside its sub-folders, and camera.json), in sorted order: the same data gives the same
-// hash wherever it is stored.
+// FNV-1a 64, over 8-byte words ("fnv1a64w:..."), of the relative path and bytes of the
+// data files under `dir` (everything inside its sub-folders, and camera.json), in sorted
+// order: the same data gives the same hash wherever it is stored.
 std::string DatasetHash(const std::filesystem::path& dir);
 
 }  // namespace handtrack::eval

@@ -18,6 +18,7 @@
 
 #include "datasets/dexter_reader.h"
 #include "eval/baseline.h"
+#include "eval/provenance.h"
 #include "eval/report.h"
 #include "eval/tracker_method.h"
 #include "test_files.h"
@@ -221,6 +222,32 @@ TEST(Report, FrameTimeOfRecoveryAttemptsApart) {
       nlohmann::json::parse(ReadText(folder.path() / "summary.json"))["methods"]["tracker"]["overall"];
   EXPECT_EQ(overall["frame_ms_recovery_tried"]["frames"], 1);
   EXPECT_EQ(overall["frame_ms_no_recovery_attempt"]["frames"], 3);
+}
+
+// The dataset hash that results carry: the same data hashes the same wherever it is, side
+// files do not count, and any changed byte of the data (also in a last partial word) does.
+TEST(Provenance, DatasetHashFollowsTheDataOnly) {
+  using testing_files::TempFolder;
+  auto fill = [](const TempFolder& dir, const std::string& depth_bytes) {
+    dir.Write("camera.json", "{\"width\": 4}");
+    dir.Write("seq/tof/depth/000000.png", depth_bytes);
+    dir.Write("contact_sheet.png", "a picture");
+  };
+  const std::string data = "0123456789abcdefXYZ";  // 19 bytes: two words and 3 more
+  TempFolder a("hash_a"), b("hash_b");
+  fill(a, data);
+  fill(b, data);
+  const std::string hash = DatasetHash(a.path());
+  EXPECT_THAT(hash, testing::StartsWith("fnv1a64w:"));
+  EXPECT_EQ(DatasetHash(b.path()), hash);
+  b.Write("contact_sheet.png", "another picture");
+  EXPECT_EQ(DatasetHash(b.path()), hash);
+  for (const size_t i : {size_t{0}, size_t{9}, data.size() - 1}) {
+    std::string changed = data;
+    changed[i] ^= 1;
+    b.Write("seq/tof/depth/000000.png", changed);
+    EXPECT_NE(DatasetHash(b.path()), hash) << "byte " << i;
+  }
 }
 
 }  // namespace

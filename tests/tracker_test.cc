@@ -332,6 +332,16 @@ TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
     EXPECT_NE(c.Check()->find("recovery.shifts"), std::string::npos);
   }
   c.recovery.shifts = 3;
+  EXPECT_EQ(c.recovery.min_leaf_px, 8);
+  EXPECT_TRUE(SetConfigField(c, "recovery.min_leaf_px", "2"));
+  EXPECT_FALSE(c.Check().has_value());
+  // Not a power of two; finer than the tracking mixture; coarser than the root cells.
+  for (const int bad : {6, 1, 32}) {
+    c.recovery.min_leaf_px = bad;
+    ASSERT_TRUE(c.Check().has_value()) << bad;
+    EXPECT_NE(c.Check()->find("recovery.min_leaf_px"), std::string::npos);
+  }
+  c.recovery.min_leaf_px = 8;
   c.optimizer.carry_floor = 0;
   ASSERT_TRUE(c.Check().has_value());
   EXPECT_NE(c.Check()->find("step.carry_floor"), std::string::npos);
