@@ -62,7 +62,9 @@ template <bool kStrict>
 Index CountBelow(const double* v, Index n, double x) {
   if (n == 0) return 0;
   const double* base = v;
-  for (; n > 1; n -= n / 2) base = (kStrict ? base[n / 2] < x : base[n / 2] <= x) ? base + n / 2 : base;
+  for (; n > 1; n -= n / 2) {
+    base = (kStrict ? base[n / 2] < x : base[n / 2] <= x) ? base + n / 2 : base;
+  }
   return (base - v) + (kStrict ? *base < x : *base <= x);
 }
 

@@ -119,7 +119,7 @@ struct RecoveryOptions {
   int turns = 1;
   int shifts = 3;
   // The candidates compete on a mixture of the frame whose quadtree stops at leaves this
-  // big (pixels; 2 = the tracking mixture itself, preprocess.min_leaf_px). 8 gives about
+  // big (pixels; quadtree.min_leaf_px = as fine as the tracking mixture). 8 gives about
   // a third of the Gaussians, and an E and gradient about 60% as costly.
   int min_leaf_px = 8;
 };
