@@ -11,15 +11,17 @@ HandBlob FindHandBlob(const DepthImage& depth, const CameraIntrinsics& camera, d
                       double far_mm) {
   HandBlob blob;
   // (& rather than &&: no branch.)
-  auto in_range = [&](double d) { return static_cast<int>(d >= near_mm) & static_cast<int>(d <= far_mm); };
+  auto in_range = [&](double d) {
+    return static_cast<int>(d >= near_mm) & static_cast<int>(d <= far_mm);
+  };
+  const int w = depth.width;
   // A pixel (u, v) at depth d is the point (x_per_mm[u] d, y_per_mm[v] d, d).
-  std::vector<double> x_per_mm(depth.width), y_per_mm(depth.height);
-  for (int u = 0; u < depth.width; ++u) x_per_mm[u] = (u - camera.cx) / camera.fx;
+  std::vector<double> x_per_mm(w), y_per_mm(depth.height);
+  for (int u = 0; u < w; ++u) x_per_mm[u] = (u - camera.cx) / camera.fx;
   for (int v = 0; v < depth.height; ++v) y_per_mm[v] = (v - camera.cy) / camera.fy;
   // The pixels in range, listed (without a branch per pixel: whether a pixel is valid is
   // hard to predict at the hand's noisy rim) within the box of rows and columns that hold
   // any, found by passes that vectorise.
-  const int w = depth.width;
   std::vector<int> column_any(w, 0);
   int v0 = depth.height, v1 = -1;
   for (int v = 0; v < depth.height; ++v) {
@@ -47,7 +49,7 @@ HandBlob FindHandBlob(const DepthImage& depth, const CameraIntrinsics& camera, d
   valid.resize(n);
   auto point = [&](int i) {
     const double d = depth.depth_mm[i];
-    return Eigen::Vector3d(x_per_mm[i % depth.width] * d, y_per_mm[i / depth.width] * d, d);
+    return Eigen::Vector3d(x_per_mm[i % w] * d, y_per_mm[i / w] * d, d);
   };
   // The moments in scalars: an Eigen 3x3 accumulator stalls on its stack temporaries.
   double sx = 0, sy = 0, sz = 0, sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
