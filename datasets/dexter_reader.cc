@@ -704,16 +704,10 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
     raw_labels.resize(common);
   }
 
-  seq.depth.reserve(seq.depth_files.size());
-  for (size_t f = 0; f < seq.depth_files.size(); ++f) {
-    try {
-      seq.depth.push_back(ReadDepthPng(seq.depth_files[f], seq.camera, seq.depth_format));
-    } catch (const DataError& e) {
-      throw DataError(fmt::format("sequence {} frame {}: {}", name, f, e.what()));
-    }
-  }
+  const size_t first = std::min<size_t>(kAxisCheckFrames, seq.depth_files.size());
+  for (size_t f = 0; f < first; ++f) seq.first_depth.push_back(ReadSequenceFrame(seq, f));
 
-  seq.axis_check = CheckLabelAxes(seq.depth, raw_labels, seq.camera);
+  seq.axis_check = CheckLabelAxes(seq.first_depth, raw_labels, seq.camera);
   if (options.label_axes) {
     // The caller knows better; the fractions stay for reporting.
     seq.axis_check.overridden = true;
@@ -740,6 +734,19 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
     seq.labels.push_back(ApplyLabelAxes(seq.axis_check.chosen, frame));
   }
   return seq;
+}
+
+DepthImage ReadSequenceFrame(const Sequence& seq, size_t f) {
+  if (f < seq.first_depth.size()) return seq.first_depth[f];
+  if (f >= seq.depth_files.size()) {
+    throw std::out_of_range(fmt::format("sequence {}: frame {} of {}", seq.name, f,
+                                        seq.depth_files.size()));
+  }
+  try {
+    return ReadDepthPng(seq.depth_files[f], seq.camera, seq.depth_format);
+  } catch (const DataError& e) {
+    throw DataError(fmt::format("sequence {} frame {}: {}", seq.name, f, e.what()));
+  }
 }
 
 }  // namespace handtrack::datasets

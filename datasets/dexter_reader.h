@@ -108,12 +108,14 @@ struct AxisCheck {
   bool overridden = false;
 };
 
+inline constexpr int kAxisCheckFrames = 30;  // frames ReadSequence's axis check looks at
+
 // Tries the four conventions on the first `max_frames` frames: a labelled point agrees
 // when it projects inside the image onto a valid depth pixel (3x3 neighbourhood) whose
 // depth is within `tolerance_mm` of its z.
 AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
                          const std::vector<LabelFrame>& labels, const CameraIntrinsics& camera,
-                         int max_frames = 30, double tolerance_mm = 25.0);
+                         int max_frames = kAxisCheckFrames, double tolerance_mm = 25.0);
 
 struct SequenceOptions {
   std::optional<LabelAxes> label_axes;  // skips the axis check's choice when set
@@ -125,8 +127,11 @@ struct Sequence {
   std::filesystem::path dir;
   CameraIntrinsics camera;
   DepthFormat depth_format;  // from camera.json
-  std::vector<std::filesystem::path> depth_files;
-  std::vector<DepthImage> depth;   // same length as labels
+  std::vector<std::filesystem::path> depth_files;  // same length as labels
+  // The first frames (at most kAxisCheckFrames), decoded for the axis check and kept so
+  // that ReadSequenceFrame need not decode them again. The others are decoded on demand:
+  // a whole sequence in memory would be 300 KB a frame.
+  std::vector<DepthImage> first_depth;
   std::vector<LabelFrame> labels;  // in the canonical axes
   AxisCheck axis_check;
   std::vector<std::string> warnings;  // e.g. depth/label count mismatch
@@ -143,7 +148,13 @@ CameraIntrinsics ReadDatasetCamera(const std::filesystem::path& root);
 // Reads <root>/<name>. Warnings (not errors): the depth and label counts differ (the
 // common prefix is kept, both counts named); a gap in the frames' numbering (frames are
 // taken in order); no label convention agrees with the depth.
+// Checks every depth file's name, decodes the first frames (first_depth) and throws on
+// the first of them that is bad.
 Sequence ReadSequence(const std::filesystem::path& root, const std::string& name,
                       const SequenceOptions& options = {});
+
+// Frame f (< depth_files.size()) of a sequence that ReadSequence read. Throws DataError
+// naming the sequence, the frame and the file when the PNG is bad.
+DepthImage ReadSequenceFrame(const Sequence& seq, size_t f);
 
 }  // namespace handtrack::datasets

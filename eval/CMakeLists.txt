@@ -4,6 +4,7 @@ add_library(handtrack_eval
   batch.cc
   config_io.cc
   evaluation.cc
+  frame_stream.cc
   metrics.cc
   parallel.cc
   provenance.cc

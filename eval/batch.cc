@@ -9,7 +9,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "eval/parallel.h"
 #include "eval/report.h"
 #include "eval/tracker_method.h"
 
@@ -106,16 +105,24 @@ std::vector<NamedConfig> Shard(const std::vector<NamedConfig>& grid, const std::
 
 std::vector<EvalRun> RunConfigs(const EvalOptions& options, const std::vector<NamedConfig>& configs,
                                 const std::filesystem::path& out_dir, int threads) {
-  std::vector<EvalRun> runs(configs.size());
-  EvalOptions quiet = options;
-  quiet.progress = false;  // several runs at once: one line per finished configuration instead
-  quiet.threads = 1;       // the configurations share the cores
-  RunParallel(static_cast<int>(configs.size()), threads, [&](int i) {
-    runs[i] = RunEvaluation(quiet, {TrackerMethod(configs[i].config, configs[i].name)});
-    WriteEvalOutputs(runs[i], out_dir / configs[i].name);
-    fmt::print(stderr, "[{}] mean fingertip error {:.2f} mm\n", configs[i].name,
-               runs[i].methods.front().overall.mean_error_mm);
-  });
+  // One evaluation with every configuration as a method: each frame is decoded once for
+  // all of them.
+  EvalOptions all = options;
+  all.threads = threads;
+  std::vector<Method> methods;
+  for (const NamedConfig& c : configs) methods.push_back(TrackerMethod(c.config, c.name));
+  EvalRun together = RunEvaluation(all, methods);
+  std::vector<MethodRun> method_runs = std::move(together.methods);
+  together.methods.clear();
+  std::vector<EvalRun> runs;
+  for (MethodRun& m : method_runs) {
+    EvalRun run = together;
+    run.methods.push_back(std::move(m));
+    WriteEvalOutputs(run, out_dir / run.methods.front().name);
+    fmt::print(stderr, "[{}] mean fingertip error {:.2f} mm\n", run.methods.front().name,
+               run.methods.front().overall.mean_error_mm);
+    runs.push_back(std::move(run));
+  }
   return runs;
 }
 

@@ -36,7 +36,7 @@ std::pair<std::string, std::vector<std::string>> ParseSweepParam(const std::stri
 // Slice k (1-based) of n: grid points i with i % n == k - 1. Parses "k/n".
 std::vector<NamedConfig> Shard(const std::vector<NamedConfig>& grid, const std::string& shard);
 
-// Evaluates every configuration (the tracker only), `threads` at a time, each into
+// Evaluates every configuration (the tracker only) on `threads` threads, each into
 // out_dir/<name>/, and returns the runs in the order given.
 std::vector<EvalRun> RunConfigs(const EvalOptions& options, const std::vector<NamedConfig>& configs,
                                 const std::filesystem::path& out_dir, int threads);

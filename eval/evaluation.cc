@@ -3,12 +3,15 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <memory>
 #include <mutex>
+#include <span>
 #include <thread>
 
+#include "eval/frame_stream.h"
 #include "eval/parallel.h"
 #include "eval/provenance.h"
 
@@ -47,36 +50,72 @@ class ProgressLine {
   std::chrono::steady_clock::time_point last_;
 };
 
-// One method on one sequence, scored against its labels.
-SequenceRun RunSequence(const Method& method, const datasets::Sequence& seq,
-                        ProgressLine& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  SequenceRun sr;
-  sr.name = seq.name;
-  MethodOutput output = method.run(seq, [&](int i, int n) {
-    progress.Frame(method.name, seq.name, start, i, n);
-  });
-  sr.frames = std::move(output.frames);
-  sr.info = std::move(output.info);
-  if (sr.frames.size() != seq.labels.size()) {
-    throw std::logic_error(fmt::format("method {} returned {} frames for {} ({} expected)",
-                                       method.name, sr.frames.size(), seq.name,
-                                       seq.labels.size()));
+// The sequences being evaluated, for the threads that help decode their frames.
+class OpenStreams {
+ public:
+  void Add(std::shared_ptr<FrameStream> stream) {
+    std::lock_guard lock(mutex_);
+    streams_.push_back(std::move(stream));
   }
-  std::vector<double> frame_ms;
-  for (size_t f = 0; f < sr.frames.size(); ++f) {
-    sr.errors_mm.push_back(FrameFingertipError(sr.frames[f].tips_in_camera, seq.labels[f]));
-    std::array<std::optional<double>, 5> tips;
-    for (int i = 0; i < 5; ++i) {
-      if (seq.labels[f].valid[i]) {
-        tips[i] = (sr.frames[f].tips_in_camera[i] - seq.labels[f].point_mm[i]).norm();
-      }
+  void Remove(const FrameStream* stream) {
+    std::lock_guard lock(mutex_);
+    std::erase_if(streams_, [&](const auto& s) { return s.get() == stream; });
+  }
+  // Decodes a frame ahead in the first sequence that has one to decode.
+  bool DecodeAhead() {
+    std::vector<std::shared_ptr<FrameStream>> streams;
+    {
+      std::lock_guard lock(mutex_);
+      streams = streams_;
     }
-    sr.tip_errors_mm.push_back(tips);
-    frame_ms.push_back(sr.frames[f].frame_ms());
+    for (const auto& s : streams) {
+      if (s->DecodeAhead()) return true;
+    }
+    return false;
   }
-  sr.score = ScoreSequence(sr.errors_mm, frame_ms);
-  return sr;
+
+ private:
+  std::mutex mutex_;
+  // Shared: a helper may still hold a stream whose sequence has ended with an error.
+  std::vector<std::shared_ptr<FrameStream>> streams_;
+};
+
+// Every method on one sequence, a frame at a time (each frame is decoded once), then each
+// method's frames scored against the labels.
+std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStream& stream,
+                                     ProgressLine& progress) {
+  const datasets::Sequence& seq = stream.sequence();
+  const std::string label =
+      methods.size() == 1 ? methods[0].name : fmt::format("{} methods", methods.size());
+  std::vector<std::unique_ptr<SequenceRunner>> runners;
+  for (const Method& m : methods) runners.push_back(m.start(seq));
+  std::vector<SequenceRun> runs(methods.size());
+  const int n = static_cast<int>(stream.size());
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < n; ++i) {
+    const DepthImage depth = stream.Next();
+    for (size_t k = 0; k < methods.size(); ++k) runs[k].frames.push_back(runners[k]->Step(depth));
+    progress.Frame(label, seq.name, start, i, n);
+  }
+  for (size_t k = 0; k < methods.size(); ++k) {
+    SequenceRun& sr = runs[k];
+    sr.name = seq.name;
+    sr.info = runners[k]->Info();
+    std::vector<double> frame_ms;
+    for (size_t f = 0; f < sr.frames.size(); ++f) {
+      sr.errors_mm.push_back(FrameFingertipError(sr.frames[f].tips_in_camera, seq.labels[f]));
+      std::array<std::optional<double>, 5> tips;
+      for (int i = 0; i < 5; ++i) {
+        if (seq.labels[f].valid[i]) {
+          tips[i] = (sr.frames[f].tips_in_camera[i] - seq.labels[f].point_mm[i]).norm();
+        }
+      }
+      sr.tip_errors_mm.push_back(tips);
+      frame_ms.push_back(sr.frames[f].frame_ms());
+    }
+    sr.score = ScoreSequence(sr.errors_mm, frame_ms);
+  }
+  return runs;
 }
 
 }  // namespace
@@ -94,29 +133,52 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
   }
   for (const Method& m : methods) run.methods.push_back({m.name, m.config, {}, {}});
 
-  // Each sequence is read, run and scored on its own, in parallel; results are gathered
-  // in the order of `names`. The dataset's hash is one more job, the last: it fills the
-  // time that a thread would otherwise wait for the last sequence.
-  const int threads = std::min<int>(static_cast<int>(names.size()),
-                                    options.threads > 0 ? options.threads
-                                                        : std::max(1u, std::thread::hardware_concurrency()));
-  run.threads = threads;
-  ProgressLine progress(options.progress, /*in_place=*/threads == 1);
+  // Jobs: each sequence with a group of the methods, read, run and scored on its own, in
+  // parallel; results are gathered in the order of `names`. Each group decodes the frames
+  // once, so the methods are split only when there are fewer sequences than threads.
+  // The dataset's hash is one more job, the last: it fills the time that a thread would
+  // otherwise wait for the last sequence, as does decoding frames ahead for the sequences
+  // still running.
+  const int sequences = static_cast<int>(names.size());
+  const int methods_n = static_cast<int>(methods.size());
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int groups = std::clamp((threads + sequences - 1) / sequences, 1, std::max(1, methods_n));
+  run.threads = std::min(threads, sequences * groups);
+  ProgressLine progress(options.progress, /*in_place=*/run.threads == 1);
   std::vector<SequenceInfo> infos(names.size());
-  std::vector<std::vector<SequenceRun>> per_sequence(names.size());
-  RunParallel(static_cast<int>(names.size()) + 1, threads, [&](int s) {
-    if (s == static_cast<int>(names.size())) {
-      run.dataset_hash = DatasetHash(options.data_dir);
-      return;
-    }
-    const std::string& name = names[s];
-    const datasets::Sequence seq = datasets::ReadSequence(options.data_dir, name, options.read);
-    infos[s] = {name, seq.axis_check, seq.warnings};
-    for (const std::string& w : seq.warnings) progress.Print(fmt::format("warning: {}\n", w));
-    for (const Method& method : methods) {
-      per_sequence[s].push_back(RunSequence(method, seq, progress));
-    }
-  });
+  std::vector<std::vector<SequenceRun>> per_sequence(names.size(),
+                                                     std::vector<SequenceRun>(methods.size()));
+  OpenStreams open;
+  RunParallel(
+      sequences * groups + 1, run.threads,
+      [&](int job) {
+        if (job == sequences * groups) {
+          run.dataset_hash = DatasetHash(options.data_dir);
+          return;
+        }
+        const int s = job / groups, g = job % groups;
+        const int first = g * methods_n / groups, last = (g + 1) * methods_n / groups;
+        auto stream = std::make_shared<FrameStream>(
+            datasets::ReadSequence(options.data_dir, names[s], options.read));
+        const datasets::Sequence& seq = stream->sequence();
+        if (g == 0) {
+          infos[s] = {seq.name, seq.axis_check, seq.warnings};
+          for (const std::string& w : seq.warnings) progress.Print(fmt::format("warning: {}\n", w));
+        }
+        open.Add(stream);
+        try {
+          std::vector<SequenceRun> runs = RunSequence(
+              std::span<const Method>(methods).subspan(first, last - first), *stream, progress);
+          std::move(runs.begin(), runs.end(), per_sequence[s].begin() + first);
+        } catch (...) {
+          open.Remove(stream.get());
+          throw;
+        }
+        open.Remove(stream.get());
+      },
+      [&] { return open.DecodeAhead(); });
   run.sequences = std::move(infos);
   for (size_t s = 0; s < names.size(); ++s) {
     for (size_t k = 0; k < methods.size(); ++k)

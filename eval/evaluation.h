@@ -1,4 +1,5 @@
-// The batch runner: reads each sequence once, runs every method on it and scores it.
+// The batch runner: decodes each frame of a sequence once, runs every method on it and
+// scores the methods against the labels.
 #pragma once
 
 #include <filesystem>
@@ -15,8 +16,9 @@ struct EvalOptions {
   datasets::SequenceOptions read;      // label axes override, frame limit
   std::filesystem::path source_dir;    // source tree, for the git revision
   bool progress = true;                // a progress line on stderr
-  // Sequences run at once (0 = one per core). Results do not depend on it; frame times
-  // are measured per frame inside each sequence's thread.
+  // Threads (0 = one per core): sequences run at once, and with fewer sequences than
+  // threads, groups of the methods too. Results do not depend on it; frame times are
+  // measured per frame inside each sequence's thread.
   int threads = 0;
 };
 
@@ -46,7 +48,7 @@ struct EvalRun {
   std::string dataset;       // folder name of data_dir
   std::string dataset_hash;  // DatasetHash(data_dir)
   std::string git;
-  int threads = 1;  // sequences that ran at once
+  int threads = 1;  // threads the sequences ran on
   std::vector<SequenceInfo> sequences;
   std::vector<MethodRun> methods;  // the first is the primary method of summary.json
   // The paper's figures (results/paper_dexter1.json), shown beside ours; may be empty.

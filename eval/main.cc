@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-#include <malloc.h>
 
 #include <cstdlib>
 #include <exception>
@@ -150,7 +149,7 @@ void AddBatchOptions(CLI::App* app, BatchArgs& a) {
   app->add_option("--sequences", a.sequences, "Comma-separated sequence names (default: all)");
   app->add_option("--config", a.config_file, "Base tracker config (JSON)")
       ->check(CLI::ExistingFile);
-  app->add_option("--threads", a.threads, "Configurations run at once (0 = all cores)")
+  app->add_option("--threads", a.threads, "Threads (0 = all cores): sequences at once, each with all configurations")
       ->capture_default_str();
   app->add_option("--max-frames", a.max_frames, "Only the first N frames of each sequence");
 }
@@ -252,14 +251,6 @@ int RunRealFrames(const std::string& data, const std::string& out, const std::st
 }  // namespace
 
 int main(int argc, char** argv) {
-  // A sequence is read into memory whole (a few hundred frame buffers of 300 KB) and freed
-  // after its run. By default glibc maps each such buffer afresh and returns the memory
-  // after the run, so every frame of every sequence paid page faults and the kernel's
-  // zeroing: a quarter of an eval's time, and memory traffic that kept two threads from
-  // scaling. Buffers up to 64 MB now come from the heap, which keeps up to 1 GB of freed
-  // memory for the next sequence.
-  mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"handtrack: hand tracking benchmark and evaluation harness"};
   app.require_subcommand(1);
 
@@ -286,7 +277,7 @@ int main(int argc, char** argv) {
                    "Override the label axes: as-is, neg-x, neg-y, neg-xy");
   eval->add_option("--max-frames", max_frames, "Only the first N frames of each sequence");
   int eval_threads = 0;
-  eval->add_option("--threads", eval_threads, "Sequences run at once (0 = all cores)")
+  eval->add_option("--threads", eval_threads, "Threads (0 = all cores): sequences at once")
       ->check(CLI::NonNegativeNumber);
   eval->add_option("--config", config_files,
                    "Tracker config (JSON), default the paper's settings; repeat to add rows named "

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -23,19 +24,21 @@ struct MethodFrame {
   double frame_ms() const { return preprocess_ms + optimize_ms; }
 };
 
-// Called after every frame with (frame index, frame count).
-using FrameProgress = std::function<void(int, int)>;
-
-struct MethodOutput {
-  std::vector<MethodFrame> frames;  // one per frame of the sequence
-  nlohmann::json info =
-      nlohmann::json::object();  // per-sequence facts, e.g. the user model's scales
+// One method on one sequence, given the frames in order. The evaluation decodes each
+// frame once and hands it to every method in turn.
+class SequenceRunner {
+ public:
+  virtual ~SequenceRunner() = default;
+  virtual MethodFrame Step(const DepthImage& depth) = 0;
+  // Per-sequence facts after the last frame, e.g. the user model's scales.
+  virtual nlohmann::json Info() const { return nlohmann::json::object(); }
 };
 
 struct Method {
   std::string name;
   nlohmann::json config;  // recorded in every result file
-  std::function<MethodOutput(const datasets::Sequence&, const FrameProgress&)> run;
+  // A runner for a sequence (its name, camera and frame count; not its labels).
+  std::function<std::unique_ptr<SequenceRunner>(const datasets::Sequence&)> start;
 };
 
 }  // namespace handtrack::eval

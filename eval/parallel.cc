@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -9,11 +10,12 @@
 
 namespace handtrack::eval {
 
-void RunParallel(int count, int threads, const std::function<void(int)>& job) {
+void RunParallel(int count, int threads, const std::function<void(int)>& job,
+                 const std::function<bool()>& help) {
   const int n = std::max(
       1, std::min(count,
                   threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency())));
-  std::atomic<int> next{0};
+  std::atomic<int> next{0}, finished{0};
   std::exception_ptr error;
   std::mutex error_mutex;
   auto worker = [&] {
@@ -23,6 +25,17 @@ void RunParallel(int count, int threads, const std::function<void(int)>& job) {
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
+      }
+      ++finished;
+    }
+    if (!help) return;
+    while (finished < count) {
+      try {
+        if (!help()) std::this_thread::sleep_for(std::chrono::microseconds(100));
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        return;
       }
     }
   };

@@ -143,7 +143,7 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     const StageTimes t = Stages(m);
     if (m.overall.frame_ms_median > 0)
       out << fmt::format(
-        "Frame time (one core per sequence, {} sequence(s) at once): median {:.2f} ms, p95 {:.2f} "
+        "Frame time (one core per sequence, {} thread(s)): median {:.2f} ms, p95 {:.2f} "
         "ms; preprocessing median {:.2f} ms (p95 {:.2f}), optimisation median {:.2f} ms (p95 "
         "{:.2f}). The paper: 2 ms + 18-20 ms, i.e. about 20 ms a frame; the median here is {:.0f}x "
         "faster.\n\n",

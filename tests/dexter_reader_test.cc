@@ -397,7 +397,7 @@ TEST_F(DexterReaderTest, SequenceUsesTheCameraJsonDepthFormat) {
   WritePos3D(LabelFile("seq"), {FrameAt(400)});
   const Sequence seq = ReadSequence(root_, "seq");
   EXPECT_EQ(seq.depth_format.unit_mm, 0.5);
-  EXPECT_EQ(seq.depth.at(0).at(7, 7), 400.f);
+  EXPECT_EQ(ReadSequenceFrame(seq, 0).at(7, 7), 400.f);
 }
 
 // ---------------------------------------------------------------- depth PNGs
@@ -565,10 +565,10 @@ TEST_F(DexterReaderTest, FramesAreSortedByNumber) {
   WritePos3D(LabelFile("seq"), std::vector<LabelFrame>(10, FrameAt(300)));
 
   const Sequence seq = ReadSequence(root_, "seq");
-  ASSERT_EQ(seq.depth.size(), 10u);
+  ASSERT_EQ(seq.depth_files.size(), 10u);
   ASSERT_EQ(seq.labels.size(), 10u);
   for (int i = 0; i < 10; ++i) {
-    EXPECT_EQ(seq.depth[i].at(0, 0), static_cast<float>(i + 1)) << "frame " << i;
+    EXPECT_EQ(ReadSequenceFrame(seq, i).at(0, 0), static_cast<float>(i + 1)) << "frame " << i;
   }
   EXPECT_EQ(seq.depth_files[1].filename(), "depth_2.png");
   EXPECT_EQ(seq.depth_files[9].filename(), "depth_10.png");
@@ -577,16 +577,15 @@ TEST_F(DexterReaderTest, FramesAreSortedByNumber) {
 TEST_F(DexterReaderTest, CountMismatchKeepsCommonPrefixAndWarns) {
   MakeSequence("seq", 5, 3);
   const Sequence seq = ReadSequence(root_, "seq");
-  EXPECT_EQ(seq.depth.size(), 3u);
-  EXPECT_EQ(seq.labels.size(), 3u);
   EXPECT_EQ(seq.depth_files.size(), 3u);
+  EXPECT_EQ(seq.labels.size(), 3u);
   ASSERT_FALSE(seq.warnings.empty());
   EXPECT_THAT(seq.warnings[0], HasSubstr("5 depth frames"));
   EXPECT_THAT(seq.warnings[0], HasSubstr("3 label frames"));
 
   MakeSequence("seq2", 2, 4);
   const Sequence seq2 = ReadSequence(root_, "seq2");
-  EXPECT_EQ(seq2.depth.size(), 2u);
+  EXPECT_EQ(seq2.depth_files.size(), 2u);
   EXPECT_EQ(seq2.labels.size(), 2u);
 }
 
@@ -595,7 +594,7 @@ TEST_F(DexterReaderTest, MaxFramesTruncates) {
   SequenceOptions options;
   options.max_frames = 2;
   const Sequence seq = ReadSequence(root_, "seq", options);
-  EXPECT_EQ(seq.depth.size(), 2u);
+  EXPECT_EQ(seq.depth_files.size(), 2u);
   EXPECT_EQ(seq.labels.size(), 2u);
   for (const std::string& warning : seq.warnings) {
     EXPECT_THAT(warning, testing::Not(HasSubstr("label frames")));
@@ -611,8 +610,8 @@ TEST_F(DexterReaderTest, GapInNumberingWarns) {
   }
   WritePos3D(LabelFile("seq"), std::vector<LabelFrame>(3, FrameAt(300)));
   const Sequence seq = ReadSequence(root_, "seq");
-  ASSERT_EQ(seq.depth.size(), 3u);
-  EXPECT_EQ(seq.depth[2].at(0, 0), 4.f);
+  ASSERT_EQ(seq.depth_files.size(), 3u);
+  EXPECT_EQ(ReadSequenceFrame(seq, 2).at(0, 0), 4.f);
   ASSERT_FALSE(seq.warnings.empty());
   EXPECT_THAT(seq.warnings[0], HasSubstr("missing"));
   EXPECT_THAT(seq.warnings[0], HasSubstr(": 3;"));
@@ -627,7 +626,7 @@ TEST_F(DexterReaderTest, HugeGapInNumberingIsCountedNotEnumerated) {
   }
   WritePos3D(LabelFile("seq"), std::vector<LabelFrame>(2, FrameAt(300)));
   const Sequence seq = ReadSequence(root_, "seq");
-  ASSERT_EQ(seq.depth.size(), 2u);
+  ASSERT_EQ(seq.depth_files.size(), 2u);
   ASSERT_FALSE(seq.warnings.empty());
   EXPECT_THAT(seq.warnings[0], HasSubstr("999999999999998 frame number(s) missing"));
   EXPECT_THAT(seq.warnings[0], HasSubstr(": 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, ...;"));
@@ -652,6 +651,22 @@ TEST_F(DexterReaderTest, BadDepthFrameInSequenceNamesFrameAndFile) {
   const std::string message = DataErrorOf([&] { ReadSequence(root_, "seq"); });
   EXPECT_THAT(message, HasSubstr(bad.string()));
   EXPECT_THAT(message, HasSubstr("frame 1"));
+}
+
+// Frames after the first kAxisCheckFrames are decoded only when asked for, with the same
+// message.
+TEST_F(DexterReaderTest, BadDepthFrameLateInSequenceNamesFrameAndFileWhenRead) {
+  const int n = kAxisCheckFrames + 3;
+  MakeSequence("seq", n, n);
+  const fs::path bad = WriteText(
+      fs::path("seq") / "tof" / "depth" / fmt::format("depth_{}.png", n - 1), "not a png");
+  const Sequence seq = ReadSequence(root_, "seq");
+  EXPECT_EQ(seq.first_depth.size(), static_cast<size_t>(kAxisCheckFrames));
+  EXPECT_EQ(ReadSequenceFrame(seq, n - 2).at(0, 0), static_cast<float>(100 + n - 2));
+  const std::string message = DataErrorOf([&] { ReadSequenceFrame(seq, n - 1); });
+  EXPECT_THAT(message, HasSubstr(bad.string()));
+  EXPECT_THAT(message, HasSubstr(fmt::format("sequence seq frame {}", n - 1)));
+  EXPECT_THROW(ReadSequenceFrame(seq, n), std::out_of_range);
 }
 
 TEST_F(DexterReaderTest, EmptySequenceFolderThrows) {

@@ -39,17 +39,30 @@ bool HasHand(Frame f) { return f == Frame::kHand; }
 
 // NaN cannot be stored in a 16-bit PNG: the sequence is written with an empty frame there
 // and this method wrapper puts the NaN in before the method sees it.
+class NanFramesRunner : public SequenceRunner {
+ public:
+  NanFramesRunner(std::unique_ptr<SequenceRunner> inner, std::set<size_t> nan_frames)
+      : inner_(std::move(inner)), nan_frames_(std::move(nan_frames)) {}
+  MethodFrame Step(const DepthImage& depth) override {
+    if (!nan_frames_.count(frame_++)) return inner_->Step(depth);
+    DepthImage nan = depth;
+    std::fill(nan.depth_mm.begin(), nan.depth_mm.end(), std::numeric_limits<float>::quiet_NaN());
+    return inner_->Step(nan);
+  }
+  nlohmann::json Info() const override { return inner_->Info(); }
+
+ private:
+  std::unique_ptr<SequenceRunner> inner_;
+  std::set<size_t> nan_frames_;
+  size_t frame_ = 0;
+};
+
 Method WithNanFrames(Method inner, std::map<std::string, std::set<size_t>> nan_frames) {
   Method m = inner;
-  m.run = [inner, nan_frames](const datasets::Sequence& seq, const FrameProgress& progress) {
-    datasets::Sequence copy = seq;
-    if (const auto it = nan_frames.find(seq.name); it != nan_frames.end()) {
-      for (size_t f : it->second) {
-        std::fill(copy.depth[f].depth_mm.begin(), copy.depth[f].depth_mm.end(),
-                  std::numeric_limits<float>::quiet_NaN());
-      }
-    }
-    return inner.run(copy, progress);
+  m.start = [inner, nan_frames](const datasets::Sequence& seq) {
+    const auto it = nan_frames.find(seq.name);
+    return std::make_unique<NanFramesRunner>(
+        inner.start(seq), it == nan_frames.end() ? std::set<size_t>{} : it->second);
   };
   return m;
 }

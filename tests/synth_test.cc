@@ -173,7 +173,7 @@ TEST(SynthDexter, SameSeedGivesIdenticalBytesAndReaderPicksAsIs) {
             ReadBytes(tmp / "c/pinch/tof/depth/depth_00003.png"));
 
   const Sequence seq = ReadSequence(tmp / "a", "pinch");
-  EXPECT_EQ(seq.depth.size(), 6u);
+  EXPECT_EQ(seq.depth_files.size(), 6u);
   EXPECT_EQ(seq.axis_check.chosen, LabelAxes::kAsIs);
   EXPECT_GE(seq.axis_check.agree_fraction[0], 0.95);
   std::filesystem::remove_all(tmp);
