@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <random>
 
@@ -194,6 +196,34 @@ TEST_F(ObjectiveTest, CoincidentGaussiansAndDepthWindowEdge) {
   ctx.image = &image;
   (void)f;
   ExpectGradientMatches(ctx, theta);
+}
+
+// The depth index gives the counts of a binary search: at, between, below and above the
+// depths, on depths closer together than a bin and further apart, and on no depths.
+TEST(DepthIndex, CountsAsABinarySearchDoes) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> depth_mm(300, 340), near(-0.2, 0.2);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<ImageGaussian> gaussians;
+    const int n = trial == 0 ? 0 : 1 + trial * 15;
+    for (int i = 0; i < n; ++i) {
+      // Some depths repeated and some a hair apart, as leaves of one flat region are.
+      const double d = i % 4 == 3 ? gaussians.back().depth_mm + (i % 8 == 3 ? 0.0 : 1e-9)
+                                  : depth_mm(rng);
+      gaussians.push_back({0, 0, 1, d, Eigen::Vector3d(0, 0, d)});
+    }
+    const ImageMixture m = MakeImageMixture(gaussians);
+    std::vector<double> queries = {0, 299, 341, 1e9, -1e9};
+    for (const double d : m.depth_mm) queries.insert(queries.end(), {d, d + near(rng), std::nextafter(d, 0.0), std::nextafter(d, 1e9)});
+    for (int q = 0; q < 200; ++q) queries.push_back(depth_mm(rng));
+    const double* begin = m.depth_mm.data();
+    const double* end = begin + m.depth_mm.size();
+    for (const double x : queries) {
+      SCOPED_TRACE(testing::Message() << "n " << n << " x " << x);
+      EXPECT_EQ(CountDepthBelow<true>(m, x), std::lower_bound(begin, end, x) - begin);
+      EXPECT_EQ(CountDepthBelow<false>(m, x), std::upper_bound(begin, end, x) - begin);
+    }
+  }
 }
 
 TEST_F(ObjectiveTest, CoincidentModelGaussiansInCollision) {

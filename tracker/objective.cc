@@ -55,24 +55,9 @@ namespace {
 using Eigen::ArrayXd;
 using Eigen::Index;
 
-// The number of sorted values v[0..n) with v <= x (kStrict: v < x), by a binary search
-// without branches: which way a step goes is a coin flip, and std::upper_bound's
-// mispredictions made these searches 13% of a frame.
-template <bool kStrict>
-Index CountBelow(const double* v, Index n, double x) {
-  if (n == 0) return 0;
-  const double* base = v;
-  for (; n > 1; n -= n / 2) {
-    base = (kStrict ? base[n / 2] < x : base[n / 2] <= x) ? base + n / 2 : base;
-  }
-  return (base - v) + (kStrict ? *base < x : *base <= x);
-}
-
 // Image Gaussians whose depth lies in (lo_mm, hi_mm): a run of the depth-sorted mixture.
 std::pair<Index, Index> DepthRun(const ImageMixture& image, double lo_mm, double hi_mm) {
-  const double* depth = image.depth_mm.data();
-  const Index n = image.depth_mm.size();
-  return {CountBelow<false>(depth, n, lo_mm), CountBelow<true>(depth, n, hi_mm)};
+  return {CountDepthBelow<false>(image, lo_mm), CountDepthBelow<true>(image, hi_mm)};
 }
 
 // Squared distance from c to the nearest image Gaussian centre (3D), searched first in

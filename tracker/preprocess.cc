@@ -253,6 +253,17 @@ ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
     m.x_mm[i] = g.point_in_camera.x(), m.y_mm[i] = g.point_in_camera.y();
   }
   m.self_overlap = MixtureSelfOverlap(m);
+  if (n > 0) {
+    m.depth_origin_mm = m.depth_mm[0];
+    auto bin = [&](double depth) {
+      return static_cast<Eigen::Index>((depth - m.depth_origin_mm) *
+                                       (1 / ImageMixture::kDepthBinMm));
+    };
+    const Eigen::Index bins = bin(m.depth_mm[n - 1]) + 1;
+    m.depth_bin_start.assign(bins + 1, 0);
+    for (Eigen::Index i = 0; i < n; ++i) ++m.depth_bin_start[bin(m.depth_mm[i]) + 1];
+    for (Eigen::Index b = 1; b <= bins; ++b) m.depth_bin_start[b] += m.depth_bin_start[b - 1];
+  }
   return m;
 }
 

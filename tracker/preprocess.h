@@ -29,7 +29,30 @@ struct ImageMixture {
   Eigen::ArrayXd u_px, v_px, sigma2_px2, depth_mm, x_mm, y_mm;  // z_mm is depth_mm
   // E(C_I, C_I): the sum of all pairwise 2D overlaps (self included), E_sim's normaliser.
   double self_overlap = 0;
+  // An index of the sorted depths for CountDepthBelow: Gaussian i is in bin
+  // floor((depth_mm[i] - depth_origin_mm) / kDepthBinMm), and depth_bin_start[b] counts
+  // the Gaussians in bins below b (b = 0..bins; the last entry is the count).
+  static constexpr double kDepthBinMm = 0.25;
+  double depth_origin_mm = 0;
+  std::vector<int> depth_bin_start = {0};
 };
+
+// The number of Gaussians with depth <= x_mm (kStrict: < x_mm): the same count as a
+// binary search over depth_mm, from the index and a step or two along the sorted depths.
+// (The objective makes four such searches per model Gaussian and evaluation; as binary
+// searches they were a tenth of its time.)
+template <bool kStrict>
+Eigen::Index CountDepthBelow(const ImageMixture& m, double x_mm) {
+  const Eigen::Index bins = static_cast<Eigen::Index>(m.depth_bin_start.size()) - 1;
+  const double f = (x_mm - m.depth_origin_mm) * (1 / ImageMixture::kDepthBinMm);
+  // Every Gaussian of a lower bin is below x_mm: the bins are monotonic in depth.
+  const Eigen::Index b = f >= 0 ? (f < bins ? static_cast<Eigen::Index>(f) : bins) : 0;
+  Eigen::Index i = m.depth_bin_start[b];
+  const Eigen::Index n = m.depth_mm.size();
+  const double* depth = m.depth_mm.data();
+  while (i < n && (kStrict ? depth[i] < x_mm : depth[i] <= x_mm)) ++i;
+  return i;
+}
 
 // Sorts the Gaussians by depth (stable), fills the columns and E(C_I, C_I).
 ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians);
