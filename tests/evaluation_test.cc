@@ -208,6 +208,47 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
   EXPECT_EQ(lost_rows, 4 + 3);
 }
 
+// The results do not depend on the threads: at 1, 2 and 3 threads (3 threads on 2
+// sequences split the methods into groups, each decoding the frames itself).
+TEST_F(BadFramesTest, ResultsDoNotDependOnTheThreads) {
+  using F = Frame;
+  WriteSequence("a", {F::kHand, F::kHand, F::kZero, F::kHand, F::kHand, F::kHand});
+  WriteSequence("b", {F::kHand, F::kHand, F::kHand, F::kFar, F::kHand});
+  TrackerConfig no_recovery;
+  no_recovery.recovery.enabled = false;
+  const std::vector<Method> methods = {TrackerMethod(TrackerConfig{}),
+                                       TrackerMethod(no_recovery, "no_recovery"),
+                                       RestPoseBaseline()};
+  EvalOptions options;
+  options.data_dir = root_ / "data";
+  options.source_dir = HT_SOURCE_DIR;
+  options.progress = false;
+  std::vector<EvalRun> runs;
+  for (const int threads : {1, 2, 3}) {
+    options.threads = threads;
+    runs.push_back(RunEvaluation(options, methods));
+  }
+  EXPECT_EQ(runs[0].threads, 1);
+  EXPECT_EQ(runs[2].threads, 3);
+  for (size_t r = 1; r < runs.size(); ++r) {
+    ASSERT_EQ(runs[r].methods.size(), methods.size());
+    EXPECT_EQ(runs[r].dataset_hash, runs[0].dataset_hash);
+    for (size_t k = 0; k < methods.size(); ++k) {
+      const MethodRun &m = runs[r].methods[k], &m0 = runs[0].methods[k];
+      EXPECT_EQ(m.name, methods[k].name);
+      EXPECT_EQ(m.overall.mean_error_mm, m0.overall.mean_error_mm) << m.name;
+      ASSERT_EQ(m.sequences.size(), 2u);
+      for (size_t s = 0; s < 2; ++s) {
+        EXPECT_EQ(m.sequences[s].name, m0.sequences[s].name);
+        EXPECT_EQ(m.sequences[s].errors_mm, m0.sequences[s].errors_mm) << m.name << " " << s;
+        nlohmann::json info = m.sequences[s].info, info0 = m0.sequences[s].info;
+        info.erase("user_fit_ms"), info0.erase("user_fit_ms");  // a time
+        EXPECT_EQ(info.dump(), info0.dump()) << m.name << " " << s;
+      }
+    }
+  }
+}
+
 // The report splits the frame time into the frames with a recovery attempt and the others.
 TEST(Report, FrameTimeOfRecoveryAttemptsApart) {
   const testing_files::TempFolder folder("report_test");
