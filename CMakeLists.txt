@@ -20,7 +20,9 @@ option(HT_FUZZ "Build the libFuzzer targets (tests/fuzz); needs clang++" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+# OpenCV for drawing only (contact sheets, figures); PNGs go through libpng (datasets/png_io.h).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+find_package(PNG REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 

@@ -6,6 +6,7 @@ add_library(handtrack_datasets
   nyu_label.cc
   real_frames.cc
   png_header.cc
+  png_io.cc
   synth/label_ik.cc
   synth/subject_hand.cc
   synth/surface_renderer.cc
@@ -17,4 +18,4 @@ target_include_directories(handtrack_datasets PUBLIC ${HT_SOURCE_ROOT})
 find_package(Threads REQUIRED)
 target_link_libraries(handtrack_datasets
   PUBLIC handtrack::tracker
-  PRIVATE ${OpenCV_LIBS} nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+  PRIVATE ${OpenCV_LIBS} PNG::PNG nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

@@ -3,10 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "datasets/dexter_reader.h"
+#include "datasets/png_io.h"
 
 namespace handtrack::datasets {
 namespace {
@@ -57,9 +57,7 @@ void WriteContactSheet(const std::filesystem::path& file, const std::vector<Cont
     tile.copyTo(
         sheet(cv::Rect(static_cast<int>(i % cols) * tw, static_cast<int>(i / cols) * th, tw, th)));
   }
-  if (!cv::imwrite(file.string(), sheet)) {
-    throw DataError(fmt::format("{}: cannot write the contact sheet", file.string()));
-  }
+  WriteBgrPng(file, sheet.cols, sheet.rows, sheet.ptr<uint8_t>(), sheet.step);
 }
 
 }  // namespace handtrack::datasets

@@ -11,11 +11,11 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <system_error>
 #include <variant>
 
 #include "datasets/png_header.h"
+#include "datasets/png_io.h"
 
 // Frame indices in messages are 0-based (the index into the returned vectors); line
 // numbers are 1-based (what an editor shows).
@@ -144,19 +144,24 @@ std::vector<std::array<LabelLine<N>, kNumLabelPoints>> ParseLabelText(std::strin
   return frames;
 }
 
-// The whole content of `file`; throws naming it when it cannot be read.
+}  // namespace
+
 std::string ReadWholeFile(const fs::path& file) {
   std::error_code ec;
   if (!fs::exists(file, ec)) throw DataError(fmt::format("{}: file does not exist", file.string()));
   if (!fs::is_regular_file(file, ec)) {
     throw DataError(fmt::format("{}: not a regular file", file.string()));
   }
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw DataError(fmt::format("{}: cannot open for reading", file.string()));
-  std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw DataError(fmt::format("{}: read error", file.string()));
+  std::string content(static_cast<size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  in.read(content.data(), static_cast<std::streamsize>(content.size()));
+  if (!in) throw DataError(fmt::format("{}: read error", file.string()));
   return content;
 }
+
+namespace {
 
 // Opens `file` for writing and throws when that is impossible.
 std::ofstream OpenForWriting(const fs::path& file) {
@@ -180,35 +185,6 @@ void CheckWritablePoint(const fs::path& file, size_t frame, int point, const Vec
                       file.string(), frame, point, p[i]));
     }
   }
-}
-
-std::string DescribeMatType(const cv::Mat& image) {
-  const char* depth_name = "unknown depth";
-  switch (image.depth()) {
-    case CV_8U:
-      depth_name = "8-bit unsigned";
-      break;
-    case CV_8S:
-      depth_name = "8-bit signed";
-      break;
-    case CV_16U:
-      depth_name = "16-bit unsigned";
-      break;
-    case CV_16S:
-      depth_name = "16-bit signed";
-      break;
-    case CV_32S:
-      depth_name = "32-bit integer";
-      break;
-    case CV_32F:
-      depth_name = "32-bit float";
-      break;
-    case CV_64F:
-      depth_name = "64-bit float";
-      break;
-  }
-  return fmt::format("{} with {} channel{}", depth_name, image.channels(),
-                     image.channels() == 1 ? "" : "s");
 }
 
 // The last run of digits in the file's stem, e.g. 10 for "depth_10.png".
@@ -482,47 +458,26 @@ DepthImage DecodeDepthPng(std::span<const uint8_t> bytes, const CameraIntrinsics
     throw DataError(fmt::format("{}: image is {}x{} but the camera is {}x{}", source_name,
                                 png.width, png.height, camera.width, camera.height));
   }
-  if (bytes.size() > static_cast<size_t>(std::numeric_limits<int>::max())) {
-    throw DataError(fmt::format("{}: cannot decode image: {} bytes is too large", source_name,
-                                bytes.size()));
-  }
-  cv::Mat image;
-  try {
-    // imdecode only reads the buffer.
-    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
-                         const_cast<uint8_t*>(bytes.data()));
-    image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw DataError(fmt::format("{}: cannot decode image: {}", source_name, e.err));
-  }
-  if (image.empty()) {
-    throw DataError(fmt::format("{}: cannot decode image (corrupt or truncated PNG)", source_name));
-  }
+  const PngImage image = DecodePng(bytes, source_name);
   const bool nyu = format.encoding == DepthEncoding::kNyuRgb;
-  if (!nyu && image.type() != CV_16UC1) {
+  if (!nyu && (image.bit_depth != 16 || image.channels != 1)) {
     throw DataError(fmt::format("{}: expected 16-bit single-channel depth, got {}", source_name,
-                                DescribeMatType(image)));
+                                image.Describe()));
   }
-  if (nyu && image.type() != CV_8UC3) {
+  if (nyu && (image.bit_depth != 8 || image.channels != 3)) {
     throw DataError(fmt::format("{}: depth encoding nyu_rgb expects an 8-bit 3-channel image, got {}",
-                                source_name, DescribeMatType(image)));
+                                source_name, image.Describe()));
   }
-  if (image.cols != camera.width || image.rows != camera.height) {
-    throw DataError(fmt::format("{}: image decodes to {}x{} but the camera is {}x{}", source_name,
-                                image.cols, image.rows, camera.width, camera.height));
-  }
-  DepthImage depth(image.cols, image.rows);
-  for (int v = 0; v < image.rows; ++v) {
-    if (nyu) {
-      const cv::Vec3b* row = image.ptr<cv::Vec3b>(v);  // B, G, R
-      for (int u = 0; u < image.cols; ++u) {
-        const unsigned raw = (static_cast<unsigned>(row[u][1]) << 8) | row[u][0];
-        depth.at(u, v) = RawToDepthMm(raw, format.unit_mm);
-      }
-    } else {
-      const uint16_t* row = image.ptr<uint16_t>(v);
-      for (int u = 0; u < image.cols; ++u) depth.at(u, v) = RawToDepthMm(row[u], format.unit_mm);
+  DepthImage depth(image.width, image.height);
+  const size_t n = static_cast<size_t>(image.width) * image.height;
+  if (nyu) {
+    for (size_t i = 0; i < n; ++i) {  // R, G, B: G the high byte, B the low one
+      const unsigned raw = (static_cast<unsigned>(image.samples[3 * i + 1]) << 8) |
+                           image.samples[3 * i + 2];
+      depth.depth_mm[i] = RawToDepthMm(raw, format.unit_mm);
     }
+  } else {
+    for (size_t i = 0; i < n; ++i) depth.depth_mm[i] = RawToDepthMm(image.samples[i], format.unit_mm);
   }
   return depth;
 }
@@ -545,15 +500,7 @@ void WriteDepthPng(const fs::path& file, int width, int height, const std::vecto
                                 file.string(), raw.size(), width, height,
                                 static_cast<size_t>(width) * height));
   }
-  // cv::Mat only wraps the buffer; imwrite does not modify it.
-  const cv::Mat image(height, width, CV_16UC1, const_cast<uint16_t*>(raw.data()));
-  bool ok = false;
-  try {
-    ok = cv::imwrite(file.string(), image);
-  } catch (const cv::Exception& e) {
-    throw DataError(fmt::format("{}: cannot write depth PNG: {}", file.string(), e.err));
-  }
-  if (!ok) throw DataError(fmt::format("{}: cannot write depth PNG", file.string()));
+  WritePng(file, width, height, 1, 16, raw);
 }
 
 const char* LabelAxesName(LabelAxes axes) {

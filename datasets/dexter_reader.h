@@ -35,6 +35,10 @@ struct DataError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The bytes of a file; DataError naming it when it is missing, not a regular file or
+// cannot be read.
+std::string ReadWholeFile(const std::filesystem::path& file);
+
 inline constexpr int kNumLabelPoints = 6;  // 5 fingertips (thumb..little), palm centre
 inline constexpr int kPalmPoint = 5;
 inline constexpr double kMissingMarker = 3.2001e7;

@@ -3,8 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <span>
+
+#include "datasets/png_io.h"
 
 namespace handtrack::datasets {
 namespace fs = std::filesystem;
@@ -29,28 +30,20 @@ std::vector<fs::path> FoldersWith(const fs::path& dir, const char* marker) {
 }  // namespace
 
 std::vector<uint8_t> ReadMaskPng(const fs::path& file, const CameraIntrinsics& camera) {
-  cv::Mat image;
-  try {
-    image = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw DataError(fmt::format("{}: cannot decode mask: {}", file.string(), e.err));
+  const std::string bytes = ReadWholeFile(file);
+  const PngImage image = DecodePng(
+      std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()),
+      file.string());
+  if (image.bit_depth != 8 || image.channels != 1) {
+    throw DataError(fmt::format("{}: expected an 8-bit single-channel mask, got {}", file.string(),
+                                image.Describe()));
   }
-  if (image.empty()) {
-    throw DataError(fmt::format("{}: cannot decode mask (missing, corrupt or not a PNG)",
-                                file.string()));
-  }
-  if (image.type() != CV_8UC1) {
-    throw DataError(fmt::format("{}: expected an 8-bit single-channel mask", file.string()));
-  }
-  if (image.cols != camera.width || image.rows != camera.height) {
+  if (image.width != camera.width || image.height != camera.height) {
     throw DataError(fmt::format("{}: mask is {}x{} but the camera is {}x{}", file.string(),
-                                image.cols, image.rows, camera.width, camera.height));
+                                image.width, image.height, camera.width, camera.height));
   }
-  std::vector<uint8_t> mask(static_cast<size_t>(image.cols) * image.rows);
-  for (int v = 0; v < image.rows; ++v) {
-    const uint8_t* row = image.ptr<uint8_t>(v);
-    for (int u = 0; u < image.cols; ++u) mask[static_cast<size_t>(v) * image.cols + u] = row[u] != 0;
-  }
+  std::vector<uint8_t> mask(image.samples.size());
+  for (size_t i = 0; i < mask.size(); ++i) mask[i] = image.samples[i] != 0;
   return mask;
 }
 

@@ -4,9 +4,10 @@
 
 #include <algorithm>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+
+#include "datasets/png_io.h"
 
 namespace handtrack::eval {
 namespace {
@@ -93,13 +94,7 @@ void WriteRealFramesFigure(const std::filesystem::path& file, const datasets::Re
     const int r = static_cast<int>(i) / columns, c = static_cast<int>(i) % columns;
     tiles[i].copyTo(sheet(cv::Rect(c * tiles[i].cols, r * tiles[i].rows, tiles[i].cols, tiles[i].rows)));
   }
-  bool ok = false;
-  try {
-    ok = cv::imwrite(file.string(), sheet);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(fmt::format("{}: cannot write the figure: {}", file.string(), e.err));
-  }
-  if (!ok) throw std::runtime_error(fmt::format("{}: cannot write the figure", file.string()));
+  datasets::WriteBgrPng(file, sheet.cols, sheet.rows, sheet.ptr<uint8_t>(), sheet.step);
 }
 
 }  // namespace handtrack::eval

@@ -6,7 +6,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libopencv-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libopencv-dev libpng-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib
 )

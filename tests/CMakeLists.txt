@@ -11,7 +11,7 @@ function(ht_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-ht_add_test(dexter_reader_test handtrack::datasets ${OpenCV_LIBS} GTest::gmock)
+ht_add_test(dexter_reader_test handtrack::datasets GTest::gmock)
 ht_add_test(synth_test handtrack::datasets)
 ht_add_test(metrics_test handtrack::eval)
 ht_add_test(regression_test handtrack::eval)
@@ -20,10 +20,10 @@ ht_add_test(evaluation_test handtrack::eval)
 ht_add_test(frame_stream_test handtrack::eval GTest::gmock)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
-ht_add_test(real_frames_test handtrack::eval ${OpenCV_LIBS} GTest::gmock)
+ht_add_test(real_frames_test handtrack::eval GTest::gmock)
 
 # The handtrack program on bad input (it runs the binary).
-ht_add_test(cli_test handtrack::datasets ${OpenCV_LIBS} GTest::gmock)
+ht_add_test(cli_test handtrack::datasets GTest::gmock)
 target_compile_definitions(cli_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
 add_dependencies(cli_test handtrack)
 

@@ -9,13 +9,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "datasets/dexter_reader.h"
+#include "datasets/png_io.h"
 #include "test_files.h"
 
 extern char** environ;
@@ -170,7 +169,7 @@ TEST_F(CliTest, TruncatedPng) {
   const std::string png = ReadText(DepthFile(2));
   WriteFile(DepthFile(2), png.substr(0, png.size() / 2));
   ExpectReportedError(Eval(), {"sequence seq frame 2: " + DepthFile(2).string() +
-                                   ": cannot decode image (corrupt or truncated PNG)"});
+                                   ": cannot decode image: truncated data"});
 }
 
 TEST_F(CliTest, EmptyPngFile) {
@@ -182,7 +181,7 @@ TEST_F(CliTest, EmptyPngFile) {
 
 TEST_F(CliTest, EightBitPng) {
   MakeDataset(3);
-  ASSERT_TRUE(cv::imwrite(DepthFile(1).string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(100))));
+  datasets::WritePng(DepthFile(1), 32, 24, 1, 8, std::vector<uint16_t>(32 * 24, 100));
   ExpectReportedError(Eval(), {"sequence seq frame 1: " + DepthFile(1).string() +
                                    ": expected 16-bit single-channel depth, got 8-bit unsigned "
                                    "with 1 channel"});
@@ -190,7 +189,7 @@ TEST_F(CliTest, EightBitPng) {
 
 TEST_F(CliTest, ColourPng) {
   MakeDataset(3);
-  ASSERT_TRUE(cv::imwrite(DepthFile(0).string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3))));
+  datasets::WritePng(DepthFile(0), 32, 24, 3, 8, std::vector<uint16_t>(32 * 24 * 3, 2));
   ExpectReportedError(Eval(), {"sequence seq frame 0: " + DepthFile(0).string() +
                                    ": expected 16-bit single-channel depth, got 8-bit unsigned "
                                    "with 3 channels"});

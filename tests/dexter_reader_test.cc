@@ -5,14 +5,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <limits>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <span>
 #include <sstream>
 
+#include "datasets/png_io.h"
 #include "test_files.h"
 
 namespace handtrack::datasets {
@@ -365,12 +365,15 @@ TEST_F(DexterReaderTest, DepthUnitScalesAndDexterCodesStayInMillimetres) {
 
 TEST_F(DexterReaderTest, NyuRgbDepthIsGreenHighByteBlueLowByte) {
   const CameraIntrinsics cam = TinyCamera();
-  cv::Mat bgr(cam.height, cam.width, CV_8UC3, cv::Scalar(0, 0, 0));
-  bgr.at<cv::Vec3b>(0, 1) = {0xDF, 0x02, 0x77};  // B, G, R: (2 << 8) | 223 = 735; R unused
-  bgr.at<cv::Vec3b>(2, 3) = {0xD1, 0x07, 0x00};  // 2001, the NYU background
-  bgr.at<cv::Vec3b>(4, 5) = {0x01, 0x7D, 0x00};  // 32001: no measurement
+  std::vector<uint16_t> rgb(cam.width * cam.height * 3, 0);
+  auto set = [&](int u, int v, std::array<uint16_t, 3> r_g_b) {
+    std::copy(r_g_b.begin(), r_g_b.end(), rgb.begin() + 3 * (v * cam.width + u));
+  };
+  set(1, 0, {0x77, 0x02, 0xDF});  // R, G, B: (2 << 8) | 223 = 735; R unused
+  set(3, 2, {0x00, 0x07, 0xD1});  // 2001, the NYU background
+  set(5, 4, {0x00, 0x7D, 0x01});  // 32001: no measurement
   const fs::path file = root_ / "nyu.png";
-  ASSERT_TRUE(cv::imwrite(file.string(), bgr));
+  WritePng(file, cam.width, cam.height, 3, 8, rgb);
   const DepthFormat nyu{DepthEncoding::kNyuRgb, 1.0};
   const DepthImage depth = ReadDepthPng(file, cam, nyu);
   EXPECT_EQ(depth.at(1, 0), 735.f);
@@ -459,7 +462,7 @@ TEST_F(DexterReaderTest, MissingPngThrowsNamingTheFile) {
 
 TEST_F(DexterReaderTest, EightBitPngThrows) {
   const fs::path file = root_ / "gray8.png";
-  ASSERT_TRUE(cv::imwrite(file.string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(100))));
+  WritePng(file, 32, 24, 1, 8, std::vector<uint16_t>(32 * 24, 100));
   const std::string message = DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("8-bit"));
@@ -467,13 +470,13 @@ TEST_F(DexterReaderTest, EightBitPngThrows) {
 
 TEST_F(DexterReaderTest, ColourPngThrows) {
   const fs::path file = root_ / "colour.png";
-  ASSERT_TRUE(cv::imwrite(file.string(), cv::Mat(24, 32, CV_8UC3, cv::Scalar(1, 2, 3))));
+  WritePng(file, 32, 24, 3, 8, std::vector<uint16_t>(32 * 24 * 3, 2));
   std::string message = DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("3 channels"));
 
   const fs::path file16 = root_ / "colour16.png";
-  ASSERT_TRUE(cv::imwrite(file16.string(), cv::Mat(24, 32, CV_16UC3, cv::Scalar(1, 2, 3))));
+  WritePng(file16, 32, 24, 3, 16, std::vector<uint16_t>(32 * 24 * 3, 2));
   message = DataErrorOf([&] { ReadDepthPng(file16, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr("16-bit"));
   EXPECT_THAT(message, HasSubstr("3 channels"));
@@ -523,11 +526,8 @@ TEST_F(DexterReaderTest, HugeSizeInPngHeaderIsRejectedBeforeDecoding) {
 }
 
 TEST_F(DexterReaderTest, OtherImageFormatsNamedPngAreRejected) {
-  // A 16-bit single-channel TIFF would decode to exactly the expected type.
-  const fs::path tiff = root_ / "depth.tiff";
-  ASSERT_TRUE(cv::imwrite(tiff.string(), cv::Mat(24, 32, CV_16UC1, cv::Scalar(300))));
-  const fs::path file = root_ / "depth_0.png";
-  fs::rename(tiff, file);
+  // A TIFF (its header, then zeros) named .png: only PNGs are decoded.
+  const fs::path file = WriteText("depth_0.png", std::string("II*\0\x08\0\0\0", 8) + std::string(64, '\0'));
   const std::string message = DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("not a PNG"));

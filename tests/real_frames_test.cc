@@ -14,9 +14,8 @@
 
 #include <algorithm>
 #include <fstream>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
+#include "datasets/png_io.h"
 #include "datasets/real_frames.h"
 #include "test_files.h"
 #include "tracker/silhouette.h"
@@ -211,11 +210,11 @@ TEST_F(RealFramesFilesTest, LayoutErrorsNameTheFolderOrFile) {
   EXPECT_THAT(DataErrorOf([&] { datasets::ReadRealFrames(root_); }), HasSubstr(png.string()));
   datasets::WriteDepthPng(png, 32, 24, std::vector<uint16_t>(32 * 24, 400));
   const fs::path mask = root_ / "cam/1/mask.png";
-  ASSERT_TRUE(cv::imwrite(mask.string(), cv::Mat(12, 16, CV_8UC1, cv::Scalar(255))));
+  datasets::WritePng(mask, 16, 12, 1, 8, std::vector<uint16_t>(16 * 12, 255));
   std::string message = DataErrorOf([&] { datasets::ReadRealFrames(root_); });
   EXPECT_THAT(message, HasSubstr(mask.string()));
   EXPECT_THAT(message, HasSubstr("16x12"));
-  ASSERT_TRUE(cv::imwrite(mask.string(), cv::Mat(24, 32, CV_8UC1, cv::Scalar(255))));
+  datasets::WritePng(mask, 32, 24, 1, 8, std::vector<uint16_t>(32 * 24, 255));
   ASSERT_EQ(datasets::ReadRealFrames(root_).at(0).frames.at(0).mask.size(), 32u * 24u);
   Write("cam/camera.json",
         R"({"fx": 30, "fy": 30, "cx": 16, "cy": 12, "width": 32, "height": 24,
