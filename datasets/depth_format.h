@@ -4,7 +4,7 @@
 //   u16      16-bit single-channel PNG, depth = raw x unit_mm (Dexter 1, SR300, SR305,
 //            HANDS2017). The default.
 //   nyu_rgb  8-bit 3-channel PNG of the NYU Hand Pose Dataset: raw = (G << 8) | B, red
-//            unused, depth = raw x unit_mm. (OpenCV loads the channels in B, G, R order.)
+//            unused, depth = raw x unit_mm.
 //
 // No measurement, in every encoding: raw 0, and any depth of kNoDepthMm (32001 mm) or
 // more. The second is Dexter 1's rule (its Senz3D writes codes >= 32001 for "no

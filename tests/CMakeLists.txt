@@ -12,6 +12,7 @@ function(ht_add_test name)
 endfunction()
 
 ht_add_test(dexter_reader_test handtrack::datasets GTest::gmock)
+ht_add_test(png_io_test handtrack::datasets GTest::gmock)
 ht_add_test(synth_test handtrack::datasets)
 ht_add_test(metrics_test handtrack::eval)
 ht_add_test(regression_test handtrack::eval)

@@ -1,12 +1,11 @@
 // libFuzzer target: the depth image decoder (DecodeDepthPng, dexter_reader.h) on arbitrary
 // bytes, for a 32x24 camera (the seed corpus's size). It must either return an image of
 // the camera's size whose values are 0 (no measurement) or 1..32000 mm, or throw
-// DataError; anything else (a crash, a sanitizer report, another exception, such as one
-// from OpenCV) is a bug.
+// DataError; anything else (a crash, a sanitizer report, another exception) is a bug.
 //
 // Each input is decoded twice: as it is, and with every chunk's CRC recomputed, since
-// libpng rejects almost every mutation on its CRC and the decoder behind it (libpng and
-// OpenCV, not instrumented for coverage) would otherwise hardly be reached.
+// libpng rejects almost every mutation on its CRC and the decoder behind it (libpng, not
+// instrumented for coverage, and datasets/png_io.cc) would otherwise hardly be reached.
 #include <array>
 #include <cstdint>
 #include <cstdlib>
