@@ -48,8 +48,8 @@ void ReadFromMemory(png_structp png, png_bytep out, size_t n) {
 // The calls into libpng. A longjmp out of libpng skips destructors, so no object with
 // one lives in these functions; the buffers belong to the caller. False on a libpng
 // error (its message is in the ErrorState).
-bool DecodeWithLibpng(png_structp png, png_infop info, PngImage* image,
-                      std::vector<uint8_t>* bytes, std::vector<png_bytep>* rows) {
+bool DecodeWithLibpng(png_structp png, png_infop info, PngImage* image, std::vector<uint8_t>* bytes,
+                      std::vector<png_bytep>* rows) {
   if (setjmp(png_jmpbuf(png))) return false;
   png_read_info(png, info);
   const int colour_type = png_get_color_type(png, info);
@@ -127,8 +127,8 @@ PngImage DecodePng(std::span<const uint8_t> bytes, const std::string& source_nam
   return image;
 }
 
-void WritePng(const std::filesystem::path& file, int width, int height, int channels,
-              int bit_depth, std::span<const uint16_t> samples) {
+void WritePng(const std::filesystem::path& file, int width, int height, int channels, int bit_depth,
+              std::span<const uint16_t> samples) {
   if (width <= 0 || height <= 0 || (channels != 1 && channels != 3) ||
       (bit_depth != 8 && bit_depth != 16)) {
     throw DataError(fmt::format("{}: cannot write a {}x{} PNG of {} {}-bit channel(s)",
@@ -146,8 +146,8 @@ void WritePng(const std::filesystem::path& file, int width, int height, int chan
     bytes.resize(samples.size());
     for (size_t i = 0; i < samples.size(); ++i) {
       if (samples[i] > 255)
-        throw DataError(fmt::format("{}: sample {} is {}, above 8 bits", file.string(), i,
-                                    samples[i]));
+        throw DataError(
+            fmt::format("{}: sample {} is {}, above 8 bits", file.string(), i, samples[i]));
       bytes[i] = static_cast<uint8_t>(samples[i]);
     }
     data = bytes.data(), row_bytes = row_samples;
@@ -166,8 +166,8 @@ void WritePng(const std::filesystem::path& file, int width, int height, int chan
   const bool created = info != nullptr;
   const bool encoded =
       created && EncodeWithLibpng(png, info, out, width, height,
-                               channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
-                               bit_depth, rows.data());
+                                  channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB,
+                                  bit_depth, rows.data());
   png_destroy_write_struct(&png, &info);
   const bool closed = std::fclose(out) == 0;
   if (!encoded) {

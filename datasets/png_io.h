@@ -31,8 +31,8 @@ PngImage DecodePng(std::span<const uint8_t> bytes, const std::string& source_nam
 // samples, row-major in R, G, B order, with OpenCV's imwrite defaults, which the committed
 // data was written with: the Sub filter, zlib level 1 and its run-length strategy. Throws
 // DataError naming the file.
-void WritePng(const std::filesystem::path& file, int width, int height, int channels,
-              int bit_depth, std::span<const uint16_t> samples);
+void WritePng(const std::filesystem::path& file, int width, int height, int channels, int bit_depth,
+              std::span<const uint16_t> samples);
 
 // The same for 8-bit pixels in B, G, R order (OpenCV's), rows `stride` bytes apart.
 void WriteBgrPng(const std::filesystem::path& file, int width, int height, const uint8_t* bgr,

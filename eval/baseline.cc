@@ -33,8 +33,7 @@ class BaselineRunner : public SequenceRunner {
     for (int f = 0; f < kNumFingers; ++f) frame.tips_in_camera[f] = tips[f];
     frame.lost = blob.pixels == 0;
     frame.preprocess_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     held_ = frame;
     return frame;
   }

@@ -80,6 +80,22 @@ class OpenStreams {
   std::vector<std::shared_ptr<FrameStream>> streams_;
 };
 
+// A method's frames of a sequence against its labels: the errors and the scores.
+void Score(const std::vector<datasets::LabelFrame>& labels, SequenceRun& sr) {
+  std::vector<double> frame_ms;
+  for (size_t f = 0; f < sr.frames.size(); ++f) {
+    sr.errors_mm.push_back(FrameFingertipError(sr.frames[f].tips_in_camera, labels[f]));
+    std::array<std::optional<double>, 5> tips;
+    for (int i = 0; i < 5; ++i) {
+      if (labels[f].valid[i])
+        tips[i] = (sr.frames[f].tips_in_camera[i] - labels[f].point_mm[i]).norm();
+    }
+    sr.tip_errors_mm.push_back(tips);
+    frame_ms.push_back(sr.frames[f].frame_ms());
+  }
+  sr.score = ScoreSequence(sr.errors_mm, frame_ms);
+}
+
 // Every method on one sequence, a frame at a time (each frame is decoded once), then each
 // method's frames scored against the labels.
 std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStream& stream,
@@ -98,22 +114,9 @@ std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStrea
     progress.Frame(label, seq.name, start, i, n);
   }
   for (size_t k = 0; k < methods.size(); ++k) {
-    SequenceRun& sr = runs[k];
-    sr.name = seq.name;
-    sr.info = runners[k]->Info();
-    std::vector<double> frame_ms;
-    for (size_t f = 0; f < sr.frames.size(); ++f) {
-      sr.errors_mm.push_back(FrameFingertipError(sr.frames[f].tips_in_camera, seq.labels[f]));
-      std::array<std::optional<double>, 5> tips;
-      for (int i = 0; i < 5; ++i) {
-        if (seq.labels[f].valid[i]) {
-          tips[i] = (sr.frames[f].tips_in_camera[i] - seq.labels[f].point_mm[i]).norm();
-        }
-      }
-      sr.tip_errors_mm.push_back(tips);
-      frame_ms.push_back(sr.frames[f].frame_ms());
-    }
-    sr.score = ScoreSequence(sr.errors_mm, frame_ms);
+    runs[k].name = seq.name;
+    runs[k].info = runners[k]->Info();
+    Score(seq.labels, runs[k]);
   }
   return runs;
 }

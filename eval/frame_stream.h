@@ -43,8 +43,8 @@ class FrameStream {
   const size_t max_ahead_;
   std::mutex mutex_;
   std::condition_variable decoded_;
-  size_t next_ = 0;     // the frame Next() returns next
-  size_t claimed_ = 0;  // frames below this are decoded, being decoded, or consumed
+  size_t next_ = 0;                  // the frame Next() returns next
+  size_t claimed_ = 0;               // frames below this are decoded, being decoded, or consumed
   std::map<size_t, Decoded> ready_;  // decoded by a helper, not yet consumed
 };
 

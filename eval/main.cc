@@ -149,7 +149,8 @@ void AddBatchOptions(CLI::App* app, BatchArgs& a) {
   app->add_option("--sequences", a.sequences, "Comma-separated sequence names (default: all)");
   app->add_option("--config", a.config_file, "Base tracker config (JSON)")
       ->check(CLI::ExistingFile);
-  app->add_option("--threads", a.threads, "Threads (0 = all cores): sequences at once, each with all configurations")
+  app->add_option("--threads", a.threads,
+                  "Threads (0 = all cores): sequences at once, each with all configurations")
       ->capture_default_str();
   app->add_option("--max-frames", a.max_frames, "Only the first N frames of each sequence");
 }
