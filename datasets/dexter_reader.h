@@ -149,11 +149,11 @@ std::vector<std::string> ListSequences(const std::filesystem::path& root);
 CameraFile ReadDatasetCameraFile(const std::filesystem::path& root);
 CameraIntrinsics ReadDatasetCamera(const std::filesystem::path& root);
 
-// Reads <root>/<name>. Warnings (not errors): the depth and label counts differ (the
-// common prefix is kept, both counts named); a gap in the frames' numbering (frames are
-// taken in order); no label convention agrees with the depth.
-// Checks every depth file's name, decodes the first frames (first_depth) and throws on
-// the first of them that is bad.
+// Reads <root>/<name>: checks every depth file's name and decodes the first frames
+// (first_depth), throwing on the first of them that is bad; the other frames are read by
+// ReadSequenceFrame. Warnings (not errors): the depth and label counts differ (the common
+// prefix is kept, both counts named); a gap in the frames' numbering (frames are taken in
+// order); no label convention agrees with the depth.
 Sequence ReadSequence(const std::filesystem::path& root, const std::string& name,
                       const SequenceOptions& options = {});
 
