@@ -4,6 +4,7 @@ BUILD_DIR ?= build
 JOBS      ?= 2
 SEED      ?= 1
 SYNTH_DIR ?= data/synthdexter
+DEV_DIR   ?= data/synthdev
 DATA      ?= $(SYNTH_DIR)
 OUT       ?= results/latest
 HANDTRACK := $(BUILD_DIR)/eval/handtrack
@@ -17,7 +18,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval ablation real-frames test test-sanitize fuzz bench scaling data clean
+.PHONY: all deps build eval ablation real-frames test test-sanitize fuzz bench scaling data dev-data clean
 
 all: build
 
@@ -29,9 +30,15 @@ build: deps
 	  (cat $(BUILD_DIR).configure.log; exit 1)
 	@cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# The synthetic benchmark, regenerated only when the generator, its inputs or the seed change.
+# The synthetic test set (synthdexter), regenerated only when the generator, its inputs or
+# the seed change.
 data: build
-	@bash scripts/make_synthdexter.sh $(HANDTRACK) $(SYNTH_DIR) $(SEED)
+	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH_DIR) $(SEED)
+
+# The development set (synthdev: its own subjects and procedural motion): tune here, never
+# on synthdexter.
+dev-data: build
+	@bash scripts/make_synthetic.sh $(HANDTRACK) $(DEV_DIR) $(SEED) -1 --dev
 
 eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	@$(HANDTRACK) eval --data $(DATA) --out $(OUT) \

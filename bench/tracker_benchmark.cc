@@ -12,15 +12,20 @@
 namespace handtrack {
 namespace {
 
-// An open hand at 330 mm, fingers a little flexed, rotated slightly.
-HandPose SubjectPose(double phase) {
-  HandPose theta = HandPose::Zero();
-  theta.head<3>() = Eigen::Vector3d(10 + 5 * phase, 60, 330);
-  theta[5] = 0.1 + 0.05 * phase;
-  for (int f = kIndex; f <= kLittle; ++f)
-    theta[FingerParam(f, 1)] = 0.2 + 0.1 * phase, theta[FingerParam(f, 2)] = 0.3;
-  theta[FingerParam(kThumb, 0)] = 0.3;
-  return theta;
+// An open hand at 330 mm, fingers a little flexed, turned slightly: the benchmark
+// subject's own pose (datasets/synth/subject_pose.h), palm towards the camera.
+datasets::SubjectPose BenchPose(double phase) {
+  datasets::SubjectPose pose;
+  const Eigen::Matrix3d palm_to_camera = (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished();
+  pose.camera_from_wrist = Eigen::Quaterniond(
+      Eigen::AngleAxisd(0.1 + 0.05 * phase, Eigen::Vector3d::UnitZ()) * palm_to_camera);
+  pose.wrist_in_camera_mm = Eigen::Vector3d(10 + 5 * phase, 60, 330);
+  for (int d = 1; d < datasets::kDigits; ++d) {
+    pose.joint_rotvec[d][0][datasets::kFlexion] = 0.2 + 0.1 * phase;
+    pose.joint_rotvec[d][1][datasets::kFlexion] = 0.3;
+  }
+  pose.joint_rotvec[0][0][datasets::kAbduction] = 0.3;
+  return pose;
 }
 
 // The Senz3D camera at `scale` times its resolution (2: 640x480).
@@ -31,9 +36,9 @@ CameraIntrinsics ScaledCamera(int scale) {
 }
 
 DepthImage NoisyFrame(double phase, uint64_t seed, const CameraIntrinsics& camera = Senz3dIntrinsics()) {
-  const datasets::SubjectHand subject = datasets::BenchmarkSubject();
-  const datasets::SurfaceScene scene =
-      datasets::PoseSubject(subject, SubjectPose(phase), {0.08, -0.05, 1.0}, 850);
+  const datasets::SubjectHand subject = datasets::MakeSubject(datasets::SubjectMeasurementsOf(0));
+  const datasets::SurfaceScene scene = datasets::SubjectScene(
+      subject, datasets::PoseSubjectHand(subject, BenchPose(phase)), {0.08, -0.05, 1.0}, 850);
   const std::vector<uint16_t> raw = datasets::ApplyTofNoise(datasets::RenderDepth(scene, camera),
                                                             datasets::TofNoiseOptions{}, seed);
   DepthImage depth(camera.width, camera.height);

@@ -7,10 +7,15 @@ add_library(handtrack_datasets
   real_frames.cc
   png_header.cc
   png_io.cc
+  synth/ground_truth_points.cc
   synth/label_ik.cc
+  synth/procedural_motion.cc
   synth/subject_hand.cc
+  synth/subject_pose.cc
   synth/surface_renderer.cc
+  synth/synth_dev.cc
   synth/synth_dexter.cc
+  synth/synth_writer.cc
   synth/tof_noise.cc
 )
 add_library(handtrack::datasets ALIAS handtrack_datasets)

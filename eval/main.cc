@@ -3,11 +3,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 
+#include "datasets/synth/synth_dev.h"
 #include "datasets/synth/synth_dexter.h"
 #include "eval/baseline.h"
 #include "eval/batch.h"
@@ -44,11 +46,12 @@ nlohmann::json PaperReference() {
   return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
 }
 
-int RunSynth(const std::string& out, uint64_t seed, const std::string& annotations,
+int RunSynth(const std::string& out, uint64_t seed, int subject, const std::string& annotations,
              const std::string& sequences, int max_frames) {
   handtrack::datasets::SynthOptions options;
   options.out_dir = out;
   options.seed = seed;
+  options.subject = subject;
   options.annotations_dir = annotations;
   options.sequences = SplitCommas(sequences);
   options.max_frames = max_frames;
@@ -58,6 +61,19 @@ int RunSynth(const std::string& out, uint64_t seed, const std::string& annotatio
   for (const auto& s : report.sequences) frames += s.frames;
   fmt::print("synth: wrote {} frames of {} sequences to {} in {:.1f} s\n", frames,
              report.sequences.size(), out, report.seconds);
+  return 0;
+}
+
+int RunSynthDev(const std::string& out, uint64_t seed, int max_frames) {
+  handtrack::datasets::SynthDevOptions options;
+  options.out_dir = out;
+  options.seed = seed;
+  options.max_frames = max_frames;
+  const auto start = std::chrono::steady_clock::now();
+  const int frames = handtrack::datasets::GenerateSynthDev(
+      options, [](const std::string& line) { fmt::print(stderr, "{}\n", line); });
+  fmt::print("synth: wrote the development set, {} frames, to {} in {:.1f} s\n", frames, out,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return 0;
 }
 
@@ -257,13 +273,23 @@ int main(int argc, char** argv) {
 
   std::string synth_out, annotations = HT_ANNOTATIONS_DIR, synth_sequences;
   uint64_t seed = 1;
-  int synth_frames = -1;
-  CLI::App* synth = app.add_subcommand("synth", "Write the synthetic Dexter benchmark");
+  int synth_frames = -1, synth_subject = 0;
+  bool synth_dev = false;
+  CLI::App* synth = app.add_subcommand(
+      "synth", "Write the synthetic test set (synthdexter) or, with --dev, the development set");
   synth->add_option("--out", synth_out, "Output folder")->required();
   synth->add_option("--seed", seed, "Noise seed")->capture_default_str();
+  synth->add_option("--subject", synth_subject,
+                    "Subject K: 0 = the default subject of synthdexter, K >= 1 drawn from a "
+                    "seeded distribution of adult hands")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   synth->add_option("--annotations", annotations, "Folder of Dexter 1 label files <seq>.txt")
       ->capture_default_str()
       ->check(CLI::ExistingDirectory);
+  synth->add_flag("--dev", synth_dev,
+                  "Write the development set (synthdev: subjects 1-6, procedural motion) instead "
+                  "of synthdexter");
   synth->add_option("--sequences", synth_sequences, "Comma-separated subset (default: all 7)");
   synth->add_option("--max-frames", synth_frames, "Only the first N frames of each sequence");
 
@@ -343,7 +369,8 @@ int main(int argc, char** argv) {
     if (*merge) return RunMerge(merge_dirs, merge_out);
     if (*regress)
       return RunRegress(regress_data, regress_reference, regress_frames, regress_update);
-    if (*synth) return RunSynth(synth_out, seed, annotations, synth_sequences, synth_frames);
+    if (*synth && synth_dev) return RunSynthDev(synth_out, seed, synth_frames);
+    if (*synth) return RunSynth(synth_out, seed, synth_subject, annotations, synth_sequences, synth_frames);
     if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, eval_threads, config_files);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);

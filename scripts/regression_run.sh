@@ -6,5 +6,5 @@ set -euo pipefail
 bin=$1 dir=$2
 root=$(cd "$(dirname "$0")/.." && pwd)
 frames=150
-bash "$root/scripts/make_synthdexter.sh" "$bin" "$dir" 1 "$frames"
+bash "$root/scripts/make_synthetic.sh" "$bin" "$dir" 1 "$frames"
 "$bin" regress --data "$dir" --reference "$root/results/synthdexter/regression.json" --frames "$frames" "${@:3}"

@@ -3,10 +3,17 @@
 
 #include <fstream>
 #include <random>
+#include <regex>
+#include <set>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "datasets/dexter_reader.h"
+#include "datasets/synth/ground_truth_points.h"
 #include "datasets/synth/label_ik.h"
+#include "datasets/synth/procedural_motion.h"
+#include "datasets/synth/synth_dev.h"
+#include "datasets/synth/synth_writer.h"
 #include "datasets/synth/surface_renderer.h"
 #include "datasets/synth/synth_dexter.h"
 #include "datasets/synth/tof_noise.h"
@@ -100,54 +107,191 @@ TEST(TofNoise, NoiseLevelAndDropoutsAsSpecified) {
   EXPECT_NEAR(1.0 - double(valid) / raw.size(), 0.01, 0.002);
 }
 
-TEST(LabelIk, RecoversPointsOfAKnownPose) {
-  const SubjectHand subject = BenchmarkSubject();
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> unit(0, 1);
-  const auto& limits = JointLimits();
-  for (int trial = 0; trial < 10; ++trial) {
-    HandPose truth = HandPose::Zero();
-    truth.head<3>() =
-        Eigen::Vector3d(20 * unit(rng) - 10, 20 * unit(rng) - 10, 300 + 100 * unit(rng));
-    for (int p = 3; p < 6; ++p) truth[p] = 0.6 * unit(rng) - 0.3;
-    for (int p = kNumGlobalParams; p < kNumPoseParams; ++p) {
-      // Inside the limits, away from them, with the coupling the IK prior expects.
-      truth[p] = limits[p].lo_rad + (0.2 + 0.5 * unit(rng)) * (limits[p].hi_rad - limits[p].lo_rad);
-    }
-    for (int f = kIndex; f <= kLittle; ++f) {
-      truth[FingerParam(f, 3)] = 0.7 * truth[FingerParam(f, 2)];
-      truth[FingerParam(f, 0)] = 0;
-    }
-    LabelFrame labels;
-    labels.point_mm = SurfacePoints(subject, ForwardKinematics(subject.skeleton, truth));
-    labels.valid.fill(true);
-    HandPose start = truth;
-    for (int p = 0; p < kNumPoseParams; ++p) start[p] += (p < 3 ? 5.0 : 0.08) * (unit(rng) - 0.5);
-    const LabelIkResult fit = FitLabels(subject, labels, start);
-    EXPECT_LT(fit.mean_residual_mm, 1.0) << "trial " << trial;
-  }
-}
-
-TEST(LabelIk, MissingMarkerIsLeftOut) {
-  const SubjectHand subject = BenchmarkSubject();
-  HandPose truth = HandPose::Zero();
-  truth.head<3>() = Eigen::Vector3d(0, 0, 350);
-  LabelFrame labels;
-  labels.point_mm = SurfacePoints(subject, ForwardKinematics(subject.skeleton, truth));
-  labels.valid.fill(true);
-  labels.valid[kRing] = false;
-  labels.point_mm[kRing] = Eigen::Vector3d::Constant(kMissingMarker);
-  const LabelIkResult fit = FitLabels(subject, labels, std::nullopt);
-  EXPECT_EQ(fit.valid_points, 5);
-  EXPECT_LT(fit.mean_residual_mm, 1.0);
-  EXPECT_LT(fit.surface_points[kRing].norm(), 1000);  // not pulled towards the marker value
-}
-
 std::string ReadBytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+SubjectHand Subject0() { return MakeSubject(SubjectMeasurementsOf(0)); }
+
+// The rest orientation: palm towards the camera, fingers up in the image, thumb on the right.
+Eigen::Matrix3d PalmToCamera() {
+  return (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished();
+}
+
+// A random pose inside the subject's limits (away from them), with the DIP-PIP coupling and
+// the small abduction the IK's priors expect.
+SubjectPose RandomPose(std::mt19937& rng, const Eigen::Vector3d& turn) {
+  std::uniform_real_distribution<double> unit(0, 1);
+  SubjectPose pose;
+  pose.camera_from_wrist = Eigen::Quaterniond(RotationFromVector(turn) * PalmToCamera());
+  pose.wrist_in_camera_mm = Eigen::Vector3d(20 * unit(rng) - 10, 60 + 20 * unit(rng), 300 + 100 * unit(rng));
+  for (const SubjectDof& dof : SubjectDofs())
+    DofValue(pose, dof) = dof.lo_rad + (0.2 + 0.5 * unit(rng)) * (dof.hi_rad - dof.lo_rad);
+  for (int d = 1; d < kDigits; ++d) {
+    pose.joint_rotvec[d][2][kFlexion] = 2.0 / 3.0 * pose.joint_rotvec[d][1][kFlexion];
+    pose.joint_rotvec[d][0][kAbduction] = 0;
+  }
+  pose.joint_rotvec[0][0][kTwist] = 0;
+  return pose;
+}
+
+LabelFrame LabelsOf(const SubjectHand& subject, const SubjectPose& pose) {
+  LabelFrame labels;
+  const auto points = GroundTruthPoints(subject, PoseSubjectHand(subject, pose));
+  for (int i = 0; i < kNumLabelPoints; ++i) labels.point_mm[i] = points[i];
+  labels.valid.fill(true);
+  return labels;
+}
+
+TEST(LabelIk, RecoversPointsOfAKnownPose) {
+  const SubjectHand subject = Subject0();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Vector3d turn(0.6 * unit(rng) - 0.3, 0.6 * unit(rng) - 0.3, 0.6 * unit(rng) - 0.3);
+    const SubjectPose truth = RandomPose(rng, turn);
+    SubjectTangent nudge;
+    for (int i = 0; i < kSubjectTangentDim; ++i) nudge[i] = (i < 3 ? 5.0 : 0.08) * (unit(rng) - 0.5);
+    const LabelIkResult fit = FitLabels(subject, LabelsOf(subject, truth), Retract(truth, nudge));
+    EXPECT_LT(fit.mean_residual_mm, 1.0) << "trial " << trial;
+  }
+}
+
+// The global rotation is a quaternion updated in its tangent space: the palm turned side
+// on (90 deg about the camera's y axis, where ZYX Euler angles are singular) fits as well.
+TEST(LabelIk, FitsAHandTurnedSideOn) {
+  const SubjectHand subject = Subject0();
+  std::mt19937 rng(5);
+  for (double angle : {M_PI / 2, -M_PI / 2}) {
+    const SubjectPose truth = RandomPose(rng, Eigen::Vector3d(0, angle, 0));
+    SubjectTangent nudge = SubjectTangent::Zero();
+    nudge.segment<3>(3) = Eigen::Vector3d(0.05, -0.04, 0.03);
+    const LabelIkResult fit = FitLabels(subject, LabelsOf(subject, truth), Retract(truth, nudge));
+    EXPECT_LT(fit.mean_residual_mm, 1.0) << "angle " << angle;
+  }
+}
+
+TEST(LabelIk, MissingMarkerIsLeftOut) {
+  const SubjectHand subject = Subject0();
+  SubjectPose truth;
+  truth.camera_from_wrist = Eigen::Quaterniond(PalmToCamera());
+  truth.wrist_in_camera_mm = Eigen::Vector3d(0, 60, 350);
+  LabelFrame labels = LabelsOf(subject, truth);
+  labels.valid[3] = false;
+  labels.point_mm[3] = Eigen::Vector3d::Constant(kMissingMarker);
+  const LabelIkResult fit = FitLabels(subject, labels, std::nullopt);
+  EXPECT_EQ(fit.valid_points, 5);
+  EXPECT_LT(fit.mean_residual_mm, 1.0);
+  EXPECT_LT(fit.surface_points[3].norm(), 1000);  // not pulled towards the marker value
+}
+
+TEST(SubjectPose, RetractByZeroIsIdentityAndLimitsClamp) {
+  std::mt19937 rng(11);
+  const SubjectPose pose = RandomPose(rng, Eigen::Vector3d(0.3, -1.2, 0.4));
+  const SubjectPose same = Retract(pose, SubjectTangent::Zero());
+  EXPECT_TRUE(same.camera_from_wrist.isApprox(pose.camera_from_wrist, 1e-12));
+  EXPECT_EQ(same.wrist_in_camera_mm, pose.wrist_in_camera_mm);
+  SubjectTangent far = SubjectTangent::Zero();
+  far.tail<kNumSubjectDofs>().setConstant(10.0);
+  const SubjectPose clamped = ClampToSubjectLimits(Retract(pose, far));
+  for (const SubjectDof& dof : SubjectDofs()) EXPECT_EQ(DofValue(clamped, dof), dof.hi_rad) << dof.name;
+}
+
+// The ground-truth fingertip lies on the digit's surface, nearer the camera than the
+// end-sphere centre by the end radius, or a little more where the wider, tapered part of the
+// distal capsule is in front.
+TEST(GroundTruthPoints, OnTheVisibleSurfaceInFrontOfTheLandmarks) {
+  const SubjectHand subject = Subject0();
+  SubjectPose pose;
+  pose.camera_from_wrist = Eigen::Quaterniond(PalmToCamera());
+  pose.wrist_in_camera_mm = Eigen::Vector3d(0, 60, 350);
+  const PosedSubject posed = PoseSubjectHand(subject, pose);
+  const auto points = GroundTruthPoints(subject, posed);
+  const auto depth = LandmarkDepthsMm(subject);
+  for (int i = 0; i < kNumLabelPoints; ++i) {
+    EXPECT_GE((posed.landmark_in_camera[i] - points[i]).norm(), depth[i] - 1e-3) << i;
+    EXPECT_LE((posed.landmark_in_camera[i] - points[i]).norm(), depth[i] + 1.0) << i;
+    EXPECT_LT(points[i].z(), posed.landmark_in_camera[i].z()) << i;
+  }
+  // Rendered, the point is where the surface is.
+  const SurfaceScene scene = SubjectScene(subject, posed, {0, 0, 1}, 850);
+  const DepthImage image = RenderDepth(scene, Senz3dIntrinsics());
+  const Eigen::Vector2d uv = *Senz3dIntrinsics().Project(points[2]);
+  EXPECT_NEAR(image.at(std::lround(uv.x()), std::lround(uv.y())), points[2].z(), 3.0);
+}
+
+TEST(Subjects, DrawnFromASeededDistributionOfAdultHands) {
+  const SubjectMeasurements zero = SubjectMeasurementsOf(0);
+  EXPECT_EQ(zero.hand_length_mm, 166);  // the default subject of synthdexter
+  std::vector<double> lengths;
+  for (int k = 1; k <= 40; ++k) {
+    const SubjectMeasurements m = SubjectMeasurementsOf(k);
+    EXPECT_EQ(m.ToJson(), SubjectMeasurementsOf(k).ToJson()) << "subject " << k;  // deterministic
+    EXPECT_GE(m.hand_length_mm, 178 * 0.88 - 1e-9);
+    EXPECT_LE(m.hand_length_mm, 178 * 1.12 + 1e-9);
+    EXPECT_GT(m.palm_width_mm, 0.40 * m.hand_length_mm);
+    EXPECT_LT(m.palm_width_mm, 0.54 * m.hand_length_mm);
+    lengths.push_back(m.hand_length_mm);
+  }
+  std::sort(lengths.begin(), lengths.end());
+  EXPECT_GT(lengths.back() - lengths.front(), 20);  // subjects differ
+  EXPECT_NE(SubjectMeasurementsOf(1).ToJson(), SubjectMeasurementsOf(2).ToJson());
+}
+
+// The benchmark's subject owes nothing to the tracker: no file of datasets/synth/ includes
+// a tracker/ header other than the plain image and camera types, and the dataset stamp
+// hashes no other tracker/ file.
+TEST(SubjectIndependence, SynthIncludesNoTrackerHeaderButTheImageTypes) {
+  const std::regex include_re(R"re(#include\s+"(tracker/[^"]+)")re");
+  int files = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(HT_SOURCE_DIR) / "datasets/synth")) {
+    const std::string text = ReadBytes(entry.path());
+    ++files;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), include_re);
+         it != std::sregex_iterator(); ++it) {
+      EXPECT_EQ((*it)[1].str(), "tracker/depth_image.h") << entry.path();
+    }
+  }
+  EXPECT_GT(files, 10);
+  const std::string stamp = ReadBytes(std::filesystem::path(HT_SOURCE_DIR) / "scripts/make_synthetic.sh");
+  const std::regex tracker_re(R"re(tracker/[A-Za-z_.*]+)re");
+  for (auto it = std::sregex_iterator(stamp.begin(), stamp.end(), tracker_re);
+       it != std::sregex_iterator(); ++it) {
+    EXPECT_EQ(it->str().rfind("tracker/depth_image.", 0), 0u) << it->str();
+  }
+}
+
+TEST(ProceduralMotion, SpeedLikeDexter1WithinLimitsAndDeterministic) {
+  MotionOptions options;
+  for (size_t i = 0; i < MotionThemes().size(); ++i) {
+    options.theme = MotionThemes()[i];
+    const SubjectHand subject = MakeSubject(SubjectMeasurementsOf(static_cast<int>(i) + 1));
+    const auto poses = ProceduralMotion(subject, options, 100 + i);
+    ASSERT_EQ(poses.size(), 520u);
+    std::vector<std::array<Eigen::Vector3d, kNumLabelPoints>> truth;
+    for (const SubjectPose& p : poses) {
+      truth.push_back(GroundTruthPoints(subject, PoseSubjectHand(subject, p)));
+      for (const SubjectDof& dof : SubjectDofs()) {
+        ASSERT_GE(DofValue(p, dof), dof.lo_rad);
+        ASSERT_LE(DofValue(p, dof), dof.hi_rad);
+      }
+      for (const auto& q : truth.back()) ASSERT_GT(q.z(), 150);
+    }
+    // The Dexter 1 figures (shared data README): median 5-14 mm per frame, p95 15-34 mm.
+    const nlohmann::json speed = FingertipSpeed(truth);
+    EXPECT_GE(speed["median_mm_per_frame"].get<double>(), 5) << options.theme;
+    EXPECT_LE(speed["median_mm_per_frame"].get<double>(), 14) << options.theme;
+    EXPECT_GE(speed["p95_mm_per_frame"].get<double>(), 15) << options.theme;
+    EXPECT_LE(speed["p95_mm_per_frame"].get<double>(), 34) << options.theme;
+    const auto again = ProceduralMotion(subject, options, 100 + i);
+    EXPECT_TRUE(again.back().camera_from_wrist.isApprox(poses.back().camera_from_wrist, 0));
+  }
+  options.theme = "juggling";
+  EXPECT_THROW(ProceduralMotion(Subject0(), options, 1), std::invalid_argument);
 }
 
 TEST(SynthDexter, SameSeedGivesIdenticalBytesAndReaderPicksAsIs) {
@@ -172,10 +316,40 @@ TEST(SynthDexter, SameSeedGivesIdenticalBytesAndReaderPicksAsIs) {
   EXPECT_NE(ReadBytes(tmp / "a/pinch/tof/depth/depth_00003.png"),
             ReadBytes(tmp / "c/pinch/tof/depth/depth_00003.png"));
 
+  options.out_dir = tmp / "d";
+  options.seed = 1;
+  options.subject = 3;  // another hand on the same motion
+  GenerateSynthDexter(options);
+  EXPECT_NE(ReadBytes(tmp / "a/pinch/annotations/Pos3D.txt"),
+            ReadBytes(tmp / "d/pinch/annotations/Pos3D.txt"));
+  const auto info = nlohmann::json::parse(ReadBytes(tmp / "d/synth_info.json"));
+  EXPECT_EQ(info["role"], "test");
+  EXPECT_EQ(info["subjects"]["3"], SubjectMeasurementsOf(3).ToJson());
+
   const Sequence seq = ReadSequence(tmp / "a", "pinch");
   EXPECT_EQ(seq.depth_files.size(), 6u);
   EXPECT_EQ(seq.axis_check.chosen, LabelAxes::kAsIs);
   EXPECT_GE(seq.axis_check.agree_fraction[0], 0.95);
+  std::filesystem::remove_all(tmp);
+}
+
+TEST(SynthDev, SixSequencesOfSubjectsOneToSixMarkedDevelopment) {
+  const auto tmp = std::filesystem::temp_directory_path() / "ht_synth_dev";
+  std::filesystem::remove_all(tmp);
+  SynthDevOptions options;
+  options.out_dir = tmp;
+  options.max_frames = 3;
+  EXPECT_EQ(GenerateSynthDev(options), 18);
+  const auto info = nlohmann::json::parse(ReadBytes(tmp / "synth_info.json"));
+  EXPECT_EQ(info["role"], "development");
+  EXPECT_EQ(info["sequences"].size(), 6u);
+  std::set<int> subjects;
+  for (const auto& [name, seq] : info["sequences"].items()) {
+    subjects.insert(seq["subject"].get<int>());
+    EXPECT_EQ(ReadSequence(tmp, name).depth_files.size(), 3u) << name;
+  }
+  EXPECT_EQ(subjects.size(), 6u);
+  EXPECT_EQ(subjects.count(0), 0u);  // never synthdexter's subject
   std::filesystem::remove_all(tmp);
 }
 

@@ -1,7 +1,8 @@
-// Inverse kinematics of the benchmark subject to Dexter 1 labels (5 fingertips and the
-// palm centre per frame): damped Gauss-Newton (Levenberg-Marquardt) with the analytic
-// kinematic Jacobian, joint limits by projection, and soft priors for what six points
-// leave open (temporal smoothness, DIP-PIP coupling, small abduction).
+// Inverse kinematics of a benchmark subject to Dexter 1 labels (5 fingertips and the palm
+// centre per frame): Levenberg-Marquardt over the subject's own pose (subject_pose.h), the
+// global rotation updated in its tangent space, a forward-difference Jacobian, joint
+// limits by projection, and soft priors for what six points leave open (temporal
+// smoothness, DIP-PIP coupling, small abduction and opposition).
 #pragma once
 
 #include <optional>
@@ -16,15 +17,17 @@ struct LabelIkOptions {
   int iterations = 40;
   double temporal_weight_mm_per_rad = 3.0;    // joints and global rotation towards the last frame
   double temporal_weight_translation = 0.05;  // unitless (mm per mm)
-  double coupling_weight_mm_per_rad = 15.0;   // DIP flexion ~ 0.7 x PIP flexion (fingers)
-  double abduction_weight_mm_per_rad = 2.0;   // abduction towards 0
+  // DIP flexion ~ 2/3 of PIP flexion (Rijpkema & Girard, SIGGRAPH 1991), fingers only.
+  double coupling_weight_mm_per_rad = 15.0;
+  double abduction_weight_mm_per_rad = 2.0;   // MCP abduction and thumb opposition towards 0
 };
 
 struct LabelIkResult {
-  HandPose theta;
-  std::array<Eigen::Vector3d, 6> surface_points;  // fitted ground truth, camera frame
-  double mean_residual_mm = 0;  // mean distance of the fitted surface points to the valid labels
+  SubjectPose pose;
+  std::array<Eigen::Vector3d, kNumLabelPoints> surface_points;  // ground truth, camera frame
+  double mean_residual_mm = 0;  // mean distance of the surface points to the valid labels
   int valid_points = 0;
+  int joints_at_limit = 0;  // joint components the limits hold
 };
 
 // Fits one frame of labels (canonical camera axes, points on the visible surface). With a
@@ -32,7 +35,7 @@ struct LabelIkResult {
 // the rest pose rigidly aligned to the labels. With no valid point it returns the
 // previous pose (or the rest pose) unchanged.
 LabelIkResult FitLabels(const SubjectHand& subject, const LabelFrame& labels,
-                        const std::optional<HandPose>& previous,
+                        const std::optional<SubjectPose>& previous,
                         const LabelIkOptions& options = {});
 
 }  // namespace handtrack::datasets

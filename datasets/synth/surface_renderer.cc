@@ -78,27 +78,26 @@ double RoundedBox::SignedDistance(const Eigen::Vector3d& p_in_camera) const {
   return outside + inside - rounding;
 }
 
-SurfaceScene PoseSubject(const SubjectHand& subject, const HandPose& theta,
-                         const Eigen::Vector3d& wall_normal, double wall_offset_mm) {
-  const SkeletonPose pose = ForwardKinematics(subject.skeleton, theta);
-  const Eigen::Isometry3d& palm = pose.camera_from_bone[kPalmBone];
+SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
+                          const Eigen::Vector3d& wall_normal, double wall_offset_mm) {
   SurfaceScene scene;
   scene.wall_normal = wall_normal.normalized();
   scene.wall_offset_mm = wall_offset_mm;
-  for (int f = 0; f < kNumFingers; ++f) {
-    const auto& r = subject.radius_mm[f];
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Isometry3d& bone = pose.camera_from_bone[FingerBone(f, k)];
-      const Eigen::Vector3d start = bone.translation();
-      const Eigen::Vector3d end =
-          bone * Eigen::Vector3d(0, -subject.skeleton.fingers[f].length_mm[k], 0);
-      scene.capsules.push_back({start, end, r[k], r[k + 1]});
+  for (int d = 0; d < kDigits; ++d) {
+    const SubjectHand::Digit& digit = subject.digits[d];
+    for (int k = 0; k < kSegments; ++k) {
+      const Eigen::Isometry3d& segment = posed.camera_from_segment[d][k];
+      scene.capsules.push_back({segment.translation(),
+                                segment * Eigen::Vector3d(digit.length_mm[k], 0, 0),
+                                digit.radius_mm[k], digit.radius_mm[k + 1]});
     }
   }
-  scene.capsules.push_back({palm * subject.forearm_near_in_hand, palm * subject.forearm_far_in_hand,
+  const Eigen::Isometry3d& wrist = posed.camera_from_wrist;
+  scene.capsules.push_back({wrist * subject.forearm_near_in_wrist_mm,
+                            wrist * subject.forearm_far_in_wrist_mm,
                             subject.forearm_near_radius_mm, subject.forearm_far_radius_mm});
-  Eigen::Isometry3d camera_from_box = palm;
-  camera_from_box.translate(subject.palm_box_centre_in_hand);
+  Eigen::Isometry3d camera_from_box = wrist;
+  camera_from_box.translate(subject.palm_box_centre_in_wrist_mm);
   scene.boxes.push_back(
       {camera_from_box, subject.palm_box_half_extent_mm, subject.palm_box_rounding_mm});
   return scene;

@@ -33,8 +33,9 @@ struct SurfaceScene {
   double wall_offset_mm = 850;
 };
 
-SurfaceScene PoseSubject(const SubjectHand& subject, const HandPose& theta,
-                         const Eigen::Vector3d& wall_normal, double wall_offset_mm);
+// The subject's surface in a pose (PoseSubjectHand), in front of a wall.
+SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
+                          const Eigen::Vector3d& wall_normal, double wall_offset_mm);
 
 // Distance along the unit ray from the camera centre to the first surface hit; a
 // negative value when nothing is hit within max_range_mm.

@@ -1,13 +1,14 @@
-// The synthetic Dexter benchmark ("synthdexter"): real Dexter 1 hand motion, rendered by
-// the benchmark subject's surface model with time-of-flight noise, written in the Dexter 1
-// layout (see dexter_reader.h) so that the same reader and runner serve both.
+// The synthetic Dexter benchmark ("synthdexter", the TEST set: report it, never tune on
+// it): real Dexter 1 hand motion, rendered by a benchmark subject's surface model with
+// time-of-flight noise, written in the Dexter 1 layout (see dexter_reader.h) so that the
+// same reader and runner serve both.
 //
 // Per sequence: the vendored Dexter 1 labels are converted to the canonical camera axes
 // (x and y negated: see PROVENANCE.md), markers that were not annotated are interpolated
-// from the neighbouring frames, the subject is fitted to them frame by frame (label_ik.h), each
-// frame is ray cast (surface_renderer.h) and made noisy (tof_noise.h). The ground truth written is
-// the fitted subject's own surface points, so it is exact for what is rendered, and every point is
-// valid.
+// from the neighbouring frames, the subject is fitted to them frame by frame with its own
+// kinematics (label_ik.h, subject_pose.h), and each frame is written by synth_writer.h. The
+// ground truth written is the fitted subject's own surface points
+// (ground_truth_points.h), so it is exact for what is rendered, and every point is valid.
 #pragma once
 
 #include <cstdint>
@@ -18,6 +19,7 @@
 
 #include "datasets/synth/label_ik.h"
 #include "datasets/synth/tof_noise.h"
+#include "datasets/synth/synth_writer.h"
 
 namespace handtrack::datasets {
 
@@ -28,6 +30,7 @@ struct SynthOptions {
   std::filesystem::path annotations_dir;  // <name>.txt label files in the Dexter 1 format
   std::filesystem::path out_dir;
   uint64_t seed = 1;
+  int subject = 0;  // SubjectMeasurementsOf(subject); 0 is the default subject
   std::vector<std::string> sequences;  // empty = all seven
   int max_frames = -1;                 // -1 = every labelled frame
   int threads = 0;                     // rendering threads; 0 = hardware concurrency
@@ -42,6 +45,7 @@ struct SynthSequenceReport {
   int frames = 0;
   double ik_residual_median_mm = 0;  // per-frame mean distance of fitted points to labels
   double ik_residual_p95_mm = 0;
+  double frames_with_joint_at_limit = 0;  // fraction of frames with a joint held by a limit
 };
 
 struct SynthReport {

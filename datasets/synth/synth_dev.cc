@@ -1,0 +1,68 @@
+#include "datasets/synth/synth_dev.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "datasets/dexter_reader.h"
+#include "datasets/synth/procedural_motion.h"
+#include "datasets/synth/synth_writer.h"
+
+namespace handtrack::datasets {
+
+int GenerateSynthDev(const SynthDevOptions& options,
+                     const std::function<void(const std::string&)>& progress) {
+  std::filesystem::create_directories(options.out_dir);
+  WriteCameraJson(options.out_dir / "camera.json", Senz3dIntrinsics());
+  MotionOptions motion;
+  motion.frames = options.max_frames >= 0 ? std::min(options.max_frames, options.frames_per_sequence)
+                                          : options.frames_per_sequence;
+  std::vector<ContactTile> tiles;
+  nlohmann::json subjects = nlohmann::json::object(), sequences = nlohmann::json::object();
+  int total = 0;
+  const auto& themes = MotionThemes();
+  for (size_t i = 0; i < themes.size(); ++i) {
+    const int subject_id = static_cast<int>(i) + 1;
+    const uint64_t seed = options.seed * 7919 + i;
+    motion.theme = themes[i];
+    SyntheticSequence sequence;
+    sequence.name = fmt::format("{}_s{}", themes[i], subject_id);
+    sequence.subject = MakeSubject(SubjectMeasurementsOf(subject_id));
+    sequence.poses = ProceduralMotion(sequence.subject, motion, seed);
+    NoiseRng wall(seed ^ 0xA11ull);
+    sequence.wall_normal = {0.2 * wall.Uniform() - 0.1, 0.2 * wall.Uniform() - 0.1, 1.0};
+    sequence.wall_offset_mm = 750 + 250 * wall.Uniform();
+    const WrittenSequence written = WriteSyntheticSequence(
+        options.out_dir, sequence, options.noise, options.seed, static_cast<int>(i), options.threads);
+    for (const ContactTile& t : written.tiles) tiles.push_back(t);
+    const nlohmann::json speed = FingertipSpeed(written.truth);
+    subjects[std::to_string(subject_id)] = sequence.subject.measurements.ToJson();
+    sequences[sequence.name] = {{"frames", motion.frames},
+                                {"subject", subject_id},
+                                {"theme", themes[i]},
+                                {"wall_offset_mm", sequence.wall_offset_mm},
+                                {"fingertip_speed", speed}};
+    total += motion.frames;
+    if (progress) {
+      progress(fmt::format(
+          "synth-dev: {:<12} {:4d} frames, subject {} (hand length {:.0f} mm), fingertip speed "
+          "median {:.1f} mm/frame, p95 {:.1f}",
+          sequence.name, motion.frames, subject_id, sequence.subject.measurements.hand_length_mm,
+          speed["median_mm_per_frame"].get<double>(), speed["p95_mm_per_frame"].get<double>()));
+    }
+  }
+  WriteContactSheet(options.out_dir / "contact_sheet.png", tiles);
+  const nlohmann::json info = {
+      {"dataset", "synthdev"},
+      {"role", "development"},
+      {"motion", "procedural (datasets/synth/procedural_motion.h), not Dexter 1's"},
+      {"seed", options.seed},
+      {"subjects", subjects},
+      {"noise", NoiseJson(options.noise)},
+      {"sequences", sequences}};
+  std::ofstream(options.out_dir / "synth_info.json") << info.dump(2) << "\n";
+  return total;
+}
+
+}  // namespace handtrack::datasets

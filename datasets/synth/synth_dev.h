@@ -1,0 +1,31 @@
+// The development set ("synthdev"): where the tracker is tuned. Its own subjects (1..6, none
+// of them synthdexter's subject 0) and its own motion (procedural_motion.h, not Dexter 1's),
+// rendered and written like synthdexter (synth_writer.h), in the Dexter 1 layout.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "datasets/synth/tof_noise.h"
+
+namespace handtrack::datasets {
+
+struct SynthDevOptions {
+  std::filesystem::path out_dir;
+  uint64_t seed = 1;  // motion, walls and noise
+  int frames_per_sequence = 520;
+  int max_frames = -1;  // -1 = frames_per_sequence
+  int threads = 0;      // rendering threads; 0 = hardware concurrency
+  TofNoiseOptions noise;
+};
+
+// Writes one sequence per motion theme, sequence i (0-based) with subject i + 1, under
+// options.out_dir (camera.json, synth_info.json with the subjects' measurements and each
+// sequence's fingertip speed, contact_sheet.png, <seq>/...). Returns the frames written.
+int GenerateSynthDev(const SynthDevOptions& options,
+                     const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace handtrack::datasets
