@@ -198,8 +198,10 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
   }
   if (!rows.empty()) {
     const nlohmann::json& first = rows.front().second;
-    md << fmt::format("\nDataset `{}` ({}), code `{}`.\n", first.value("dataset", ""),
-                      first.value("dataset_hash", ""), first.value("git", ""));
+    const std::string role = first.value("dataset_role", "");
+    md << fmt::format("\nDataset `{}` ({}{}), code `{}`.\n", first.value("dataset", ""),
+                      first.value("dataset_hash", ""), role.empty() ? "" : ", " + role + " set",
+                      first.value("git", ""));
   }
 }
 

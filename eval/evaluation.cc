@@ -127,6 +127,7 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
   EvalRun run;
   run.dataset = std::filesystem::absolute(options.data_dir).lexically_normal().filename().string();
   if (run.dataset.empty()) run.dataset = options.data_dir.parent_path().filename().string();
+  run.dataset_info = DatasetInfo(options.data_dir);
   run.git = GitRevision(options.source_dir);
   const std::vector<std::string> names =
       options.sequences.empty() ? datasets::ListSequences(options.data_dir) : options.sequences;

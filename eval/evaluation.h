@@ -47,6 +47,7 @@ struct SequenceInfo {
 struct EvalRun {
   std::string dataset;       // folder name of data_dir
   std::string dataset_hash;  // DatasetHash(data_dir)
+  nlohmann::json dataset_info = nlohmann::json::object();  // DatasetInfo(data_dir)
   std::string git;
   int threads = 1;  // threads the sequences ran on
   std::vector<SequenceInfo> sequences;

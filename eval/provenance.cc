@@ -75,4 +75,13 @@ std::string DatasetHash(const std::filesystem::path& dir) {
   return fmt::format("fnv1a64w:{:016x}", h);
 }
 
+nlohmann::json DatasetInfo(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "synth_info.json");
+  if (!in) return nlohmann::json::object();
+  nlohmann::json info = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (info.is_discarded() || !info.is_object())
+    return {{"error", (dir / "synth_info.json").string() + ": not a JSON object"}};
+  return info;
+}
+
 }  // namespace handtrack::eval

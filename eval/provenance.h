@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace handtrack::eval {
@@ -14,5 +15,10 @@ std::string GitRevision(const std::filesystem::path& source_dir);
 // data files under `dir` (everything inside its sub-folders, and camera.json), in sorted
 // order: the same data gives the same hash wherever it is stored.
 std::string DatasetHash(const std::filesystem::path& dir);
+
+// What a dataset says of itself: its synth_info.json (the synthetic sets write one, with
+// "role": "development" or "test", the subjects and the motion); an empty object when it
+// has none. DataError-free: a file that is not JSON is reported as {"error": ...}.
+nlohmann::json DatasetInfo(const std::filesystem::path& dir);
 
 }  // namespace handtrack::eval

@@ -101,10 +101,37 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   }
 }
 
+// What the dataset is for, from its synth_info.json: tuning (development) or reporting (test).
+std::string DatasetRoleLine(const nlohmann::json& info) {
+  const std::string role = info.value("role", "");
+  std::string line;
+  if (role == "development") {
+    line = "Role: **development** set: tune and choose settings here.";
+  } else if (role == "test") {
+    line = "Role: **test** set: report it; no setting is chosen on it (tuning is done on the "
+           "development set, synthdev).";
+  } else {
+    line = "Role: not stated (the dataset has no synth_info.json).";
+  }
+  if (info.contains("motion")) line += fmt::format(" Motion: {}.", info["motion"].get<std::string>());
+  if (info.contains("subjects") && info["subjects"].is_object()) {
+    std::string subjects;
+    for (const auto& [id, m] : info["subjects"].items()) {
+      subjects += fmt::format("{}{} ({:.0f} mm long, palm {:.0f} mm wide)", subjects.empty() ? "" : ", ",
+                              id, m.value("hand_length_mm", 0.0), m.value("palm_width_mm", 0.0));
+    }
+    line += " Subjects: " + subjects +
+            ", posed by the benchmark's own kinematics (datasets/synth/subject_pose.h), not the "
+            "tracker's.";
+  }
+  return line;
+}
+
 void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
   std::ofstream out = OpenForWriting(file);
   out << "# Fingertip accuracy\n\n";
   out << fmt::format("Dataset `{}` ({}), code `{}`.\n\n", run.dataset, run.dataset_hash, run.git);
+  out << DatasetRoleLine(run.dataset_info) << "\n\n";
   out << "Error: per frame the mean Euclidean distance of the valid fingertips (mm); "
          "% = share of frames with error below 15/20/25/30 mm (the paper's Table 1). "
          "The paper reports 16.54 mm overall on real Dexter 1.\n\n";
@@ -146,7 +173,8 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
         "Frame time (one core per sequence, {} thread(s)): median {:.2f} ms, p95 {:.2f} "
         "ms; preprocessing median {:.2f} ms (p95 {:.2f}), optimisation median {:.2f} ms (p95 "
         "{:.2f}). The paper: 2 ms + 18-20 ms, i.e. about 20 ms a frame; the median here is {:.0f}x "
-        "faster.\n\n",
+        "less. Not like for like: the paper timed its own CPU of 2014 on real Dexter 1 frames, "
+        "this is another machine and this dataset's frames.\n\n",
         run.threads, m.overall.frame_ms_median, t.frame_p95, t.preprocess_median,
         t.preprocess_p95, t.optimize_median, t.optimize_p95,
         m.overall.frame_ms_median > 0 ? 20.0 / m.overall.frame_ms_median : 0.0);
@@ -222,7 +250,8 @@ nlohmann::json SummaryJson(const EvalRun& run) {
   nlohmann::json methods = nlohmann::json::object();
   for (const MethodRun& m : run.methods) methods[m.name] = MethodJson(m);
   nlohmann::json j = {
-      {"dataset", run.dataset}, {"dataset_hash", run.dataset_hash}, {"git", run.git},
+      {"dataset", run.dataset}, {"dataset_hash", run.dataset_hash},
+      {"dataset_role", run.dataset_info.value("role", "")}, {"git", run.git},
       {"threads", run.threads}};
   if (!run.methods.empty()) {
     const nlohmann::json primary = MethodJson(run.methods.front());
