@@ -2,7 +2,7 @@
 // time-of-flight noise (seeded), 320x240. Accuracy is measured by `handtrack eval`, not here.
 #include <benchmark/benchmark.h>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/depth_png.h"
 #include "datasets/synth/surface_renderer.h"
 #include "datasets/synth/tof_noise.h"
 #include "tracker/hand_blob.h"

@@ -1,21 +1,24 @@
-# Data I/O (Dexter 1 layout) and the synthetic Dexter benchmark generator.
+# Data I/O: the Dexter 1 layout's readers and writers (labels, camera.json, depth PNGs,
+# label axes, sequences), the depth formats, PNG files, the real-frames and NYU label
+# readers and contact sheets. Plain images in and out (handtrack::image), no tracker.
 add_library(handtrack_datasets
+  camera_file.cc
   contact_sheet.cc
   depth_format.cc
+  depth_png.cc
   dexter_reader.cc
+  file_io.cc
+  label_axes.cc
+  label_text.cc
   nyu_label.cc
-  real_frames.cc
   png_header.cc
   png_io.cc
-  synth/label_ik.cc
-  synth/subject_hand.cc
-  synth/surface_renderer.cc
-  synth/synth_dexter.cc
-  synth/tof_noise.cc
+  real_frames.cc
 )
 add_library(handtrack::datasets ALIAS handtrack_datasets)
 target_include_directories(handtrack_datasets PUBLIC ${HT_SOURCE_ROOT})
-find_package(Threads REQUIRED)
 target_link_libraries(handtrack_datasets
-  PUBLIC handtrack::tracker
-  PRIVATE ${OpenCV_LIBS} PNG::PNG nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+  PUBLIC handtrack::image
+  PRIVATE ${OpenCV_LIBS} PNG::PNG nlohmann_json::nlohmann_json fmt::fmt)
+
+add_subdirectory(synth)

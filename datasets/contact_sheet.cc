@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/data_error.h"
 #include "datasets/png_io.h"
 
 namespace handtrack::datasets {

@@ -1,5 +1,5 @@
 // How a depth PNG stores z-depth: the pixel encoding and the size of one raw unit. Set per
-// dataset by camera.json ("depth_encoding", "depth_unit_mm"; dexter_reader.h).
+// dataset by camera.json ("depth_encoding", "depth_unit_mm"; camera_file.h).
 //
 //   u16      16-bit single-channel PNG, depth = raw x unit_mm (Dexter 1, SR300, SR305,
 //            HANDS2017). The default.

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/data_error.h"
 
 namespace handtrack::datasets {
 

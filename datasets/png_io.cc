@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/data_error.h"
 
 namespace handtrack::datasets {
 namespace {

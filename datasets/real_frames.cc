@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <span>
 
+#include "datasets/depth_png.h"
+#include "datasets/file_io.h"
 #include "datasets/png_io.h"
 
 namespace handtrack::datasets {

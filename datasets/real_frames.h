@@ -19,8 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/camera_file.h"
+#include "datasets/data_error.h"
 #include "datasets/nyu_label.h"
+#include "tracker/depth_image.h"
 
 namespace handtrack::datasets {
 

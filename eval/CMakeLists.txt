@@ -22,7 +22,8 @@ target_link_libraries(handtrack_eval
   PRIVATE fmt::fmt ${OpenCV_LIBS})
 
 add_executable(handtrack main.cc)
-target_link_libraries(handtrack PRIVATE handtrack::eval CLI11::CLI11 fmt::fmt)
+# The synth subcommand runs the generator, which the eval library itself does not use.
+target_link_libraries(handtrack PRIVATE handtrack::eval handtrack::synth CLI11::CLI11 fmt::fmt)
 target_compile_definitions(handtrack PRIVATE
   HT_SOURCE_DIR="${HT_SOURCE_ROOT}"
   HT_ANNOTATIONS_DIR="${HT_SOURCE_ROOT}/datasets/dexter1_annotations")

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "datasets/dexter_reader.h"
+#include "datasets/label_axes.h"
 #include "eval/method.h"
 
 namespace handtrack::eval {

@@ -13,6 +13,7 @@
 #include <mutex>
 #include <optional>
 
+#include "datasets/data_error.h"
 #include "datasets/dexter_reader.h"
 
 namespace handtrack::eval {

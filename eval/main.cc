@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "datasets/label_axes.h"
 #include "datasets/synth/synth_dexter.h"
 #include "eval/baseline.h"
 #include "eval/batch.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/label_text.h"
 
 namespace handtrack::eval {
 

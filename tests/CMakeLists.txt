@@ -13,7 +13,8 @@ endfunction()
 
 ht_add_test(dexter_reader_test handtrack::datasets GTest::gmock)
 ht_add_test(png_io_test handtrack::datasets GTest::gmock)
-ht_add_test(synth_test handtrack::datasets)
+# The test poses the subject with the tracker's kinematics (HandPose, ForwardKinematics).
+ht_add_test(synth_test handtrack::synth handtrack::tracker)
 ht_add_test(metrics_test handtrack::eval)
 ht_add_test(regression_test handtrack::eval)
 ht_add_test(batch_test handtrack::eval GTest::gmock)

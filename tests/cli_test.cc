@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/camera_file.h"
+#include "datasets/depth_png.h"
+#include "datasets/label_text.h"
 #include "datasets/png_io.h"
 #include "test_files.h"
 

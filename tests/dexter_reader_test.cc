@@ -12,6 +12,11 @@
 #include <span>
 #include <sstream>
 
+#include "datasets/camera_file.h"
+#include "datasets/depth_format.h"
+#include "datasets/depth_png.h"
+#include "datasets/label_axes.h"
+#include "datasets/label_text.h"
 #include "datasets/png_io.h"
 #include "test_files.h"
 

@@ -16,7 +16,9 @@
 #include <set>
 #include <sstream>
 
+#include "datasets/depth_png.h"
 #include "datasets/dexter_reader.h"
+#include "datasets/label_text.h"
 #include "eval/baseline.h"
 #include "eval/provenance.h"
 #include "eval/report.h"

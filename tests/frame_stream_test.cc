@@ -10,6 +10,11 @@
 #include <atomic>
 #include <thread>
 
+#include "datasets/camera_file.h"
+#include "datasets/depth_png.h"
+#include "datasets/dexter_reader.h"
+#include "datasets/label_axes.h"
+#include "datasets/label_text.h"
 #include "eval/parallel.h"
 #include "test_files.h"
 

@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/data_error.h"
 #include "test_files.h"
 
 namespace handtrack::datasets {

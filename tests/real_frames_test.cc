@@ -15,6 +15,8 @@
 #include <algorithm>
 #include <fstream>
 
+#include "datasets/depth_format.h"
+#include "datasets/depth_png.h"
 #include "datasets/png_io.h"
 #include "datasets/real_frames.h"
 #include "test_files.h"

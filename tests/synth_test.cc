@@ -5,7 +5,10 @@
 #include <random>
 #include <sstream>
 
+#include "datasets/depth_png.h"
 #include "datasets/dexter_reader.h"
+#include "datasets/label_axes.h"
+#include "datasets/label_text.h"
 #include "datasets/synth/label_ik.h"
 #include "datasets/synth/surface_renderer.h"
 #include "datasets/synth/synth_dexter.h"

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/data_error.h"
 #include "tracker/depth_image.h"
 
 namespace handtrack::testing_files {

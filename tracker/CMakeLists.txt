@@ -1,6 +1,14 @@
+# The plain image types (DepthImage, CameraIntrinsics): what the tracker and the readers
+# of datasets/ share, so that the readers need not link the tracker.
+add_library(handtrack_image
+  depth_image.cc
+)
+add_library(handtrack::image ALIAS handtrack_image)
+target_include_directories(handtrack_image PUBLIC ${HT_SOURCE_ROOT})
+target_link_libraries(handtrack_image PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
+
 # The tracker core: Eigen and fmt only; no files, no OpenCV, no global state.
 add_library(handtrack_tracker
-  depth_image.cc
   gradient_ascent.cc
   hand_blob.cc
   hand_model.cc
@@ -18,7 +26,7 @@ add_library(handtrack_tracker
 )
 add_library(handtrack::tracker ALIAS handtrack_tracker)
 target_include_directories(handtrack_tracker PUBLIC ${HT_SOURCE_ROOT})
-target_link_libraries(handtrack_tracker PUBLIC Eigen3::Eigen fmt::fmt)
+target_link_libraries(handtrack_tracker PUBLIC handtrack::image Eigen3::Eigen fmt::fmt)
 # The objective's inner loops: vectorised only when the compiler may reassociate the sums
 # (see pair_sums.h). With AVX-512 (only here: see CMakeLists.txt) 8 lanes, and 32 registers
 # for the gradient loop's sums, which spill in its 16-register AVX2 form: value and

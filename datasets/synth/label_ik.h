@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/label_text.h"
 #include "datasets/synth/subject_hand.h"
 
 namespace handtrack::datasets {

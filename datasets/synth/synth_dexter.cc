@@ -8,7 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "datasets/camera_file.h"
 #include "datasets/contact_sheet.h"
+#include "datasets/depth_png.h"
+#include "datasets/label_axes.h"
+#include "datasets/label_text.h"
 #include "datasets/synth/surface_renderer.h"
 
 namespace handtrack::datasets {

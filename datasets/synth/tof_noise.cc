@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/depth_png.h"
 
 namespace handtrack::datasets {
 

@@ -1,4 +1,4 @@
-// libFuzzer target: the depth image decoder (DecodeDepthPng, dexter_reader.h) on arbitrary
+// libFuzzer target: the depth image decoder (DecodeDepthPng, depth_png.h) on arbitrary
 // bytes, for a 32x24 camera (the seed corpus's size). It must either return an image of
 // the camera's size whose values are 0 (no measurement) or 1..32000 mm, or throw
 // DataError; anything else (a crash, a sanitizer report, another exception) is a bug.
@@ -12,7 +12,8 @@
 #include <span>
 #include <vector>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/data_error.h"
+#include "datasets/depth_png.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-// libFuzzer target: the label parsers (Pos3D and Pos2D text, dexter_reader.h) on arbitrary
+// libFuzzer target: the label parsers (Pos3D and Pos2D text, label_text.h) on arbitrary
 // bytes. They must either return frames whose valid points are finite and not the
 // missing-marker value, with invalid points at zero, or throw DataError; anything else (a
 // crash, a sanitizer report, another exception) is a bug.
@@ -7,7 +7,8 @@
 #include <cstdlib>
 #include <string_view>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/data_error.h"
+#include "datasets/label_text.h"
 
 namespace {
 
