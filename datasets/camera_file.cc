@@ -28,13 +28,12 @@ CameraFile ReadCameraFile(const fs::path& file) {
   }
   if (!json.is_object()) throw DataError(fmt::format("{}: expected a JSON object", file.string()));
 
-  static const char* const kKeys[] = {"fx",     "fy",           "cx",
-                                      "cy",     "width",        "height",
-                                      "note",   "depth_unit_mm", "depth_encoding"};
+  static const char* const kKeys[] = {
+      "fx", "fy", "cx", "cy", "width", "height", "note", "depth_unit_mm", "depth_encoding"};
   for (const auto& item : json.items()) {
     const std::string& key = item.key();  // (clang 14 cannot capture a structured binding)
-    if (std::find_if(std::begin(kKeys), std::end(kKeys),
-                     [&](const char* k) { return key == k; }) == std::end(kKeys)) {
+    if (std::find_if(std::begin(kKeys), std::end(kKeys), [&](const char* k) { return key == k; }) ==
+        std::end(kKeys)) {
       throw DataError(fmt::format(
           "{}: unknown key \"{}\" (known: fx, fy, cx, cy, width, height, depth_unit_mm, "
           "depth_encoding, note)",
@@ -81,9 +80,9 @@ CameraFile ReadCameraFile(const fs::path& file) {
   if (json.contains("depth_unit_mm")) {
     const double unit = get_number("depth_unit_mm");
     if (!std::isfinite(unit) || unit <= 0) {
-      throw DataError(fmt::format(
-          "{}: key \"depth_unit_mm\" must be a positive number of millimetres, got {}",
-          file.string(), json["depth_unit_mm"].dump()));
+      throw DataError(
+          fmt::format("{}: key \"depth_unit_mm\" must be a positive number of millimetres, got {}",
+                      file.string(), json["depth_unit_mm"].dump()));
     }
     result.depth.unit_mm = unit;
   }

@@ -30,19 +30,21 @@ DepthImage DecodeDepthPng(std::span<const uint8_t> bytes, const CameraIntrinsics
                                 image.Describe()));
   }
   if (nyu && (image.bit_depth != 8 || image.channels != 3)) {
-    throw DataError(fmt::format("{}: depth encoding nyu_rgb expects an 8-bit 3-channel image, got {}",
-                                source_name, image.Describe()));
+    throw DataError(
+        fmt::format("{}: depth encoding nyu_rgb expects an 8-bit 3-channel image, got {}",
+                    source_name, image.Describe()));
   }
   DepthImage depth(image.width, image.height);
   const size_t n = static_cast<size_t>(image.width) * image.height;
   if (nyu) {
     for (size_t i = 0; i < n; ++i) {  // R, G, B: G the high byte, B the low one
-      const unsigned raw = (static_cast<unsigned>(image.samples[3 * i + 1]) << 8) |
-                           image.samples[3 * i + 2];
+      const unsigned raw =
+          (static_cast<unsigned>(image.samples[3 * i + 1]) << 8) | image.samples[3 * i + 2];
       depth.depth_mm[i] = RawToDepthMm(raw, format.unit_mm);
     }
   } else {
-    for (size_t i = 0; i < n; ++i) depth.depth_mm[i] = RawToDepthMm(image.samples[i], format.unit_mm);
+    for (size_t i = 0; i < n; ++i)
+      depth.depth_mm[i] = RawToDepthMm(image.samples[i], format.unit_mm);
   }
   return depth;
 }

@@ -188,8 +188,8 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
 DepthImage ReadSequenceFrame(const Sequence& seq, size_t f) {
   if (f < seq.first_depth.size()) return seq.first_depth[f];
   if (f >= seq.depth_files.size()) {
-    throw std::out_of_range(fmt::format("sequence {}: frame {} of {}", seq.name, f,
-                                        seq.depth_files.size()));
+    throw std::out_of_range(
+        fmt::format("sequence {}: frame {} of {}", seq.name, f, seq.depth_files.size()));
   }
   try {
     return ReadDepthPng(seq.depth_files[f], seq.camera, seq.depth_format);

@@ -42,7 +42,7 @@ struct Sequence {
   std::string name;
   std::filesystem::path dir;
   CameraIntrinsics camera;
-  DepthFormat depth_format;  // from camera.json
+  DepthFormat depth_format;                        // from camera.json
   std::vector<std::filesystem::path> depth_files;  // same length as labels
   // The first frames (at most kAxisCheckFrames), decoded for the axis check and kept so
   // that ReadSequenceFrame need not decode them again. The others are decoded on demand:

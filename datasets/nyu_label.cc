@@ -54,7 +54,8 @@ NyuJointsUvd ReadNyuJointsUvd(const std::filesystem::path& file) {
 std::array<Eigen::Vector3d, kNyuJoints> NyuJointsInCamera(const NyuJointsUvd& uvd,
                                                           const CameraIntrinsics& camera) {
   std::array<Eigen::Vector3d, kNyuJoints> points;
-  for (int j = 0; j < kNyuJoints; ++j) points[j] = camera.Unproject(uvd[j].x(), uvd[j].y(), uvd[j].z());
+  for (int j = 0; j < kNyuJoints; ++j)
+    points[j] = camera.Unproject(uvd[j].x(), uvd[j].y(), uvd[j].z());
   return points;
 }
 

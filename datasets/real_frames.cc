@@ -52,8 +52,8 @@ std::vector<uint8_t> ReadMaskPng(const fs::path& file, const CameraIntrinsics& c
 std::vector<RealSensor> ReadRealFrames(const fs::path& root) {
   std::error_code ec;
   if (!fs::is_directory(root, ec)) {
-    throw DataError(fmt::format("real frames root {} does not exist or is not a directory",
-                                root.string()));
+    throw DataError(
+        fmt::format("real frames root {} does not exist or is not a directory", root.string()));
   }
   std::vector<RealSensor> sensors;
   for (const fs::path& dir : FoldersWith(root, "camera.json")) {
@@ -66,7 +66,8 @@ std::vector<RealSensor> ReadRealFrames(const fs::path& root) {
       RealFrame frame;
       frame.name = frame_dir.filename().string();
       frame.dir = frame_dir;
-      frame.depth = ReadDepthPng(frame_dir / "depth.png", sensor.camera.camera, sensor.camera.depth);
+      frame.depth =
+          ReadDepthPng(frame_dir / "depth.png", sensor.camera.camera, sensor.camera.depth);
       if (fs::exists(frame_dir / "mask.png", ec)) {
         frame.mask = ReadMaskPng(frame_dir / "mask.png", sensor.camera.camera);
       }
@@ -76,13 +77,14 @@ std::vector<RealSensor> ReadRealFrames(const fs::path& root) {
       sensor.frames.push_back(std::move(frame));
     }
     if (sensor.frames.empty()) {
-      throw DataError(fmt::format("sensor folder {}: no frame folder with a depth.png", dir.string()));
+      throw DataError(
+          fmt::format("sensor folder {}: no frame folder with a depth.png", dir.string()));
     }
     sensors.push_back(std::move(sensor));
   }
   if (sensors.empty()) {
-    throw DataError(fmt::format("real frames root {}: no sensor folder with a camera.json",
-                                root.string()));
+    throw DataError(
+        fmt::format("real frames root {}: no sensor folder with a camera.json", root.string()));
   }
   return sensors;
 }

@@ -324,7 +324,8 @@ TEST_F(DexterReaderTest, CameraJsonDepthKeysDefaultToSixteenBitMillimetres) {
   EXPECT_EQ(file.depth.encoding, DepthEncoding::kU16);
   EXPECT_EQ(file.depth.unit_mm, 1.0);
   WriteText("camera.json", fmt::format(R"({{{}, "depth_unit_mm": 0.125, "depth_encoding":
-      "nyu_rgb", "note": "where the numbers come from"}})", kTinyIntrinsics));
+      "nyu_rgb", "note": "where the numbers come from"}})",
+                                       kTinyIntrinsics));
   const CameraFile read = ReadDatasetCameraFile(root_);
   EXPECT_EQ(read.depth.encoding, DepthEncoding::kNyuRgb);
   EXPECT_EQ(read.depth.unit_mm, 0.125);
@@ -526,13 +527,15 @@ TEST_F(DexterReaderTest, HugeSizeInPngHeaderIsRejectedBeforeDecoding) {
   std::string png = TinyPngBytes(root_);
   // IHDR width at bytes 16..19 (big-endian): 100000 x 24 (the CRC is now wrong, too).
   png[16] = 0, png[17] = 0x01, png[18] = static_cast<char>(0x86), png[19] = static_cast<char>(0xa0);
-  const std::string message = DataErrorOf([&] { DecodeDepthPng(AsBytes(png), TinyCamera(), "big"); });
+  const std::string message =
+      DataErrorOf([&] { DecodeDepthPng(AsBytes(png), TinyCamera(), "big"); });
   EXPECT_THAT(message, HasSubstr("big: image is 100000x24 but the camera is 32x24"));
 }
 
 TEST_F(DexterReaderTest, OtherImageFormatsNamedPngAreRejected) {
   // A TIFF (its header, then zeros) named .png: only PNGs are decoded.
-  const fs::path file = WriteText("depth_0.png", std::string("II*\0\x08\0\0\0", 8) + std::string(64, '\0'));
+  const fs::path file =
+      WriteText("depth_0.png", std::string("II*\0\x08\0\0\0", 8) + std::string(64, '\0'));
   const std::string message = DataErrorOf([&] { ReadDepthPng(file, TinyCamera()); });
   EXPECT_THAT(message, HasSubstr(file.string()));
   EXPECT_THAT(message, HasSubstr("not a PNG"));

@@ -56,8 +56,7 @@ void Decode(std::span<const uint8_t> bytes) {
   camera.cx = 16;
   camera.cy = 12;
   try {
-    const handtrack::DepthImage depth =
-        handtrack::datasets::DecodeDepthPng(bytes, camera, "fuzz");
+    const handtrack::DepthImage depth = handtrack::datasets::DecodeDepthPng(bytes, camera, "fuzz");
     if (depth.width != camera.width || depth.height != camera.height ||
         depth.depth_mm.size() != static_cast<size_t>(camera.width) * camera.height) {
       std::abort();
