@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "datasets/label_axes.h"
 #include "datasets/synth/synth_dev.h"
 #include "datasets/synth/synth_dexter.h"
 #include "eval/baseline.h"

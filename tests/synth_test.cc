@@ -8,8 +8,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "datasets/depth_png.h"
 #include "datasets/dexter_reader.h"
 #include "datasets/synth/ground_truth_points.h"
+#include "datasets/label_axes.h"
+#include "datasets/label_text.h"
 #include "datasets/synth/label_ik.h"
 #include "datasets/synth/procedural_motion.h"
 #include "datasets/synth/synth_dev.h"

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/camera_file.h"
 #include "datasets/synth/procedural_motion.h"
 #include "datasets/synth/synth_writer.h"
 

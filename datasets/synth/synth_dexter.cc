@@ -7,7 +7,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "datasets/camera_file.h"
 #include "datasets/contact_sheet.h"
+#include "datasets/label_axes.h"
+#include "datasets/label_text.h"
 
 namespace handtrack::datasets {
 namespace {

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <thread>
 
-#include "datasets/dexter_reader.h"
+#include "datasets/depth_png.h"
+#include "datasets/label_text.h"
 #include "datasets/synth/ground_truth_points.h"
 #include "datasets/synth/surface_renderer.h"
 
