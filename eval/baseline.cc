@@ -50,8 +50,8 @@ Method RestPoseBaseline(double near_mm, double far_mm) {
   Method m;
   m.name = "baseline";
   m.config = {{"method", "rest-pose baseline"}, {"range_mm", {near_mm, far_mm}}};
-  m.start = [near_mm, far_mm](const datasets::Sequence& seq) {
-    return std::make_unique<BaselineRunner>(seq.camera, near_mm, far_mm);
+  m.start = [near_mm, far_mm](const SequenceInput& input) {
+    return std::make_unique<BaselineRunner>(input.camera, near_mm, far_mm);
   };
   return m;
 }

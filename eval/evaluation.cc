@@ -97,14 +97,16 @@ void Score(const std::vector<datasets::LabelFrame>& labels, SequenceRun& sr) {
 }
 
 // Every method on one sequence, a frame at a time (each frame is decoded once), then each
-// method's frames scored against the labels.
+// method's frames scored against the labels. The methods get the camera and the frames
+// only (SequenceInput); the labels stay here, for Score.
 std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStream& stream,
                                      ProgressLine& progress) {
   const datasets::Sequence& seq = stream.sequence();
   const std::string label =
       methods.size() == 1 ? methods[0].name : fmt::format("{} methods", methods.size());
+  const SequenceInput input{seq.name, seq.camera, stream.size()};
   std::vector<std::unique_ptr<SequenceRunner>> runners;
-  for (const Method& m : methods) runners.push_back(m.start(seq));
+  for (const Method& m : methods) runners.push_back(m.start(input));
   std::vector<SequenceRun> runs(methods.size());
   const int n = static_cast<int>(stream.size());
   const auto start = std::chrono::steady_clock::now();

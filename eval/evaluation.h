@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "datasets/dexter_reader.h"
 #include "eval/method.h"
+#include "eval/metrics.h"
 
 namespace handtrack::eval {
 

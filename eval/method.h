@@ -1,15 +1,20 @@
 // What the evaluation runner needs of a method: fingertips and timings per frame.
+//
+// A method is given the camera and the depth frames, nothing else: the labels go to the
+// scorer alone (evaluation.cc), so a method cannot fit to them, even by mistake. This
+// header does not include the label types (datasets/dexter_reader.h) for that reason, and
+// tests/method_test.cc fails to compile if a method can reach a label through it.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-#include <vector>
 
-#include "datasets/dexter_reader.h"
-#include "eval/metrics.h"
+#include "eval/fingertips.h"
+#include "tracker/depth_image.h"
 
 namespace handtrack::eval {
 
@@ -17,11 +22,19 @@ struct MethodFrame {
   Fingertips tips_in_camera;
   double preprocess_ms = 0;
   double optimize_ms = 0;
-  bool lost = false;           // the method itself reports it has no hand in this frame
-  bool recovery_tried = false;  // the method suspected a failure and tried to restart
-  bool reinitialised = false;   // ... and did restart
+  bool lost = false;                     // the method itself reports it has no hand in this frame
+  bool recovery_tried = false;           // the method suspected a failure and tried to restart
+  bool reinitialised = false;            // ... and did restart
   std::optional<double> silhouette_iou;  // the method's own fit to the data, when it has one
   double frame_ms() const { return preprocess_ms + optimize_ms; }
+};
+
+// What a method is told of a sequence before its first frame. No labels, no paths (a
+// folder would lead to the label files), no axis check (it is computed from the labels).
+struct SequenceInput {
+  std::string name;
+  CameraIntrinsics camera;
+  size_t frame_count = 0;  // frames that SequenceRunner::Step will be given
 };
 
 // One method on one sequence, given the frames in order. The evaluation decodes each
@@ -37,8 +50,8 @@ class SequenceRunner {
 struct Method {
   std::string name;
   nlohmann::json config;  // recorded in every result file
-  // A runner for a sequence (its name, camera and frame count; not its labels).
-  std::function<std::unique_ptr<SequenceRunner>(const datasets::Sequence&)> start;
+  // A runner for a sequence.
+  std::function<std::unique_ptr<SequenceRunner>(const SequenceInput&)> start;
 };
 
 }  // namespace handtrack::eval

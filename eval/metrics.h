@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "datasets/dexter_reader.h"
+#include "eval/fingertips.h"
 
 namespace handtrack::eval {
 
-using Fingertips = std::array<Eigen::Vector3d, 5>;  // thumb .. little, camera frame, mm
 inline constexpr std::array<int, 4> kErrorThresholdsMm = {15, 20, 25, 30};
 
 // Mean fingertip error of one frame; nullopt when the frame has no valid fingertip label.

@@ -46,8 +46,8 @@ Method TrackerMethod(const TrackerConfig& config, const std::string& name) {
   Method m;
   m.name = name;
   m.config = ConfigToJson(config);
-  m.start = [config](const datasets::Sequence& seq) {
-    return std::make_unique<TrackerRunner>(seq.camera, config);
+  m.start = [config](const SequenceInput& input) {
+    return std::make_unique<TrackerRunner>(input.camera, config);
   };
   return m;
 }

@@ -59,10 +59,10 @@ class NanFramesRunner : public SequenceRunner {
 
 Method WithNanFrames(Method inner, std::map<std::string, std::set<size_t>> nan_frames) {
   Method m = inner;
-  m.start = [inner, nan_frames](const datasets::Sequence& seq) {
-    const auto it = nan_frames.find(seq.name);
+  m.start = [inner, nan_frames](const SequenceInput& input) {
+    const auto it = nan_frames.find(input.name);
     return std::make_unique<NanFramesRunner>(
-        inner.start(seq), it == nan_frames.end() ? std::set<size_t>{} : it->second);
+        inner.start(input), it == nan_frames.end() ? std::set<size_t>{} : it->second);
   };
   return m;
 }
@@ -129,8 +129,8 @@ class BadFramesTest : public testing::Test {
 
 TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) {
   using F = Frame;
-  WriteSequence("lost_middle", {F::kHand, F::kHand, F::kHand, F::kZero, F::kFar, F::kHand,
-                                F::kHand, F::kNoMeasurement, F::kHand, F::kNan, F::kHand});
+  WriteSequence("lost_middle", {F::kHand, F::kHand, F::kHand, F::kZero, F::kFar, F::kHand, F::kHand,
+                                F::kNoMeasurement, F::kHand, F::kNan, F::kHand});
   WriteSequence("lost_first", {F::kNan, F::kZero, F::kHand, F::kHand, F::kHand, F::kFar});
 
   EvalOptions options;
@@ -153,8 +153,7 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
       EXPECT_TRUE(std::isfinite(s.score.mean_error_mm)) << m.name << " " << s.name;
       for (size_t f = 0; f < s.frames.size(); ++f) {
         SCOPED_TRACE(m.name + " " + s.name + " frame " + std::to_string(f));
-        for (const Eigen::Vector3d& tip : s.frames[f].tips_in_camera)
-          EXPECT_TRUE(tip.allFinite());
+        for (const Eigen::Vector3d& tip : s.frames[f].tips_in_camera) EXPECT_TRUE(tip.allFinite());
         ASSERT_TRUE(s.errors_mm[f].has_value());
         EXPECT_TRUE(std::isfinite(*s.errors_mm[f]));
         EXPECT_TRUE(std::isfinite(s.frames[f].frame_ms()));
@@ -257,7 +256,8 @@ TEST(Report, FrameTimeOfRecoveryAttemptsApart) {
   m.name = "tracker";
   SequenceRun s;
   s.name = "seq";
-  for (const auto& [ms, tried] : {std::pair{1.0, false}, {1.0, false}, {10.0, true}, {2.0, false}}) {
+  for (const auto& [ms, tried] :
+       {std::pair{1.0, false}, {1.0, false}, {10.0, true}, {2.0, false}}) {
     MethodFrame f;
     f.tips_in_camera.fill(Eigen::Vector3d::Zero());
     f.optimize_ms = ms, f.recovery_tried = tried;
@@ -272,8 +272,8 @@ TEST(Report, FrameTimeOfRecoveryAttemptsApart) {
   EXPECT_THAT(ReadText(folder.path() / "report.md"),
               testing::HasSubstr("Frames with a recovery attempt: 1 of 4 (25%), median 10.00 ms; "
                                  "the others: median 1.00 ms"));
-  const nlohmann::json overall =
-      nlohmann::json::parse(ReadText(folder.path() / "summary.json"))["methods"]["tracker"]["overall"];
+  const nlohmann::json overall = nlohmann::json::parse(
+      ReadText(folder.path() / "summary.json"))["methods"]["tracker"]["overall"];
   EXPECT_EQ(overall["frame_ms_recovery_tried"]["frames"], 1);
   EXPECT_EQ(overall["frame_ms_no_recovery_attempt"]["frames"], 3);
 }
