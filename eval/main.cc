@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -106,6 +105,16 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
 // checked against (or, with update, written to) the reference file.
 int RunRegress(const std::string& data, const std::string& reference_file, int frames,
                bool update) {
+  // Read before the run, so that a missing or broken reference fails at once.
+  nlohmann::json reference;
+  if (!update) {
+    std::ifstream in(reference_file);
+    if (!in)
+      throw std::runtime_error(fmt::format("{}: cannot open the reference file", reference_file));
+    reference = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (reference.is_discarded())
+      throw std::runtime_error(fmt::format("{}: not valid JSON", reference_file));
+  }
   handtrack::eval::EvalOptions options;
   options.data_dir = data;
   options.source_dir = HT_SOURCE_DIR;
@@ -120,11 +129,7 @@ int RunRegress(const std::string& data, const std::string& reference_file, int f
     fmt::print("regress: wrote the reference {}\n", reference_file);
     return 0;
   }
-  std::ifstream in(reference_file);
-  if (!in)
-    throw std::runtime_error(fmt::format("{}: cannot open the reference file", reference_file));
-  const auto reference = nlohmann::json::parse(in);
-  const auto check = handtrack::eval::CompareWithReference(run, reference);
+  const auto check = handtrack::eval::CompareWithReference(run, frames, reference);
   for (const std::string& line : check.lines) fmt::print("regress: {}\n", line);
   if (!check.passed) {
     fmt::print(stderr, "regress: FAILED against {}:\n", reference_file);
@@ -232,11 +237,11 @@ int RunRealFrames(const std::string& data, const std::string& out, const std::st
     for (const auto& frame : sensor.frames) {
       const ev::RealFrameScore s = ev::TrackRealFrame(sensor, frame, config);
       fmt::print(stderr, "real-frames: {}/{}: {}{} image Gaussians, {:.0f} ms{}\n", s.sensor,
-                 s.frame, s.lost ? "LOST, " : "",
-                 s.image_gaussians, s.time_ms,
+                 s.frame, s.lost ? "LOST, " : "", s.image_gaussians, s.time_ms,
                  s.mask_iou ? fmt::format(", mask IoU {:.3f}", *s.mask_iou) : std::string());
       run.frames.push_back(s);
-      if (sensor.tracker_config) run.base_config_frames.push_back(ev::TrackRealFrame(sensor, frame, base));
+      if (sensor.tracker_config)
+        run.base_config_frames.push_back(ev::TrackRealFrame(sensor, frame, base));
     }
   }
   ev::WriteRealFramesReport(run, out);
@@ -344,7 +349,8 @@ int main(int argc, char** argv) {
     if (*regress)
       return RunRegress(regress_data, regress_reference, regress_frames, regress_update);
     if (*synth) return RunSynth(synth_out, seed, annotations, synth_sequences, synth_frames);
-    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, eval_threads, config_files);
+    if (*eval)
+      return RunEval(data, out, sequences, label_axes, max_frames, eval_threads, config_files);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {
