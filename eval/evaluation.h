@@ -9,6 +9,7 @@
 #include "datasets/dexter_reader.h"
 #include "datasets/label_axes.h"
 #include "eval/method.h"
+#include "eval/metrics.h"
 
 namespace handtrack::eval {
 
