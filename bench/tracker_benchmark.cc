@@ -16,7 +16,8 @@ namespace {
 // subject's own pose (datasets/synth/subject_pose.h), palm towards the camera.
 datasets::SubjectPose BenchPose(double phase) {
   datasets::SubjectPose pose;
-  const Eigen::Matrix3d palm_to_camera = (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished();
+  const Eigen::Matrix3d palm_to_camera =
+      (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished();
   pose.camera_from_wrist = Eigen::Quaterniond(
       Eigen::AngleAxisd(0.1 + 0.05 * phase, Eigen::Vector3d::UnitZ()) * palm_to_camera);
   pose.wrist_in_camera_mm = Eigen::Vector3d(10 + 5 * phase, 60, 330);
@@ -35,7 +36,8 @@ CameraIntrinsics ScaledCamera(int scale) {
   return c;
 }
 
-DepthImage NoisyFrame(double phase, uint64_t seed, const CameraIntrinsics& camera = Senz3dIntrinsics()) {
+DepthImage NoisyFrame(double phase, uint64_t seed,
+                      const CameraIntrinsics& camera = Senz3dIntrinsics()) {
   const datasets::SubjectHand subject = datasets::MakeSubject(datasets::SubjectMeasurementsOf(0));
   const datasets::SurfaceScene scene = datasets::SubjectScene(
       subject, datasets::PoseSubjectHand(subject, BenchPose(phase)), {0.08, -0.05, 1.0}, 850);
@@ -269,7 +271,13 @@ void BM_ScaleQuadtreeC(benchmark::State& state) {
   TrackedFrames(state, Senz3dIntrinsics(), config);
   state.counters["c_mm"] = static_cast<double>(state.range(0));
 }
-BENCHMARK(BM_ScaleQuadtreeC)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScaleQuadtreeC)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Arg(80)
+    ->Unit(benchmark::kMicrosecond);
 
 // Image Gaussians via the resolution: 320x240 and 640x480 (the same scene).
 void BM_ScaleResolution(benchmark::State& state) {
@@ -284,7 +292,14 @@ void BM_ScaleIterations(benchmark::State& state) {
   TrackedFrames(state, Senz3dIntrinsics(), config);
   state.counters["iterations"] = static_cast<double>(state.range(0));
 }
-BENCHMARK(BM_ScaleIterations)->Arg(1)->Arg(2)->Arg(5)->Arg(10)->Arg(20)->Arg(40)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScaleIterations)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(40)
+    ->Unit(benchmark::kMicrosecond);
 
 // Model Gaussians: the default model's 46, every other one (23), or each repeated k times
 // with its copies spread along the bone's x axis; 10 iterations on the scene's image.
@@ -311,15 +326,22 @@ void BM_ScaleModelGaussians(benchmark::State& state) {
   const Scene& s = TheScene();
   const HandModel model = ModelWithGaussians(static_cast<int>(state.range(0)));
   const ObjectiveOptions o;
-  const ObjectiveContext ctx{&s.image, &s.camera, &model, &o,
-                             ModelSelfOverlap(model, o.collision_sigma_scale), s.theta, s.theta};
+  const ObjectiveContext ctx{
+      &s.image, &s.camera, &model, &o, ModelSelfOverlap(model, o.collision_sigma_scale),
+      s.theta,  s.theta};
   const OptimizerOptions optimizer;
   for (auto _ : state)
     benchmark::DoNotOptimize(MaximiseObjective(ctx, s.theta, optimizer, 10).terms.total);
   state.counters["model_gaussians"] = static_cast<double>(model.gaussians.size());
   state.counters["image_gaussians"] = static_cast<double>(s.image.gaussians.size());
 }
-BENCHMARK(BM_ScaleModelGaussians)->Arg(1)->Arg(2)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ScaleModelGaussians)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(4)
+    ->Arg(6)
+    ->Arg(8)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace handtrack

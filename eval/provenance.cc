@@ -47,8 +47,7 @@ std::string DatasetHash(const std::filesystem::path& dir) {
     // The data a run reads: sequence folders and camera.json, not side files such as a
     // contact sheet or a generator's stamp.
     const std::filesystem::path rel = e.path().lexically_relative(dir);
-    if (std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json")
-      files.push_back(rel);
+    if (std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json") files.push_back(rel);
   }
   std::sort(files.begin(), files.end());
   // FNV-1a 64 over 8-byte words (little-endian; a last partial word byte by byte): a

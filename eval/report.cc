@@ -51,21 +51,21 @@ nlohmann::json MethodJson(const MethodRun& m) {
     if (!s.info.empty()) seqs[s.name]["info"] = s.info;
   }
   const StageTimes t = Stages(m);
-  return {{"config", m.config},
-          {"sequences", seqs},
-          {"overall",
-           {{"mean_error_mm", m.overall.mean_error_mm},
-            {"mean_error_mm_all_frames", m.overall.mean_error_mm_all_frames},
-            {"frame_ms_median", m.overall.frame_ms_median},
-            {"frame_ms_p95", t.frame_p95},
-            {"preprocess_ms", {{"median", t.preprocess_median}, {"p95", t.preprocess_p95}}},
-            {"optimize_ms", {{"median", t.optimize_median}, {"p95", t.optimize_p95}}},
-            {"frame_ms_recovery_tried",
-             {{"frames", t.recovery_frames}, {"median", t.recovery_median}}},
-            {"frame_ms_no_recovery_attempt",
-             {{"frames", t.frames - t.recovery_frames},
-              {"median", t.other_median},
-              {"p95", t.other_p95}}}}}};
+  return {
+      {"config", m.config},
+      {"sequences", seqs},
+      {"overall",
+       {{"mean_error_mm", m.overall.mean_error_mm},
+        {"mean_error_mm_all_frames", m.overall.mean_error_mm_all_frames},
+        {"frame_ms_median", m.overall.frame_ms_median},
+        {"frame_ms_p95", t.frame_p95},
+        {"preprocess_ms", {{"median", t.preprocess_median}, {"p95", t.preprocess_p95}}},
+        {"optimize_ms", {{"median", t.optimize_median}, {"p95", t.optimize_p95}}},
+        {"frame_ms_recovery_tried", {{"frames", t.recovery_frames}, {"median", t.recovery_median}}},
+        {"frame_ms_no_recovery_attempt",
+         {{"frames", t.frames - t.recovery_frames},
+          {"median", t.other_median},
+          {"p95", t.other_p95}}}}}};
 }
 
 std::ofstream OpenForWriting(const std::filesystem::path& file) {
@@ -91,8 +91,8 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
     for (const SequenceRun& s : m.sequences) {
       for (size_t f = 0; f < s.frames.size(); ++f) {
         const auto& t = s.tip_errors_mm[f];
-        out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}\n", m.name, s.name, f,
-                           Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]), Cell(t[3]),
+        out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}\n", m.name, s.name,
+                           f, Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]), Cell(t[3]),
                            Cell(t[4]), s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
                            s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0,
                            s.frames[f].recovery_tried ? 1 : 0, Cell(s.frames[f].silhouette_iou));
@@ -108,17 +108,20 @@ std::string DatasetRoleLine(const nlohmann::json& info) {
   if (role == "development") {
     line = "Role: **development** set: tune and choose settings here.";
   } else if (role == "test") {
-    line = "Role: **test** set: report it; no setting is chosen on it (tuning is done on the "
-           "development set, synthdev).";
+    line =
+        "Role: **test** set: report it; no setting is chosen on it (tuning is done on the "
+        "development set, synthdev).";
   } else {
     line = "Role: not stated (the dataset has no synth_info.json).";
   }
-  if (info.contains("motion")) line += fmt::format(" Motion: {}.", info["motion"].get<std::string>());
+  if (info.contains("motion"))
+    line += fmt::format(" Motion: {}.", info["motion"].get<std::string>());
   if (info.contains("subjects") && info["subjects"].is_object()) {
     std::string subjects;
     for (const auto& [id, m] : info["subjects"].items()) {
-      subjects += fmt::format("{}{} ({:.0f} mm long, palm {:.0f} mm wide)", subjects.empty() ? "" : ", ",
-                              id, m.value("hand_length_mm", 0.0), m.value("palm_width_mm", 0.0));
+      subjects +=
+          fmt::format("{}{} ({:.0f} mm long, palm {:.0f} mm wide)", subjects.empty() ? "" : ", ",
+                      id, m.value("hand_length_mm", 0.0), m.value("palm_width_mm", 0.0));
     }
     line += " Subjects: " + subjects +
             ", posed by the benchmark's own kinematics (datasets/synth/subject_pose.h), not the "
@@ -146,7 +149,8 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     int tried = 0, reinitialised = 0;
     for (const SequenceRun& s : m.sequences) {
       out << fmt::format(" {:.2f} |", s.score.mean_error_mm);
-      for (const MethodFrame& f : s.frames) tried += f.recovery_tried, reinitialised += f.reinitialised;
+      for (const MethodFrame& f : s.frames)
+        tried += f.recovery_tried, reinitialised += f.reinitialised;
     }
     out << fmt::format(" **{:.2f}** | {} | {} |\n", m.overall.mean_error_mm, tried, reinitialised);
   }
@@ -170,14 +174,15 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     const StageTimes t = Stages(m);
     if (m.overall.frame_ms_median > 0)
       out << fmt::format(
-        "Frame time (one core per sequence, {} thread(s)): median {:.2f} ms, p95 {:.2f} "
-        "ms; preprocessing median {:.2f} ms (p95 {:.2f}), optimisation median {:.2f} ms (p95 "
-        "{:.2f}). The paper: 2 ms + 18-20 ms, i.e. about 20 ms a frame; the median here is {:.0f}x "
-        "less. Not like for like: the paper timed its own CPU of 2014 on real Dexter 1 frames, "
-        "this is another machine and this dataset's frames.\n\n",
-        run.threads, m.overall.frame_ms_median, t.frame_p95, t.preprocess_median,
-        t.preprocess_p95, t.optimize_median, t.optimize_p95,
-        m.overall.frame_ms_median > 0 ? 20.0 / m.overall.frame_ms_median : 0.0);
+          "Frame time (one core per sequence, {} thread(s)): median {:.2f} ms, p95 {:.2f} "
+          "ms; preprocessing median {:.2f} ms (p95 {:.2f}), optimisation median {:.2f} ms (p95 "
+          "{:.2f}). The paper: 2 ms + 18-20 ms, i.e. about 20 ms a frame; the median here is "
+          "{:.0f}x "
+          "less. Not like for like: the paper timed its own CPU of 2014 on real Dexter 1 frames, "
+          "this is another machine and this dataset's frames.\n\n",
+          run.threads, m.overall.frame_ms_median, t.frame_p95, t.preprocess_median,
+          t.preprocess_p95, t.optimize_median, t.optimize_p95,
+          m.overall.frame_ms_median > 0 ? 20.0 / m.overall.frame_ms_median : 0.0);
     if (t.recovery_frames > 0)
       out << fmt::format(
           "Frames with a recovery attempt: {} of {} ({:.0f}%), median {:.2f} ms; the others: "
@@ -249,10 +254,11 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
 nlohmann::json SummaryJson(const EvalRun& run) {
   nlohmann::json methods = nlohmann::json::object();
   for (const MethodRun& m : run.methods) methods[m.name] = MethodJson(m);
-  nlohmann::json j = {
-      {"dataset", run.dataset}, {"dataset_hash", run.dataset_hash},
-      {"dataset_role", run.dataset_info.value("role", "")}, {"git", run.git},
-      {"threads", run.threads}};
+  nlohmann::json j = {{"dataset", run.dataset},
+                      {"dataset_hash", run.dataset_hash},
+                      {"dataset_role", run.dataset_info.value("role", "")},
+                      {"git", run.git},
+                      {"threads", run.threads}};
   if (!run.methods.empty()) {
     const nlohmann::json primary = MethodJson(run.methods.front());
     j["method"] = run.methods.front().name;

@@ -2,23 +2,23 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <regex>
 #include <set>
-#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "datasets/depth_png.h"
 #include "datasets/dexter_reader.h"
-#include "datasets/synth/ground_truth_points.h"
 #include "datasets/label_axes.h"
 #include "datasets/label_text.h"
+#include "datasets/synth/ground_truth_points.h"
 #include "datasets/synth/label_ik.h"
 #include "datasets/synth/procedural_motion.h"
-#include "datasets/synth/synth_dev.h"
-#include "datasets/synth/synth_writer.h"
 #include "datasets/synth/surface_renderer.h"
+#include "datasets/synth/synth_dev.h"
 #include "datasets/synth/synth_dexter.h"
+#include "datasets/synth/synth_writer.h"
 #include "datasets/synth/tof_noise.h"
 
 namespace handtrack::datasets {
@@ -130,7 +130,8 @@ SubjectPose RandomPose(std::mt19937& rng, const Eigen::Vector3d& turn) {
   std::uniform_real_distribution<double> unit(0, 1);
   SubjectPose pose;
   pose.camera_from_wrist = Eigen::Quaterniond(RotationFromVector(turn) * PalmToCamera());
-  pose.wrist_in_camera_mm = Eigen::Vector3d(20 * unit(rng) - 10, 60 + 20 * unit(rng), 300 + 100 * unit(rng));
+  pose.wrist_in_camera_mm =
+      Eigen::Vector3d(20 * unit(rng) - 10, 60 + 20 * unit(rng), 300 + 100 * unit(rng));
   for (const SubjectDof& dof : SubjectDofs())
     DofValue(pose, dof) = dof.lo_rad + (0.2 + 0.5 * unit(rng)) * (dof.hi_rad - dof.lo_rad);
   for (int d = 1; d < kDigits; ++d) {
@@ -157,7 +158,8 @@ TEST(LabelIk, RecoversPointsOfAKnownPose) {
     const Eigen::Vector3d turn(0.6 * unit(rng) - 0.3, 0.6 * unit(rng) - 0.3, 0.6 * unit(rng) - 0.3);
     const SubjectPose truth = RandomPose(rng, turn);
     SubjectTangent nudge;
-    for (int i = 0; i < kSubjectTangentDim; ++i) nudge[i] = (i < 3 ? 5.0 : 0.08) * (unit(rng) - 0.5);
+    for (int i = 0; i < kSubjectTangentDim; ++i)
+      nudge[i] = (i < 3 ? 5.0 : 0.08) * (unit(rng) - 0.5);
     const LabelIkResult fit = FitLabels(subject, LabelsOf(subject, truth), Retract(truth, nudge));
     EXPECT_LT(fit.mean_residual_mm, 1.0) << "trial " << trial;
   }
@@ -200,7 +202,8 @@ TEST(SubjectPose, RetractByZeroIsIdentityAndLimitsClamp) {
   SubjectTangent far = SubjectTangent::Zero();
   far.tail<kNumSubjectDofs>().setConstant(10.0);
   const SubjectPose clamped = ClampToSubjectLimits(Retract(pose, far));
-  for (const SubjectDof& dof : SubjectDofs()) EXPECT_EQ(DofValue(clamped, dof), dof.hi_rad) << dof.name;
+  for (const SubjectDof& dof : SubjectDofs())
+    EXPECT_EQ(DofValue(clamped, dof), dof.hi_rad) << dof.name;
 }
 
 // The ground-truth fingertip lies on the digit's surface, nearer the camera than the
@@ -250,8 +253,8 @@ TEST(Subjects, DrawnFromASeededDistributionOfAdultHands) {
 TEST(SubjectIndependence, SynthIncludesNoTrackerHeaderButTheImageTypes) {
   const std::regex include_re(R"re(#include\s+"(tracker/[^"]+)")re");
   int files = 0;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::filesystem::path(HT_SOURCE_DIR) / "datasets/synth")) {
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(HT_SOURCE_DIR) / "datasets/synth")) {
     const std::string text = ReadBytes(entry.path());
     ++files;
     for (auto it = std::sregex_iterator(text.begin(), text.end(), include_re);
@@ -260,7 +263,8 @@ TEST(SubjectIndependence, SynthIncludesNoTrackerHeaderButTheImageTypes) {
     }
   }
   EXPECT_GT(files, 10);
-  const std::string stamp = ReadBytes(std::filesystem::path(HT_SOURCE_DIR) / "scripts/make_synthetic.sh");
+  const std::string stamp =
+      ReadBytes(std::filesystem::path(HT_SOURCE_DIR) / "scripts/make_synthetic.sh");
   const std::regex tracker_re(R"re(tracker/[A-Za-z_.*]+)re");
   for (auto it = std::sregex_iterator(stamp.begin(), stamp.end(), tracker_re);
        it != std::sregex_iterator(); ++it) {

@@ -98,22 +98,25 @@ SubjectPose AlignedRestPose(const Problem& problem) {
   return pose;
 }
 
-int JointsAtLimit(const SubjectPose& pose) {
-  int n = 0;
-  for (const SubjectDof& dof : SubjectDofs()) {
+std::array<bool, kNumSubjectDofs> AtLimit(const SubjectPose& pose) {
+  std::array<bool, kNumSubjectDofs> at{};
+  for (int i = 0; i < kNumSubjectDofs; ++i) {
+    const SubjectDof& dof = SubjectDofs()[i];
     const double v = DofValue(pose, dof);
-    if (v <= dof.lo_rad + 1e-9 || v >= dof.hi_rad - 1e-9) ++n;
+    at[i] = v <= dof.lo_rad + 1e-9 || v >= dof.hi_rad - 1e-9;
   }
-  return n;
+  return at;
 }
 
 // How far behind each ground-truth point its landmark lies, along the camera ray: the
 // part's radius when it faces the camera, more when it is seen obliquely (a palm side on).
-std::array<double, kNumLabelPoints> RayDepthsMm(const SubjectHand& subject, const SubjectPose& pose) {
+std::array<double, kNumLabelPoints> RayDepthsMm(const SubjectHand& subject,
+                                                const SubjectPose& pose) {
   const PosedSubject posed = PoseSubjectHand(subject, pose);
   const auto points = GroundTruthPoints(subject, posed);
   std::array<double, kNumLabelPoints> depth;
-  for (int i = 0; i < kNumLabelPoints; ++i) depth[i] = (posed.landmark_in_camera[i] - points[i]).norm();
+  for (int i = 0; i < kNumLabelPoints; ++i)
+    depth[i] = (posed.landmark_in_camera[i] - points[i]).norm();
   return depth;
 }
 
@@ -164,7 +167,8 @@ LabelIkResult FitLabels(const SubjectHand& subject, const LabelFrame& labels,
     }
     const std::array<double, kNumLabelPoints> settled = RayDepthsMm(subject, pose);
     double change = 0;
-    for (int i = 0; i < kNumLabelPoints; ++i) change = std::max(change, std::abs(settled[i] - depth[i]));
+    for (int i = 0; i < kNumLabelPoints; ++i)
+      change = std::max(change, std::abs(settled[i] - depth[i]));
     depth = settled;
     if (change < 0.2) break;
     set_targets();
@@ -173,7 +177,7 @@ LabelIkResult FitLabels(const SubjectHand& subject, const LabelFrame& labels,
   result.pose = pose;
   result.surface_points = GroundTruthPoints(subject, PoseSubjectHand(subject, pose));
   result.valid_points = valid_points;
-  result.joints_at_limit = JointsAtLimit(pose);
+  result.at_limit = AtLimit(pose);
   double sum = 0;
   for (int i = 0; i < kNumLabelPoints; ++i) {
     if (labels.valid[i]) sum += (result.surface_points[i] - labels.point_mm[i]).norm();

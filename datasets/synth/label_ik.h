@@ -19,7 +19,7 @@ struct LabelIkOptions {
   double temporal_weight_translation = 0.05;  // unitless (mm per mm)
   // DIP flexion ~ 2/3 of PIP flexion (Rijpkema & Girard, SIGGRAPH 1991), fingers only.
   double coupling_weight_mm_per_rad = 15.0;
-  double abduction_weight_mm_per_rad = 2.0;   // MCP abduction and thumb opposition towards 0
+  double abduction_weight_mm_per_rad = 2.0;  // MCP abduction and thumb opposition towards 0
 };
 
 struct LabelIkResult {
@@ -27,7 +27,8 @@ struct LabelIkResult {
   std::array<Eigen::Vector3d, kNumLabelPoints> surface_points;  // ground truth, camera frame
   double mean_residual_mm = 0;  // mean distance of the surface points to the valid labels
   int valid_points = 0;
-  int joints_at_limit = 0;  // joint components the limits hold
+  std::array<bool, kNumSubjectDofs>
+      at_limit{};  // joint components the limits hold (SubjectDofs order)
 };
 
 // Fits one frame of labels (canonical camera axes, points on the visible surface). With a

@@ -48,7 +48,8 @@ void Flex(Joints& q, int d, double mcp, double pip) {
 
 Joints Open(Draw& draw) {
   Joints q = Joints::Zero();
-  for (int d = 1; d < kDigits; ++d) Flex(q, d, draw.Uniform(0, 15) * kDeg, draw.Uniform(0, 15) * kDeg);
+  for (int d = 1; d < kDigits; ++d)
+    Flex(q, d, draw.Uniform(0, 15) * kDeg, draw.Uniform(0, 15) * kDeg);
   q[Dof(0, 0, kAbduction)] = draw.Uniform(0, 20) * kDeg;
   return q;
 }
@@ -98,7 +99,8 @@ Joints Pinch(int d, Draw& draw) {
 // n fingers extended in the counting order index, middle, ring, little, thumb.
 Joints Count(int n, Draw& draw) {
   Joints q = Fist(draw);
-  for (int k = 0; k < std::min(n, 4); ++k) Flex(q, 1 + k, draw.Uniform(0, 10) * kDeg, draw.Uniform(0, 10) * kDeg);
+  for (int k = 0; k < std::min(n, 4); ++k)
+    Flex(q, 1 + k, draw.Uniform(0, 10) * kDeg, draw.Uniform(0, 10) * kDeg);
   if (n >= 5) {
     q[Dof(0, 0, kAbduction)] = draw.Uniform(35, 55) * kDeg;
     q[Dof(0, 0, kTwist)] = 0;
@@ -171,7 +173,8 @@ std::vector<SubjectPose> ProceduralMotion(const SubjectHand& subject, const Moti
                                  ? options.theme
                                  : themes[draw.Index(static_cast<int>(themes.size()) - 1)];
     for (const Joints& target : Primitive(kind, draw)) {
-      const int move = std::max(2, static_cast<int>(draw.Uniform(0.2, 0.5) * options.fps / speed(f)));
+      const int move =
+          std::max(2, static_cast<int>(draw.Uniform(0.2, 0.5) * options.fps / speed(f)));
       const int hold = static_cast<int>(draw.Uniform(0.0, 0.4) * options.fps / speed(f));
       const Joints from = current;
       for (int k = 0; k < move + hold && f < n; ++k, ++f)
@@ -193,8 +196,8 @@ std::vector<SubjectPose> ProceduralMotion(const SubjectHand& subject, const Moti
                                                  draw.Uniform(-55, 60)));
     turn_keys.push_back(RandomTurn(draw, fast));
     const double seconds = fast ? draw.Uniform(0.15, 0.35) : draw.Uniform(0.25, 0.75);
-    key_frame.push_back(key_frame.back() +
-                        std::max(2, static_cast<int>(seconds * options.fps / speed(key_frame.back()))));
+    key_frame.push_back(key_frame.back() + std::max(2, static_cast<int>(seconds * options.fps /
+                                                                        speed(key_frame.back()))));
   }
   auto spline = [&](const std::vector<Eigen::Vector3d>& keys, size_t i, double u) {
     const Eigen::Vector3d& p0 = keys[i > 0 ? i - 1 : 0];

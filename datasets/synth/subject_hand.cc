@@ -96,7 +96,8 @@ SubjectHand MakeSubject(const SubjectMeasurements& m) {
           Eigen::AngleAxisd(m.thumb_rest_abduction_rad, Eigen::Vector3d::UnitZ()) *
           Eigen::AngleAxisd(kThumbRollDeg * kDeg, Eigen::Vector3d::UnitX());
     } else {
-      digit.base_in_wrist_mm = {kMcpDistal[d] * m.palm_length_mm, kMcpRadial[d] * m.palm_width_mm, 0};
+      digit.base_in_wrist_mm = {kMcpDistal[d] * m.palm_length_mm, kMcpRadial[d] * m.palm_width_mm,
+                                0};
       digit.wrist_from_rest_base =
           Eigen::Quaterniond(Eigen::AngleAxisd(kSplayDeg[d] * kDeg, Eigen::Vector3d::UnitZ()));
     }

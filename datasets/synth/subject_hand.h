@@ -19,9 +19,9 @@ namespace handtrack::datasets {
 
 // What varies between subjects.
 struct SubjectMeasurements {
-  double hand_length_mm = 0;    // wrist joint to the tip of the middle finger
-  double palm_length_mm = 0;    // wrist joint to the middle finger's MCP joint
-  double palm_width_mm = 0;     // across the four MCP joints, soft tissue included
+  double hand_length_mm = 0;  // wrist joint to the tip of the middle finger
+  double palm_length_mm = 0;  // wrist joint to the middle finger's MCP joint
+  double palm_width_mm = 0;   // across the four MCP joints, soft tissue included
   // Length of each digit (thumb: from its CMC joint) over the middle finger's (MCP to tip).
   std::array<double, kDigits> digit_length_ratio{};
   double finger_thickness_mm = 0;  // diameter of the middle finger's proximal phalanx
@@ -45,7 +45,8 @@ struct SubjectHand {
   struct Digit {
     Eigen::Vector3d base_in_wrist_mm;         // base joint centre (thumb: CMC)
     Eigen::Quaterniond wrist_from_rest_base;  // rest frame of the base segment
-    std::array<double, kSegments> length_mm;  // joint to joint; the last ends at the end-sphere centre
+    std::array<double, kSegments>
+        length_mm;  // joint to joint; the last ends at the end-sphere centre
     std::array<double, kSegments + 1> radius_mm;  // capsule radii at the joints and the end
   };
   std::array<Digit, kDigits> digits;

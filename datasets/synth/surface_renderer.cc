@@ -94,8 +94,8 @@ SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
   }
   const Eigen::Isometry3d& wrist = posed.camera_from_wrist;
   scene.capsules.push_back({wrist * subject.forearm_near_in_wrist_mm,
-                            wrist * subject.forearm_far_in_wrist_mm,
-                            subject.forearm_near_radius_mm, subject.forearm_far_radius_mm});
+                            wrist * subject.forearm_far_in_wrist_mm, subject.forearm_near_radius_mm,
+                            subject.forearm_far_radius_mm});
   Eigen::Isometry3d camera_from_box = wrist;
   camera_from_box.translate(subject.palm_box_centre_in_wrist_mm);
   scene.boxes.push_back(

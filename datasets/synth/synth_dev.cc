@@ -16,8 +16,9 @@ int GenerateSynthDev(const SynthDevOptions& options,
   std::filesystem::create_directories(options.out_dir);
   WriteCameraJson(options.out_dir / "camera.json", Senz3dIntrinsics());
   MotionOptions motion;
-  motion.frames = options.max_frames >= 0 ? std::min(options.max_frames, options.frames_per_sequence)
-                                          : options.frames_per_sequence;
+  motion.frames = options.max_frames >= 0
+                      ? std::min(options.max_frames, options.frames_per_sequence)
+                      : options.frames_per_sequence;
   std::vector<ContactTile> tiles;
   nlohmann::json subjects = nlohmann::json::object(), sequences = nlohmann::json::object();
   int total = 0;
@@ -33,8 +34,9 @@ int GenerateSynthDev(const SynthDevOptions& options,
     NoiseRng wall(seed ^ 0xA11ull);
     sequence.wall_normal = {0.2 * wall.Uniform() - 0.1, 0.2 * wall.Uniform() - 0.1, 1.0};
     sequence.wall_offset_mm = 750 + 250 * wall.Uniform();
-    const WrittenSequence written = WriteSyntheticSequence(
-        options.out_dir, sequence, options.noise, options.seed, static_cast<int>(i), options.threads);
+    const WrittenSequence written =
+        WriteSyntheticSequence(options.out_dir, sequence, options.noise, options.seed,
+                               static_cast<int>(i), options.threads);
     for (const ContactTile& t : written.tiles) tiles.push_back(t);
     const nlohmann::json speed = FingertipSpeed(written.truth);
     subjects[std::to_string(subject_id)] = sequence.subject.measurements.ToJson();

@@ -89,37 +89,45 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
     SyntheticSequence sequence{name, subject, {}, options.wall_normal, options.wall_offset_mm};
     std::vector<double> residuals;  // against the labels that were really annotated
     int frames_at_limit = 0;
+    std::array<int, kNumSubjectDofs> dof_at_limit{};
     std::optional<SubjectPose> previous;
     for (size_t f = 0; f < n; ++f) {
       const LabelIkResult fit = FitLabels(subject, targets[f], previous, options.ik);
       previous = fit.pose;
       sequence.poses.push_back(fit.pose);
-      if (fit.joints_at_limit > 0) ++frames_at_limit;
+      if (std::count(fit.at_limit.begin(), fit.at_limit.end(), true) > 0) ++frames_at_limit;
+      for (int i = 0; i < kNumSubjectDofs; ++i) dof_at_limit[i] += fit.at_limit[i];
       if (std::count(labels[f].valid.begin(), labels[f].valid.end(), true) > 0)
         residuals.push_back(MeanResidual(fit.surface_points, labels[f]));
     }
-    WrittenSequence written = WriteSyntheticSequence(options.out_dir, sequence, options.noise,
-                                                     options.seed, static_cast<int>(s),
-                                                     options.threads);
+    WrittenSequence written =
+        WriteSyntheticSequence(options.out_dir, sequence, options.noise, options.seed,
+                               static_cast<int>(s), options.threads);
     for (ContactTile& t : written.tiles)
       if (tiles.size() < 8) tiles.push_back(std::move(t));
 
     SynthSequenceReport seq{name, static_cast<int>(n), Percentile(residuals, 0.5),
-                            Percentile(residuals, 0.95),
-                            n > 0 ? double(frames_at_limit) / n : 0.0};
+                            Percentile(residuals, 0.95), n > 0 ? double(frames_at_limit) / n : 0.0};
     report.sequences.push_back(seq);
+    // Which joints the subject's limits hold, and how often (most are natural ends of
+    // motion: a straight finger's PIP, the thumb's opposition at rest).
+    nlohmann::json held = nlohmann::json::object();
+    for (int i = 0; i < kNumSubjectDofs; ++i) {
+      if (dof_at_limit[i] > 0) held[SubjectDofs()[i].name] = double(dof_at_limit[i]) / n;
+    }
     info_sequences[name] = {{"frames", seq.frames},
                             {"subject", options.subject},
                             {"ik_residual_median_mm", seq.ik_residual_median_mm},
                             {"ik_residual_p95_mm", seq.ik_residual_p95_mm},
                             {"frames_with_joint_at_subject_limit", seq.frames_with_joint_at_limit},
+                            {"frames_with_joint_at_subject_limit_by_joint", held},
                             {"fingertip_speed", FingertipSpeed(written.truth)}};
     if (progress) {
-      progress(fmt::format(
-          "synth: {:<12} {:4d} frames, IK residual median {:.2f} mm, p95 {:.2f} mm, "
-          "{:.0f}% of frames with a joint at a limit",
-          name, seq.frames, seq.ik_residual_median_mm, seq.ik_residual_p95_mm,
-          100 * seq.frames_with_joint_at_limit));
+      progress(
+          fmt::format("synth: {:<12} {:4d} frames, IK residual median {:.2f} mm, p95 {:.2f} mm, "
+                      "{:.0f}% of frames with a joint at a limit",
+                      name, seq.frames, seq.ik_residual_median_mm, seq.ik_residual_p95_mm,
+                      100 * seq.frames_with_joint_at_limit));
     }
   }
   WriteContactSheet(options.out_dir / "contact_sheet.png", tiles);
@@ -128,7 +136,8 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
   const nlohmann::json info = {
       {"dataset", "synthdexter"},
       {"role", "test"},
-      {"motion", "the real Dexter 1 labels (datasets/dexter1_annotations), fitted by inverse kinematics"},
+      {"motion",
+       "the real Dexter 1 labels (datasets/dexter1_annotations), fitted by inverse kinematics"},
       {"seed", options.seed},
       {"subjects", {{std::to_string(options.subject), subject.measurements.ToJson()}}},
       {"label_axes_of_source", LabelAxesName(kDexterLabelAxes)},

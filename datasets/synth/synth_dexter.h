@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "datasets/synth/label_ik.h"
-#include "datasets/synth/tof_noise.h"
 #include "datasets/synth/synth_writer.h"
+#include "datasets/synth/tof_noise.h"
 
 namespace handtrack::datasets {
 
@@ -30,7 +30,7 @@ struct SynthOptions {
   std::filesystem::path annotations_dir;  // <name>.txt label files in the Dexter 1 format
   std::filesystem::path out_dir;
   uint64_t seed = 1;
-  int subject = 0;  // SubjectMeasurementsOf(subject); 0 is the default subject
+  int subject = 0;                     // SubjectMeasurementsOf(subject); 0 is the default subject
   std::vector<std::string> sequences;  // empty = all seven
   int max_frames = -1;                 // -1 = every labelled frame
   int threads = 0;                     // rendering threads; 0 = hardware concurrency

@@ -50,9 +50,10 @@ nlohmann::json FingertipSpeed(const std::vector<std::array<Eigen::Vector3d, kDig
     for (int d = 0; d < kDigits; ++d) sum += (truth[f][d] - truth[f - 1][d]).norm();
     speed.push_back(sum / kDigits);
   }
-  return {{"median_mm_per_frame", Percentile(speed, 0.5)},
-          {"p95_mm_per_frame", Percentile(speed, 0.95)},
-          {"max_mm_per_frame", speed.empty() ? 0.0 : *std::max_element(speed.begin(), speed.end())}};
+  return {
+      {"median_mm_per_frame", Percentile(speed, 0.5)},
+      {"p95_mm_per_frame", Percentile(speed, 0.95)},
+      {"max_mm_per_frame", speed.empty() ? 0.0 : *std::max_element(speed.begin(), speed.end())}};
 }
 
 WrittenSequence WriteSyntheticSequence(const std::filesystem::path& out_dir,
@@ -75,8 +76,8 @@ WrittenSequence WriteSyntheticSequence(const std::filesystem::path& out_dir,
     for (size_t f = worker; f < n; f += threads) {
       const PosedSubject posed = PoseSubjectHand(sequence.subject, sequence.poses[f]);
       out.truth[f] = GroundTruthPoints(sequence.subject, posed);
-      const SurfaceScene scene = SubjectScene(sequence.subject, posed, sequence.wall_normal,
-                                              sequence.wall_offset_mm);
+      const SurfaceScene scene =
+          SubjectScene(sequence.subject, posed, sequence.wall_normal, sequence.wall_offset_mm);
       raw[f] = ApplyTofNoise(RenderDepth(scene, camera), noise,
                              FrameSeed(seed, sequence_index, static_cast<int>(f)));
       WriteDepthPng(depth_dir / fmt::format("depth_{:05d}.png", f), camera.width, camera.height,
@@ -102,7 +103,8 @@ WrittenSequence WriteSyntheticSequence(const std::filesystem::path& out_dir,
 
   for (size_t f : {n / 5, (3 * n) / 5}) {
     if (f >= n) continue;
-    ContactTile tile{RawToDepth(raw[f], camera.width, camera.height), {},
+    ContactTile tile{RawToDepth(raw[f], camera.width, camera.height),
+                     {},
                      fmt::format("{} #{}", sequence.name, f)};
     for (int i = 0; i < kNumLabelPoints; ++i) tile.points.push_back(truth_2d[f].uv[i]);
     out.tiles.push_back(std::move(tile));
