@@ -3,6 +3,7 @@
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <random>
 #include <regex>
 #include <set>
@@ -170,7 +171,7 @@ TEST(LabelIk, RecoversPointsOfAKnownPose) {
 TEST(LabelIk, FitsAHandTurnedSideOn) {
   const SubjectHand subject = Subject0();
   std::mt19937 rng(5);
-  for (double angle : {M_PI / 2, -M_PI / 2}) {
+  for (double angle : {std::numbers::pi / 2, -std::numbers::pi / 2}) {
     const SubjectPose truth = RandomPose(rng, Eigen::Vector3d(0, angle, 0));
     SubjectTangent nudge = SubjectTangent::Zero();
     nudge.segment<3>(3) = Eigen::Vector3d(0.05, -0.04, 0.03);

@@ -103,20 +103,4 @@ int ParamsMovingBone(int bone, std::array<int, 10>& params) {
   return n;
 }
 
-Eigen::Matrix<double, 3, kNumPoseParams> PointJacobian(const SkeletonPose& pose, int bone,
-                                                       const Eigen::Vector3d& point) {
-  Eigen::Matrix<double, 3, kNumPoseParams> jac = Eigen::Matrix<double, 3, kNumPoseParams>::Zero();
-  std::array<int, 10> params;
-  const int n = ParamsMovingBone(bone, params);
-  for (int i = 0; i < n; ++i) {
-    const int p = params[i];
-    if (p < 3) {
-      jac(p, p) = 1.0;
-    } else {
-      jac.col(p) = pose.axis_in_camera[p].cross(point - pose.pivot_in_camera[p]);
-    }
-  }
-  return jac;
-}
-
 }  // namespace handtrack

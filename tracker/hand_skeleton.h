@@ -1,6 +1,6 @@
 // Kinematic skeleton of a right hand: a rigid palm (the root, at the wrist) and five
-// chains of three bones. Shared by the tracker's Gaussian model and the synthetic
-// benchmark's surface model, each with its own HandShape.
+// chains of three bones: the tracker's, under its Gaussian model. (The synthetic
+// benchmark's subjects have kinematics of their own: datasets/synth/subject_pose.h.)
 //
 // Bone b in 0..15: 0 = palm; 1 + 3f + k = bone k (0 proximal .. 2 distal) of finger f.
 // Every bone's local frame has its origin at the bone's proximal joint and the bone
@@ -57,10 +57,5 @@ Eigen::Vector3d GlobalRotationParams(const Eigen::Matrix3d& camera_from_hand);
 // The parameters that move bone b: 0..5 for all bones, plus the finger's joints up to b.
 // Returns their count; indices written to `params` (at most 10).
 int ParamsMovingBone(int bone, std::array<int, 10>& params);
-
-// Jacobian d point / d theta (3x26) of a point rigidly attached to `bone`, given its
-// current position in the camera frame.
-Eigen::Matrix<double, 3, kNumPoseParams> PointJacobian(const SkeletonPose& pose, int bone,
-                                                       const Eigen::Vector3d& point_in_camera);
 
 }  // namespace handtrack

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "datasets/synth/ground_truth_points.h"
@@ -18,7 +19,7 @@ Eigen::Vector3d InnerPoint(const Eigen::Vector3d& surface_point, double depth_mm
 Eigen::Vector3d RotationVector(const Eigen::Quaterniond& q) {
   const Eigen::AngleAxisd aa(q.normalized());
   double angle = aa.angle();
-  if (angle > M_PI) angle -= 2 * M_PI;
+  if (angle > std::numbers::pi) angle -= 2 * std::numbers::pi;
   return angle * aa.axis();
 }
 
