@@ -18,7 +18,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval ablation real-frames test test-sanitize fuzz bench scaling data dev-data clean
+.PHONY: all deps build eval ablation real-frames htrack-dexter1 test test-sanitize fuzz bench scaling data dev-data clean
 
 all: build
 
@@ -56,6 +56,15 @@ ablation: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 REAL_OUT ?= results/real_frames
 real-frames: build
 	@$(HANDTRACK) real-frames --data tests/data/real_frames --out $(REAL_OUT)
+
+# htrack's published outputs on the real Dexter 1 (datasets/htrack_dexter1/) scored against
+# the vendored labels (datasets/dexter1_annotations/) into results/htrack_dexter1: the
+# figures of every report's "Published results on the real Dexter 1" table.
+HTRACK_OUT ?= results/htrack_dexter1
+htrack-dexter1: build
+	@$(HANDTRACK) score --data datasets/dexter1_annotations --pred datasets/htrack_dexter1/htrack \
+	  --out $(HTRACK_OUT) --name htrack --tips 8,24,20,16,12 --pred-axes neg-x
+	@/usr/bin/python3 scripts/plot_results.py $(HTRACK_OUT)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)

@@ -1,6 +1,7 @@
 # Data I/O: the Dexter 1 layout's readers and writers (labels, camera.json, depth PNGs,
-# label axes, sequences), the depth formats, PNG files, the real-frames and NYU label
-# readers and contact sheets. Plain images in and out (handtrack::image), no tracker.
+# label axes, sequences, the labels alone), prediction files, the depth formats, PNG files,
+# the real-frames and NYU label readers and contact sheets. Plain images in and out
+# (handtrack::image), no tracker.
 add_library(handtrack_datasets
   camera_file.cc
   contact_sheet.cc
@@ -10,10 +11,13 @@ add_library(handtrack_datasets
   file_io.cc
   label_axes.cc
   label_text.cc
+  number_text.cc
   nyu_label.cc
   png_header.cc
   png_io.cc
+  prediction_text.cc
   real_frames.cc
+  sequence_labels.cc
 )
 add_library(handtrack::datasets ALIAS handtrack_datasets)
 target_include_directories(handtrack_datasets PUBLIC ${HT_SOURCE_ROOT})

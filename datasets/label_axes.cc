@@ -48,14 +48,17 @@ std::optional<LabelAxes> ParseLabelAxes(const std::string& name) {
   return std::nullopt;
 }
 
-LabelFrame ApplyLabelAxes(LabelAxes axes, const LabelFrame& frame) {
+Eigen::Vector3d ApplyAxes(LabelAxes axes, const Eigen::Vector3d& point) {
   const bool negate_x = axes == LabelAxes::kNegateX || axes == LabelAxes::kNegateXY;
   const bool negate_y = axes == LabelAxes::kNegateY || axes == LabelAxes::kNegateXY;
+  return {negate_x ? -point.x() : point.x(), negate_y ? -point.y() : point.y(), point.z()};
+}
+
+LabelFrame ApplyLabelAxes(LabelAxes axes, const LabelFrame& frame) {
   LabelFrame result = frame;
   for (int i = 0; i < kNumLabelPoints; ++i) {
     if (!result.valid[i]) continue;  // invalid points stay at zero
-    if (negate_x) result.point_mm[i].x() = -result.point_mm[i].x();
-    if (negate_y) result.point_mm[i].y() = -result.point_mm[i].y();
+    result.point_mm[i] = ApplyAxes(axes, result.point_mm[i]);
   }
   return result;
 }

@@ -4,6 +4,7 @@
 // measured depth.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <string>
@@ -20,6 +21,9 @@ enum class LabelAxes { kAsIs = 0, kNegateX = 1, kNegateY = 2, kNegateXY = 3 };
 const char* LabelAxesName(LabelAxes axes);
 std::optional<LabelAxes> ParseLabelAxes(const std::string& name);  // "as-is", "neg-x", ...
 LabelFrame ApplyLabelAxes(LabelAxes axes, const LabelFrame& frame);
+// One point: x and/or y negated. Also how `handtrack score` turns predictions into the
+// labels' axes (its --pred-axes).
+Eigen::Vector3d ApplyAxes(LabelAxes axes, const Eigen::Vector3d& point);
 
 struct AxisCheck {
   LabelAxes chosen = LabelAxes::kAsIs;
@@ -27,6 +31,9 @@ struct AxisCheck {
   int points_tested = 0;
   bool agrees = false;  // the chosen convention puts at least half the points on depth
   bool overridden = false;
+  // No depth to check against (a dataset of labels only): `chosen` is the override, or
+  // as-is, and the fractions are empty.
+  bool without_depth = false;
 };
 
 inline constexpr int kAxisCheckFrames = 30;  // frames ReadSequence's axis check looks at

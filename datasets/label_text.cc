@@ -2,13 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <optional>
-#include <system_error>
 
 #include "datasets/file_io.h"
+#include "datasets/number_text.h"
 
 // Frame indices in messages are 0-based (the index into the returned vectors); line
 // numbers are 1-based (what an editor shows).
@@ -35,22 +34,6 @@ std::string Quote(std::string_view line) {
   constexpr size_t kMax = 80;
   if (line.size() <= kMax) return std::string(line);
   return fmt::format("{}... ({} characters)", line.substr(0, kMax), line.size());
-}
-
-// Parses the whole of `text` as a double; nullopt when anything is left over.
-// from_chars is locale-independent and accepts "3.2001e+007"; it rejects a leading '+',
-// which is skipped here (but not "+-1").
-std::optional<double> ParseDouble(std::string_view text) {
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (begin != end && *begin == '+') {
-    ++begin;
-    if (begin != end && *begin == '-') return std::nullopt;
-  }
-  double value = 0;
-  const auto [ptr, ec] = std::from_chars(begin, end, value);
-  if (ec != std::errc() || ptr != end || begin == end) return std::nullopt;
-  return value;
 }
 
 // One parsed label line: N comma-separated finite numbers.

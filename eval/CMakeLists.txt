@@ -8,12 +8,15 @@ add_library(handtrack_eval
   metrics.cc
   parallel.cc
   provenance.cc
+  published_results.cc
   real_frames.cc
   real_frames_figure.cc
   real_frames_report.cc
   regression.cc
   report.cc
+  score.cc
   tracker_method.cc
+  write_predictions.cc
 )
 add_library(handtrack::eval ALIAS handtrack_eval)
 target_include_directories(handtrack_eval PUBLIC ${HT_SOURCE_ROOT})

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "eval/published_results.h"
 #include "eval/report.h"
 #include "eval/tracker_method.h"
 
@@ -112,6 +113,7 @@ std::vector<EvalRun> RunConfigs(const EvalOptions& options, const std::vector<Na
   std::vector<Method> methods;
   for (const NamedConfig& c : configs) methods.push_back(TrackerMethod(c.config, c.name));
   EvalRun together = RunEvaluation(all, methods);
+  ReadPublishedReferences(options.source_dir, together);
   std::vector<MethodRun> method_runs = std::move(together.methods);
   together.methods.clear();
   std::vector<EvalRun> runs;

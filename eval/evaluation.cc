@@ -9,6 +9,7 @@
 #include <memory>
 #include <mutex>
 #include <span>
+#include <stdexcept>
 #include <thread>
 
 #include "eval/frame_stream.h"
@@ -80,22 +81,6 @@ class OpenStreams {
   std::vector<std::shared_ptr<FrameStream>> streams_;
 };
 
-// A method's frames of a sequence against its labels: the errors and the scores.
-void Score(const std::vector<datasets::LabelFrame>& labels, SequenceRun& sr) {
-  std::vector<double> frame_ms;
-  for (size_t f = 0; f < sr.frames.size(); ++f) {
-    sr.errors_mm.push_back(FrameFingertipError(sr.frames[f].tips_in_camera, labels[f]));
-    std::array<std::optional<double>, 5> tips;
-    for (int i = 0; i < 5; ++i) {
-      if (labels[f].valid[i])
-        tips[i] = (sr.frames[f].tips_in_camera[i] - labels[f].point_mm[i]).norm();
-    }
-    sr.tip_errors_mm.push_back(tips);
-    frame_ms.push_back(sr.frames[f].frame_ms());
-  }
-  sr.score = ScoreSequence(sr.errors_mm, frame_ms);
-}
-
 // Every method on one sequence, a frame at a time (each frame is decoded once), then each
 // method's frames scored against the labels. The methods get the camera and the frames
 // only (SequenceInput); the labels stay here, for Score.
@@ -118,7 +103,7 @@ std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStrea
   for (size_t k = 0; k < methods.size(); ++k) {
     runs[k].name = seq.name;
     runs[k].info = runners[k]->Info();
-    Score(seq.labels, runs[k]);
+    ScoreSequenceRun(seq.labels, runs[k]);
   }
   return runs;
 }
@@ -170,7 +155,7 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
             datasets::ReadSequence(options.data_dir, names[s], options.read));
         const datasets::Sequence& seq = stream->sequence();
         if (g == 0) {
-          infos[s] = {seq.name, seq.axis_check, seq.warnings};
+          infos[s] = {seq.name, seq.axis_check, seq.warnings, static_cast<int>(seq.labels.size())};
           for (const std::string& w : seq.warnings) progress.Print(fmt::format("warning: {}\n", w));
         }
         open.Add(stream);
@@ -190,18 +175,40 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
     for (size_t k = 0; k < methods.size(); ++k)
       run.methods[k].sequences.push_back(std::move(per_sequence[s][k]));
   }
-  for (MethodRun& m : run.methods) {
-    std::vector<SequenceScore> scores;
-    std::vector<std::vector<std::optional<double>>> errors;
-    std::vector<double> all_ms;
-    for (const SequenceRun& s : m.sequences) {
-      scores.push_back(s.score);
-      errors.push_back(s.errors_mm);
-      for (const MethodFrame& f : s.frames) all_ms.push_back(f.frame_ms());
-    }
-    m.overall = ScoreOverall(scores, errors, all_ms);
-  }
+  for (MethodRun& m : run.methods) ScoreMethodRun(m);
   return run;
+}
+
+void ScoreSequenceRun(const std::vector<datasets::LabelFrame>& labels, SequenceRun& sr) {
+  if (labels.size() < sr.frames.size()) {
+    throw std::invalid_argument(fmt::format("sequence {}: {} frames to score but {} labels",
+                                            sr.name, sr.frames.size(), labels.size()));
+  }
+  std::vector<double> frame_ms;
+  sr.errors_mm.clear(), sr.tip_errors_mm.clear();
+  for (size_t f = 0; f < sr.frames.size(); ++f) {
+    sr.errors_mm.push_back(FrameFingertipError(sr.frames[f].tips_in_camera, labels[f]));
+    std::array<std::optional<double>, 5> tips;
+    for (int i = 0; i < 5; ++i) {
+      if (labels[f].valid[i])
+        tips[i] = (sr.frames[f].tips_in_camera[i] - labels[f].point_mm[i]).norm();
+    }
+    sr.tip_errors_mm.push_back(tips);
+    frame_ms.push_back(sr.frames[f].frame_ms());
+  }
+  sr.score = ScoreSequence(sr.errors_mm, frame_ms);
+}
+
+void ScoreMethodRun(MethodRun& m) {
+  std::vector<SequenceScore> scores;
+  std::vector<std::vector<std::optional<double>>> errors;
+  std::vector<double> all_ms;
+  for (const SequenceRun& s : m.sequences) {
+    scores.push_back(s.score);
+    errors.push_back(s.errors_mm);
+    for (const MethodFrame& f : s.frames) all_ms.push_back(f.frame_ms());
+  }
+  m.overall = ScoreOverall(scores, errors, all_ms);
 }
 
 }  // namespace handtrack::eval

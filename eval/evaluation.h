@@ -2,7 +2,9 @@
 // scores the methods against the labels.
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,20 +47,41 @@ struct SequenceInfo {
   std::string name;
   datasets::AxisCheck axis_check;
   std::vector<std::string> warnings;
+  int label_frames = 0;  // frames of labels read (after --max-frames and the depth's count)
+};
+
+// Where the methods' fingertips came from when a run scores files that another program
+// wrote (handtrack score, eval/score.h) instead of running methods.
+struct PredictionSource {
+  std::filesystem::path dir;         // <dir>/<sequence>.txt
+  std::array<int, 5> tips_1based{};  // joints that are thumb .. little tip
+  datasets::LabelAxes axes{};        // of the predictions relative to the labels
 };
 
 struct EvalRun {
-  std::string dataset;       // folder name of data_dir
-  std::string dataset_hash;  // DatasetHash(data_dir)
+  std::string dataset;                                     // folder name of data_dir
+  std::string dataset_hash;                                // DatasetHash(data_dir)
   nlohmann::json dataset_info = nlohmann::json::object();  // DatasetInfo(data_dir)
   std::string git;
   int threads = 1;  // threads the sequences ran on
   std::vector<SequenceInfo> sequences;
-  std::vector<MethodRun> methods;  // the first is the primary method of summary.json
+  std::vector<std::string> warnings;  // of the run as a whole (per sequence: SequenceInfo)
+  std::vector<MethodRun> methods;     // the first is the primary method of summary.json
   // The paper's figures (results/paper_dexter1.json), shown beside ours; may be empty.
   nlohmann::json paper = nlohmann::json::object();
+  // htrack scored on the real Dexter 1 (results/htrack_dexter1/summary.json, written by
+  // handtrack score), shown beside ours; may be empty.
+  nlohmann::json htrack = nlohmann::json::object();
+  std::optional<PredictionSource> predictions;  // set by ScorePredictions
 };
 
 EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& methods);
+
+// A method's frames of a sequence against its labels: fills errors_mm, tip_errors_mm and
+// score. Frame f is scored against labels[f]; labels beyond the frames are not scored.
+void ScoreSequenceRun(const std::vector<datasets::LabelFrame>& labels, SequenceRun& run);
+
+// The method's overall score from its scored sequences.
+void ScoreMethodRun(MethodRun& method);
 
 }  // namespace handtrack::eval

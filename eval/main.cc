@@ -2,12 +2,12 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "datasets/label_axes.h"
 #include "datasets/synth/synth_dev.h"
@@ -17,12 +17,15 @@
 #include "eval/config_io.h"
 #include "eval/evaluation.h"
 #include "eval/provenance.h"
+#include "eval/published_results.h"
 #include "eval/real_frames.h"
 #include "eval/real_frames_figure.h"
 #include "eval/real_frames_report.h"
 #include "eval/regression.h"
 #include "eval/report.h"
+#include "eval/score.h"
 #include "eval/tracker_method.h"
+#include "eval/write_predictions.h"
 
 namespace {
 
@@ -40,11 +43,12 @@ std::vector<std::string> SplitCommas(const std::string& s) {
   return out;
 }
 
-// The paper's published figures, shown beside ours in report.md.
-nlohmann::json PaperReference() {
-  std::ifstream in(std::filesystem::path(HT_SOURCE_DIR) / "results/paper_dexter1.json");
-  if (!in) return nlohmann::json::object();
-  return nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+std::optional<handtrack::datasets::LabelAxes> LabelAxesOption(const std::string& option,
+                                                              const std::string& value) {
+  if (value.empty()) return std::nullopt;
+  const auto axes = handtrack::datasets::ParseLabelAxes(value);
+  if (!axes) throw CLI::ValidationError(option, "must be one of as-is, neg-x, neg-y, neg-xy");
+  return axes;
 }
 
 int RunSynth(const std::string& out, uint64_t seed, int subject, const std::string& annotations,
@@ -80,19 +84,14 @@ int RunSynthDev(const std::string& out, uint64_t seed, int max_frames) {
 
 int RunEval(const std::string& data, const std::string& out, const std::string& sequences,
             const std::string& label_axes, int max_frames, int threads,
-            const std::vector<std::string>& config_files) {
+            const std::vector<std::string>& config_files, bool write_predictions) {
   handtrack::eval::EvalOptions options;
   options.data_dir = data;
   options.sequences = SplitCommas(sequences);
   options.source_dir = HT_SOURCE_DIR;
   options.read.max_frames = max_frames;
   options.threads = threads;
-  if (!label_axes.empty()) {
-    options.read.label_axes = handtrack::datasets::ParseLabelAxes(label_axes);
-    if (!options.read.label_axes) {
-      throw CLI::ValidationError("--label-axes", "must be one of as-is, neg-x, neg-y, neg-xy");
-    }
-  }
+  options.read.label_axes = LabelAxesOption("--label-axes", label_axes);
   // The first config is the primary "tracker" (default: the paper's settings); further
   // ones are extra rows named after their files; the baseline comes last.
   const handtrack::TrackerConfig config =
@@ -108,14 +107,57 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
   methods.push_back(
       handtrack::eval::RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm));
   auto run = handtrack::eval::RunEvaluation(options, methods);
-  run.paper = PaperReference();
+  handtrack::eval::ReadPublishedReferences(HT_SOURCE_DIR, run);
   handtrack::eval::WriteEvalOutputs(run, out);
+  if (write_predictions) handtrack::eval::WritePredictions(run, out);
   for (const auto& m : run.methods) {
     fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",
                m.name, m.overall.mean_error_mm, m.sequences.size(),
                m.overall.mean_error_mm_all_frames);
   }
   fmt::print("results written to {}\n", out);
+  return 0;
+}
+
+// Predictions written by another program, scored against a dataset's labels.
+struct ScoreArgs {
+  std::string data, pred, out, name, tips = "1,2,3,4,5", pred_axes = "as-is", label_axes, sequences;
+};
+
+int RunScore(const ScoreArgs& a) {
+  handtrack::eval::ScoreOptions options;
+  options.data_dir = a.data;
+  options.pred_dir = a.pred;
+  options.name = a.name;
+  options.sequences = SplitCommas(a.sequences);
+  options.source_dir = HT_SOURCE_DIR;
+  options.label_axes = LabelAxesOption("--label-axes", a.label_axes);
+  const auto tips = handtrack::eval::ParseTipJoints(a.tips);
+  if (!tips)
+    throw CLI::ValidationError("--tips", "expected five joint numbers >= 1, e.g. 8,24,20,16,12");
+  options.tips_1based = *tips;
+  options.pred_axes = *LabelAxesOption("--pred-axes", a.pred_axes);
+  handtrack::eval::PrepareOutputFolder(a.out);
+  auto run = handtrack::eval::ScorePredictions(options);
+  for (const auto& s : run.sequences)
+    for (const std::string& w : s.warnings) fmt::print(stderr, "warning: {}\n", w);
+  for (const std::string& w : run.warnings) fmt::print(stderr, "warning: {}\n", w);
+  handtrack::eval::ReadPublishedReferences(HT_SOURCE_DIR, run);
+  // Writing the htrack reference itself (make htrack-dexter1): its table shows the figures
+  // being written, not those of the file it replaces.
+  std::error_code ec;
+  const std::filesystem::path reference =
+      std::filesystem::path(HT_SOURCE_DIR) / handtrack::eval::kHtrackReferenceFile;
+  if (std::filesystem::equivalent(a.out, reference.parent_path(), ec)) {
+    run.htrack = nlohmann::json::object();
+    run.htrack = handtrack::eval::SummaryJson(run);
+  }
+  handtrack::eval::WriteEvalOutputs(run, a.out);
+  const auto& m = run.methods.front();
+  fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",
+             m.name, m.overall.mean_error_mm, m.sequences.size(),
+             m.overall.mean_error_mm_all_frames);
+  fmt::print("results written to {}\n", a.out);
   return 0;
 }
 
@@ -286,9 +328,10 @@ int main(int argc, char** argv) {
       "synth", "Write the synthetic test set (synthdexter) or, with --dev, the development set");
   synth->add_option("--out", synth_out, "Output folder")->required();
   synth->add_option("--seed", seed, "Noise seed")->capture_default_str();
-  synth->add_option("--subject", synth_subject,
-                    "Subject K: 0 = the default subject of synthdexter, K >= 1 drawn from a "
-                    "seeded distribution of adult hands")
+  synth
+      ->add_option("--subject", synth_subject,
+                   "Subject K: 0 = the default subject of synthdexter, K >= 1 drawn from a "
+                   "seeded distribution of adult hands")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   synth->add_option("--annotations", annotations, "Folder of Dexter 1 label files <seq>.txt")
@@ -317,6 +360,39 @@ int main(int argc, char** argv) {
                    "Tracker config (JSON), default the paper's settings; repeat to add rows named "
                    "after the files")
       ->check(CLI::ExistingFile);
+  bool write_predictions = false;
+  eval->add_flag("--write-predictions", write_predictions,
+                 "Also write each method's fingertips to OUT/predictions/<method>/<sequence>.txt "
+                 "(the format handtrack score reads)");
+
+  ScoreArgs score_args;
+  CLI::App* score = app.add_subcommand(
+      "score", "Score predictions written by another program against a dataset's labels");
+  score
+      ->add_option("--data", score_args.data,
+                   "Labels: a dataset root (<seq>/annotations/Pos3D.txt, depth optional) or a "
+                   "folder of <seq>.txt label files")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  score
+      ->add_option("--pred", score_args.pred,
+                   "Predictions: <pred>/<sequence>.txt, a line per frame, x y z per joint (mm)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  score->add_option("--out", score_args.out, "Output folder")->required();
+  score->add_option("--name", score_args.name, "Method name (default: the --pred folder's name)");
+  score
+      ->add_option("--tips", score_args.tips,
+                   "1-based joints of the thumb, index, middle, ring and little fingertip")
+      ->capture_default_str();
+  score
+      ->add_option("--pred-axes", score_args.pred_axes,
+                   "Axes of the predictions relative to the labels: as-is, neg-x, neg-y, neg-xy")
+      ->capture_default_str();
+  score->add_option("--label-axes", score_args.label_axes,
+                    "Axes of the labels when there is no depth to check them (default as-is)");
+  score->add_option("--sequences", score_args.sequences,
+                    "Comma-separated sequence names (default: all)");
 
   std::string regress_data, regress_reference;
   int regress_frames = 150;
@@ -377,8 +453,12 @@ int main(int argc, char** argv) {
     if (*regress)
       return RunRegress(regress_data, regress_reference, regress_frames, regress_update);
     if (*synth && synth_dev) return RunSynthDev(synth_out, seed, synth_frames);
-    if (*synth) return RunSynth(synth_out, seed, synth_subject, annotations, synth_sequences, synth_frames);
-    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, eval_threads, config_files);
+    if (*synth)
+      return RunSynth(synth_out, seed, synth_subject, annotations, synth_sequences, synth_frames);
+    if (*eval)
+      return RunEval(data, out, sequences, label_axes, max_frames, eval_threads, config_files,
+                     write_predictions);
+    if (*score) return RunScore(score_args);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

@@ -49,6 +49,10 @@ std::string DatasetHash(const std::filesystem::path& dir) {
     const std::filesystem::path rel = e.path().lexically_relative(dir);
     if (std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json") files.push_back(rel);
   }
+  return FilesHash(dir, std::move(files));
+}
+
+std::string FilesHash(const std::filesystem::path& dir, std::vector<std::filesystem::path> files) {
   std::sort(files.begin(), files.end());
   // FNV-1a 64 over 8-byte words (little-endian; a last partial word byte by byte): a
   // byte at a time, its multiply chain made the hash of synthdexter's 250 MB the largest

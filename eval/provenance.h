@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace handtrack::eval {
 
@@ -15,6 +16,10 @@ std::string GitRevision(const std::filesystem::path& source_dir);
 // data files under `dir` (everything inside its sub-folders, and camera.json), in sorted
 // order: the same data gives the same hash wherever it is stored.
 std::string DatasetHash(const std::filesystem::path& dir);
+
+// The same hash over the given files (paths relative to `dir`, hashed in sorted order).
+std::string FilesHash(const std::filesystem::path& dir,
+                      std::vector<std::filesystem::path> relative_files);
 
 // What a dataset says of itself: its synth_info.json (the synthetic sets write one, with
 // "role": "development" or "test", the subjects and the motion); an empty object when it

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "eval/published_results.h"
+
 namespace handtrack::eval {
 namespace {
 
@@ -74,6 +76,19 @@ std::ofstream OpenForWriting(const std::filesystem::path& file) {
   return out;
 }
 
+// The paper's timings (results/paper_dexter1.json "timing"): preprocessing, and the
+// optimisation's range, in ms; nullopt when the file does not give them.
+struct PaperTiming {
+  double preprocess_ms = 0, optimize_min_ms = 0, optimize_max_ms = 0;
+};
+std::optional<PaperTiming> PaperTimingOf(const nlohmann::json& paper) {
+  if (!paper.contains("timing")) return std::nullopt;
+  const nlohmann::json& t = paper["timing"];
+  if (!t.contains("preprocess_ms") || !t.contains("optimize_ms")) return std::nullopt;
+  return PaperTiming{t["preprocess_ms"].get<double>(), t["optimize_ms"].value("min", 0.0),
+                     t["optimize_ms"].value("max", 0.0)};
+}
+
 std::string Cell(const std::optional<double>& v) { return v ? fmt::format("{:.3f}", *v) : ""; }
 
 void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
@@ -136,8 +151,21 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
   out << fmt::format("Dataset `{}` ({}), code `{}`.\n\n", run.dataset, run.dataset_hash, run.git);
   out << DatasetRoleLine(run.dataset_info) << "\n\n";
   out << "Error: per frame the mean Euclidean distance of the valid fingertips (mm); "
-         "% = share of frames with error below 15/20/25/30 mm (the paper's Table 1). "
-         "The paper reports 16.54 mm overall on real Dexter 1.\n\n";
+         "% = share of frames with error below 15/20/25/30 mm (the paper's Table 1).";
+  if (run.paper.contains("overall_mean_error_mm") && run.paper["overall_mean_error_mm"].is_number())
+    out << fmt::format(" The paper reports {:.2f} mm overall on real Dexter 1.",
+                       run.paper["overall_mean_error_mm"].get<double>());
+  out << "\n\n";
+  if (run.predictions) {
+    // What was scored: files of another program, read as the options said.
+    const PredictionSource& p = *run.predictions;
+    out << fmt::format(
+        "Scored from predictions (`handtrack score`): `{}/<sequence>.txt`; fingertips = "
+        "joints {} (1-based: thumb, index, middle, ring, little); prediction axes relative "
+        "to the labels: **{}** (applied to the predictions). No frame times: the "
+        "predictions carry none.\n\n",
+        p.dir.generic_string(), fmt::join(p.tips_1based, ", "), datasets::LabelAxesName(p.axes));
+  }
   // Every method side by side: mean error per sequence, and how often it restarted.
   out << "## Summary (mean error, mm)\n\n| method |";
   for (const SequenceInfo& s : run.sequences) out << " " << s.name << " |";
@@ -157,32 +185,45 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
   out << "\n";
   for (const MethodRun& m : run.methods) {
     out << fmt::format("## {}\n\n", m.name);
-    out << "| sequence | frames | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm | frame ms "
-           "(median) | frame ms (p95) |\n";
-    out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    out << "| sequence | frames | scored | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm | "
+           "frame ms (median) | frame ms (p95) |\n";
+    out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const SequenceRun& s : m.sequences) {
       const SequenceScore& c = s.score;
-      out << fmt::format(
-          "| {} | {} | {:.2f} | {:.1f}% | {:.1f}% | {:.1f}% | {:.1f}% | {:.3f} | {:.3f} |\n",
-          s.name, c.frames, c.mean_error_mm, c.pct_below[0], c.pct_below[1], c.pct_below[2],
-          c.pct_below[3], c.frame_ms_median, c.frame_ms_p95);
+      // Scored predictions carry no frame times.
+      const std::string times =
+          run.predictions ? "– | –"
+                          : fmt::format("{:.3f} | {:.3f}", c.frame_ms_median, c.frame_ms_p95);
+      out << fmt::format("| {} | {} | {} | {:.2f} | {:.1f}% | {:.1f}% | {:.1f}% | {:.1f}% | {} |\n",
+                         s.name, c.frames, c.valid_frames, c.mean_error_mm, c.pct_below[0],
+                         c.pct_below[1], c.pct_below[2], c.pct_below[3], times);
     }
-    out << fmt::format("| **overall** (mean of sequences) | | **{:.2f}** | | | | | {:.3f} | |\n",
+    out << fmt::format("| **overall** (mean of sequences) | | | **{:.2f}** | | | | | {:.3f} | |\n",
                        m.overall.mean_error_mm, m.overall.frame_ms_median);
-    out << fmt::format("| overall (all frames) | | {:.2f} | | | | | | |\n\n",
+    out << fmt::format("| overall (all frames) | | | {:.2f} | | | | | | |\n\n",
                        m.overall.mean_error_mm_all_frames);
+    out << "frames: frames the method gave; scored: those with at least one valid fingertip "
+           "label, over which the error and the % are taken.\n\n";
     const StageTimes t = Stages(m);
-    if (m.overall.frame_ms_median > 0)
+    if (m.overall.frame_ms_median > 0) {
       out << fmt::format(
           "Frame time (one core per sequence, {} thread(s)): median {:.2f} ms, p95 {:.2f} "
           "ms; preprocessing median {:.2f} ms (p95 {:.2f}), optimisation median {:.2f} ms (p95 "
-          "{:.2f}). The paper: 2 ms + 18-20 ms, i.e. about 20 ms a frame; the median here is "
-          "{:.0f}x "
-          "less. Not like for like: the paper timed its own CPU of 2014 on real Dexter 1 frames, "
-          "this is another machine and this dataset's frames.\n\n",
+          "{:.2f}).",
           run.threads, m.overall.frame_ms_median, t.frame_p95, t.preprocess_median,
-          t.preprocess_p95, t.optimize_median, t.optimize_p95,
-          m.overall.frame_ms_median > 0 ? 20.0 / m.overall.frame_ms_median : 0.0);
+          t.preprocess_p95, t.optimize_median, t.optimize_p95);
+      if (const auto paper = PaperTimingOf(run.paper)) {
+        const double low = paper->preprocess_ms + paper->optimize_min_ms;
+        const double high = paper->preprocess_ms + paper->optimize_max_ms;
+        out << fmt::format(
+            " The paper: {:g} ms + {:g}-{:g} ms, i.e. {:g}-{:g} ms a frame; the median here is "
+            "{:.0f}-{:.0f}x less. Not like for like: the paper timed its own CPU of 2014 on real "
+            "Dexter 1 frames, this is another machine and this dataset's frames.",
+            paper->preprocess_ms, paper->optimize_min_ms, paper->optimize_max_ms, low, high,
+            low / m.overall.frame_ms_median, high / m.overall.frame_ms_median);
+      }
+      out << "\n\n";
+    }
     if (t.recovery_frames > 0)
       out << fmt::format(
           "Frames with a recovery attempt: {} of {} ({:.0f}%), median {:.2f} ms; the others: "
@@ -200,27 +241,33 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     out << fmt::format("Config:\n\n```json\n{}\n```\n\n", m.config.dump(2));
   }
   if (!run.methods.empty() && run.paper.contains("sequences")) {
-    // The paper's Table 1 beside ours (primary method); "–" where the paper's figure is missing.
+    // The paper's Table 1 beside ours (primary method). The paper gives no per-sequence
+    // mean (only Fig. 5's bars): "not given"; "–" only where the file lacks a figure.
     const MethodRun& m = run.methods.front();
+    const nlohmann::json& paper_seqs = run.paper["sequences"];
     auto paper_value = [&](const std::string& seq, const std::string& key,
                            const std::string& sub) -> std::string {
-      const nlohmann::json* v = &run.paper["sequences"];
-      if (!v->contains(seq) || !(*v)[seq].contains(key)) return "–";
-      v = &(*v)[seq][key];
+      if (!paper_seqs.contains(seq) || !paper_seqs[seq].contains(key)) return "–";
+      const nlohmann::json* v = &paper_seqs[seq][key];
       if (!sub.empty()) {
         if (!v->contains(sub)) return "–";
         v = &(*v)[sub];
       }
-      return v->is_number() ? fmt::format("{:.1f}", v->get<double>()) : "–";
+      if (v->is_null() && key == "mean_error_mm") return "not given";
+      if (!v->is_number()) return "–";
+      return key == "frames" ? fmt::format("{}", v->get<int>())
+                             : fmt::format("{:.1f}", v->get<double>());
     };
     out << fmt::format("## Against the paper (Table 1), {} vs paper\n\n", m.name);
-    out << "| sequence | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm "
-           "|\n|---|---:|---:|---:|---:|---:|\n";
+    out << "| sequence | frames scored | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm "
+           "|\n|---|---:|---:|---:|---:|---:|---:|\n";
     for (const SequenceRun& s : m.sequences) {
       const SequenceScore& c = s.score;
       out << fmt::format(
-          "| {} | {:.2f} / {} | {:.1f} / {} | {:.1f} / {} | {:.1f} / {} | {:.1f} / {} |\n", s.name,
-          c.mean_error_mm, paper_value(s.name, "mean_error_mm", ""), c.pct_below[0],
+          "| {} | {} / {} | {:.2f} / {} | {:.1f} / {} | {:.1f} / {} | {:.1f} / {} | {:.1f} / {} "
+          "|\n",
+          s.name, c.valid_frames, paper_value(s.name, "frames", ""), c.mean_error_mm,
+          paper_value(s.name, "mean_error_mm", ""), c.pct_below[0],
           paper_value(s.name, "pct_below_mm", "15"), c.pct_below[1],
           paper_value(s.name, "pct_below_mm", "20"), c.pct_below[2],
           paper_value(s.name, "pct_below_mm", "25"), c.pct_below[3],
@@ -231,21 +278,44 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
                 run.paper["overall_mean_error_mm"].is_number()
             ? fmt::format("{:.2f}", run.paper["overall_mean_error_mm"].get<double>())
             : "–";
-    out << fmt::format("| **overall** | **{:.2f}** / {} | | | | |\n\n", m.overall.mean_error_mm,
+    out << fmt::format("| **overall** | | **{:.2f}** / {} | | | | |\n\n", m.overall.mean_error_mm,
                        overall);
-    out << "The paper's figures are on real Dexter 1, ours on the dataset above. '–': not in "
-           "results/paper_dexter1.json yet.\n\n";
+    out << fmt::format(
+        "Each cell: ours / the paper's ({}). The paper's figures are on real Dexter 1, ours on "
+        "the dataset above.",
+        kPaperReferenceFile);
+    if (run.paper.contains("per_sequence_mean_error"))
+      out << fmt::format(" Per-sequence means: {}.",
+                         run.paper["per_sequence_mean_error"].get<std::string>());
+    if (run.paper.contains("frames_note"))
+      out << fmt::format(" Frames: {}", run.paper["frames_note"].get<std::string>());
+    out << "\n\n";
   }
-  out << "## Sequences\n\n| sequence | label axes | points agreeing with depth | warnings "
-         "|\n|---|---|---:|---|\n";
+  out << PublishedResultsMarkdown(run);
+  out << "## Sequences\n\n| sequence | label frames | label axes | points agreeing with depth | "
+         "warnings |\n|---|---:|---|---:|---|\n";
   for (const SequenceInfo& s : run.sequences) {
     const auto& a = s.axis_check;
     std::string warnings;
     for (const std::string& w : s.warnings) warnings += (warnings.empty() ? "" : "; ") + w;
-    out << fmt::format("| {} | {}{} | {:.1f}% of {} | {} |\n", s.name,
-                       datasets::LabelAxesName(a.chosen), a.overridden ? " (override)" : "",
-                       100 * a.agree_fraction[static_cast<int>(a.chosen)], a.points_tested,
+    // Without depth there is nothing to check the axes against: say where they came from.
+    const std::string axes =
+        a.without_depth
+            ? fmt::format("{} ({}; no depth to check)", datasets::LabelAxesName(a.chosen),
+                          a.overridden ? "--label-axes" : "default")
+            : fmt::format("{}{}", datasets::LabelAxesName(a.chosen),
+                          a.overridden ? " (override)" : "");
+    const std::string agreeing =
+        a.without_depth
+            ? "no depth"
+            : fmt::format("{:.1f}% of {}", 100 * a.agree_fraction[static_cast<int>(a.chosen)],
+                          a.points_tested);
+    out << fmt::format("| {} | {} | {} | {} | {} |\n", s.name, s.label_frames, axes, agreeing,
                        warnings);
+  }
+  if (!run.warnings.empty()) {
+    out << "\nWarnings:\n\n";
+    for (const std::string& w : run.warnings) out << "- " << w << "\n";
   }
 }
 
@@ -267,6 +337,23 @@ nlohmann::json SummaryJson(const EvalRun& run) {
     j["overall"] = primary["overall"];
   }
   j["methods"] = methods;
+  if (run.predictions) {
+    j["predictions"] = {{"dir", run.predictions->dir.generic_string()},
+                        {"tips_1based", run.predictions->tips_1based},
+                        {"pred_axes", datasets::LabelAxesName(run.predictions->axes)}};
+  }
+  nlohmann::json labels = nlohmann::json::object();
+  for (const SequenceInfo& s : run.sequences) {
+    labels[s.name] = {
+        {"frames", s.label_frames},
+        {"axes", datasets::LabelAxesName(s.axis_check.chosen)},
+        {"axes_from",
+         s.axis_check.without_depth
+             ? (s.axis_check.overridden ? "--label-axes, no depth" : "default, no depth")
+             : (s.axis_check.overridden ? "--label-axes" : "checked against depth")}};
+  }
+  j["labels"] = labels;
+  j["published_real_dexter1"] = PublishedResultsJson(run);
   return j;
 }
 

@@ -24,6 +24,10 @@ Writes into RESULTS_DIR:
                            only when the ablation folder is there
   report.html              report.md, the figures and ablation.md in one page
 
+Reads from the source tree:
+  results/paper_dexter1.json  the paper's figures (Table 1, the overall mean, the
+                              timings): the one place they are written
+
 Needs only the standard library, numpy and matplotlib (Debian's
 /usr/bin/python3 with python3-matplotlib).
 """
@@ -45,8 +49,8 @@ import matplotlib.transforms as mtransforms  # noqa: E402
 import numpy as np  # noqa: E402
 
 DPI = 110
-PAPER_MEAN_MM = 16.54
-PAPER_TIME_NOTE = "paper: 2 ms + 18-20 ms"
+PAPER_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "results",
+                          "paper_dexter1.json")
 SLOW_FAST_FRAME = 250
 THRESHOLDS_MM = (15, 20, 25, 30)
 ABLATION_SEQUENCE = "flexex1"
@@ -67,6 +71,46 @@ plt.rcParams.update({
 
 class InputError(Exception):
     """A required input file is missing or unreadable."""
+
+
+class Paper:
+    """The paper's figures from results/paper_dexter1.json (all None when it is missing)."""
+
+    def __init__(self, data):
+        self.mean_mm = data.get("overall_mean_error_mm")
+        timing = data.get("timing", {})
+        self.preprocess_ms = timing.get("preprocess_ms")
+        optimize = timing.get("optimize_ms", {})
+        self.optimize_ms = (optimize.get("min"), optimize.get("max"))
+        # {sequence: {threshold mm: % of frames below}}, Table 1
+        self.pct_below = {}
+        for seq, entry in data.get("sequences", {}).items():
+            pct = {int(t): v for t, v in entry.get("pct_below_mm", {}).items() if v is not None}
+            if pct:
+                self.pct_below[seq] = pct
+
+    def has_timing(self):
+        return self.preprocess_ms is not None and None not in self.optimize_ms
+
+    def time_note(self):
+        if not self.has_timing():
+            return "paper: no timings in results/paper_dexter1.json"
+        low, high = self.optimize_ms
+        return f"paper: {self.preprocess_ms:g} ms + {low:g}-{high:g} ms"
+
+    def mean_label(self):
+        return f"paper (Dexter 1): {self.mean_mm:.2f} mm"
+
+
+def load_paper(path=PAPER_FILE):
+    if not os.path.isfile(path):
+        print(f"note: {path} not found, the paper's figures are left out")
+        return Paper({})
+    try:
+        with open(path, encoding="utf-8") as f:
+            return Paper(json.load(f))
+    except (OSError, ValueError) as e:
+        raise InputError(f"cannot read {path}: {e}") from e
 
 
 # --------------------------------------------------------------------------
@@ -170,7 +214,7 @@ def add_slow_fast_line(ax, label=True):
                 bbox=dict(boxstyle="round,pad=0.2", fc="white", ec="none", alpha=0.8))
 
 
-def plot_mean_error(summary, methods, out_path):
+def plot_mean_error(summary, methods, paper, out_path):
     """Fig. 5: grouped bars of the mean error per sequence, plus 'overall'."""
     sequences = sorted(summary.get("sequences", {}))
     methods = [m for m in methods if method_sequences(summary, m)]
@@ -194,13 +238,14 @@ def plot_mean_error(summary, methods, out_path):
             ax.bar_label(bars, fmt="%.1f", padding=2, fontsize=8,
                          bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.5))
         top = max(top, np.nanmax(values))
-    ax.axhline(PAPER_MEAN_MM, color="tab:red", linestyle="--", linewidth=1.2,
-               label=f"paper (Dexter 1): {PAPER_MEAN_MM:.2f} mm")
+    if paper.mean_mm is not None:
+        ax.axhline(paper.mean_mm, color="tab:red", linestyle="--", linewidth=1.2,
+                   label=paper.mean_label())
     ax.axvline(len(sequences) - 0.5, color="k", linewidth=0.6, alpha=0.5)
     ax.set_xticks(x)
     ax.set_xticklabels(groups)
     ax.set_ylabel("mean fingertip error (mm)")
-    ax.set_ylim(0, max(top, PAPER_MEAN_MM) * 1.25)
+    ax.set_ylim(0, max(top, paper.mean_mm or 0) * 1.25)
     ax.set_title(f"Mean fingertip error per sequence ({summary.get('dataset', '?')}); "
                  "overall = mean of sequences")
     ax.grid(axis="x", visible=False)
@@ -209,8 +254,9 @@ def plot_mean_error(summary, methods, out_path):
     return save_figure(fig, out_path)
 
 
-def plot_pct_below(per_frame, primary, out_path):
-    """Table 1 as a curve: % of frames with error below x mm, per sequence."""
+def plot_pct_below(per_frame, primary, paper, out_path):
+    """Table 1 as a curve: % of frames with error below x mm, per sequence; the paper's
+    Table 1 as points in the colour of the same sequence's curve."""
     sequences = per_frame.get(primary, {})
     if not sequences:
         print(f"note: no rows for method '{primary}' in per_frame.csv, skipping fig_pct_below.png")
@@ -218,14 +264,25 @@ def plot_pct_below(per_frame, primary, out_path):
     xs = np.arange(0.0, 50.0 + 1e-9, 0.5)
     fig, ax = plt.subplots(figsize=(9, 5.5))
     everything = []
-    for seq in sorted(sequences):
+    for i, seq in enumerate(sorted(sequences)):
         errors = sequences[seq]["error_mm"]
         errors = errors[~np.isnan(errors)]
         if errors.size == 0:
             continue
         everything.append(errors)
-        ax.plot(xs, [100.0 * np.mean(errors < x) for x in xs], linewidth=1.4,
+        # Explicit colours: the paper's points must not advance the colour cycle.
+        colour = f"C{i % 10}"
+        ax.plot(xs, [100.0 * np.mean(errors < x) for x in xs], linewidth=1.4, color=colour,
                 label=f"{seq} (n={errors.size})")
+        if seq in paper.pct_below:
+            points = sorted(paper.pct_below[seq].items())
+            ax.plot([t for t, _ in points], [v for _, v in points], linestyle="none",
+                    marker="o", markersize=6, markerfacecolor="white",
+                    markeredgecolor=colour, markeredgewidth=1.6, zorder=5)
+    if paper.pct_below:
+        ax.plot([], [], linestyle="none", marker="o", markerfacecolor="white",
+                markeredgecolor="black", markeredgewidth=1.6,
+                label="paper's Table 1 (real Dexter 1), same colour")
     if everything:
         errors = np.concatenate(everything)
         ax.plot(xs, [100.0 * np.mean(errors < x) for x in xs], color="black",
@@ -307,7 +364,7 @@ def log_bins(values, count=60):
     return np.logspace(np.log10(low), np.log10(high), count)
 
 
-def plot_frame_time(per_frame, primary, summary, out_path):
+def plot_frame_time(per_frame, primary, summary, paper, out_path):
     """Histograms of the per-frame time: total, and preprocessing vs optimisation."""
     sequences = per_frame.get(primary, {})
     if not sequences:
@@ -341,17 +398,19 @@ def plot_frame_time(per_frame, primary, summary, out_path):
                       color=colour, alpha=0.6,
                       label=f"{name}: median {np.median(values):.2f} ms, "
                             f"p95 {np.percentile(values, 95):.2f} ms")
-    ax_parts.axvline(2.0, color="tab:green", linestyle=":", linewidth=1.5,
-                     label="paper preprocess: 2 ms")
-    ax_parts.axvspan(18.0, 20.0, color="tab:orange", alpha=0.25,
-                     label="paper optimise: 18-20 ms")
+    if paper.has_timing():
+        low, high = paper.optimize_ms
+        ax_parts.axvline(paper.preprocess_ms, color="tab:green", linestyle=":", linewidth=1.5,
+                         label=f"paper preprocess: {paper.preprocess_ms:g} ms")
+        ax_parts.axvspan(low, high, color="tab:orange", alpha=0.25,
+                         label=f"paper optimise: {low:g}-{high:g} ms")
     ax_parts.set_xscale("log")
     ax_parts.set_xlabel("time per frame (ms, log scale)")
     ax_parts.set_ylabel("frames")
     ax_parts.set_title("preprocessing and optimisation")
     ax_parts.legend(loc="upper right")
     for ax in (ax_total, ax_parts):
-        ax.text(0.02, 0.97, PAPER_TIME_NOTE, transform=ax.transAxes, ha="left", va="top",
+        ax.text(0.02, 0.97, paper.time_note(), transform=ax.transAxes, ha="left", va="top",
                 fontsize=9, bbox=dict(boxstyle="round", fc="lightyellow", ec="0.6"))
     fig.suptitle(f"Frame time ({summary.get('dataset', '?')}, one core)")
     fig.tight_layout()
@@ -392,7 +451,7 @@ def ablation_rows(ablation_dir, name, sequence):
     return per_frame[method].get(sequence)
 
 
-def plot_ablation(ablation_dir, out_path):
+def plot_ablation(ablation_dir, paper, out_path):
     """Fig. 6: per-frame error on flexex1, one line per configuration."""
     names = ablation_configurations(ablation_dir)
     if not names:
@@ -422,8 +481,9 @@ def plot_ablation(ablation_dir, out_path):
         return None
     values = np.concatenate(top)
     ax.set_ylim(0, min(100.0, np.percentile(values, 99)) * 1.05 if values.size else 100)
-    ax.axhline(PAPER_MEAN_MM, color="tab:red", linestyle=":", linewidth=1,
-               label=f"paper (Dexter 1): {PAPER_MEAN_MM:.2f} mm")
+    if paper.mean_mm is not None:
+        ax.axhline(paper.mean_mm, color="tab:red", linestyle=":", linewidth=1,
+                   label=paper.mean_label())
     add_slow_fast_line(ax)
     ax.set_xlim(left=0)
     ax.set_xlabel("frame")
@@ -628,23 +688,27 @@ def write_html(results_dir, figures, ablation_figures, summary):
 
 # --------------------------------------------------------------------------
 
-def make_figures(results_dir, summary, per_frame):
+def make_figures(results_dir, summary, per_frame, paper):
     """Writes figures 1-4; returns [(path, caption)] of those written."""
     primary = summary.get("method", "tracker")
     methods = method_order(summary, per_frame)
+    paper_line = (f" Dashed line: the paper's {paper.mean_mm:.2f} mm on Dexter 1 (cf. the paper's "
+                  "Fig. 5)." if paper.mean_mm is not None else "")
+    paper_points = (" Circles: the paper's Table 1 on real Dexter 1, in the colour of the same "
+                    "sequence." if paper.pct_below else "")
     jobs = [
-        (lambda p: plot_mean_error(summary, methods, p), "fig_mean_error.png",
+        (lambda p: plot_mean_error(summary, methods, paper, p), "fig_mean_error.png",
          "Mean fingertip error per sequence and method; the 'overall' group is the mean "
-         "over sequences. Dashed line: the paper's 16.54 mm on Dexter 1 (cf. the paper's Fig. 5)."),
-        (lambda p: plot_pct_below(per_frame, primary, p), "fig_pct_below.png",
+         "over sequences." + paper_line),
+        (lambda p: plot_pct_below(per_frame, primary, paper, p), "fig_pct_below.png",
          f"Share of labelled frames of '{primary}' with error below x mm, per sequence; "
-         "dotted lines at the thresholds of the paper's Table 1."),
+         "dotted lines at the thresholds of the paper's Table 1." + paper_points),
         (lambda p: plot_error_over_time(per_frame, methods, primary, p), "fig_error_over_time.png",
          f"Per-frame error over time; red ticks mark frames where '{primary}' re-initialised. "
          f"Frame {SLOW_FAST_FRAME} separates the slow and fast parts."),
-        (lambda p: plot_frame_time(per_frame, primary, summary, p), "fig_frame_time.png",
+        (lambda p: plot_frame_time(per_frame, primary, summary, paper, p), "fig_frame_time.png",
          f"Per-frame time of '{primary}' (preprocess + optimise), and the two parts "
-         f"separately. {PAPER_TIME_NOTE}."),
+         f"separately. {paper.time_note()}."),
     ]
     written = []
     for plot, name, caption in jobs:
@@ -657,12 +721,13 @@ def make_figures(results_dir, summary, per_frame):
     return written
 
 
-def make_ablation_figures(results_dir):
+def make_ablation_figures(results_dir, paper):
     ablation_dir = os.path.join(results_dir, "ablation")
     if not os.path.isdir(ablation_dir):
         print("note: no ablation/ folder, skipping fig_ablation_flexex1.png")
         return []
-    path = plot_ablation(ablation_dir, os.path.join(results_dir, "fig_ablation_flexex1.png"))
+    path = plot_ablation(ablation_dir, paper,
+                         os.path.join(results_dir, "fig_ablation_flexex1.png"))
     if not path:
         return []
     return [(path, f"Per-frame error on {ABLATION_SEQUENCE} for each ablation configuration "
@@ -679,11 +744,12 @@ def main(argv):
             raise InputError(f"results folder {results_dir} not found")
         summary = load_summary(os.path.join(results_dir, "summary.json"))
         per_frame = load_per_frame(os.path.join(results_dir, "per_frame.csv"))
+        paper = load_paper()
     except InputError as e:
         print(f"plot_results: error: {e}", file=sys.stderr)
         return 1
-    figures = make_figures(results_dir, summary, per_frame)
-    ablation_figures = make_ablation_figures(results_dir)
+    figures = make_figures(results_dir, summary, per_frame, paper)
+    ablation_figures = make_ablation_figures(results_dir, paper)
     write_html(results_dir, figures, ablation_figures, summary)
     return 0
 

@@ -21,12 +21,15 @@ ht_add_test(batch_test handtrack::eval GTest::gmock)
 ht_add_test(evaluation_test handtrack::eval)
 ht_add_test(frame_stream_test handtrack::eval GTest::gmock)
 ht_add_test(method_test handtrack::eval)
+ht_add_test(score_test handtrack::eval GTest::gmock)
+# htrack's outputs on the real Dexter 1 against its authors' own errors (vendored data).
+ht_add_test(htrack_dexter1_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
 ht_add_test(real_frames_test handtrack::eval GTest::gmock)
 
 # The handtrack program on bad input (it runs the binary).
-ht_add_test(cli_test handtrack::datasets GTest::gmock)
+ht_add_test(cli_test handtrack::datasets GTest::gmock nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
 add_dependencies(cli_test handtrack)
 

@@ -1,6 +1,8 @@
 // The handtrack program on bad input: each case runs the real binary on a tiny dataset
 // written to a temporary folder, with one thing broken, and checks the exit code and what
 // it says on stderr (the file, the frame and the problem), and that it did not crash.
+// Also: `eval --write-predictions` then `score` on the same data give the same numbers,
+// and `score` on labels without depth and on bad prediction files.
 #include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -9,6 +11,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -140,7 +143,7 @@ void ExpectUsageError(const RunResult& r, const std::vector<std::string>& parts)
 TEST_F(CliTest, HelpListsTheSubcommands) {
   const RunResult r = Run({"--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* sub : {"synth", "eval", "regress", "ablate", "sweep", "merge"})
+  for (const char* sub : {"synth", "eval", "score", "regress", "ablate", "sweep", "merge"})
     EXPECT_THAT(r.out, HasSubstr(sub));
   const RunResult e = Run({"eval", "--help"});
   EXPECT_EQ(e.exit_code, 0);
@@ -326,6 +329,130 @@ TEST_F(CliTest, BadLabelAxes) {
   MakeDataset(2);
   ExpectUsageError(Eval({"--label-axes", "sideways"}),
                    {"--label-axes", "must be one of as-is, neg-x, neg-y, neg-xy"});
+}
+
+// ---------------------------------------------------------------------------------------
+// handtrack score: predictions of another program
+
+// The per-frame error columns (sequence, frame, error_mm, thumb_mm .. little_mm) of one
+// method's rows of a per_frame.csv.
+std::vector<std::string> ErrorColumns(const std::string& csv, const std::string& method) {
+  std::vector<std::string> rows;
+  std::stringstream in(csv);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string field, row;
+    std::getline(fields, field, ',');
+    if (field != method) continue;
+    for (int i = 0; i < 8 && std::getline(fields, field, ','); ++i) row += field + ",";
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST_F(CliTest, EvalThenScoreGiveTheSameNumbers) {
+  MakeDataset(4);
+  const RunResult e = Eval({"--write-predictions"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto evaluated = nlohmann::json::parse(ReadText(Out() / "summary.json"));
+  ASSERT_GE(evaluated["methods"].size(), 2u);  // the tracker and the baseline
+  for (const auto& [method, figures] : evaluated["methods"].items()) {
+    SCOPED_TRACE(method);
+    const fs::path pred = Out() / "predictions" / method;
+    EXPECT_TRUE(fs::exists(pred / "seq.txt"));
+    const fs::path out = dir_ / ("score_" + method);
+    const RunResult r =
+        Run({"score", "--data", data_.string(), "--pred", pred.string(), "--out", out.string()});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto scored = nlohmann::json::parse(ReadText(out / "summary.json"));
+    EXPECT_EQ(scored["method"], method);
+    EXPECT_EQ(scored["dataset_hash"], evaluated["dataset_hash"]);
+    for (const auto& [seq, s] : figures["sequences"].items()) {
+      const auto& c = scored["sequences"][seq];
+      for (const char* key : {"frames", "valid_frames", "mean_error_mm", "pct_below_mm"})
+        EXPECT_EQ(c[key], s[key]) << seq << " " << key;
+    }
+    EXPECT_EQ(scored["overall"]["mean_error_mm"], figures["overall"]["mean_error_mm"]);
+    EXPECT_EQ(ErrorColumns(ReadText(out / "per_frame.csv"), method),
+              ErrorColumns(ReadText(Out() / "per_frame.csv"), method));
+    EXPECT_THAT(ReadText(out / "report.md"), HasSubstr("fingertips = joints 1, 2, 3, 4, 5"));
+  }
+}
+
+class ScoreCliTest : public CliTest {
+ protected:
+  // Labels only (no depth) of 3 frames, and predictions equal to them.
+  void SetUp() override {
+    CliTest::SetUp();
+    MakeDataset(3);
+    fs::remove_all(data_ / "seq" / "tof");
+    std::string lines;
+    for (int f = 0; f < 3; ++f)
+      lines += "-20 -30 300 -12 -30 300 -4 -30 300 4 -30 300 12 -30 300\n";
+    WritePred(lines);
+  }
+  void WritePred(const std::string& text) { WriteFile(PredFile(), text); }
+  fs::path PredFile() const { return dir_ / "pred" / "seq.txt"; }
+  RunResult Score(std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {
+        "score", "--data",      data_.string(), "--pred", (dir_ / "pred").string(),
+        "--out", Out().string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return Run(args);
+  }
+};
+
+TEST_F(ScoreCliTest, LabelsWithoutDepthAreScored) {
+  const RunResult r = Score({"--name", "mine"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("mine: mean fingertip error 0.00 mm"));
+  const std::string report = ReadText(Out() / "report.md");
+  EXPECT_THAT(report, HasSubstr("as-is (default; no depth to check)"));
+  EXPECT_THAT(report, HasSubstr("prediction axes relative to the labels: **as-is**"));
+  EXPECT_THAT(report, HasSubstr("## Published results on the real Dexter 1"));
+  const RunResult x = Score({"--pred-axes", "neg-x", "--label-axes", "neg-y"});
+  ASSERT_EQ(x.exit_code, 0) << x.err;
+  EXPECT_THAT(ReadText(Out() / "report.md"), HasSubstr("neg-y (--label-axes; no depth to check)"));
+}
+
+TEST_F(ScoreCliTest, FewerLinesWarnAndAreLeftOut) {
+  WritePred("-20 -30 300 -12 -30 300 -4 -30 300 4 -30 300 12 -30 300\n");
+  const RunResult r = Score();
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: sequence seq: " + PredFile().string() +
+                               " has 1 prediction lines for 3 label frames; frames 1-2 left "
+                               "unscored"));
+  const auto summary = nlohmann::json::parse(ReadText(Out() / "summary.json"));
+  EXPECT_EQ(summary["sequences"]["seq"]["frames"], 1);
+  EXPECT_EQ(summary["labels"]["seq"]["frames"], 3);
+  EXPECT_THAT(ReadText(Out() / "report.md"), HasSubstr("frames 1-2 left unscored"));
+}
+
+TEST_F(ScoreCliTest, BadPredictionsNameTheFileAndLine) {
+  const std::string line = "-20 -30 300 -12 -30 300 -4 -30 300 4 -30 300 12 -30 300\n";
+  WritePred(line + line + line + line);
+  ExpectReportedError(Score(), {PredFile().string() + ": line 4: 4 prediction lines, but "
+                                                      "sequence seq has 3 label frames"});
+  WritePred(line + "1 2 3 4\n");
+  ExpectReportedError(Score(), {PredFile().string() + ": line 2 (frame 1): 4 numbers, not a "
+                                                      "multiple of 3"});
+  WritePred(line + "1 2 3 4 5 6 7 8 9 10 11 12\n");
+  ExpectReportedError(Score(), {PredFile().string() + ": line 2 (frame 1): 4 joints, but joint 5 "
+                                                      "is asked for"});
+  WritePred(line + line);
+  ExpectReportedError(Score({"--tips", "1,2,3,4,8"}),
+                      {PredFile().string() + ": line 1 (frame 0): 5 joints, but joint 8"});
+  WritePred(line + "1 2 inf 4 5 6 7 8 9 10 11 12 13 14 15\n");
+  ExpectReportedError(Score(), {PredFile().string() + ": line 2 (frame 1): value \"inf\" (joint "
+                                                      "1) is not finite"});
+  fs::remove(PredFile());
+  ExpectReportedError(Score(), {"sequence seq: no predictions: " + PredFile().string()});
+}
+
+TEST_F(ScoreCliTest, BadOptions) {
+  ExpectUsageError(Score({"--tips", "1,2,3"}), {"--tips", "expected five joint numbers"});
+  ExpectUsageError(Score({"--pred-axes", "up"}), {"--pred-axes", "must be one of as-is"});
 }
 
 }  // namespace
