@@ -135,6 +135,7 @@ TEST(HtrackDexter1, CommittedSummaryIsCurrent) {
   const nlohmann::json committed = ReadReferenceJson(kSource / kHtrackReferenceFile);
   ASSERT_FALSE(committed.empty()) << kHtrackReferenceFile << " is missing: make htrack-dexter1";
   const EvalRun run = ScorePredictions(HtrackOptions(LabelAxes::kNegateX));
+  SCOPED_TRACE(std::string(kHtrackReferenceFile) + " is stale: make htrack-dexter1");
   EXPECT_EQ(committed.value("dataset_hash", ""), run.dataset_hash);
   EXPECT_EQ(committed.value("method", ""), "htrack");
   EXPECT_EQ(committed["predictions"]["pred_axes"], "neg-x");
