@@ -23,6 +23,7 @@ find_package(fmt REQUIRED)
 # OpenCV for drawing only (contact sheets, figures); PNGs go through libpng (datasets/png_io.h).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 find_package(PNG REQUIRED)
+find_package(GIF REQUIRED)  # the animations (eval/gif_writer.h)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 

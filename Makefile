@@ -18,7 +18,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval ablation real-frames test test-sanitize fuzz bench scaling data dev-data clean
+.PHONY: all deps build eval ablation real-frames real-sequences test test-sanitize fuzz bench scaling data dev-data clean
 
 all: build
 
@@ -56,6 +56,12 @@ ablation: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 REAL_OUT ?= results/real_frames
 real-frames: build
 	@$(HANDTRACK) real-frames --data tests/data/real_frames --out $(REAL_OUT)
+
+# Real depth sequences without labels (tests/data/real_sequences), tracked into
+# results/real_sequences: fingertips, poses, diagnostics, report, galleries, animations.
+REAL_SEQ_OUT ?= results/real_sequences
+real-sequences: build
+	@$(HANDTRACK) track --data tests/data/real_sequences --out $(REAL_SEQ_OUT)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)

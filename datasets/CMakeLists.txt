@@ -4,8 +4,10 @@
 add_library(handtrack_datasets
   camera_file.cc
   contact_sheet.cc
+  depth_files.cc
   depth_format.cc
   depth_png.cc
+  depth_sequence.cc
   dexter_reader.cc
   file_io.cc
   label_axes.cc

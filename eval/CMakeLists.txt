@@ -4,22 +4,27 @@ add_library(handtrack_eval
   batch.cc
   config_io.cc
   evaluation.cc
+  frame_drawing.cc
   frame_stream.cc
+  gif_writer.cc
   metrics.cc
   parallel.cc
+  pictures.cc
+  progress_line.cc
   provenance.cc
   real_frames.cc
   real_frames_figure.cc
   real_frames_report.cc
   regression.cc
   report.cc
+  track_outputs.cc
   tracker_method.cc
 )
 add_library(handtrack::eval ALIAS handtrack_eval)
 target_include_directories(handtrack_eval PUBLIC ${HT_SOURCE_ROOT})
 target_link_libraries(handtrack_eval
   PUBLIC handtrack::tracker handtrack::datasets nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt ${OpenCV_LIBS})
+  PRIVATE fmt::fmt ${OpenCV_LIBS} GIF::GIF)
 
 add_executable(handtrack main.cc)
 # The synth subcommand runs the generator, which the eval library itself does not use.

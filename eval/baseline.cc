@@ -31,6 +31,7 @@ class BaselineRunner : public SequenceRunner {
     const auto tips = ModelFingertips(model, ForwardKinematics(model.shape, theta));
     MethodFrame frame;
     for (int f = 0; f < kNumFingers; ++f) frame.tips_in_camera[f] = tips[f];
+    frame.model = ModelPose{theta, UserScales{}};
     frame.lost = blob.pixels == 0;
     frame.preprocess_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

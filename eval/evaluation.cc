@@ -1,54 +1,25 @@
 #include "eval/evaluation.h"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <span>
 #include <thread>
 
+#include "datasets/depth_files.h"
+#include "datasets/depth_sequence.h"
 #include "eval/frame_stream.h"
 #include "eval/parallel.h"
+#include "eval/progress_line.h"
 #include "eval/provenance.h"
 
 namespace handtrack::eval {
 namespace {
-
-// A progress line on stderr: rewritten in place on a terminal when one sequence runs at
-// a time; otherwise one line per finished sequence, so that logs stay short and parallel
-// sequences do not overwrite each other.
-class ProgressLine {
- public:
-  ProgressLine(bool enabled, bool in_place)
-      : enabled_(enabled), in_place_(in_place && isatty(fileno(stderr))) {}
-
-  void Frame(const std::string& method, const std::string& sequence,
-             std::chrono::steady_clock::time_point start, int i, int n) {
-    if (!enabled_) return;
-    const auto now = std::chrono::steady_clock::now();
-    const bool done = i + 1 == n;
-    std::lock_guard lock(mutex_);
-    if (!done && (!in_place_ || now - last_ < std::chrono::milliseconds(200))) return;
-    last_ = now;
-    const double s = std::chrono::duration<double>(now - start).count();
-    fmt::print(stderr, "{}[{}] {:<12} frame {:4d}/{:<4d} {:7.1f} fps{}", in_place_ ? "\r" : "",
-               method, sequence, i + 1, n, s > 0 ? (i + 1) / s : 0.0, done ? "\n" : "");
-    std::fflush(stderr);
-  }
-  void Print(const std::string& text) {
-    std::lock_guard lock(mutex_);
-    fmt::print(stderr, "{}", text);
-  }
-
- private:
-  bool enabled_, in_place_;
-  std::mutex mutex_;
-  std::chrono::steady_clock::time_point last_;
-};
 
 // The sequences being evaluated, for the threads that help decode their frames.
 class OpenStreams {
@@ -100,7 +71,7 @@ void Score(const std::vector<datasets::LabelFrame>& labels, SequenceRun& sr) {
 // method's frames scored against the labels. The methods get the camera and the frames
 // only (SequenceInput); the labels stay here, for Score.
 std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStream& stream,
-                                     ProgressLine& progress) {
+                                     bool score, ProgressLine& progress) {
   const datasets::Sequence& seq = stream.sequence();
   const std::string label =
       methods.size() == 1 ? methods[0].name : fmt::format("{} methods", methods.size());
@@ -118,9 +89,38 @@ std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStrea
   for (size_t k = 0; k < methods.size(); ++k) {
     runs[k].name = seq.name;
     runs[k].info = runners[k]->Info();
-    Score(seq.labels, runs[k]);
+    if (score) Score(seq.labels, runs[k]);
   }
   return runs;
+}
+
+// An eval needs labels: a dataset without them stops here, before any work, with a
+// message that points to `handtrack track` (the same frames, run without a score).
+void CheckLabelled(const std::filesystem::path& root, const std::vector<std::string>& names) {
+  const std::string track = fmt::format(
+      "to run the tracker on a recording without labels, use handtrack track --data {} --out DIR",
+      root.string());
+  if (names.empty()) {
+    if (datasets::HasDepthPngs(root)) {
+      throw datasets::DataError(fmt::format(
+          "{}: a plain folder of depth frames, with no labels to score against (eval needs "
+          "<seq>/tof/depth and <seq>/annotations/Pos3D.txt); {}",
+          root.string(), track));
+    }
+    throw datasets::DataError(
+        fmt::format("{}: no sequence folders (<seq>/tof/depth) found", root.string()));
+  }
+  for (const std::string& name : names) {
+    const std::filesystem::path dir = root / name, labels = dir / "annotations" / "Pos3D.txt";
+    std::error_code ec;
+    // A missing sequence folder is the reader's error; only missing labels are ours.
+    if (std::filesystem::is_directory(dir / "tof" / "depth", ec) &&
+        !std::filesystem::exists(labels, ec)) {
+      throw datasets::DataError(fmt::format(
+          "sequence {}: no labels ({} does not exist), so there is nothing to score; {}", name,
+          labels.string(), track));
+    }
+  }
 }
 
 }  // namespace
@@ -131,12 +131,12 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
   if (run.dataset.empty()) run.dataset = options.data_dir.parent_path().filename().string();
   run.dataset_info = DatasetInfo(options.data_dir);
   run.git = GitRevision(options.source_dir);
-  const std::vector<std::string> names =
-      options.sequences.empty() ? datasets::ListSequences(options.data_dir) : options.sequences;
-  if (names.empty()) {
-    throw datasets::DataError(
-        fmt::format("{}: no sequence folders (<seq>/tof/depth) found", options.data_dir.string()));
-  }
+  std::optional<datasets::Recording> recording;
+  if (options.depth_only) recording = datasets::FindRecording(options.data_dir);
+  const std::vector<std::string> names = !options.sequences.empty() ? options.sequences
+                                         : recording                ? recording->sequences
+                                                     : datasets::ListSequences(options.data_dir);
+  if (!recording) CheckLabelled(options.data_dir, names);
   for (const Method& m : methods) run.methods.push_back({m.name, m.config, {}, {}});
 
   // Jobs: each sequence with a group of the methods, read, run and scored on its own, in
@@ -161,13 +161,16 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
       sequences * groups + 1, run.threads,
       [&](int job) {
         if (job == sequences * groups) {
-          run.dataset_hash = DatasetHash(options.data_dir);
+          run.dataset_hash = DatasetHash(
+              options.data_dir,
+              recording && recording->layout == datasets::RecordingLayout::kPlainFolder);
           return;
         }
         const int s = job / groups, g = job % groups;
         const int first = g * methods_n / groups, last = (g + 1) * methods_n / groups;
         auto stream = std::make_shared<FrameStream>(
-            datasets::ReadSequence(options.data_dir, names[s], options.read));
+            recording ? datasets::ReadDepthSequence(*recording, names[s], options.read)
+                      : datasets::ReadSequence(options.data_dir, names[s], options.read));
         const datasets::Sequence& seq = stream->sequence();
         if (g == 0) {
           infos[s] = {seq.name, seq.axis_check, seq.warnings};
@@ -175,8 +178,9 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
         }
         open.Add(stream);
         try {
-          std::vector<SequenceRun> runs = RunSequence(
-              std::span<const Method>(methods).subspan(first, last - first), *stream, progress);
+          std::vector<SequenceRun> runs =
+              RunSequence(std::span<const Method>(methods).subspan(first, last - first), *stream,
+                          /*score=*/!recording, progress);
           std::move(runs.begin(), runs.end(), per_sequence[s].begin() + first);
         } catch (...) {
           open.Remove(stream.get());
@@ -191,6 +195,7 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
       run.methods[k].sequences.push_back(std::move(per_sequence[s][k]));
   }
   for (MethodRun& m : run.methods) {
+    if (recording) break;  // nothing to score
     std::vector<SequenceScore> scores;
     std::vector<std::vector<std::optional<double>>> errors;
     std::vector<double> all_ms;

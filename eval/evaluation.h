@@ -17,8 +17,12 @@ struct EvalOptions {
   std::filesystem::path data_dir;
   std::vector<std::string> sequences;  // empty: every sequence folder under data_dir
   datasets::SequenceOptions read;      // label axes override, frame limit
-  std::filesystem::path source_dir;    // source tree, for the git revision
-  bool progress = true;                // a progress line on stderr
+  // No labels (`handtrack track`): the sequences are read by datasets/depth_sequence.h
+  // (the Dexter 1 layout or a plain folder of depth PNGs), the methods run, nothing is
+  // scored (the runs' errors stay empty, their scores zero).
+  bool depth_only = false;
+  std::filesystem::path source_dir;  // source tree, for the git revision
+  bool progress = true;              // a progress line on stderr
   // Threads (0 = one per core): sequences run at once, and with fewer sequences than
   // threads, groups of the methods too. Results do not depend on it; frame times are
   // measured per frame inside each sequence's thread.
@@ -47,9 +51,19 @@ struct SequenceInfo {
   std::vector<std::string> warnings;
 };
 
+// The pictures of one sequence (pictures.h), paths relative to the output folder; empty
+// when not drawn.
+struct SequencePictures {
+  std::string sequence;
+  std::string gallery;          // pictures/<seq>_gallery.png
+  std::string animation;        // pictures/<seq>.gif
+  std::string shows;            // what the gallery holds, for the report
+  std::string animation_shows;  // e.g. "every 4th frame at 10 fps"
+};
+
 struct EvalRun {
-  std::string dataset;       // folder name of data_dir
-  std::string dataset_hash;  // DatasetHash(data_dir)
+  std::string dataset;                                     // folder name of data_dir
+  std::string dataset_hash;                                // DatasetHash(data_dir)
   nlohmann::json dataset_info = nlohmann::json::object();  // DatasetInfo(data_dir)
   std::string git;
   int threads = 1;  // threads the sequences ran on
@@ -57,8 +71,11 @@ struct EvalRun {
   std::vector<MethodRun> methods;  // the first is the primary method of summary.json
   // The paper's figures (results/paper_dexter1.json), shown beside ours; may be empty.
   nlohmann::json paper = nlohmann::json::object();
+  std::vector<SequencePictures> pictures;  // linked from report.md when there are any
 };
 
+// Throws datasets::DataError before any work when a sequence cannot be found or, unless
+// depth_only, has no label file (the message points to `handtrack track`).
 EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& methods);
 
 }  // namespace handtrack::eval

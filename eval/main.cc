@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdlib>
 #include <exception>
@@ -16,12 +15,14 @@
 #include "eval/batch.h"
 #include "eval/config_io.h"
 #include "eval/evaluation.h"
+#include "eval/pictures.h"
 #include "eval/provenance.h"
 #include "eval/real_frames.h"
 #include "eval/real_frames_figure.h"
 #include "eval/real_frames_report.h"
 #include "eval/regression.h"
 #include "eval/report.h"
+#include "eval/track_outputs.h"
 #include "eval/tracker_method.h"
 
 namespace {
@@ -78,9 +79,18 @@ int RunSynthDev(const std::string& out, uint64_t seed, int max_frames) {
   return 0;
 }
 
+// The pictures of a run (galleries, animations), drawn with the primary config's range.
+handtrack::eval::PictureOptions Pictures(const handtrack::TrackerConfig& config, int threads) {
+  handtrack::eval::PictureOptions pictures;
+  pictures.near_mm = config.preprocess.near_mm;
+  pictures.far_mm = config.preprocess.far_mm;
+  pictures.threads = threads;
+  return pictures;
+}
+
 int RunEval(const std::string& data, const std::string& out, const std::string& sequences,
             const std::string& label_axes, int max_frames, int threads,
-            const std::vector<std::string>& config_files) {
+            const std::vector<std::string>& config_files, bool pictures) {
   handtrack::eval::EvalOptions options;
   options.data_dir = data;
   options.sequences = SplitCommas(sequences);
@@ -109,11 +119,43 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
       handtrack::eval::RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm));
   auto run = handtrack::eval::RunEvaluation(options, methods);
   run.paper = PaperReference();
+  if (pictures)
+    run.pictures = handtrack::eval::WritePictures(run, options, out, Pictures(config, threads));
   handtrack::eval::WriteEvalOutputs(run, out);
   for (const auto& m : run.methods) {
     fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",
                m.name, m.overall.mean_error_mm, m.sequences.size(),
                m.overall.mean_error_mm_all_frames);
+  }
+  fmt::print("results written to {}\n", out);
+  return 0;
+}
+
+// A recording without labels: the tracker's fingertips, poses, diagnostics and pictures.
+int RunTrack(const std::string& data, const std::string& out, const std::string& sequences,
+             const std::string& config_file, int max_frames, int threads, bool pictures) {
+  handtrack::eval::EvalOptions options;
+  options.data_dir = data;
+  options.sequences = SplitCommas(sequences);
+  options.source_dir = HT_SOURCE_DIR;
+  options.read.max_frames = max_frames;
+  options.threads = threads;
+  options.depth_only = true;
+  const handtrack::TrackerConfig config = config_file.empty()
+                                              ? handtrack::TrackerConfig{}
+                                              : handtrack::eval::ReadTrackerConfig(config_file);
+  handtrack::eval::PrepareOutputFolder(out);
+  auto run = handtrack::eval::RunEvaluation(options, {handtrack::eval::TrackerMethod(config)});
+  if (pictures)
+    run.pictures = handtrack::eval::WritePictures(run, options, out, Pictures(config, threads));
+  handtrack::eval::WriteTrackOutputs(run, out);
+  for (const auto& s : run.methods.front().sequences) {
+    const auto t = handtrack::eval::SummariseTrack(s);
+    fmt::print(
+        "{}: {} frames, {} lost, {} re-initialised, silhouette IoU median {:.3f} ({:.1f}% of "
+        "frames >= {}), frame time median {:.2f} ms (p95 {:.2f})\n",
+        s.name, t.frames, t.lost_frames, t.reinitialised_frames, t.iou_median,
+        100 * t.good_iou_fraction, handtrack::eval::kGoodIoU, t.frame_ms_median, t.frame_ms_p95);
   }
   fmt::print("results written to {}\n", out);
   return 0;
@@ -286,9 +328,10 @@ int main(int argc, char** argv) {
       "synth", "Write the synthetic test set (synthdexter) or, with --dev, the development set");
   synth->add_option("--out", synth_out, "Output folder")->required();
   synth->add_option("--seed", seed, "Noise seed")->capture_default_str();
-  synth->add_option("--subject", synth_subject,
-                    "Subject K: 0 = the default subject of synthdexter, K >= 1 drawn from a "
-                    "seeded distribution of adult hands")
+  synth
+      ->add_option("--subject", synth_subject,
+                   "Subject K: 0 = the default subject of synthdexter, K >= 1 drawn from a "
+                   "seeded distribution of adult hands")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   synth->add_option("--annotations", annotations, "Folder of Dexter 1 label files <seq>.txt")
@@ -317,6 +360,31 @@ int main(int argc, char** argv) {
                    "Tracker config (JSON), default the paper's settings; repeat to add rows named "
                    "after the files")
       ->check(CLI::ExistingFile);
+
+  bool eval_no_pictures = false;
+  eval->add_flag("--no-pictures", eval_no_pictures,
+                 "Skip the galleries and animations (pictures/)");
+
+  std::string track_data, track_out, track_sequences, track_config;
+  int track_frames = -1, track_threads = 0;
+  bool track_no_pictures = false;
+  CLI::App* track = app.add_subcommand(
+      "track",
+      "Run the tracker on a recording without labels (the Dexter 1 layout, or a folder of depth "
+      "PNGs and a camera.json): fingertips, poses, diagnostics, pictures");
+  track->add_option("--data", track_data, "Recording root")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  track->add_option("--out", track_out, "Output folder")->required();
+  track->add_option("--sequences", track_sequences,
+                    "Comma-separated sequence names (default: all)");
+  track->add_option("--config", track_config, "Tracker config (JSON), default the paper's settings")
+      ->check(CLI::ExistingFile);
+  track->add_option("--max-frames", track_frames, "Only the first N frames of each sequence");
+  track->add_option("--threads", track_threads, "Threads (0 = all cores): sequences at once")
+      ->check(CLI::NonNegativeNumber);
+  track->add_flag("--no-pictures", track_no_pictures,
+                  "Skip the galleries and animations (pictures/)");
 
   std::string regress_data, regress_reference;
   int regress_frames = 150;
@@ -377,8 +445,14 @@ int main(int argc, char** argv) {
     if (*regress)
       return RunRegress(regress_data, regress_reference, regress_frames, regress_update);
     if (*synth && synth_dev) return RunSynthDev(synth_out, seed, synth_frames);
-    if (*synth) return RunSynth(synth_out, seed, synth_subject, annotations, synth_sequences, synth_frames);
-    if (*eval) return RunEval(data, out, sequences, label_axes, max_frames, eval_threads, config_files);
+    if (*synth)
+      return RunSynth(synth_out, seed, synth_subject, annotations, synth_sequences, synth_frames);
+    if (*eval)
+      return RunEval(data, out, sequences, label_axes, max_frames, eval_threads, config_files,
+                     !eval_no_pictures);
+    if (*track)
+      return RunTrack(track_data, track_out, track_sequences, track_config, track_frames,
+                      track_threads, !track_no_pictures);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const std::exception& e) {

@@ -15,11 +15,21 @@
 
 #include "eval/fingertips.h"
 #include "tracker/depth_image.h"
+#include "tracker/user_model_fit.h"
 
 namespace handtrack::eval {
 
+// The pose of this project's hand model (tracker/hand_model.h) in a frame, for methods
+// that fit it: what the pictures draw (MakeHandModel(scales) posed by theta) and what
+// `track` writes per frame.
+struct ModelPose {
+  HandPose theta = HandPose::Zero();
+  UserScales scales;
+};
+
 struct MethodFrame {
   Fingertips tips_in_camera;
+  std::optional<ModelPose> model;  // empty for a method without this project's hand model
   double preprocess_ms = 0;
   double optimize_ms = 0;
   bool lost = false;                     // the method itself reports it has no hand in this frame

@@ -40,14 +40,15 @@ std::string GitRevision(const std::filesystem::path& source_dir) {
   return changed.empty() ? rev : rev + "-dirty";
 }
 
-std::string DatasetHash(const std::filesystem::path& dir) {
+std::string DatasetHash(const std::filesystem::path& dir, bool top_level_files) {
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
     if (!e.is_regular_file()) continue;
     // The data a run reads: sequence folders and camera.json, not side files such as a
     // contact sheet or a generator's stamp.
     const std::filesystem::path rel = e.path().lexically_relative(dir);
-    if (std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json") files.push_back(rel);
+    if (top_level_files || std::distance(rel.begin(), rel.end()) >= 2 || rel == "camera.json")
+      files.push_back(rel);
   }
   std::sort(files.begin(), files.end());
   // FNV-1a 64 over 8-byte words (little-endian; a last partial word byte by byte): a

@@ -13,8 +13,9 @@ std::string GitRevision(const std::filesystem::path& source_dir);
 
 // FNV-1a 64, over 8-byte words ("fnv1a64w:..."), of the relative path and bytes of the
 // data files under `dir` (everything inside its sub-folders, and camera.json), in sorted
-// order: the same data gives the same hash wherever it is stored.
-std::string DatasetHash(const std::filesystem::path& dir);
+// order: the same data gives the same hash wherever it is stored. With top_level_files,
+// the files directly in `dir` too (a plain folder of depth frames, datasets/depth_sequence.h).
+std::string DatasetHash(const std::filesystem::path& dir, bool top_level_files = false);
 
 // What a dataset says of itself: its synth_info.json (the synthetic sets write one, with
 // "role": "development" or "test", the subjects and the motion); an empty object when it

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "eval/pictures.h"
+
 namespace handtrack::eval {
 namespace {
 
@@ -247,6 +249,7 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
                        100 * a.agree_fraction[static_cast<int>(a.chosen)], a.points_tested,
                        warnings);
   }
+  if (!run.pictures.empty()) out << "\n" << PicturesMarkdown(run.pictures);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ class TrackerRunner : public SequenceRunner {
     const FrameOutput out = tracker_.Step(depth);
     MethodFrame f;
     for (int k = 0; k < 5; ++k) f.tips_in_camera[k] = out.fingertips_in_camera[k];
+    f.model = ModelPose{out.theta, tracker_.scales()};
     f.preprocess_ms = out.diagnostics.preprocess_ms;
     f.optimize_ms = out.diagnostics.optimize_ms;
     f.lost = out.diagnostics.lost;

@@ -6,9 +6,9 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libeigen3-dev libopencv-dev libpng-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libopencv-dev libpng-dev libgif-dev libfmt-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3-matplotlib
+  python3-matplotlib python3-markdown
 )
 if [ "${1:-}" = fuzz ]; then
   packages+=(clang libclang-rt-14-dev)  # Debian 12: clang 14, libclang_rt.fuzzer in -rt-14-dev

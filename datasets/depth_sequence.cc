@@ -1,0 +1,77 @@
+#include "datasets/depth_sequence.h"
+
+#include <fmt/format.h>
+
+#include <system_error>
+
+#include "datasets/camera_file.h"
+#include "datasets/depth_files.h"
+
+namespace handtrack::datasets {
+namespace fs = std::filesystem;
+
+namespace {
+
+// "data/rec/" and "data/rec" both name the sequence "rec".
+std::string FolderName(const fs::path& dir) {
+  const fs::path p = fs::absolute(dir).lexically_normal();
+  const std::string name = p.filename().string();
+  return name.empty() ? p.parent_path().filename().string() : name;
+}
+
+}  // namespace
+
+Recording FindRecording(const fs::path& root) {
+  Recording recording;
+  recording.root = root;
+  recording.sequences = ListSequences(root);  // throws when root is missing or not a folder
+  if (!recording.sequences.empty()) return recording;
+  if (!HasDepthPngs(root)) {
+    throw DataError(fmt::format(
+        "{}: no depth frames: neither sequence folders (<seq>/tof/depth/*.png) nor depth PNGs "
+        "in the folder itself",
+        root.string()));
+  }
+  std::error_code ec;
+  if (!fs::is_regular_file(root / "camera.json", ec)) {
+    throw DataError(fmt::format(
+        "{}: a plain folder of depth PNGs needs a camera.json beside them (fx, fy, cx, cy, "
+        "width, height)",
+        root.string()));
+  }
+  recording.layout = RecordingLayout::kPlainFolder;
+  recording.sequences = {FolderName(root)};
+  return recording;
+}
+
+Sequence ReadDepthSequence(const Recording& recording, const std::string& name,
+                           const SequenceOptions& options) {
+  Sequence seq;
+  seq.name = name;
+  const CameraFile camera_file = ReadDatasetCameraFile(recording.root);
+  seq.camera = camera_file.camera;
+  seq.depth_format = camera_file.depth;
+  fs::path depth_dir;
+  if (recording.layout == RecordingLayout::kPlainFolder) {
+    if (name != recording.sequences.front()) {
+      throw DataError(
+          fmt::format("sequence {}: {} is a plain folder of depth frames, its one sequence is {}",
+                      name, recording.root.string(), recording.sequences.front()));
+    }
+    seq.dir = depth_dir = recording.root;
+  } else {
+    seq.dir = recording.root / name;
+    std::error_code ec;
+    if (!fs::is_directory(seq.dir, ec)) {
+      throw DataError(fmt::format("sequence {}: folder {} does not exist", name, seq.dir.string()));
+    }
+    depth_dir = seq.dir / "tof" / "depth";
+  }
+  seq.depth_files = ListDepthFiles(depth_dir, name, seq.warnings);
+  if (options.max_frames >= 0 && seq.depth_files.size() > static_cast<size_t>(options.max_frames))
+    seq.depth_files.resize(options.max_frames);
+  if (!seq.depth_files.empty()) seq.first_depth.push_back(ReadSequenceFrame(seq, 0));
+  return seq;
+}
+
+}  // namespace handtrack::datasets

@@ -1,0 +1,182 @@
+#include "eval/track_outputs.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <stdexcept>
+
+#include "eval/metrics.h"
+#include "eval/pictures.h"
+
+namespace handtrack::eval {
+namespace fs = std::filesystem;
+namespace {
+
+std::ofstream OpenForWriting(const fs::path& file) {
+  std::error_code ec;
+  fs::create_directories(file.parent_path(), ec);
+  std::ofstream out(file);
+  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));
+  return out;
+}
+
+void WritePredictions(const SequenceRun& s, const fs::path& file) {
+  std::ofstream out = OpenForWriting(file);
+  for (const MethodFrame& f : s.frames) {
+    for (int k = 0; k < 5; ++k) {
+      const Eigen::Vector3d& p = f.tips_in_camera[k];
+      out << fmt::format("{}{:.3f} {:.3f} {:.3f}", k ? " " : "", p.x(), p.y(), p.z());
+    }
+    out << "\n";
+  }
+}
+
+void WritePoses(const SequenceRun& s, const fs::path& file) {
+  std::ofstream out = OpenForWriting(file);
+  // Columns: frame (0-based); scale_length, scale_width, scale_depth, scale_sigma (the
+  // user model's scales, tracker/user_model_fit.h, 1 = the default hand); then the 26
+  // pose parameters of tracker/hand_pose.h in its order (wrist translation in mm in the
+  // camera frame, rotations and joint angles in rad). Empty cells: the method has no pose.
+  out << "frame,scale_length,scale_width,scale_depth,scale_sigma";
+  for (int i = 0; i < kNumPoseParams; ++i) out << "," << PoseParamName(i);
+  out << "\n";
+  for (size_t f = 0; f < s.frames.size(); ++f) {
+    out << f;
+    if (const auto& m = s.frames[f].model) {
+      out << fmt::format(",{:.6g},{:.6g},{:.6g},{:.6g}", m->scales.length, m->scales.width,
+                         m->scales.depth, m->scales.sigma);
+      for (int i = 0; i < kNumPoseParams; ++i) out << fmt::format(",{:.6g}", m->theta[i]);
+    } else {
+      out << std::string(4 + kNumPoseParams, ',');
+    }
+    out << "\n";
+  }
+}
+
+void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
+  std::ofstream out = OpenForWriting(file);
+  // Columns: sequence; frame (0-based); lost (1: no hand in range, the pose was held);
+  // recovery_tried (1: the method suspected a failure and tried to restart);
+  // reinitialised (1: ... and did); silhouette_iou (the method's model against its data,
+  // empty when lost); preprocess_ms, optimize_ms, frame_ms (wall time).
+  out << "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,preprocess_ms,"
+         "optimize_ms,frame_ms\n";
+  for (const SequenceRun& s : m.sequences) {
+    for (size_t f = 0; f < s.frames.size(); ++f) {
+      const MethodFrame& x = s.frames[f];
+      out << fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", s.name, f, x.lost ? 1 : 0,
+                         x.recovery_tried ? 1 : 0, x.reinitialised ? 1 : 0,
+                         x.silhouette_iou ? fmt::format("{:.4f}", *x.silhouette_iou) : "",
+                         x.preprocess_ms, x.optimize_ms, x.frame_ms());
+    }
+  }
+}
+
+void WriteReport(const EvalRun& run, const fs::path& file) {
+  const MethodRun& m = run.methods.front();
+  std::ofstream out = OpenForWriting(file);
+  out << "# Tracking without labels\n\n";
+  out << fmt::format("Recording `{}` ({}), method `{}`, code `{}`.\n\n", run.dataset,
+                     run.dataset_hash, m.name, run.git);
+  out << fmt::format(
+      "No labels, so no fingertip error: what the run says of itself. Lost: no hand in the "
+      "depth range (the pose is held). Recovery tried: the tracker suspected a failure and "
+      "tried rest-pose hypotheses; re-initialised: one of them won. Silhouette IoU: the "
+      "model's projected silhouette against the data's (its range- and forearm-cut depth, "
+      "which includes whatever the hand holds), median over the frames not lost; IoU >= {} "
+      "is the share of all frames. Frame time: preprocessing and optimisation, one core per "
+      "sequence ({} thread(s)).\n\n",
+      kGoodIoU, run.threads);
+  out << "| sequence | frames | lost | recovery tried | re-initialised | IoU median | IoU >= "
+      << kGoodIoU << " | frame ms (median) | frame ms (p95) |\n";
+  out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const SequenceRun& s : m.sequences) {
+    const TrackSummary t = SummariseTrack(s);
+    out << fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.1f}% | {:.2f} | {:.2f} |\n", s.name,
+                       t.frames, t.lost_frames, t.recovery_tried_frames, t.reinitialised_frames,
+                       t.iou_median, 100 * t.good_iou_fraction, t.frame_ms_median, t.frame_ms_p95);
+  }
+  out << "\nPer frame: `diagnostics.csv`; fingertips (the prediction format): "
+      << fmt::format("`predictions/{}/<sequence>.txt`; poses: `poses/{}/<sequence>.csv`.\n\n",
+                     m.name, m.name);
+  std::string warnings;
+  for (const SequenceInfo& s : run.sequences)
+    for (const std::string& w : s.warnings) warnings += "- " + w + "\n";
+  if (!warnings.empty()) out << "Warnings:\n\n" << warnings << "\n";
+  out << PicturesMarkdown(run.pictures);
+  out << fmt::format("## Config\n\n```json\n{}\n```\n", m.config.dump(2));
+}
+
+}  // namespace
+
+TrackSummary SummariseTrack(const SequenceRun& run) {
+  TrackSummary t;
+  t.frames = static_cast<int>(run.frames.size());
+  std::vector<double> iou, ms;
+  int good = 0;
+  for (const MethodFrame& f : run.frames) {
+    t.lost_frames += f.lost;
+    t.recovery_tried_frames += f.recovery_tried;
+    t.reinitialised_frames += f.reinitialised;
+    if (f.silhouette_iou) {
+      iou.push_back(*f.silhouette_iou);
+      good += *f.silhouette_iou >= kGoodIoU;
+    }
+    ms.push_back(f.frame_ms());
+  }
+  t.iou_frames = static_cast<int>(iou.size());
+  if (!iou.empty()) t.iou_median = Median(iou);
+  if (t.frames > 0) {
+    t.good_iou_fraction = double(good) / t.frames;
+    t.frame_ms_median = Median(ms);
+    t.frame_ms_p95 = Percentile(ms, 0.95);
+  }
+  return t;
+}
+
+nlohmann::json TrackSummaryJson(const EvalRun& run) {
+  nlohmann::json j = {{"dataset", run.dataset},
+                      {"dataset_hash", run.dataset_hash},
+                      {"git", run.git},
+                      {"threads", run.threads},
+                      {"labels", false}};
+  if (run.methods.empty()) return j;
+  const MethodRun& m = run.methods.front();
+  j["method"] = m.name;
+  j["config"] = m.config;
+  nlohmann::json seqs = nlohmann::json::object();
+  for (size_t i = 0; i < m.sequences.size(); ++i) {
+    const SequenceRun& s = m.sequences[i];
+    const TrackSummary t = SummariseTrack(s);
+    nlohmann::json js = {
+        {"frames", t.frames},
+        {"lost_frames", t.lost_frames},
+        {"recovery_tried_frames", t.recovery_tried_frames},
+        {"reinitialised_frames", t.reinitialised_frames},
+        {"silhouette_iou",
+         {{"median", t.iou_median},
+          {"frames", t.iou_frames},
+          {"fraction_at_least_" + fmt::format("{}", kGoodIoU), t.good_iou_fraction}}},
+        {"frame_ms", {{"median", t.frame_ms_median}, {"p95", t.frame_ms_p95}}}};
+    if (!s.info.empty()) js["info"] = s.info;
+    if (i < run.sequences.size() && !run.sequences[i].warnings.empty())
+      js["warnings"] = run.sequences[i].warnings;
+    seqs[s.name] = js;
+  }
+  j["sequences"] = seqs;
+  return j;
+}
+
+void WriteTrackOutputs(const EvalRun& run, const fs::path& out_dir) {
+  if (run.methods.empty()) return;
+  const MethodRun& m = run.methods.front();
+  for (const SequenceRun& s : m.sequences) {
+    WritePredictions(s, out_dir / "predictions" / m.name / (s.name + ".txt"));
+    WritePoses(s, out_dir / "poses" / m.name / (s.name + ".csv"));
+  }
+  WriteDiagnostics(m, out_dir / "diagnostics.csv");
+  OpenForWriting(out_dir / "summary.json") << TrackSummaryJson(run).dump(2) << "\n";
+  WriteReport(run, out_dir / "report.md");
+}
+
+}  // namespace handtrack::eval

@@ -1,0 +1,44 @@
+// Result files of a run without labels (`handtrack track`, EvalOptions::depth_only), of
+// its primary (first) method, into out_dir:
+//   predictions/<method>/<seq>.txt  one line per frame: x y z of the five fingertips
+//                                   (thumb, index, middle, ring, little: joints 1..5), mm,
+//                                   camera frame, whitespace-separated (the prediction
+//                                   format of `handtrack score`, README)
+//   poses/<method>/<seq>.csv        per frame the hand model's user scales and 26 pose
+//                                   parameters (columns documented where it is written)
+//   diagnostics.csv                 per sequence and frame: lost, recovery tried,
+//                                   re-initialised, silhouette IoU, frame times
+//   summary.json                    provenance and config, per sequence the figures below
+//   report.md                       the same as a table, the pictures (run.pictures)
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "eval/evaluation.h"
+
+namespace handtrack::eval {
+
+// What a sequence's run says of itself without labels.
+struct TrackSummary {
+  int frames = 0;
+  int lost_frames = 0;            // the method had no hand in range
+  int recovery_tried_frames = 0;  // it suspected a failure
+  int reinitialised_frames = 0;   // ... and restarted
+  int iou_frames = 0;             // frames with a silhouette IoU (those not lost)
+  double iou_median = 0;          // over those frames
+  // Of all frames: the share whose IoU is at least kGoodIoU (a lost frame has none).
+  double good_iou_fraction = 0;
+  double frame_ms_median = 0, frame_ms_p95 = 0;
+};
+
+inline constexpr double kGoodIoU = 0.6;
+
+TrackSummary SummariseTrack(const SequenceRun& run);
+
+nlohmann::json TrackSummaryJson(const EvalRun& run);
+
+// Throws std::runtime_error naming the file that cannot be written.
+void WriteTrackOutputs(const EvalRun& run, const std::filesystem::path& out_dir);
+
+}  // namespace handtrack::eval
