@@ -22,10 +22,13 @@ Writes into RESULTS_DIR:
   fig_frame_time.png       histograms of the per-frame time
   fig_ablation_flexex1.png error on flexex1 per configuration (Fig. 6),
                            only when the ablation folder is there
-  report.html              report.md, the figures and ablation.md in one page
+  report.html              report.md (with its pictures), the figures and ablation.md
+                           in one page
 
-Needs only the standard library, numpy and matplotlib (Debian's
-/usr/bin/python3 with python3-matplotlib).
+Needs the standard library, numpy, matplotlib and Markdown (Debian's
+/usr/bin/python3 with python3-matplotlib and python3-markdown). The galleries and
+animations that report.md shows (pictures/, written by handtrack eval) are linked
+from report.html by their relative paths, not embedded.
 """
 
 import base64
@@ -34,9 +37,9 @@ import html
 import json
 import math
 import os
-import re
 import sys
 
+import markdown
 import matplotlib
 
 matplotlib.use("Agg")
@@ -435,129 +438,11 @@ def plot_ablation(ablation_dir, out_path):
 
 
 # --------------------------------------------------------------------------
-# Markdown subset -> HTML
-
-def inline_markdown(text):
-    """`code` and **bold**; everything else HTML-escaped."""
-    parts = re.split(r"(`[^`]*`)", text)
-    out = []
-    for part in parts:
-        if len(part) >= 2 and part.startswith("`") and part.endswith("`"):
-            out.append(f"<code>{html.escape(part[1:-1])}</code>")
-        else:
-            escaped = html.escape(part)
-            out.append(re.sub(r"\*\*(.+?)\*\*", r"<strong>\1</strong>", escaped))
-    return "".join(out)
-
-
-def split_table_row(line):
-    """The cells of a pipe-table row; pipes inside `code` or escaped as \\| stay."""
-    cells, current, in_code, i = [], [], False, 0
-    line = line.strip()
-    if line.startswith("|"):
-        line = line[1:]
-    if line.endswith("|") and not line.endswith("\\|"):
-        line = line[:-1]
-    while i < len(line):
-        ch = line[i]
-        if ch == "\\" and i + 1 < len(line) and line[i + 1] == "|":
-            current.append("|")
-            i += 2
-            continue
-        if ch == "`":
-            in_code = not in_code
-        if ch == "|" and not in_code:
-            cells.append("".join(current).strip())
-            current = []
-        else:
-            current.append(ch)
-        i += 1
-    cells.append("".join(current).strip())
-    return cells
-
-
-def is_table_separator(line):
-    cells = split_table_row(line)
-    return bool(cells) and all(re.fullmatch(r":?-{1,}:?", c) for c in cells)
-
-
-def table_to_html(lines):
-    header = split_table_row(lines[0])
-    aligns = []
-    for cell in split_table_row(lines[1]):
-        if cell.startswith(":") and cell.endswith(":"):
-            aligns.append("center")
-        elif cell.endswith(":"):
-            aligns.append("right")
-        else:
-            aligns.append("left")
-
-    def row(cells, tag):
-        tds = []
-        for j, cell in enumerate(cells):
-            align = aligns[j] if j < len(aligns) else "left"
-            tds.append(f'<{tag} style="text-align:{align}">{inline_markdown(cell)}</{tag}>')
-        return "<tr>" + "".join(tds) + "</tr>"
-
-    body = [row(split_table_row(line), "td") for line in lines[2:]]
-    return ("<table>\n<thead>" + row(header, "th") + "</thead>\n<tbody>\n"
-            + "\n".join(body) + "\n</tbody>\n</table>")
-
+# Markdown -> HTML
 
 def markdown_to_html(text):
-    """Converts headings, paragraphs, lists, pipe tables and fenced code blocks."""
-    lines = text.splitlines()
-    out, paragraph, i = [], [], 0
-
-    def flush_paragraph():
-        if paragraph:
-            out.append("<p>" + inline_markdown(" ".join(paragraph)) + "</p>")
-            paragraph.clear()
-
-    while i < len(lines):
-        line = lines[i]
-        stripped = line.strip()
-        if stripped.startswith("```"):
-            flush_paragraph()
-            language = stripped[3:].strip()
-            code = []
-            i += 1
-            while i < len(lines) and not lines[i].strip().startswith("```"):
-                code.append(lines[i])
-                i += 1
-            cls = f' class="language-{html.escape(language)}"' if language else ""
-            out.append(f"<pre><code{cls}>{html.escape(chr(10).join(code))}</code></pre>")
-            i += 1
-            continue
-        heading = re.match(r"(#{1,6})\s+(.*)", stripped)
-        if heading:
-            flush_paragraph()
-            level = len(heading.group(1))
-            out.append(f"<h{level}>{inline_markdown(heading.group(2).strip())}</h{level}>")
-        elif stripped.startswith("|") and i + 1 < len(lines) and is_table_separator(lines[i + 1]):
-            flush_paragraph()
-            table = [lines[i], lines[i + 1]]
-            i += 2
-            while i < len(lines) and lines[i].strip().startswith("|"):
-                table.append(lines[i])
-                i += 1
-            out.append(table_to_html(table))
-            continue
-        elif re.match(r"[-*]\s+", stripped):
-            flush_paragraph()
-            items = []
-            while i < len(lines) and re.match(r"\s*[-*]\s+", lines[i]):
-                items.append("<li>" + inline_markdown(re.sub(r"^\s*[-*]\s+", "", lines[i])) + "</li>")
-                i += 1
-            out.append("<ul>\n" + "\n".join(items) + "\n</ul>")
-            continue
-        elif not stripped:
-            flush_paragraph()
-        else:
-            paragraph.append(stripped)
-        i += 1
-    flush_paragraph()
-    return "\n".join(out)
+    """Python-Markdown (Debian's python3-markdown) with pipe tables and fenced code."""
+    return markdown.markdown(text, extensions=["tables", "fenced_code"], output_format="html")
 
 
 # --------------------------------------------------------------------------
@@ -569,14 +454,14 @@ body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; max
 h1, h2, h3 { border-bottom: 1px solid #ddd; padding-bottom: .2em; }
 table { border-collapse: collapse; margin: 1em 0; font-size: 0.9em; }
 th, td { border: 1px solid #ccc; padding: 4px 8px; vertical-align: top; }
-th { background: #f0f0f0; }
+th { background: #f0f0f0; text-align: left; }
 tbody tr:nth-child(even) { background: #fafafa; }
 code { font-family: Menlo, Consolas, monospace; font-size: 0.85em; background: #f4f4f4;
        padding: 1px 3px; border-radius: 3px; word-break: break-all; }
 pre { background: #f4f4f4; padding: 0.8em; overflow: auto; max-height: 30em; border-radius: 4px; }
 pre code { background: none; padding: 0; word-break: normal; }
 figure { margin: 1.5em 0; }
-figure img { max-width: 100%; border: 1px solid #ddd; }
+figure img, p img { max-width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.9em; color: #555; margin-top: .3em; }
 """
 

@@ -13,6 +13,7 @@ endfunction()
 
 ht_add_test(dexter_reader_test handtrack::datasets GTest::gmock)
 ht_add_test(png_io_test handtrack::datasets GTest::gmock)
+ht_add_test(depth_sequence_test handtrack::datasets GTest::gmock)
 # The generator's tests link the generator alone: it needs nothing of the tracker.
 ht_add_test(synth_test handtrack::synth)
 ht_add_test(metrics_test handtrack::eval)
@@ -24,6 +25,8 @@ ht_add_test(method_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
 ht_add_test(real_frames_test handtrack::eval GTest::gmock)
+# The GIF writer's files are read back with giflib; the drawing is OpenCV's.
+ht_add_test(pictures_test handtrack::eval GTest::gmock GIF::GIF ${OpenCV_LIBS})
 
 # The handtrack program on bad input (it runs the binary).
 ht_add_test(cli_test handtrack::datasets GTest::gmock)

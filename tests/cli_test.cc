@@ -7,6 +7,8 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -93,7 +95,8 @@ class CliTest : public testing::Test {
     std::vector<uint16_t> raw(cam.width * cam.height, 0);
     for (int v = 4; v < 20; ++v)
       for (int u = 10; u < 22; ++u) raw[v * cam.width + u] = 300;
-    for (int i = 0; i < frames; ++i) datasets::WriteDepthPng(DepthFile(i), cam.width, cam.height, raw);
+    for (int i = 0; i < frames; ++i)
+      datasets::WriteDepthPng(DepthFile(i), cam.width, cam.height, raw);
     LabelFrame label;
     for (int i = 0; i < datasets::kNumLabelPoints; ++i) {
       label.point_mm[i] = {-20.0 + 8 * i, -30.0, 300};
@@ -140,11 +143,57 @@ void ExpectUsageError(const RunResult& r, const std::vector<std::string>& parts)
 TEST_F(CliTest, HelpListsTheSubcommands) {
   const RunResult r = Run({"--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* sub : {"synth", "eval", "regress", "ablate", "sweep", "merge"})
+  for (const char* sub : {"synth", "eval", "track", "regress", "ablate", "sweep", "merge"})
     EXPECT_THAT(r.out, HasSubstr(sub));
   const RunResult e = Run({"eval", "--help"});
   EXPECT_EQ(e.exit_code, 0);
   EXPECT_THAT(e.out, HasSubstr("--data"));
+  const RunResult t = Run({"track", "--help"});
+  EXPECT_EQ(t.exit_code, 0);
+  EXPECT_THAT(t.out, HasSubstr("--max-frames"));
+}
+
+// The lines of a text file.
+std::vector<std::string> Lines(const fs::path& file) {
+  std::stringstream in(ReadText(file));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+// A line of the prediction format: five fingertips, x y z each, whitespace-separated.
+void ExpectPredictionLine(const std::string& line) {
+  std::stringstream in(line);
+  std::vector<double> values;
+  for (double v; in >> v;) values.push_back(v);
+  EXPECT_TRUE(in.eof()) << line;
+  EXPECT_EQ(values.size(), 15u) << line;
+  for (double v : values) EXPECT_TRUE(std::isfinite(v)) << line;
+}
+
+// What track writes for one sequence of `frames` frames.
+void ExpectTrackOutputs(const fs::path& out, const std::string& seq, int frames) {
+  const std::vector<std::string> predictions =
+      Lines(out / "predictions" / "tracker" / (seq + ".txt"));
+  ASSERT_EQ(predictions.size(), static_cast<size_t>(frames));
+  for (const std::string& line : predictions) ExpectPredictionLine(line);
+  const std::vector<std::string> diagnostics = Lines(out / "diagnostics.csv");
+  ASSERT_EQ(diagnostics.size(), static_cast<size_t>(frames) + 1);
+  EXPECT_EQ(diagnostics[0],
+            "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,preprocess_ms,"
+            "optimize_ms,frame_ms");
+  EXPECT_THAT(diagnostics[1], testing::StartsWith(seq + ",0,"));
+  const std::vector<std::string> poses = Lines(out / "poses" / "tracker" / (seq + ".csv"));
+  ASSERT_EQ(poses.size(), static_cast<size_t>(frames) + 1);
+  EXPECT_THAT(poses[0], testing::StartsWith("frame,scale_length,scale_width,scale_depth,"
+                                            "scale_sigma,tx_mm,"));
+  EXPECT_EQ(std::count(poses[1].begin(), poses[1].end(), ','), 30) << poses[1];
+  const std::string report = ReadText(out / "report.md");
+  EXPECT_THAT(report, HasSubstr("| " + seq + " | " + std::to_string(frames) + " |"));
+  EXPECT_THAT(report, HasSubstr("pictures/" + seq + "_gallery.png"));
+  EXPECT_THAT(ReadText(out / "summary.json"), HasSubstr("\"labels\": false"));
+  EXPECT_TRUE(fs::exists(out / "pictures" / (seq + "_gallery.png")));
+  EXPECT_THAT(ReadText(out / "pictures" / (seq + ".gif")), testing::StartsWith("GIF89a"));
 }
 
 // The fixture itself is fine: each failure below comes from what the test broke.
@@ -156,6 +205,70 @@ TEST_F(CliTest, ValidDatasetRuns) {
   EXPECT_TRUE(fs::exists(Out() / "summary.json"));
 }
 
+// A recording in the Dexter 1 layout without labels: track runs it, eval says to use track.
+TEST_F(CliTest, TrackOnAFolderWithoutLabels) {
+  MakeDataset(5);
+  fs::remove_all(LabelFile().parent_path());
+  const RunResult r = Run({"track", "--data", data_.string(), "--out", Out().string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("[tracker] seq"));  // the progress line
+  EXPECT_THAT(r.out, HasSubstr("seq: 5 frames, "));
+  ExpectTrackOutputs(Out(), "seq", 5);
+}
+
+TEST_F(CliTest, TrackOnAPlainFolderOfDepthPngs) {
+  MakeDataset(4);
+  const fs::path plain = dir_ / "recording";
+  fs::create_directories(plain);
+  for (int i = 0; i < 4; ++i) fs::copy_file(DepthFile(i), plain / DepthFile(i).filename());
+  fs::copy_file(data_ / "camera.json", plain / "camera.json");
+  const RunResult r = Run({"track", "--data", plain.string(), "--out", Out().string(),
+                           "--max-frames", "3", "--no-pictures"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Lines(Out() / "predictions" / "tracker" / "recording.txt").size(), 3u);
+  EXPECT_FALSE(fs::exists(Out() / "pictures"));
+  // Without its camera.json a folder of PNGs says nothing of its sensor.
+  fs::remove(plain / "camera.json");
+  ExpectReportedError(Run({"track", "--data", plain.string(), "--out", Out().string()}),
+                      {plain.string() + ": a plain folder of depth PNGs needs a camera.json"});
+}
+
+TEST_F(CliTest, TrackOnAFolderWithoutDepth) {
+  fs::create_directories(data_ / "not_a_sequence");
+  ExpectReportedError(Run({"track", "--data", data_.string(), "--out", Out().string()}),
+                      {data_.string() + ": no depth frames"});
+}
+
+TEST_F(CliTest, EvalWithoutLabelsPointsToTrack) {
+  MakeDataset(3);
+  fs::remove(LabelFile());
+  const RunResult r = Eval();
+  ExpectReportedError(r, {"sequence seq: no labels (" + LabelFile().string() + " does not exist)",
+                          "use handtrack track --data " + data_.string()});
+  EXPECT_THAT(r.err, Not(HasSubstr("[tracker]")));  // before the run
+  // A plain folder of depth frames: no labels either.
+  const fs::path plain = dir_ / "plain";
+  fs::create_directories(plain);
+  fs::copy_file(DepthFile(0), plain / "depth_0.png");
+  ExpectReportedError(
+      Run({"eval", "--data", plain.string(), "--out", Out().string()}),
+      {plain.string() + ": a plain folder of depth frames, with no labels", "handtrack track"});
+}
+
+// eval draws a gallery and an animation per sequence and links them from report.md.
+TEST_F(CliTest, EvalWritesPictures) {
+  MakeDataset(6);
+  const RunResult r = Eval();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(Out() / "pictures" / "seq_gallery.png"));
+  EXPECT_THAT(ReadText(Out() / "pictures" / "seq.gif"), testing::StartsWith("GIF89a"));
+  const std::string report = ReadText(Out() / "report.md");
+  EXPECT_THAT(report, HasSubstr("## Pictures"));
+  EXPECT_THAT(report, HasSubstr("(pictures/seq_gallery.png)"));
+  EXPECT_THAT(report, HasSubstr("(pictures/seq.gif)"));
+  ASSERT_EQ(Eval({"--no-pictures", "--sequences", "seq"}).exit_code, 0);
+}
+
 TEST_F(CliTest, CorruptPng) {
   MakeDataset(3);
   std::mt19937 rng(3);
@@ -163,7 +276,7 @@ TEST_F(CliTest, CorruptPng) {
   for (char& c : noise) c = static_cast<char>(rng());
   WriteFile(DepthFile(1), noise);
   ExpectReportedError(Eval(), {"sequence seq frame 1: " + DepthFile(1).string() +
-                                   ": cannot decode image: not a PNG"});
+                               ": cannot decode image: not a PNG"});
 }
 
 TEST_F(CliTest, TruncatedPng) {
@@ -171,37 +284,37 @@ TEST_F(CliTest, TruncatedPng) {
   const std::string png = ReadText(DepthFile(2));
   WriteFile(DepthFile(2), png.substr(0, png.size() / 2));
   ExpectReportedError(Eval(), {"sequence seq frame 2: " + DepthFile(2).string() +
-                                   ": cannot decode image: truncated data"});
+                               ": cannot decode image: truncated data"});
 }
 
 TEST_F(CliTest, EmptyPngFile) {
   MakeDataset(3);
   WriteFile(DepthFile(0), "");
   ExpectReportedError(Eval(), {"sequence seq frame 0: " + DepthFile(0).string() +
-                                   ": cannot decode image: the file is empty"});
+                               ": cannot decode image: the file is empty"});
 }
 
 TEST_F(CliTest, EightBitPng) {
   MakeDataset(3);
   datasets::WritePng(DepthFile(1), 32, 24, 1, 8, std::vector<uint16_t>(32 * 24, 100));
   ExpectReportedError(Eval(), {"sequence seq frame 1: " + DepthFile(1).string() +
-                                   ": expected 16-bit single-channel depth, got 8-bit unsigned "
-                                   "with 1 channel"});
+                               ": expected 16-bit single-channel depth, got 8-bit unsigned "
+                               "with 1 channel"});
 }
 
 TEST_F(CliTest, ColourPng) {
   MakeDataset(3);
   datasets::WritePng(DepthFile(0), 32, 24, 3, 8, std::vector<uint16_t>(32 * 24 * 3, 2));
   ExpectReportedError(Eval(), {"sequence seq frame 0: " + DepthFile(0).string() +
-                                   ": expected 16-bit single-channel depth, got 8-bit unsigned "
-                                   "with 3 channels"});
+                               ": expected 16-bit single-channel depth, got 8-bit unsigned "
+                               "with 3 channels"});
 }
 
 TEST_F(CliTest, WrongImageSize) {
   MakeDataset(3);
   datasets::WriteDepthPng(DepthFile(2), 16, 12, std::vector<uint16_t>(16 * 12, 300));
   ExpectReportedError(Eval(), {"sequence seq frame 2: " + DepthFile(2).string() +
-                                   ": image is 16x12 but the camera is 32x24"});
+                               ": image is 16x12 but the camera is 32x24"});
 }
 
 TEST_F(CliTest, MissingFrameInNumberedRunWarnsAndRuns) {
@@ -220,8 +333,9 @@ TEST_F(CliTest, MissingFrameInNumberedRunWarnsAndRuns) {
 TEST_F(CliTest, NanInLabels) {
   MakeDataset(3);
   SetLabelLine(9, "1, nan, 300");  // frame 1 (lines 8-13), its second point
-  ExpectReportedError(Eval(), {LabelFile().string() +
-                               ": line 9 (frame 1): value \"nan\" is not finite in \"1, nan, 300\""});
+  ExpectReportedError(Eval(),
+                      {LabelFile().string() +
+                       ": line 9 (frame 1): value \"nan\" is not finite in \"1, nan, 300\""});
 }
 
 TEST_F(CliTest, InfInLabels) {
@@ -234,11 +348,11 @@ TEST_F(CliTest, InfInLabels) {
 TEST_F(CliTest, GarbageInLabels) {
   MakeDataset(3);
   SetLabelLine(16, "12.5, 4.0, abc");  // frame 2
-  ExpectReportedError(Eval(), {LabelFile().string() +
-                               ": line 16 (frame 2): cannot parse \"abc\" as a number"});
+  ExpectReportedError(
+      Eval(), {LabelFile().string() + ": line 16 (frame 2): cannot parse \"abc\" as a number"});
   SetLabelLine(16, "12.5, 4.0");
-  ExpectReportedError(Eval(), {LabelFile().string() +
-                               ": line 16 (frame 2): expected 3 comma-separated values"});
+  ExpectReportedError(
+      Eval(), {LabelFile().string() + ": line 16 (frame 2): expected 3 comma-separated values"});
 }
 
 TEST_F(CliTest, LabelFileWithPartialLastFrame) {
@@ -246,8 +360,8 @@ TEST_F(CliTest, LabelFileWithPartialLastFrame) {
   std::string text = ReadText(LabelFile());
   text += "1, 2, 300\n1, 2, 300\n";
   WriteFile(LabelFile(), text);
-  ExpectReportedError(Eval(), {LabelFile().string() +
-                               ": last frame 3 is partial: 2 of 6 points at end of file"});
+  ExpectReportedError(
+      Eval(), {LabelFile().string() + ": last frame 3 is partial: 2 of 6 points at end of file"});
 }
 
 TEST_F(CliTest, EmptySequenceFolder) {
