@@ -88,6 +88,16 @@ handtrack::eval::PictureOptions Pictures(const handtrack::TrackerConfig& config,
   return pictures;
 }
 
+std::vector<handtrack::eval::SequencePictures> DrawPictures(
+    const handtrack::eval::EvalRun& run, const handtrack::eval::EvalOptions& options,
+    const std::string& out, const handtrack::TrackerConfig& config, int threads) {
+  const auto start = std::chrono::steady_clock::now();
+  auto pictures = handtrack::eval::WritePictures(run, options, out, Pictures(config, threads));
+  fmt::print(stderr, "pictures: {} sequences drawn into {}/pictures in {:.1f} s\n", pictures.size(),
+             out, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return pictures;
+}
+
 int RunEval(const std::string& data, const std::string& out, const std::string& sequences,
             const std::string& label_axes, int max_frames, int threads,
             const std::vector<std::string>& config_files, bool pictures) {
@@ -119,8 +129,7 @@ int RunEval(const std::string& data, const std::string& out, const std::string& 
       handtrack::eval::RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm));
   auto run = handtrack::eval::RunEvaluation(options, methods);
   run.paper = PaperReference();
-  if (pictures)
-    run.pictures = handtrack::eval::WritePictures(run, options, out, Pictures(config, threads));
+  if (pictures) run.pictures = DrawPictures(run, options, out, config, threads);
   handtrack::eval::WriteEvalOutputs(run, out);
   for (const auto& m : run.methods) {
     fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",
@@ -146,8 +155,7 @@ int RunTrack(const std::string& data, const std::string& out, const std::string&
                                               : handtrack::eval::ReadTrackerConfig(config_file);
   handtrack::eval::PrepareOutputFolder(out);
   auto run = handtrack::eval::RunEvaluation(options, {handtrack::eval::TrackerMethod(config)});
-  if (pictures)
-    run.pictures = handtrack::eval::WritePictures(run, options, out, Pictures(config, threads));
+  if (pictures) run.pictures = DrawPictures(run, options, out, config, threads);
   handtrack::eval::WriteTrackOutputs(run, out);
   for (const auto& s : run.methods.front().sequences) {
     const auto t = handtrack::eval::SummariseTrack(s);
