@@ -47,8 +47,18 @@ GifWriter::GifWriter(const std::filesystem::path& file, int width, int height, i
     throw std::runtime_error(
         fmt::format("{}: cannot open for writing: {}", file.string(), GifErrorString(error)));
   }
+  try {
+    WriteHeader();
+  } catch (...) {
+    EGifCloseFile(gif_, &error);  // the destructor does not run when the constructor throws
+    gif_ = nullptr;
+    throw;
+  }
+}
+
+void GifWriter::WriteHeader() {
   ColorMapObject* palette = GifMakeMapObject(256, nullptr);
-  if (!palette) throw std::runtime_error(fmt::format("{}: out of memory", file.string()));
+  if (!palette) throw std::runtime_error(fmt::format("{}: out of memory", file_.string()));
   for (int i = 0; i < 256; ++i) palette->Colors[i] = {0, 0, 0};
   for (int i = 0; i < kGreyLevels; ++i) {
     const auto g = static_cast<GifByteType>(2 * i + 1);
@@ -59,7 +69,7 @@ GifWriter::GifWriter(const std::filesystem::path& file, int width, int height, i
     palette->Colors[kGreyLevels + k] = {c[2], c[1], c[0]};
   }
   EGifSetGifVersion(gif_, /*gif89=*/true);  // for the loop and delay extensions
-  const int status = EGifPutScreenDesc(gif_, width, height, 8, 0, palette);
+  const int status = EGifPutScreenDesc(gif_, width_, height_, 8, 0, palette);
   GifFreeMapObject(palette);
   Check(status, "screen descriptor");
   // The Netscape extension: loop forever.

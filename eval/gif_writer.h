@@ -27,6 +27,7 @@ class GifWriter {
   void Close();
 
  private:
+  void WriteHeader();  // the palette, the screen and the loop extension
   void Check(int status, const char* what);
 
   std::filesystem::path file_;
