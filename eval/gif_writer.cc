@@ -14,11 +14,15 @@
 namespace handtrack::eval {
 namespace {
 
-// Palette: 0..127 grey (level 2i + 1), then kDrawingColours; the rest unused (black).
-constexpr int kGreyLevels = 128;
+// Palette: 0..31 grey (level 8i + 4), then kDrawingColours; the rest unused (black). 32
+// grey levels, not 128: on noisy depth (time-of-flight noise) fewer levels make the LZW
+// code runs longer (synthdexter: 3.9 MB a sequence with 128 levels, 1.6 MB with 32), and
+// the steps still show the hand's shape.
+constexpr int kGreyLevels = 32;
+constexpr int kGreyStep = 256 / kGreyLevels;
 
 GifByteType PaletteIndex(const cv::Vec3b& bgr) {
-  if (bgr[0] == bgr[1] && bgr[1] == bgr[2]) return static_cast<GifByteType>(bgr[0] / 2);
+  if (bgr[0] == bgr[1] && bgr[1] == bgr[2]) return static_cast<GifByteType>(bgr[0] / kGreyStep);
   int best = 0, best_distance = 1 << 30;
   for (size_t k = 0; k < kDrawingColours.size(); ++k) {
     int distance = 0;
@@ -61,7 +65,7 @@ void GifWriter::WriteHeader() {
   if (!palette) throw std::runtime_error(fmt::format("{}: out of memory", file_.string()));
   for (int i = 0; i < 256; ++i) palette->Colors[i] = {0, 0, 0};
   for (int i = 0; i < kGreyLevels; ++i) {
-    const auto g = static_cast<GifByteType>(2 * i + 1);
+    const auto g = static_cast<GifByteType>(kGreyStep * i + kGreyStep / 2);
     palette->Colors[i] = {g, g, g};
   }
   for (size_t k = 0; k < kDrawingColours.size(); ++k) {

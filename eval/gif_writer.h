@@ -20,7 +20,7 @@ class GifWriter {
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;
 
-  // A BGR frame of the size given. Grey pixels keep 7 bits of their level; any other colour
+  // A BGR frame of the size given. Grey pixels keep 5 bits of their level; any other colour
   // becomes the nearest of kDrawingColours. Throws std::invalid_argument on a wrong size.
   void Add(const cv::Mat& bgr);
   // Writes the trailer; throws std::runtime_error naming the file on an error.

@@ -79,7 +79,7 @@ TEST(GifWriter, FramesReadBackWithThePalette) {
   EXPECT_EQ(gif->ImageCount, 2);
   EXPECT_EQ(gif->SWidth, 8);
   const GifColorType grey = gif->SColorMap->Colors[gif->SavedImages[0].RasterBits[0]];
-  EXPECT_NEAR(grey.Red, 100, 1);
+  EXPECT_NEAR(grey.Red, 100, 4);  // 32 grey levels
   const GifColorType c = gif->SColorMap->Colors[gif->SavedImages[1].RasterBits[1 * 8 + 2]];
   EXPECT_EQ(c.Red, kDrawingColours[2][2]);
   EXPECT_EQ(c.Green, kDrawingColours[2][1]);
