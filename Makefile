@@ -18,7 +18,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval ablation real-frames htrack-dexter1 test test-sanitize fuzz bench scaling data dev-data clean
+.PHONY: all deps build eval ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz bench scaling data dev-data clean
 
 all: build
 
@@ -65,6 +65,12 @@ htrack-dexter1: build
 	@$(HANDTRACK) score --data datasets/dexter1_annotations --pred datasets/htrack_dexter1/htrack \
 	  --out $(HTRACK_OUT) --name htrack --tips 8,24,20,16,12 --pred-axes neg-x
 	@/usr/bin/python3 scripts/plot_results.py $(HTRACK_OUT)
+
+# Real depth sequences without labels (tests/data/real_sequences), tracked into
+# results/real_sequences: fingertips, poses, diagnostics, report, galleries, animations.
+REAL_SEQ_OUT ?= results/real_sequences
+real-sequences: build
+	@$(HANDTRACK) track --data tests/data/real_sequences --out $(REAL_SEQ_OUT)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)

@@ -4,9 +4,13 @@ add_library(handtrack_eval
   batch.cc
   config_io.cc
   evaluation.cc
+  frame_drawing.cc
   frame_stream.cc
+  gif_writer.cc
   metrics.cc
   parallel.cc
+  pictures.cc
+  progress_line.cc
   provenance.cc
   published_results.cc
   real_frames.cc
@@ -15,6 +19,7 @@ add_library(handtrack_eval
   regression.cc
   report.cc
   score.cc
+  track_outputs.cc
   tracker_method.cc
   write_predictions.cc
 )
@@ -22,7 +27,7 @@ add_library(handtrack::eval ALIAS handtrack_eval)
 target_include_directories(handtrack_eval PUBLIC ${HT_SOURCE_ROOT})
 target_link_libraries(handtrack_eval
   PUBLIC handtrack::tracker handtrack::datasets nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt ${OpenCV_LIBS})
+  PRIVATE fmt::fmt ${OpenCV_LIBS} GIF::GIF)
 
 add_executable(handtrack main.cc)
 # The synth subcommand runs the generator, which the eval library itself does not use.

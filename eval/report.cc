@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "eval/published_results.h"
+#include "eval/pictures.h"
 
 namespace handtrack::eval {
 namespace {
@@ -317,6 +318,7 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     out << "\nWarnings:\n\n";
     for (const std::string& w : run.warnings) out << "- " << w << "\n";
   }
+  if (!run.pictures.empty()) out << "\n" << PicturesMarkdown(run.pictures);
 }
 
 }  // namespace
