@@ -40,10 +40,13 @@ data: build
 dev-data: build
 	@bash scripts/make_synthetic.sh $(HANDTRACK) $(DEV_DIR) $(SEED) -1 --dev
 
+# EVAL_FLAGS: more options of handtrack eval, e.g. --no-pictures (the committed reference
+# results carry no pictures: 24 MB a run).
+EVAL_FLAGS ?=
 eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	@$(HANDTRACK) eval --data $(DATA) --out $(OUT) \
 	  --config eval/configs/paper.json --config eval/configs/no_recovery.json \
-	  --config eval/configs/wrong_start.json
+	  --config eval/configs/wrong_start.json $(EVAL_FLAGS)
 	@if [ -f $(DATA)/contact_sheet.png ]; then cp $(DATA)/contact_sheet.png $(OUT)/; fi
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
 
