@@ -7,6 +7,7 @@
 
 #include "eval/metrics.h"
 #include "eval/pictures.h"
+#include "eval/write_predictions.h"
 
 namespace handtrack::eval {
 namespace fs = std::filesystem;
@@ -18,17 +19,6 @@ std::ofstream OpenForWriting(const fs::path& file) {
   std::ofstream out(file);
   if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));
   return out;
-}
-
-void WritePredictions(const SequenceRun& s, const fs::path& file) {
-  std::ofstream out = OpenForWriting(file);
-  for (const MethodFrame& f : s.frames) {
-    for (int k = 0; k < 5; ++k) {
-      const Eigen::Vector3d& p = f.tips_in_camera[k];
-      out << fmt::format("{}{:.3f} {:.3f} {:.3f}", k ? " " : "", p.x(), p.y(), p.z());
-    }
-    out << "\n";
-  }
 }
 
 void WritePoses(const SequenceRun& s, const fs::path& file) {
@@ -171,9 +161,9 @@ void WriteTrackOutputs(const EvalRun& run, const fs::path& out_dir) {
   if (run.methods.empty()) return;
   const MethodRun& m = run.methods.front();
   for (const SequenceRun& s : m.sequences) {
-    WritePredictions(s, out_dir / "predictions" / m.name / (s.name + ".txt"));
     WritePoses(s, out_dir / "poses" / m.name / (s.name + ".csv"));
   }
+  WritePredictions(run, out_dir);  // the prediction format, as eval --write-predictions
   WriteDiagnostics(m, out_dir / "diagnostics.csv");
   OpenForWriting(out_dir / "summary.json") << TrackSummaryJson(run).dump(2) << "\n";
   WriteReport(run, out_dir / "report.md");
