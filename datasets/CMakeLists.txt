@@ -4,6 +4,7 @@
 # (handtrack::image), no tracker.
 add_library(handtrack_datasets
   camera_file.cc
+  comma_list.cc
   contact_sheet.cc
   depth_files.cc
   depth_format.cc

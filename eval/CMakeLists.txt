@@ -1,4 +1,4 @@
-# Metrics, batch runners, reports and the command-line program.
+# Metrics, batch runners, reports, the subcommands (run_*) and the command-line program.
 add_library(handtrack_eval
   baseline.cc
   batch.cc
@@ -7,6 +7,7 @@ add_library(handtrack_eval
   frame_drawing.cc
   frame_stream.cc
   gif_writer.cc
+  method_list.cc
   metrics.cc
   parallel.cc
   pictures.cc
@@ -18,6 +19,13 @@ add_library(handtrack_eval
   real_frames_report.cc
   regression.cc
   report.cc
+  run_args.cc
+  run_batch.cc
+  run_eval.cc
+  run_real_frames.cc
+  run_regress.cc
+  run_score.cc
+  run_track.cc
   score.cc
   track_outputs.cc
   tracker_method.cc
@@ -30,7 +38,8 @@ target_link_libraries(handtrack_eval
   PRIVATE fmt::fmt ${OpenCV_LIBS} GIF::GIF)
 
 add_executable(handtrack main.cc)
-# The synth subcommand runs the generator, which the eval library itself does not use.
+# The synth subcommand runs the generator (datasets/synth/run_synth.h), which the eval
+# library itself does not use.
 target_link_libraries(handtrack PRIVATE handtrack::eval handtrack::synth CLI11::CLI11 fmt::fmt)
 target_compile_definitions(handtrack PRIVATE
   HT_SOURCE_DIR="${HT_SOURCE_ROOT}"

@@ -61,9 +61,9 @@ void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const st
                                     : value.get<int64_t>() >= std::numeric_limits<int>::min() &&
                                           value.get<int64_t>() <= std::numeric_limits<int>::max();
               if (!fits) {
-                throw std::runtime_error(fmt::format(
-                    "{}: config key {} = {}: out of range for an integer", origin, key,
-                    value.dump()));
+                throw std::runtime_error(
+                    fmt::format("{}: config key {} = {}: out of range for an integer", origin, key,
+                                value.dump()));
               }
             } else {
               if (!value.is_number()) return false;
@@ -96,6 +96,10 @@ TrackerConfig ReadTrackerConfig(const std::filesystem::path& file, TrackerConfig
   }
   ApplyConfigJson(j, base, file.string());
   return base;
+}
+
+TrackerConfig ReadTrackerConfigOrDefault(const std::filesystem::path& file) {
+  return file.empty() ? TrackerConfig{} : ReadTrackerConfig(file);
 }
 
 }  // namespace handtrack::eval

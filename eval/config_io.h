@@ -19,4 +19,7 @@ void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const st
 // std::runtime_error naming the file on unreadable JSON, unknown keys or bad values.
 TrackerConfig ReadTrackerConfig(const std::filesystem::path& file, TrackerConfig base = {});
 
+// The commands' --config: an empty path is the paper's settings, else ReadTrackerConfig.
+TrackerConfig ReadTrackerConfigOrDefault(const std::filesystem::path& file);
+
 }  // namespace handtrack::eval

@@ -6,6 +6,7 @@ add_library(handtrack_synth
   ground_truth_points.cc
   label_ik.cc
   procedural_motion.cc
+  run_synth.cc
   subject_hand.cc
   subject_pose.cc
   surface_renderer.cc

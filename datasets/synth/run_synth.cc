@@ -1,0 +1,50 @@
+#include "datasets/synth/run_synth.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "datasets/comma_list.h"
+#include "datasets/synth/synth_dev.h"
+#include "datasets/synth/synth_dexter.h"
+
+namespace handtrack::datasets {
+namespace {
+
+void PrintProgress(const std::string& line) { fmt::print(stderr, "{}\n", line); }
+
+int RunSynthDexter(const SynthCommandOptions& o) {
+  SynthOptions options;
+  options.out_dir = o.out_dir;
+  options.seed = o.seed;
+  options.subject = o.subject;
+  options.annotations_dir = o.annotations_dir;
+  options.sequences = SplitCommaList(o.sequences);
+  options.max_frames = o.max_frames;
+  const auto report = GenerateSynthDexter(options, PrintProgress);
+  int frames = 0;
+  for (const auto& s : report.sequences) frames += s.frames;
+  fmt::print("synth: wrote {} frames of {} sequences to {} in {:.1f} s\n", frames,
+             report.sequences.size(), o.out_dir, report.seconds);
+  return 0;
+}
+
+int RunSynthDev(const SynthCommandOptions& o) {
+  SynthDevOptions options;
+  options.out_dir = o.out_dir;
+  options.seed = o.seed;
+  options.max_frames = o.max_frames;
+  const auto start = std::chrono::steady_clock::now();
+  const int frames = GenerateSynthDev(options, PrintProgress);
+  fmt::print("synth: wrote the development set, {} frames, to {} in {:.1f} s\n", frames, o.out_dir,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return 0;
+}
+
+}  // namespace
+
+int RunSynthCommand(const SynthCommandOptions& options) {
+  return options.dev ? RunSynthDev(options) : RunSynthDexter(options);
+}
+
+}  // namespace handtrack::datasets

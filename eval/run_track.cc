@@ -1,0 +1,32 @@
+#include "eval/run_track.h"
+
+#include <fmt/format.h>
+
+#include "eval/config_io.h"
+#include "eval/report.h"
+#include "eval/track_outputs.h"
+#include "eval/tracker_method.h"
+
+namespace handtrack::eval {
+
+int RunTrackCommand(const TrackCommandOptions& o) {
+  EvalOptions options = MakeEvalOptions(o.run);
+  options.depth_only = true;
+  const TrackerConfig config = ReadTrackerConfigOrDefault(o.config_file);
+  PrepareOutputFolder(o.run.out_dir);
+  auto run = RunEvaluation(options, {TrackerMethod(config)});
+  if (o.run.pictures) run.pictures = DrawRunPictures(run, options, o.run, config);
+  WriteTrackOutputs(run, o.run.out_dir);
+  for (const auto& s : run.methods.front().sequences) {
+    const auto t = SummariseTrack(s);
+    fmt::print(
+        "{}: {} frames, {} lost, {} re-initialised, silhouette IoU median {:.3f} ({:.1f}% of "
+        "frames >= {}), frame time median {:.2f} ms (p95 {:.2f})\n",
+        s.name, t.frames, t.lost_frames, t.reinitialised_frames, t.iou_median,
+        100 * t.good_iou_fraction, kGoodIoU, t.frame_ms_median, t.frame_ms_p95);
+  }
+  fmt::print("results written to {}\n", o.run.out_dir);
+  return 0;
+}
+
+}  // namespace handtrack::eval
