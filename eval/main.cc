@@ -228,7 +228,11 @@ int main(int argc, char** argv) {
     if (*score) {
       score_o.label_axes = LabelAxesOption("--label-axes", score_label_axes);
       score_o.tips_1based = TipsOption(score_tips);
-      score_o.pred_axes = *LabelAxesOption("--pred-axes", score_pred_axes);
+      // --pred-axes has a default; an empty value is as bad as a misspelt one.
+      const auto pred_axes = LabelAxesOption("--pred-axes", score_pred_axes);
+      if (!pred_axes)
+        throw CLI::ValidationError("--pred-axes", "must be one of as-is, neg-x, neg-y, neg-xy");
+      score_o.pred_axes = *pred_axes;
       return ev::RunScoreCommand(score_o);
     }
     if (*track) {

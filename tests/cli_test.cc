@@ -567,6 +567,7 @@ TEST_F(ScoreCliTest, BadPredictionsNameTheFileAndLine) {
 TEST_F(ScoreCliTest, BadOptions) {
   ExpectUsageError(Score({"--tips", "1,2,3"}), {"--tips", "expected five joint numbers"});
   ExpectUsageError(Score({"--pred-axes", "up"}), {"--pred-axes", "must be one of as-is"});
+  ExpectUsageError(Score({"--pred-axes", ""}), {"--pred-axes", "must be one of as-is"});
 }
 
 }  // namespace
