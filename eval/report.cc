@@ -5,8 +5,9 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "eval/published_results.h"
+#include "datasets/file_io.h"
 #include "eval/pictures.h"
+#include "eval/published_results.h"
 
 namespace handtrack::eval {
 namespace {
@@ -71,12 +72,6 @@ nlohmann::json MethodJson(const MethodRun& m) {
           {"p95", t.other_p95}}}}}};
 }
 
-std::ofstream OpenForWriting(const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));
-  return out;
-}
-
 // The paper's timings (results/paper_dexter1.json "timing"): preprocessing, and the
 // optimisation's range, in ms; nullopt when the file does not give them.
 struct PaperTiming {
@@ -93,7 +88,7 @@ std::optional<PaperTiming> PaperTimingOf(const nlohmann::json& paper) {
 std::string Cell(const std::optional<double>& v) { return v ? fmt::format("{:.3f}", *v) : ""; }
 
 void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
-  std::ofstream out = OpenForWriting(file);
+  std::ofstream out = datasets::OpenForWriting(file);
   // Columns: method; sequence; frame (0-based index in the sequence); error_mm (mean over
   // the valid fingertips, empty when the frame has no valid label); thumb_mm .. little_mm
   // (per-fingertip Euclidean error, empty when that label is missing); preprocess_ms and
@@ -147,7 +142,7 @@ std::string DatasetRoleLine(const nlohmann::json& info) {
 }
 
 void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
-  std::ofstream out = OpenForWriting(file);
+  std::ofstream out = datasets::OpenForWriting(file);
   out << "# Fingertip accuracy\n\n";
   out << fmt::format("Dataset `{}` ({}), code `{}`.\n\n", run.dataset, run.dataset_hash, run.git);
   out << DatasetRoleLine(run.dataset_info) << "\n\n";
@@ -380,7 +375,7 @@ void PrepareOutputFolder(const std::filesystem::path& out_dir) {
 
 void WriteEvalOutputs(const EvalRun& run, const std::filesystem::path& out_dir) {
   PrepareOutputFolder(out_dir);
-  OpenForWriting(out_dir / "summary.json") << SummaryJson(run).dump(2) << "\n";
+  datasets::OpenForWriting(out_dir / "summary.json") << SummaryJson(run).dump(2) << "\n";
   WritePerFrameCsv(run, out_dir / "per_frame.csv");
   WriteReportMd(run, out_dir / "report.md");
 }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "datasets/file_io.h"
 #include "eval/metrics.h"
 #include "eval/pictures.h"
 #include "eval/write_predictions.h"
@@ -13,16 +14,15 @@ namespace handtrack::eval {
 namespace fs = std::filesystem;
 namespace {
 
-std::ofstream OpenForWriting(const fs::path& file) {
+// The file's folder is made first (predictions/<method>/, poses/<method>/).
+std::ofstream OpenInNewFolder(const fs::path& file) {
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));
-  return out;
+  return datasets::OpenForWriting(file);
 }
 
 void WritePoses(const SequenceRun& s, const fs::path& file) {
-  std::ofstream out = OpenForWriting(file);
+  std::ofstream out = OpenInNewFolder(file);
   // Columns: frame (0-based); scale_length, scale_width, scale_depth, scale_sigma (the
   // user model's scales, tracker/user_model_fit.h, 1 = the default hand); then the 26
   // pose parameters of tracker/hand_pose.h in its order (wrist translation in mm in the
@@ -44,7 +44,7 @@ void WritePoses(const SequenceRun& s, const fs::path& file) {
 }
 
 void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
-  std::ofstream out = OpenForWriting(file);
+  std::ofstream out = OpenInNewFolder(file);
   // Columns: sequence; frame (0-based); lost (1: no hand in range, the pose was held);
   // recovery_tried (1: the method suspected a failure and tried to restart);
   // reinitialised (1: ... and did); silhouette_iou (the method's model against its data,
@@ -64,7 +64,7 @@ void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
 
 void WriteReport(const EvalRun& run, const fs::path& file) {
   const MethodRun& m = run.methods.front();
-  std::ofstream out = OpenForWriting(file);
+  std::ofstream out = OpenInNewFolder(file);
   out << "# Tracking without labels\n\n";
   out << fmt::format("Recording `{}` ({}), method `{}`, code `{}`.\n\n", run.dataset,
                      run.dataset_hash, m.name, run.git);
@@ -165,7 +165,7 @@ void WriteTrackOutputs(const EvalRun& run, const fs::path& out_dir) {
   }
   WritePredictions(run, out_dir);  // the prediction format, as eval --write-predictions
   WriteDiagnostics(m, out_dir / "diagnostics.csv");
-  OpenForWriting(out_dir / "summary.json") << TrackSummaryJson(run).dump(2) << "\n";
+  OpenInNewFolder(out_dir / "summary.json") << TrackSummaryJson(run).dump(2) << "\n";
   WriteReport(run, out_dir / "report.md");
 }
 
