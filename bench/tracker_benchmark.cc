@@ -16,10 +16,9 @@ namespace {
 // subject's own pose (datasets/synth/subject_pose.h), palm towards the camera.
 datasets::SubjectPose BenchPose(double phase) {
   datasets::SubjectPose pose;
-  const Eigen::Matrix3d palm_to_camera =
-      (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished();
-  pose.camera_from_wrist = Eigen::Quaterniond(
-      Eigen::AngleAxisd(0.1 + 0.05 * phase, Eigen::Vector3d::UnitZ()) * palm_to_camera);
+  pose.camera_from_wrist =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.1 + 0.05 * phase, Eigen::Vector3d::UnitZ()) *
+                         datasets::PalmTowardsCamera());
   pose.wrist_in_camera_mm = Eigen::Vector3d(10 + 5 * phase, 60, 330);
   for (int d = 1; d < datasets::kDigits; ++d) {
     pose.joint_rotvec[d][0][datasets::kFlexion] = 0.2 + 0.1 * phase;

@@ -120,17 +120,12 @@ std::string ReadBytes(const std::filesystem::path& p) {
 
 SubjectHand Subject0() { return MakeSubject(SubjectMeasurementsOf(0)); }
 
-// The rest orientation: palm towards the camera, fingers up in the image, thumb on the right.
-Eigen::Matrix3d PalmToCamera() {
-  return (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished();
-}
-
 // A random pose inside the subject's limits (away from them), with the DIP-PIP coupling and
 // the small abduction the IK's priors expect.
 SubjectPose RandomPose(std::mt19937& rng, const Eigen::Vector3d& turn) {
   std::uniform_real_distribution<double> unit(0, 1);
   SubjectPose pose;
-  pose.camera_from_wrist = Eigen::Quaterniond(RotationFromVector(turn) * PalmToCamera());
+  pose.camera_from_wrist = Eigen::Quaterniond(RotationFromVector(turn) * PalmTowardsCamera());
   pose.wrist_in_camera_mm =
       Eigen::Vector3d(20 * unit(rng) - 10, 60 + 20 * unit(rng), 300 + 100 * unit(rng));
   for (const SubjectDof& dof : SubjectDofs())
@@ -183,7 +178,7 @@ TEST(LabelIk, FitsAHandTurnedSideOn) {
 TEST(LabelIk, MissingMarkerIsLeftOut) {
   const SubjectHand subject = Subject0();
   SubjectPose truth;
-  truth.camera_from_wrist = Eigen::Quaterniond(PalmToCamera());
+  truth.camera_from_wrist = Eigen::Quaterniond(PalmTowardsCamera());
   truth.wrist_in_camera_mm = Eigen::Vector3d(0, 60, 350);
   LabelFrame labels = LabelsOf(subject, truth);
   labels.valid[3] = false;
@@ -213,7 +208,7 @@ TEST(SubjectPose, RetractByZeroIsIdentityAndLimitsClamp) {
 TEST(GroundTruthPoints, OnTheVisibleSurfaceInFrontOfTheLandmarks) {
   const SubjectHand subject = Subject0();
   SubjectPose pose;
-  pose.camera_from_wrist = Eigen::Quaterniond(PalmToCamera());
+  pose.camera_from_wrist = Eigen::Quaterniond(PalmTowardsCamera());
   pose.wrist_in_camera_mm = Eigen::Vector3d(0, 60, 350);
   const PosedSubject posed = PoseSubjectHand(subject, pose);
   const auto points = GroundTruthPoints(subject, posed);

@@ -186,7 +186,7 @@ std::vector<SubjectPose> ProceduralMotion(const SubjectHand& subject, const Moti
 
   // Global motion: waypoints of the palm landmark's position and of the hand's turn, passed
   // through by a Catmull-Rom spline (the hand does not stop at each one).
-  const Eigen::Matrix3d rest = (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished();
+  const Eigen::Matrix3d rest = PalmTowardsCamera();
   const Eigen::Vector3d centre(40, 10, 340);
   std::vector<Eigen::Vector3d> palm_keys = {centre}, turn_keys = {Eigen::Vector3d::Zero()};
   std::vector<int> key_frame = {0};

@@ -49,6 +49,10 @@ double DofValue(const SubjectPose& pose, const SubjectDof& dof) {
   return pose.joint_rotvec[dof.digit][dof.segment][dof.axis];
 }
 
+Eigen::Matrix3d PalmTowardsCamera() {
+  return (Eigen::Matrix3d() << 0, 1, 0, -1, 0, 0, 0, 0, 1).finished();
+}
+
 Eigen::Matrix3d RotationFromVector(const Eigen::Vector3d& rotvec) {
   const double angle = rotvec.norm();
   if (angle < 1e-12) return Eigen::Matrix3d::Identity();

@@ -75,6 +75,10 @@ SubjectPose Retract(const SubjectPose& pose, const SubjectTangent& delta);
 // Each joint component clamped to its limits.
 SubjectPose ClampToSubjectLimits(SubjectPose pose);
 
+// camera_from_wrist of the hand at rest in front of the camera: palm towards it, fingers
+// up in the image (wrist x = camera -y), thumb on the image's right (wrist y = camera x).
+Eigen::Matrix3d PalmTowardsCamera();
+
 // Rotation of a rotation vector (Rodrigues).
 Eigen::Matrix3d RotationFromVector(const Eigen::Vector3d& rotvec);
 
