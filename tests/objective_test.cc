@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -40,7 +42,8 @@ class ObjectiveTest : public testing::Test {
             {}};
   }
 
-  // Checks dE/dtheta against central differences, per parameter.
+  // Checks dE/d delta against central differences of E(Retract(theta, +-h e_p)), per
+  // parameter (the global rotation stepped in its tangent space, as the optimiser does).
   static void ExpectGradientMatches(const ObjectiveContext& ctx, const HandPose& theta,
                                     double tolerance = 1e-4) {
     HandPose analytic;
@@ -48,8 +51,8 @@ class ObjectiveTest : public testing::Test {
     HandPose numeric;
     for (int p = 0; p < kNumPoseParams; ++p) {
       const double h = p < 3 ? 1e-5 : 1e-7;
-      HandPose plus = theta, minus = theta;
-      plus[p] += h, minus[p] -= h;
+      const HandPose step = h * HandPose::Unit(p);
+      const HandPose plus = Retract(theta, step), minus = Retract(theta, -step);
       numeric[p] =
           (EvaluateObjective(ctx, plus).total - EvaluateObjective(ctx, minus).total) / (2 * h);
     }
@@ -161,6 +164,79 @@ TEST_F(ObjectiveTest, AllTermsWithGlobalRotationNearPi) {
     theta[3] += 0.05, theta[5] += 0.04, theta[1] += 3;
     theta[FingerParam(kMiddle, 0)] = 0.3, theta[FingerParam(kRing, 0)] = -0.3;
     ExpectGradientMatches(ctx, theta);
+  }
+}
+
+// Turned 90 degrees about the camera's y axis (the hand seen edge-on, fingers along the
+// optical axis), where the ZYX Euler angles used before lost a degree of freedom: the
+// three tangent directions (the hand's axes) still move the hand independently, and the
+// gradient of every term holds, the smoothness term with a fast turn through that pose
+// included.
+TEST_F(ObjectiveTest, AllTermsAtTheOldEulerSingularity) {
+  ObjectiveOptions o;
+  ObjectiveContext ctx = Context(o);
+  for (double angle_deg : {89.9, 90.0, -90.0}) {
+    SCOPED_TRACE(angle_deg);
+    HandPose truth = truth_;
+    const Eigen::Matrix3d turn =
+        Eigen::AngleAxisd(angle_deg * kPi / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+        Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    SetGlobalRotation(turn, truth);
+    const ImageMixture image =
+        BuildImageMixture(FilterDepth(PaintModel(model_, truth, camera_), {}), camera_, {});
+    ASSERT_GT(image.gaussians.size(), 10u);
+    ctx.image = &image;
+    HandPose turning = HandPose::Zero();
+    turning.segment<3>(3) = Eigen::Vector3d(0.1, -0.2, 0.15);  // rad a frame
+    ctx.previous = Retract(truth, -turning);
+    ctx.previous2 = Retract(*ctx.previous, -0.5 * turning);
+    HandPose theta = Retract(truth, 0.05 * turning);
+    theta[1] += 3;
+    ExpectGradientMatches(ctx, theta);
+    // Independent directions: the three tangent steps move the middle and thumb tips
+    // (together) along three independent directions (an Euler parametrisation has two here).
+    const SkeletonPose at = ForwardKinematics(model_.shape, theta);
+    Eigen::Matrix<double, 6, 3> both;
+    for (int k = 0; k < 3; ++k) {
+      const SkeletonPose moved =
+          ForwardKinematics(model_.shape, Retract(theta, 1e-6 * HandPose::Unit(3 + k)));
+      both.block<3, 1>(0, k) = (moved.tip_in_camera[kMiddle] - at.tip_in_camera[kMiddle]) / 1e-6;
+      both.block<3, 1>(3, k) = (moved.tip_in_camera[kThumb] - at.tip_in_camera[kThumb]) / 1e-6;
+    }
+    const Eigen::FullPivLU<Eigen::Matrix<double, 6, 3>> lu(both);
+    EXPECT_EQ(lu.rank(), 3);
+  }
+}
+
+TEST(PoseManifold, RetractAndDifferenceAreInverses) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0, 1);
+  for (int trial = 0; trial < 50; ++trial) {
+    HandPose a, b;
+    for (int p = 0; p < kNumPoseParams; ++p) a[p] = n(rng), b[p] = n(rng);
+    // Rotation vectors up to just under pi, and exactly the old singular pose.
+    a.segment<3>(3) *= 0.9;
+    if (trial == 0) SetGlobalRotation(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), a);
+    const HandPose d = Difference(a, b);
+    EXPECT_LT((GlobalRotation(Retract(b, d)) - GlobalRotation(a)).norm(), 1e-9);
+    EXPECT_LT((Retract(b, d) - a).tail<20>().norm() + (Retract(b, d) - a).head<3>().norm(), 1e-9);
+    EXPECT_LT(Difference(a, a).norm(), 1e-9);
+    // Extrapolation at alpha = 1 continues the same relative turn.
+    const HandPose next = Extrapolate(a, b, 1.0);
+    EXPECT_LT((Difference(next, a) - d).segment<3>(3).norm(), 1e-9);
+  }
+}
+
+TEST(PoseManifold, InverseLeftJacobianMatchesFiniteDifferences) {
+  for (const Eigen::Vector3d& phi : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1e-5, 0, 2e-5),
+                                    Eigen::Vector3d(0.3, -0.2, 0.5), Eigen::Vector3d(1.5, 1.2, -0.4)}) {
+    const Eigen::Matrix3d a = RotationExp(phi);
+    Eigen::Matrix3d numeric;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d h = 1e-6 * Eigen::Vector3d::Unit(k);
+      numeric.col(k) = (RotationLog(RotationExp(h) * a) - RotationLog(RotationExp(-h) * a)) / 2e-6;
+    }
+    EXPECT_LT((InverseLeftJacobian(phi) - numeric).norm(), 1e-6) << phi.transpose();
   }
 }
 

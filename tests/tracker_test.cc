@@ -152,7 +152,7 @@ TEST_F(TrackerTest, FollowsAKnownMotion) {
 // frames; with recovery off it stays lost.
 TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   HandPose wrong = truth_[0];
-  wrong[5] += 1.5, wrong[0] += 40;
+  wrong[5] += 1.8, wrong[0] += 40;  // turned about 100 degrees in the image
   auto errors = [&](bool recovery) {
     TrackerConfig config = config_;
     config.recovery.enabled = recovery;

@@ -34,12 +34,14 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
   r.theta = start;
   r.terms = EvaluateObjective(ctx, theta, &grad);
   for (int it = 0; it < iterations; ++it) {
+    HandPose delta;
     for (int p = 0; p < kNumPoseParams; ++p) {
       const double agreement = grad[p] * last_grad[p];
       if (agreement > 0) step[p] *= options.step_grow;
       if (agreement < 0) step[p] *= options.step_shrink;
-      theta[p] += grad[p] > 0 ? step[p] : (grad[p] < 0 ? -step[p] : 0.0);
+      delta[p] = grad[p] > 0 ? step[p] : (grad[p] < 0 ? -step[p] : 0.0);
     }
+    theta = Retract(theta, delta);
     last_grad = grad;
     // The last evaluation's gradient would go unused.
     const ObjectiveTerms terms =
@@ -65,13 +67,14 @@ AscentResult MaximiseObjective(const ObjectiveContext& ctx, const HandPose& star
   const std::array<Group, 7> groups = Groups(options);
   double lambda = 1.0;
   for (int it = 0; it < iterations; ++it) {
-    HandPose candidate = r.theta;
+    HandPose delta = HandPose::Zero();
     for (const Group& g : groups) {
       const double norm = grad.segment(g.first, g.count).norm();
       if (norm > 0)
-        candidate.segment(g.first, g.count) +=
+        delta.segment(g.first, g.count) =
             (lambda * g.base_step / norm) * grad.segment(g.first, g.count);
     }
+    const HandPose candidate = Retract(r.theta, delta);
     HandPose candidate_grad;
     const ObjectiveTerms terms = EvaluateObjective(ctx, candidate, &candidate_grad);
     ++r.iterations;

@@ -1,6 +1,5 @@
 #include "tracker/hand_skeleton.h"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -46,17 +45,14 @@ HandShape DefaultHandShape() {
 SkeletonPose ForwardKinematics(const HandShape& shape, const HandPose& theta) {
   SkeletonPose out;
   const Eigen::Vector3d wrist(theta[0], theta[1], theta[2]);
-  const Eigen::Matrix3d rz = RotZ(theta[5]);
-  const Eigen::Matrix3d rzy = rz * RotY(theta[4]);
-  const Eigen::Matrix3d rot = rzy * RotX(theta[3]);
+  const Eigen::Matrix3d rot = GlobalRotation(theta);
+  // Translations: the direction of motion. Global rotation: the hand's axes through the
+  // wrist, the directions of a tangent step R <- R exp(delta) (hand_pose.h).
   for (int i = 0; i < 3; ++i) {
-    out.axis_in_camera[i] = Eigen::Vector3d::Unit(i);  // translations: direction of motion
-    out.pivot_in_camera[i] = wrist;
+    out.axis_in_camera[i] = Eigen::Vector3d::Unit(i);
+    out.axis_in_camera[3 + i] = rot.col(i);
+    out.pivot_in_camera[i] = out.pivot_in_camera[3 + i] = wrist;
   }
-  out.axis_in_camera[3] = rzy.col(0);
-  out.axis_in_camera[4] = rz.col(1);
-  out.axis_in_camera[5] = Eigen::Vector3d::UnitZ();
-  for (int i = 3; i < 6; ++i) out.pivot_in_camera[i] = wrist;
 
   Eigen::Isometry3d palm = Eigen::Isometry3d::Identity();
   palm.linear() = rot;
@@ -86,11 +82,6 @@ SkeletonPose ForwardKinematics(const HandShape& shape, const HandPose& theta) {
     out.tip_in_camera[f] = bone.translation();
   }
   return out;
-}
-
-Eigen::Vector3d GlobalRotationParams(const Eigen::Matrix3d& r) {
-  return {std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)),
-          std::atan2(r(1, 0), r(0, 0))};
 }
 
 int ParamsMovingBone(int bone, std::array<int, 10>& params) {

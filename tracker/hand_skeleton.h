@@ -41,7 +41,8 @@ HandShape DefaultHandShape();
 // A posed skeleton in the camera frame.
 struct SkeletonPose {
   std::array<Eigen::Isometry3d, kNumBones> camera_from_bone;
-  // For every rotational parameter i (3..25): its axis and a point on it, camera frame.
+  // For every rotational parameter i (3..25): its axis and a point on it, camera frame
+  // (for 3..5, the tangent directions of the global rotation: the hand's axes).
   std::array<Eigen::Vector3d, kNumPoseParams> axis_in_camera;
   std::array<Eigen::Vector3d, kNumPoseParams> pivot_in_camera;
 
@@ -50,9 +51,6 @@ struct SkeletonPose {
 };
 
 SkeletonPose ForwardKinematics(const HandShape& shape, const HandPose& theta);
-
-// The global rotation parameters theta[3..5] of a rotation camera_from_hand = Rz Ry Rx.
-Eigen::Vector3d GlobalRotationParams(const Eigen::Matrix3d& camera_from_hand);
 
 // The parameters that move bone b: 0..5 for all bones, plus the finger's joints up to b.
 // Returns their count; indices written to `params` (at most 10).

@@ -244,14 +244,20 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     if (want_grad && opt.use_lim) (*gradient)[p] -= opt.weights.lim * 2 * excess;
   }
 
-  // E_smo: second difference of the pose over three frames, mean over the parameters.
+  // E_smo: second difference of the pose over three frames, mean over the parameters; of
+  // the global rotation, the change of its angular velocity log(R_{t-1}^T R_t).
   if (ctx.previous && ctx.previous2) {
     constexpr double kMean = 1.0 / kNumPoseParams;
-    for (int p = 0; p < kNumPoseParams; ++p) {
-      const double scale = p < 3 ? opt.smo_translation_per_mm : 1.0;
-      const double acc = scale * (theta[p] - 2 * (*ctx.previous)[p] + (*ctx.previous2)[p]);
-      t.smo += kMean * acc * acc;
-      if (want_grad && opt.use_smo) (*gradient)[p] -= opt.weights.smo * kMean * 2 * acc * scale;
+    const HandPose velocity = Difference(theta, *ctx.previous);
+    HandPose acc = velocity - Difference(*ctx.previous, *ctx.previous2);
+    acc.head<3>() *= opt.smo_translation_per_mm;
+    t.smo = kMean * acc.squaredNorm();
+    if (want_grad && opt.use_smo) {
+      HandPose d_acc = 2 * kMean * acc;  // dE_smo / d theta, through acc
+      d_acc.head<3>() *= opt.smo_translation_per_mm;
+      d_acc.segment<3>(3) =
+          InverseLeftJacobian(velocity.segment<3>(3)) * d_acc.segment<3>(3);
+      *gradient -= opt.weights.smo * d_acc;
     }
   }
 

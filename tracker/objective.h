@@ -23,10 +23,12 @@
 //        (rad^2).
 // E_smo  Temporal smoothness: the mean over the 26 parameters of the squared second
 //        difference theta_t - 2 theta_{t-1} + theta_{t-2}, angles in rad, translations in mm
-//        times smo_translation_per_mm. Zero without two past poses.
+//        times smo_translation_per_mm; for the global rotation, the change of the angular
+//        velocity log(R_{t-1}^T R_t) - log(R_{t-2}^T R_{t-1}). Zero without two past poses.
 //
-// The gradient with respect to all 26 parameters is analytic: per model Gaussian the
-// derivative with respect to its centre, then through the kinematic chain.
+// The gradient is analytic, with respect to a step delta of the pose (hand_pose.h:
+// translation and joints added, the global rotation R <- R exp(delta)): per model
+// Gaussian the derivative with respect to its centre, then through the kinematic chain.
 #pragma once
 
 #include <optional>

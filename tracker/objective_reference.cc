@@ -92,7 +92,7 @@ double LimitTerm(const HandPose& theta) {
 
 double SmoothnessTerm(const ObjectiveContext& ctx, const HandPose& theta) {
   if (!ctx.previous || !ctx.previous2) return 0;
-  HandPose acc = theta - 2 * *ctx.previous + *ctx.previous2;
+  HandPose acc = Difference(theta, *ctx.previous) - Difference(*ctx.previous, *ctx.previous2);
   acc.head<3>() *= ctx.options->smo_translation_per_mm;
   return acc.squaredNorm() / kNumPoseParams;
 }

@@ -73,7 +73,7 @@ std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered, int turn
     for (int i = 0; i < shifts; ++i) {
       const Eigen::Vector2d& shift_mm = kShiftsMm[i];
       HandPose theta = HandPose::Zero();
-      theta.segment<3>(3) = GlobalRotationParams(rot);
+      SetGlobalRotation(rot, theta);
       // Middle fingertip near the blob's tip end, the palm's Gaussians just behind the surface.
       theta.head<3>() =
           tip + shift_mm.x() * axis + shift_mm.y() * across - rot * rest.tip_in_camera[kMiddle];
@@ -147,7 +147,7 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   } else {
     const HandPose& last = history_.back();
     const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
-    predicted = last + config_.optimizer.alpha * (last - before);
+    predicted = Extrapolate(last, before, config_.optimizer.alpha);
   }
   CutAtWrist(filtered, predicted, hand_);
   ImageMixture image = BuildImageMixture(hand_, camera_, config_.preprocess);
