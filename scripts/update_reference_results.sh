@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Regenerates every committed result under results/ after a deliberate change of the
+# tracker or its defaults: synthdexter (the test set: eval and ablation), synthdev (the
+# development set), the regression reference, the real frames and the real sequences.
+# Run from a clean work tree (the results record the git revision; a dirty tree shows as
+# "-dirty"), then review and commit results/.
+# Usage: scripts/update_reference_results.sh   (after `make build`)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+if [ -n "$(git status --porcelain -- tracker eval datasets)" ]; then
+  echo "update_reference_results: tracker/, eval/ or datasets/ has uncommitted changes;" \
+       "commit first so that the results name the code that made them" >&2
+  exit 1
+fi
+step() { echo "== $*"; "$@"; }
+step make eval OUT=results/synthdexter EVAL_FLAGS=--no-pictures
+step make ablation OUT=results/synthdexter
+step make dev-data
+step make eval DATA=data/synthdev OUT=results/synthdev EVAL_FLAGS=--no-pictures
+step bash scripts/regression_run.sh build/eval/handtrack build/regression_data --update
+step make real-frames
+step make real-sequences
+git status --short results
