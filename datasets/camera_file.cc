@@ -110,9 +110,7 @@ void WriteCameraJson(const fs::path& file, const CameraIntrinsics& camera) {
   const nlohmann::json json = {{"fx", camera.fx},       {"fy", camera.fy},
                                {"cx", camera.cx},       {"cy", camera.cy},
                                {"width", camera.width}, {"height", camera.height}};
-  std::ofstream out = OpenForWriting(file);
-  out << json.dump(2) << '\n';
-  FinishWriting(out, file);
+  WriteFileAtomically(file, json.dump(2) + '\n');
 }
 
 CameraFile ReadDatasetCameraFile(const fs::path& root) {

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <optional>
+#include <sstream>
 
 #include "datasets/file_io.h"
 #include "datasets/number_text.h"
@@ -170,7 +170,7 @@ std::vector<Label2dFrame> ReadPos2D(const fs::path& file) {
 }
 
 void WritePos3D(const fs::path& file, const std::vector<LabelFrame>& frames) {
-  std::ofstream out = OpenForWriting(file);
+  std::ostringstream out;
   for (size_t f = 0; f < frames.size(); ++f) {
     for (int i = 0; i < kNumLabelPoints; ++i) {
       const Eigen::Vector3d& p = frames[f].point_mm[i];
@@ -183,11 +183,11 @@ void WritePos3D(const fs::path& file, const std::vector<LabelFrame>& frames) {
     }
     out << '\n';
   }
-  FinishWriting(out, file);
+  WriteFileAtomically(file, out.str());
 }
 
 void WritePos2D(const fs::path& file, const std::vector<Label2dFrame>& frames) {
-  std::ofstream out = OpenForWriting(file);
+  std::ostringstream out;
   for (size_t f = 0; f < frames.size(); ++f) {
     for (int i = 0; i < kNumLabelPoints; ++i) {
       const Eigen::Vector2d& p = frames[f].uv[i];
@@ -200,7 +200,7 @@ void WritePos2D(const fs::path& file, const std::vector<Label2dFrame>& frames) {
     }
     out << '\n';
   }
-  FinishWriting(out, file);
+  WriteFileAtomically(file, out.str());
 }
 
 }  // namespace handtrack::datasets

@@ -11,6 +11,7 @@
 #include <cstring>
 
 #include "datasets/data_error.h"
+#include "datasets/file_io.h"
 
 namespace handtrack::datasets {
 namespace {
@@ -158,7 +159,8 @@ void WritePng(const std::filesystem::path& file, int width, int height, int chan
   std::vector<png_bytep> rows(height);
   for (int v = 0; v < height; ++v) rows[v] = data + v * row_bytes;
 
-  FILE* out = std::fopen(file.c_str(), "wb");
+  AtomicFile atomic(file);
+  FILE* out = std::fopen(atomic.temp_path().c_str(), "wb");
   if (!out) throw DataError(fmt::format("{}: cannot open for writing", file.string()));
   ErrorState error;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, OnError, OnWarning);
@@ -175,6 +177,7 @@ void WritePng(const std::filesystem::path& file, int width, int height, int chan
                                 created ? error.message : "out of memory"));
   }
   if (!closed) throw DataError(fmt::format("{}: cannot write PNG (disk full?)", file.string()));
+  atomic.Commit();
 }
 
 void WriteBgrPng(const std::filesystem::path& file, int width, int height, const uint8_t* bgr,

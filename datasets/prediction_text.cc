@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 
 #include "datasets/file_io.h"
 #include "datasets/number_text.h"
@@ -98,7 +97,7 @@ std::vector<JointsFrame> ReadPredictionText(const std::filesystem::path& file, i
 
 void WritePredictionText(const std::filesystem::path& file,
                          const std::vector<JointsFrame>& frames) {
-  std::ofstream out = OpenForWriting(file);
+  std::string out;
   for (size_t f = 0; f < frames.size(); ++f) {
     if (frames[f].size() != frames.front().size() || frames[f].empty()) {
       throw DataError(fmt::format("{}: frame {} has {} joints, frame 0 has {}", file.string(), f,
@@ -113,9 +112,9 @@ void WritePredictionText(const std::filesystem::path& file,
       // fmt's "{}" for a double is its shortest round-trip form.
       line += fmt::format("{}{} {} {}", line.empty() ? "" : " ", p.x(), p.y(), p.z());
     }
-    out << line << '\n';
+    out += line + '\n';
   }
-  FinishWriting(out, file);
+  WriteFileAtomically(file, out);
 }
 
 }  // namespace handtrack::datasets

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "datasets/file_io.h"
 #include "eval/published_results.h"
 #include "eval/report.h"
 #include "eval/tracker_method.h"
@@ -159,9 +160,7 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
     for (const auto& [name, _] : s.at("sequences").items()) sequences.insert(name);
   }
   std::filesystem::create_directories(out_dir);
-  std::ofstream md(out_dir / (stem + ".md")), csv(out_dir / (stem + ".csv"));
-  if (!md || !csv)
-    throw std::runtime_error(fmt::format("{}: cannot write {}.md / .csv", out_dir.string(), stem));
+  std::ostringstream md, csv;
   // CSV columns: config; mean_error_mm (mean over sequences); pct_below_25mm (over all
   // frames of all sequences); then per sequence <seq>_mean_error_mm and <seq>_pct_below_25mm.
   md << "# " << title
@@ -205,6 +204,8 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
                       first.value("dataset_hash", ""), role.empty() ? "" : ", " + role + " set",
                       first.value("git", ""));
   }
+  datasets::WriteFileAtomically(out_dir / (stem + ".md"), md.str());
+  datasets::WriteFileAtomically(out_dir / (stem + ".csv"), csv.str());
 }
 
 }  // namespace handtrack::eval

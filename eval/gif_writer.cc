@@ -38,10 +38,10 @@ GifByteType PaletteIndex(const cv::Vec3b& bgr) {
 }  // namespace
 
 GifWriter::GifWriter(const std::filesystem::path& file, int width, int height, int delay_cs)
-    : file_(file), width_(width), height_(height), delay_cs_(delay_cs) {
+    : file_(file), atomic_(file), width_(width), height_(height), delay_cs_(delay_cs) {
   int error = 0;
   // Our own descriptor: EGifOpenFileName would create the file readable by its owner only.
-  const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
+  const int fd = open(atomic_.temp_path().c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
   if (fd < 0) {
     throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));
   }
@@ -129,6 +129,7 @@ void GifWriter::Close() {
     throw std::runtime_error(
         fmt::format("{}: cannot finish the file: {}", file_.string(), GifErrorString(error)));
   }
+  atomic_.Commit();
 }
 
 }  // namespace handtrack::eval

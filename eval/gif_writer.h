@@ -7,16 +7,19 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 
+#include "datasets/file_io.h"
+
 struct GifFileType;
 
 namespace handtrack::eval {
 
 class GifWriter {
  public:
-  // Opens `file` for frames of width x height shown delay_cs hundredths of a second each.
-  // Throws std::runtime_error naming the file when it cannot be written.
+  // Opens `file` (written atomically: its temporary file until Close) for frames of width x height
+  // shown delay_cs hundredths of a second each. Throws std::runtime_error naming the file when it
+  // cannot be written.
   GifWriter(const std::filesystem::path& file, int width, int height, int delay_cs);
-  ~GifWriter();  // closes the file if Close was not called (errors then go unreported)
+  ~GifWriter();  // without Close: closes and removes the temporary file, `file` untouched
   GifWriter(const GifWriter&) = delete;
   GifWriter& operator=(const GifWriter&) = delete;
 
@@ -31,6 +34,7 @@ class GifWriter {
   void Check(int status, const char* what);
 
   std::filesystem::path file_;
+  datasets::AtomicFile atomic_;
   int width_, height_, delay_cs_;
   GifFileType* gif_ = nullptr;
 };

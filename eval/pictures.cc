@@ -9,6 +9,7 @@
 #include <set>
 
 #include "datasets/depth_sequence.h"
+#include "datasets/file_io.h"
 #include "datasets/png_io.h"
 #include "eval/frame_drawing.h"
 #include "eval/gif_writer.h"
@@ -204,6 +205,8 @@ std::vector<SequencePictures> WritePictures(const EvalRun& run, const EvalOption
     throw std::runtime_error(fmt::format("{}: cannot create the folder: {}",
                                          (out_dir / "pictures").string(), ec.message()));
   }
+  // A GIF takes seconds to encode: the likeliest file for a kill to leave half-written.
+  datasets::RemoveStaleTemporaryFiles(out_dir / "pictures");
   const MethodRun& primary = run.methods.front();
   std::vector<SequencePictures> out(primary.sequences.size());
   RunParallel(static_cast<int>(out.size()), pictures.threads,

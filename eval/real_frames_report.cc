@@ -3,9 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <stdexcept>
+
+#include "datasets/file_io.h"
 
 namespace handtrack::eval {
 namespace {
@@ -26,14 +27,6 @@ double Round(double x, int decimals) {
 
 std::string Optional(const std::optional<double>& x, const char* format = "{:.3f}") {
   return x ? fmt::format(fmt::runtime(format), *x) : std::string("-");
-}
-
-void WriteFile(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file, std::ios::trunc);
-  if (!out) throw std::runtime_error(fmt::format("{}: cannot open for writing", file.string()));
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(fmt::format("{}: write failed", file.string()));
 }
 
 const RealFrameScore* Find(const std::vector<RealFrameScore>& scores, const RealFrameScore& s) {
@@ -221,8 +214,8 @@ void WriteRealFramesReport(const RealFramesRun& run, const std::filesystem::path
     throw std::runtime_error(
         fmt::format("{}: cannot create the output folder: {}", out_dir.string(), ec.message()));
   }
-  WriteFile(out_dir / "report.json", RealFramesJson(run).dump(2) + "\n");
-  WriteFile(out_dir / "report.md", RealFramesMarkdown(run));
+  datasets::WriteFileAtomically(out_dir / "report.json", RealFramesJson(run).dump(2) + "\n");
+  datasets::WriteFileAtomically(out_dir / "report.md", RealFramesMarkdown(run));
 }
 
 }  // namespace handtrack::eval

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "datasets/file_io.h"
@@ -88,7 +89,6 @@ std::optional<PaperTiming> PaperTimingOf(const nlohmann::json& paper) {
 std::string Cell(const std::optional<double>& v) { return v ? fmt::format("{:.3f}", *v) : ""; }
 
 void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
-  std::ofstream out = datasets::OpenForWriting(file);
   // Columns: method; sequence; frame (0-based index in the sequence); error_mm (mean over
   // the valid fingertips, empty when the frame has no valid label); thumb_mm .. little_mm
   // (per-fingertip Euclidean error, empty when that label is missing); preprocess_ms and
@@ -96,13 +96,14 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   // no hand in the frame); reinitialised (1 when it detected a failure and restarted);
   // recovery_tried (1 when it suspected a failure and tried to restart); silhouette_iou
   // (the method's own model-data silhouette IoU, empty when it has none).
-  out << "method,sequence,frame,error_mm,thumb_mm,index_mm,middle_mm,ring_mm,little_mm,"
-         "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried,silhouette_iou\n";
+  std::string out =
+      "method,sequence,frame,error_mm,thumb_mm,index_mm,middle_mm,ring_mm,little_mm,"
+      "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried,silhouette_iou\n";
   for (const MethodRun& m : run.methods) {
     for (const SequenceRun& s : m.sequences) {
       for (size_t f = 0; f < s.frames.size(); ++f) {
         const auto& t = s.tip_errors_mm[f];
-        out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}\n", m.name, s.name,
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}\n", m.name, s.name,
                            f, Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]), Cell(t[3]),
                            Cell(t[4]), s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
                            s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0,
@@ -110,6 +111,7 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
       }
     }
   }
+  datasets::WriteFileAtomically(file, out);
 }
 
 // What the dataset is for, from its synth_info.json: tuning (development) or reporting (test).
@@ -142,7 +144,7 @@ std::string DatasetRoleLine(const nlohmann::json& info) {
 }
 
 void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
-  std::ofstream out = datasets::OpenForWriting(file);
+  std::ostringstream out;
   out << "# Fingertip accuracy\n\n";
   out << fmt::format("Dataset `{}` ({}), code `{}`.\n\n", run.dataset, run.dataset_hash, run.git);
   out << DatasetRoleLine(run.dataset_info) << "\n\n";
@@ -314,6 +316,7 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     for (const std::string& w : run.warnings) out << "- " << w << "\n";
   }
   if (!run.pictures.empty()) out << "\n" << PicturesMarkdown(run.pictures);
+  datasets::WriteFileAtomically(file, out.str());
 }
 
 }  // namespace
@@ -371,11 +374,12 @@ void PrepareOutputFolder(const std::filesystem::path& out_dir) {
         fmt::format("{}: cannot write in the output folder", out_dir.string()));
   }
   std::filesystem::remove(probe, ec);
+  datasets::RemoveStaleTemporaryFiles(out_dir);  // a killed run's (file_io.h)
 }
 
 void WriteEvalOutputs(const EvalRun& run, const std::filesystem::path& out_dir) {
   PrepareOutputFolder(out_dir);
-  datasets::OpenForWriting(out_dir / "summary.json") << SummaryJson(run).dump(2) << "\n";
+  datasets::WriteFileAtomically(out_dir / "summary.json", SummaryJson(run).dump(2) + "\n");
   WritePerFrameCsv(run, out_dir / "per_frame.csv");
   WriteReportMd(run, out_dir / "report.md");
 }

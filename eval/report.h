@@ -18,6 +18,8 @@ nlohmann::json SummaryJson(const EvalRun& run);
 // Creates out_dir (and its parents) and checks that a file can be written in it; throws
 // std::runtime_error naming the folder and the problem. The commands call it before they
 // start, so that an unwritable output folder stops a run before its work, not after.
+// Nothing in the folder is removed but the temporary files of a killed run's atomic
+// writes: a batch resumes from what it holds (batch.h).
 void PrepareOutputFolder(const std::filesystem::path& out_dir);
 
 // Writes summary.json, per_frame.csv and report.md into out_dir (created if missing).

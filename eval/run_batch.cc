@@ -3,9 +3,9 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "datasets/comma_list.h"
+#include "datasets/file_io.h"
 #include "eval/batch.h"
 #include "eval/config_io.h"
 #include "eval/report.h"
@@ -30,12 +30,13 @@ int RunAblateCommand(const BatchCommandOptions& o) {
   PrepareOutputFolder(o.out_dir);
   RunConfigs(BatchEvalOptions(o), configs, o.out_dir, o.threads);
   // order.txt: the paper's Fig. 6 lines (the progressive configurations), for the plot.
-  std::ofstream order(std::filesystem::path(o.out_dir) / "order.txt");
+  std::string order;
   std::vector<std::filesystem::path> dirs;
   for (const auto& c : configs) {
-    if (c.name.rfind("all-", 0) != 0) order << c.name << "\n";
+    if (c.name.rfind("all-", 0) != 0) order += c.name + "\n";
     dirs.push_back(std::filesystem::path(o.out_dir) / c.name);
   }
+  datasets::WriteFileAtomically(std::filesystem::path(o.out_dir) / "order.txt", order);
   WriteCombinedTable(dirs, o.out_dir, "ablation", "Term ablation");
   fmt::print("ablation written to {}\n", o.out_dir);
   return 0;

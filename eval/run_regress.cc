@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "datasets/file_io.h"
 #include "eval/evaluation.h"
 #include "eval/regression.h"
 #include "eval/tracker_method.h"
@@ -33,10 +34,8 @@ int RunRegressCommand(const RegressCommandOptions& o) {
   options.progress = false;
   const auto run = RunEvaluation(options, {TrackerMethod(TrackerConfig{})});
   if (o.update) {
-    std::ofstream out(o.reference_file);
-    if (!out)
-      throw std::runtime_error(fmt::format("{}: cannot open for writing", o.reference_file));
-    out << RegressionReference(run, o.frames).dump(2) << "\n";
+    datasets::WriteFileAtomically(o.reference_file,
+                                  RegressionReference(run, o.frames).dump(2) + "\n");
     fmt::print("regress: wrote the reference {}\n", o.reference_file);
     return 0;
   }

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "datasets/file_io.h"
@@ -15,14 +15,14 @@ namespace fs = std::filesystem;
 namespace {
 
 // The file's folder is made first (predictions/<method>/, poses/<method>/).
-std::ofstream OpenInNewFolder(const fs::path& file) {
+void WriteInNewFolder(const fs::path& file, const std::string& bytes) {
   std::error_code ec;
   fs::create_directories(file.parent_path(), ec);
-  return datasets::OpenForWriting(file);
+  datasets::WriteFileAtomically(file, bytes);
 }
 
 void WritePoses(const SequenceRun& s, const fs::path& file) {
-  std::ofstream out = OpenInNewFolder(file);
+  std::ostringstream out;
   // Columns: frame (0-based); scale_length, scale_width, scale_depth, scale_sigma (the
   // user model's scales, tracker/user_model_fit.h, 1 = the default hand); then the 26
   // pose parameters of tracker/hand_pose.h in its order (wrist translation in mm in the
@@ -41,10 +41,11 @@ void WritePoses(const SequenceRun& s, const fs::path& file) {
     }
     out << "\n";
   }
+  WriteInNewFolder(file, out.str());
 }
 
 void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
-  std::ofstream out = OpenInNewFolder(file);
+  std::ostringstream out;
   // Columns: sequence; frame (0-based); lost (1: no hand in range, the pose was held);
   // recovery_tried (1: the method suspected a failure and tried to restart);
   // reinitialised (1: ... and did); silhouette_iou (the method's model against its data,
@@ -60,11 +61,12 @@ void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
                          x.preprocess_ms, x.optimize_ms, x.frame_ms());
     }
   }
+  WriteInNewFolder(file, out.str());
 }
 
 void WriteReport(const EvalRun& run, const fs::path& file) {
   const MethodRun& m = run.methods.front();
-  std::ofstream out = OpenInNewFolder(file);
+  std::ostringstream out;
   out << "# Tracking without labels\n\n";
   out << fmt::format("Recording `{}` ({}), method `{}`, code `{}`.\n\n", run.dataset,
                      run.dataset_hash, m.name, run.git);
@@ -95,6 +97,7 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
   if (!warnings.empty()) out << "Warnings:\n\n" << warnings << "\n";
   out << PicturesMarkdown(run.pictures);
   out << fmt::format("## Config\n\n```json\n{}\n```\n", m.config.dump(2));
+  WriteInNewFolder(file, out.str());
 }
 
 }  // namespace
@@ -165,7 +168,7 @@ void WriteTrackOutputs(const EvalRun& run, const fs::path& out_dir) {
   }
   WritePredictions(run, out_dir);  // the prediction format, as eval --write-predictions
   WriteDiagnostics(m, out_dir / "diagnostics.csv");
-  OpenInNewFolder(out_dir / "summary.json") << TrackSummaryJson(run).dump(2) << "\n";
+  WriteInNewFolder(out_dir / "summary.json", TrackSummaryJson(run).dump(2) + "\n");
   WriteReport(run, out_dir / "report.md");
 }
 

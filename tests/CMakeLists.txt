@@ -13,6 +13,7 @@ endfunction()
 
 ht_add_test(dexter_reader_test handtrack::datasets GTest::gmock)
 ht_add_test(png_io_test handtrack::datasets GTest::gmock)
+ht_add_test(file_io_test handtrack::datasets GTest::gmock)
 ht_add_test(depth_sequence_test handtrack::datasets GTest::gmock)
 # The generator's tests link the generator alone: it needs nothing of the tracker.
 ht_add_test(synth_test handtrack::synth)
