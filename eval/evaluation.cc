@@ -8,7 +8,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <span>
 #include <stdexcept>
 #include <thread>
 
@@ -52,17 +51,17 @@ class OpenStreams {
   std::vector<std::shared_ptr<FrameStream>> streams_;
 };
 
-// Every method on one sequence, a frame at a time (each frame is decoded once), then each
-// method's frames scored against the labels. The methods get the camera and the frames
-// only (SequenceInput); the labels stay here, for Score.
-std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStream& stream,
+// The given methods on one sequence, a frame at a time (each frame is decoded once), then
+// each method's frames scored against the labels. The methods get the camera and the
+// frames only (SequenceInput); the labels stay here, for Score.
+std::vector<SequenceRun> RunSequence(const std::vector<const Method*>& methods, FrameStream& stream,
                                      bool score, ProgressLine& progress) {
   const datasets::Sequence& seq = stream.sequence();
   const std::string label =
-      methods.size() == 1 ? methods[0].name : fmt::format("{} methods", methods.size());
+      methods.size() == 1 ? methods[0]->name : fmt::format("{} methods", methods.size());
   const SequenceInput input{seq.name, seq.camera, stream.size()};
   std::vector<std::unique_ptr<SequenceRunner>> runners;
-  for (const Method& m : methods) runners.push_back(m.start(input));
+  for (const Method* m : methods) runners.push_back(m->start(input));
   std::vector<SequenceRun> runs(methods.size());
   const int n = static_cast<int>(stream.size());
   const auto start = std::chrono::steady_clock::now();
@@ -77,6 +76,14 @@ std::vector<SequenceRun> RunSequence(std::span<const Method> methods, FrameStrea
     if (score) ScoreSequenceRun(seq.labels, runs[k]);
   }
   return runs;
+}
+
+// Method k's run of `sequence` that an earlier run finished, if there is one.
+const FinishedRun* FinishedRunOf(const EvalOptions& options, size_t k,
+                                 const std::string& sequence) {
+  if (k >= options.finished.size()) return nullptr;
+  const auto it = options.finished[k].find(sequence);
+  return it == options.finished[k].end() ? nullptr : &it->second;
 }
 
 // An eval needs labels: a dataset without them stops here, before any work, with a
@@ -124,49 +131,91 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
   if (!recording) CheckLabelled(options.data_dir, names);
   for (const Method& m : methods) run.methods.push_back({m.name, m.config, {}, {}});
 
-  // Jobs: each sequence with a group of the methods, read, run and scored on its own, in
-  // parallel; results are gathered in the order of `names`. Each group decodes the frames
-  // once, so the methods are split only when there are fewer sequences than threads.
-  // The dataset's hash is one more job, the last: it fills the time that a thread would
-  // otherwise wait for the last sequence, as does decoding frames ahead for the sequences
-  // still running.
+  // Jobs: each sequence with a group of the methods still to run on it (all but those
+  // with a finished run), read, run and scored on its own, in parallel; results are
+  // gathered in the order of `names`. Each group decodes the frames once, so the methods
+  // are split only when there are fewer sequences to run than threads. The dataset's
+  // hash is one more job, the last: it fills the time that a thread would otherwise wait
+  // for the last sequence, as does decoding frames ahead for the sequences still running.
   const int sequences = static_cast<int>(names.size());
   const int methods_n = static_cast<int>(methods.size());
   const int threads = options.threads > 0
                           ? options.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const int groups = std::clamp((threads + sequences - 1) / sequences, 1, std::max(1, methods_n));
-  run.threads = std::min(threads, sequences * groups);
-  ProgressLine progress(options.progress, /*in_place=*/run.threads == 1);
-  std::vector<SequenceInfo> infos(names.size());
+  auto groups_for = [&](int sequences_to_run, int methods_to_run) {
+    return std::clamp((threads + sequences_to_run - 1) / std::max(1, sequences_to_run), 1,
+                      std::max(1, methods_to_run));
+  };
+  // As an uninterrupted run: the threads are part of the record (summary.json).
+  run.threads = std::min(threads, sequences * groups_for(sequences, methods_n));
   std::vector<std::vector<SequenceRun>> per_sequence(names.size(),
                                                      std::vector<SequenceRun>(methods.size()));
+  std::vector<SequenceInfo> infos(names.size());
+  // What an earlier run finished is taken as it is; the rest is to run.
+  std::vector<std::vector<int>> to_run(names.size());
+  for (int s = 0; s < sequences; ++s) {
+    for (int k = 0; k < methods_n; ++k) {
+      if (const FinishedRun* done = FinishedRunOf(options, k, names[s])) {
+        per_sequence[s][k] = done->run;
+        infos[s] = done->sequence;  // replaced by the sequence as read if it runs
+      } else {
+        to_run[s].push_back(k);
+      }
+    }
+  }
+  struct Job {
+    int sequence;
+    std::vector<int> methods;
+    bool first;  // the sequence's first group: it records the SequenceInfo
+  };
+  std::vector<Job> jobs;
+  const int sequences_to_run = static_cast<int>(
+      std::count_if(to_run.begin(), to_run.end(), [](const auto& m) { return !m.empty(); }));
+  for (int s = 0; s < sequences; ++s) {
+    const int n = static_cast<int>(to_run[s].size());
+    const int groups = groups_for(sequences_to_run, n);
+    for (int g = 0; g < groups && n > 0; ++g) {
+      jobs.push_back({s,
+                      std::vector<int>(to_run[s].begin() + g * n / groups,
+                                       to_run[s].begin() + (g + 1) * n / groups),
+                      g == 0});
+    }
+  }
+  const bool hash_job = options.dataset_hash.empty();
+  if (!hash_job) run.dataset_hash = options.dataset_hash;
+  ProgressLine progress(options.progress, /*in_place=*/run.threads == 1);
   OpenStreams open;
   RunParallel(
-      sequences * groups + 1, run.threads,
-      [&](int job) {
-        if (job == sequences * groups) {
+      static_cast<int>(jobs.size()) + hash_job, run.threads,
+      [&](int j) {
+        if (j == static_cast<int>(jobs.size())) {
           run.dataset_hash = DatasetHash(
               options.data_dir,
               recording && recording->layout == datasets::RecordingLayout::kPlainFolder);
           return;
         }
-        const int s = job / groups, g = job % groups;
-        const int first = g * methods_n / groups, last = (g + 1) * methods_n / groups;
+        const Job& job = jobs[j];
+        const int s = job.sequence;
         auto stream = std::make_shared<FrameStream>(
             recording ? datasets::ReadDepthSequence(*recording, names[s], options.read)
                       : datasets::ReadSequence(options.data_dir, names[s], options.read));
         const datasets::Sequence& seq = stream->sequence();
-        if (g == 0) {
-          infos[s] = {seq.name, seq.axis_check, seq.warnings, static_cast<int>(seq.labels.size())};
+        const SequenceInfo info{seq.name, seq.axis_check, seq.warnings,
+                                static_cast<int>(seq.labels.size())};
+        if (job.first) {
+          infos[s] = info;
           for (const std::string& w : seq.warnings) progress.Print(fmt::format("warning: {}\n", w));
         }
+        std::vector<const Method*> group;
+        for (int k : job.methods) group.push_back(&methods[k]);
         open.Add(stream);
         try {
           std::vector<SequenceRun> runs =
-              RunSequence(std::span<const Method>(methods).subspan(first, last - first), *stream,
-                          /*score=*/!recording, progress);
-          std::move(runs.begin(), runs.end(), per_sequence[s].begin() + first);
+              RunSequence(group, *stream, /*score=*/!recording, progress);
+          for (size_t i = 0; i < runs.size(); ++i) {
+            if (options.on_finished) options.on_finished(job.methods[i], info, runs[i]);
+            per_sequence[s][job.methods[i]] = std::move(runs[i]);
+          }
         } catch (...) {
           open.Remove(stream.get());
           throw;
@@ -191,7 +240,6 @@ void ScoreSequenceRun(const std::vector<datasets::LabelFrame>& labels, SequenceR
     throw std::invalid_argument(fmt::format("sequence {}: {} frames to score but {} labels",
                                             sr.name, sr.frames.size(), labels.size()));
   }
-  std::vector<double> frame_ms;
   sr.errors_mm.clear(), sr.tip_errors_mm.clear();
   for (size_t f = 0; f < sr.frames.size(); ++f) {
     sr.errors_mm.push_back(FrameFingertipError(sr.frames[f].tips_in_camera, labels[f]));
@@ -201,8 +249,13 @@ void ScoreSequenceRun(const std::vector<datasets::LabelFrame>& labels, SequenceR
         tips[i] = (sr.frames[f].tips_in_camera[i] - labels[f].point_mm[i]).norm();
     }
     sr.tip_errors_mm.push_back(tips);
-    frame_ms.push_back(sr.frames[f].frame_ms());
   }
+  ScoreFromErrors(sr);
+}
+
+void ScoreFromErrors(SequenceRun& sr) {
+  std::vector<double> frame_ms;
+  for (const MethodFrame& f : sr.frames) frame_ms.push_back(f.frame_ms());
   sr.score = ScoreSequence(sr.errors_mm, frame_ms);
 }
 

@@ -4,6 +4,8 @@
 
 #include <array>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,22 +16,6 @@
 #include "eval/metrics.h"
 
 namespace handtrack::eval {
-
-struct EvalOptions {
-  std::filesystem::path data_dir;
-  std::vector<std::string> sequences;  // empty: every sequence folder under data_dir
-  datasets::SequenceOptions read;      // label axes override, frame limit
-  // No labels (`handtrack track`): the sequences are read by datasets/depth_sequence.h
-  // (the Dexter 1 layout or a plain folder of depth PNGs), the methods run, nothing is
-  // scored (the runs' errors stay empty, their scores zero).
-  bool depth_only = false;
-  std::filesystem::path source_dir;  // source tree, for the git revision
-  bool progress = true;              // a progress line on stderr
-  // Threads (0 = one per core): sequences run at once, and with fewer sequences than
-  // threads, groups of the methods too. Results do not depend on it; frame times are
-  // measured per frame inside each sequence's thread.
-  int threads = 0;
-};
 
 struct SequenceRun {
   std::string name;
@@ -52,6 +38,41 @@ struct SequenceInfo {
   datasets::AxisCheck axis_check;
   std::vector<std::string> warnings;
   int label_frames = 0;  // frames of labels read (after --max-frames and the depth's count)
+};
+
+// A method's run of a sequence that an earlier run finished (read back by
+// eval/sequence_result.h), with the facts of the sequence as that run read them.
+struct FinishedRun {
+  SequenceInfo sequence;
+  SequenceRun run;  // scored
+};
+
+struct EvalOptions {
+  std::filesystem::path data_dir;
+  std::vector<std::string> sequences;  // empty: every sequence folder under data_dir
+  datasets::SequenceOptions read;      // label axes override, frame limit
+  // No labels (`handtrack track`): the sequences are read by datasets/depth_sequence.h
+  // (the Dexter 1 layout or a plain folder of depth PNGs), the methods run, nothing is
+  // scored (the runs' errors stay empty, their scores zero).
+  bool depth_only = false;
+  std::filesystem::path source_dir;  // source tree, for the git revision
+  bool progress = true;              // a progress line on stderr
+  // Threads (0 = one per core): sequences run at once, and with fewer sequences than
+  // threads, groups of the methods too. Results do not depend on it; frame times are
+  // measured per frame inside each sequence's thread.
+  int threads = 0;
+
+  // Resuming an interrupted run (batch.h): finished[k] holds method k's runs that an
+  // earlier run finished, by sequence name. A sequence runs only for the methods without
+  // one, and is not read at all when every method has one.
+  std::vector<std::map<std::string, FinishedRun>> finished;
+  // Called as soon as method k has finished a sequence and it is scored (not for the runs
+  // in `finished`), on that sequence's thread, so possibly for two sequences at once: to
+  // make the run durable.
+  std::function<void(size_t k, const SequenceInfo& sequence, const SequenceRun& run)> on_finished;
+  // The dataset's hash when the caller has it already (a batch needs it before the run,
+  // for the runs it resumes): not computed again.
+  std::string dataset_hash;
 };
 
 // Where the methods' fingertips came from when a run scores files that another program
@@ -77,7 +98,7 @@ struct EvalRun {
   std::string dataset_hash;                                // DatasetHash(data_dir)
   nlohmann::json dataset_info = nlohmann::json::object();  // DatasetInfo(data_dir)
   std::string git;
-  int threads = 1;  // threads the sequences ran on
+  int threads = 1;  // threads the sequences ran on (resumed: as many as one uninterrupted run)
   std::vector<SequenceInfo> sequences;
   std::vector<std::string> warnings;  // of the run as a whole (per sequence: SequenceInfo)
   std::vector<MethodRun> methods;     // the first is the primary method of summary.json
@@ -97,6 +118,10 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
 // A method's frames of a sequence against its labels: fills errors_mm, tip_errors_mm and
 // score. Frame f is scored against labels[f]; labels beyond the frames are not scored.
 void ScoreSequenceRun(const std::vector<datasets::LabelFrame>& labels, SequenceRun& run);
+
+// Fills score from errors_mm (one per frame, already set) and the frames' times: the last
+// step of ScoreSequenceRun, and all of it for a run read back with its errors.
+void ScoreFromErrors(SequenceRun& run);
 
 // The method's overall score from its scored sequences.
 void ScoreMethodRun(MethodRun& method);
