@@ -27,6 +27,7 @@ add_library(handtrack_eval
   run_score.cc
   run_track.cc
   score.cc
+  sequence_result.cc
   track_outputs.cc
   tracker_method.cc
   write_predictions.cc

@@ -9,9 +9,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "datasets/dexter_reader.h"
 #include "datasets/file_io.h"
+#include "eval/provenance.h"
 #include "eval/published_results.h"
 #include "eval/report.h"
+#include "eval/sequence_result.h"
 #include "eval/tracker_method.h"
 
 namespace handtrack::eval {
@@ -111,8 +114,48 @@ std::vector<EvalRun> RunConfigs(const EvalOptions& options, const std::vector<Na
   // all of them.
   EvalOptions all = options;
   all.threads = threads;
+  if (all.sequences.empty()) all.sequences = datasets::ListSequences(options.data_dir);
   std::vector<Method> methods;
   for (const NamedConfig& c : configs) methods.push_back(TrackerMethod(c.config, c.name));
+
+  // Durable: each configuration's run of a sequence is saved as soon as it is finished,
+  // and a run of the same command takes back the saved ones that the same program made
+  // from the same data and config; the others are run (again).
+  all.dataset_hash = DatasetHash(options.data_dir);
+  const std::string program = ProgramHash(), git = GitRevision(options.source_dir);
+  std::vector<ResultOrigin> origins;
+  all.finished.resize(configs.size());
+  int resumed = 0, stale = 0;
+  std::string stale_example;
+  for (size_t k = 0; k < configs.size(); ++k) {
+    origins.push_back({methods[k].config, all.dataset_hash, program, git, options.read});
+    const std::filesystem::path config_dir = out_dir / configs[k].name;
+    std::filesystem::create_directories(config_dir / "sequences");
+    datasets::RemoveStaleTemporaryFiles(config_dir / "sequences");
+    for (const std::string& name : all.sequences) {
+      const std::filesystem::path file = SequenceResultFile(config_dir, name);
+      if (!std::filesystem::exists(file)) continue;
+      SavedResult saved = ReadSequenceResult(file, origins[k]);
+      if (saved.run) {
+        all.finished[k].emplace(name, std::move(*saved.run));
+        ++resumed;
+      } else if (stale++ == 0) {
+        stale_example = fmt::format("{}: {}", file.string(), saved.mismatch);
+      }
+    }
+  }
+  const size_t total = configs.size() * all.sequences.size();
+  if (resumed > 0)
+    fmt::print(stderr,
+               "resumed {} of {} (configuration, sequence) results saved in {}; {} to run\n",
+               resumed, total, out_dir.string(), total - resumed);
+  if (stale > 0)
+    fmt::print(stderr, "{} saved result(s) not of this run, run again; e.g. {}\n", stale,
+               stale_example);
+  all.on_finished = [&](size_t k, const SequenceInfo& sequence, const SequenceRun& run) {
+    WriteSequenceResult(SequenceResultFile(out_dir / configs[k].name, run.name), origins[k],
+                        sequence, run);
+  };
   EvalRun together = RunEvaluation(all, methods);
   ReadPublishedReferences(options.source_dir, together);
   std::vector<MethodRun> method_runs = std::move(together.methods);

@@ -37,7 +37,13 @@ std::pair<std::string, std::vector<std::string>> ParseSweepParam(const std::stri
 std::vector<NamedConfig> Shard(const std::vector<NamedConfig>& grid, const std::string& shard);
 
 // Evaluates every configuration (the tracker only) on `threads` threads, each into
-// out_dir/<name>/, and returns the runs in the order given.
+// out_dir/<name>/, and returns the runs in the order given. Durable: each configuration's
+// run of a sequence is saved to out_dir/<name>/sequences/<sequence>.json as soon as it is
+// finished (sequence_result.h), so that a run killed midway keeps it; the same command
+// run again takes the saved runs back and runs a sequence only for the configurations
+// without one (not reading it at all when none lacks it). A saved run made by another
+// build of the program or from other data, config or --max-frames is run again (a line
+// on stderr says so).
 std::vector<EvalRun> RunConfigs(const EvalOptions& options, const std::vector<NamedConfig>& configs,
                                 const std::filesystem::path& out_dir, int threads);
 

@@ -79,6 +79,12 @@ std::string FilesHash(const std::filesystem::path& dir, std::vector<std::filesys
   return fmt::format("fnv1a64w:{:016x}", h);
 }
 
+std::string ProgramHash() {
+  const std::filesystem::path dir = "/proc/self", exe = "exe";
+  if (!std::ifstream(dir / exe, std::ios::binary)) return "unknown";
+  return FilesHash(dir, {exe});
+}
+
 nlohmann::json DatasetInfo(const std::filesystem::path& dir) {
   std::ifstream in(dir / "synth_info.json");
   if (!in) return nlohmann::json::object();

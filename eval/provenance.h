@@ -22,6 +22,11 @@ std::string DatasetHash(const std::filesystem::path& dir, bool top_level_files =
 std::string FilesHash(const std::filesystem::path& dir,
                       std::vector<std::filesystem::path> relative_files);
 
+// FilesHash of the running program's bytes (/proc/self/exe); "unknown" when it cannot be
+// read. Two runs with the same hash ran the same code, which a git revision does not
+// promise ("-dirty" does not say which edits).
+std::string ProgramHash();
+
 // What a dataset says of itself: its synth_info.json (the synthetic sets write one, with
 // "role": "development" or "test", the subjects and the motion); an empty object when it
 // has none. DataError-free: a file that is not JSON is reported as {"error": ...}.

@@ -38,6 +38,11 @@ ht_add_test(cli_test handtrack::datasets GTest::gmock nlohmann_json::nlohmann_js
 target_compile_definitions(cli_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
 add_dependencies(cli_test handtrack)
 
+# Durable batch results: the saved file, resuming, and the program killed and run again.
+ht_add_test(resume_test handtrack::eval GTest::gmock)
+target_compile_definitions(resume_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
+add_dependencies(resume_test handtrack)
+
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed
 # reference figures (scripts/regression_run.sh).
 add_test(NAME accuracy_regression
