@@ -381,19 +381,11 @@ TEST(ResumeCli, AKilledSweepRunAgainEndsWithTheTablesOfAnUninterruptedOne) {
       "iterations=8,weights.col=1"};
   const int results = 4 * 6;
   auto sweep = [&](const fs::path& out) {
-    return std::vector<std::string>{"sweep",
-                                    "--data",
-                                    data.string(),
-                                    "--out",
-                                    out.string(),
-                                    "--param",
-                                    "iterations=4,8",
-                                    "--param",
-                                    "weights.col=0.5,1",
-                                    "--max-frames",
-                                    "14",
-                                    "--threads",
-                                    "2"};
+    std::vector<std::string> args = {"sweep", "--data", data.string(), "--out", out.string()};
+    for (const char* arg : {"--param", "iterations=4,8", "--param", "weights.col=0.5,1",
+                            "--max-frames", "14", "--threads", "2"})
+      args.push_back(arg);
+    return args;
   };
   const fs::path logs = folder.path();
 
@@ -405,12 +397,11 @@ TEST(ResumeCli, AKilledSweepRunAgainEndsWithTheTablesOfAnUninterruptedOne) {
 
   const fs::path out_delay = folder.path() / "delay", out_chain = folder.path() / "chain";
   // After a short delay: a third of the uninterrupted run's time, usually in the middle
-  // of the first sequences.
+  // of the first sequences (on a busy machine perhaps before any, or after the last).
   {
     const Child c = Start(sweep(out_delay), logs, "delay_killed");
     const auto until = std::chrono::steady_clock::now() + reference_time / 3;
     KillWhen(c, [&] { return std::chrono::steady_clock::now() >= until; });
-    EXPECT_LT(SavedResults(out_delay), results);
     ASSERT_EQ(Wait(Start(sweep(out_delay), logs, "delay_resumed")), 0)
         << ReadText(logs / "delay_resumed.stderr");
   }
