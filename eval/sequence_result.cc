@@ -161,12 +161,13 @@ SavedResult ReadSequenceResult(const std::filesystem::path& file, const ResultOr
   try {
     const json j = json::parse(datasets::ReadWholeFile(file));
     saved.mismatch = OriginMismatch(j, origin);
+    if (!saved.mismatch.empty()) return saved;
     FinishedRun done;
     done.sequence = SequenceInfoOf(j.at("sequence"));
-    if (saved.mismatch.empty() && done.sequence.name != file.stem().string()) {
+    if (done.sequence.name != file.stem().string()) {
       saved.mismatch = fmt::format("holds sequence {}", done.sequence.name);
+      return saved;
     }
-    if (!saved.mismatch.empty()) return saved;
     done.run.name = done.sequence.name;
     done.run.info = j.at("info");
     for (const json& frame : j.at("frames")) AddFrame(frame, done.run);
