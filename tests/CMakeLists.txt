@@ -13,6 +13,7 @@ endfunction()
 
 ht_add_test(dexter_reader_test handtrack::datasets GTest::gmock)
 ht_add_test(png_io_test handtrack::datasets GTest::gmock)
+ht_add_test(file_io_test handtrack::datasets GTest::gmock)
 ht_add_test(depth_sequence_test handtrack::datasets GTest::gmock)
 # The generator's tests link the generator alone: it needs nothing of the tracker.
 ht_add_test(synth_test handtrack::synth)
@@ -36,6 +37,11 @@ ht_add_test(pictures_test handtrack::eval GTest::gmock GIF::GIF ${OpenCV_LIBS})
 ht_add_test(cli_test handtrack::datasets GTest::gmock nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
 add_dependencies(cli_test handtrack)
+
+# Durable batch results: the saved file, resuming, and the program killed and run again.
+ht_add_test(resume_test handtrack::eval GTest::gmock)
+target_compile_definitions(resume_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
+add_dependencies(resume_test handtrack)
 
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed
 # reference figures (scripts/regression_run.sh).
