@@ -18,7 +18,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz bench scaling data dev-data clean
+.PHONY: all deps build eval ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data clean
 
 all: build
 
@@ -102,6 +102,13 @@ fuzz:
 	    > $(FUZZ_DIR)/$$t.log 2>&1 || { tail -n 60 $(FUZZ_DIR)/$$t.log; echo "fuzz: $$t FAILED (log: $(FUZZ_DIR)/$$t.log)"; exit 1; }; \
 	  grep -E "^(stat::number_of_executed_units|Done)" $(FUZZ_DIR)/$$t.log; \
 	done
+
+# The README's Slurm job array (scripts/sweep_array.sbatch), 4 shards on a one-node Slurm
+# started here (munged, slurmctld, slurmd; stopped afterwards): the merged sweep.csv must
+# equal the unsharded one.
+slurm-check: build
+	@bash scripts/install_deps.sh slurm
+	@bash scripts/slurm_check.sh $(HANDTRACK)
 
 bench: build
 	@for b in $(BUILD_DIR)/bench/*_benchmark; do [ -x "$$b" ] && "$$b" --benchmark_min_time=0.2; done; true

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs, only those that are missing.
 # Called by the Makefile before every target; a no-op once everything is there.
-# Usage: install_deps.sh [fuzz]   (fuzz: also clang and its libFuzzer runtime, for make fuzz)
+# Usage: install_deps.sh [fuzz|slurm]   (fuzz: also clang and its libFuzzer runtime, for
+# make fuzz; slurm: also a one-node Slurm and munge, for make slurm-check)
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,9 @@ packages=(
 )
 if [ "${1:-}" = fuzz ]; then
   packages+=(clang libclang-rt-14-dev)  # Debian 12: clang 14, libclang_rt.fuzzer in -rt-14-dev
+fi
+if [ "${1:-}" = slurm ]; then
+  packages+=(slurmctld slurmd slurm-client munge)  # Debian 12: Slurm 22.05
 fi
 
 missing=()
