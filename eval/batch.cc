@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -249,6 +250,24 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
   }
   datasets::WriteFileAtomically(out_dir / (stem + ".md"), md.str());
   datasets::WriteFileAtomically(out_dir / (stem + ".csv"), csv.str());
+}
+
+std::vector<std::filesystem::path> InGridOrder(std::vector<std::filesystem::path> config_dirs,
+                                               const std::vector<std::filesystem::path>& dirs) {
+  for (const auto& dir : dirs) {
+    if (!std::filesystem::exists(dir / "grid.txt")) continue;
+    std::map<std::string, size_t> rank;
+    std::istringstream lines(datasets::ReadWholeFile(dir / "grid.txt"));
+    for (std::string name; std::getline(lines, name);) rank.emplace(name, rank.size());
+    auto key = [&](const std::filesystem::path& p) {
+      const auto it = rank.find(p.filename().string());
+      return std::pair{it == rank.end() ? rank.size() : it->second, p.filename().string()};
+    };
+    std::stable_sort(config_dirs.begin(), config_dirs.end(),
+                     [&](const auto& a, const auto& b) { return key(a) < key(b); });
+    break;
+  }
+  return config_dirs;
 }
 
 }  // namespace handtrack::eval

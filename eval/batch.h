@@ -59,4 +59,10 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
 // sorted by name, duplicates (the same name in two dirs) rejected.
 std::vector<std::filesystem::path> FindConfigDirs(const std::vector<std::filesystem::path>& dirs);
 
+// config_dirs in the order of the first grid.txt (written by sweep: the grid's point names,
+// one a line) found in `dirs`; folders it does not name follow, by name. Without a
+// grid.txt, as given.
+std::vector<std::filesystem::path> InGridOrder(std::vector<std::filesystem::path> config_dirs,
+                                               const std::vector<std::filesystem::path>& dirs);
+
 }  // namespace handtrack::eval

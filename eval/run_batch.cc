@@ -48,8 +48,13 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   for (const std::string& p : o.params) grid_params.push_back(ParseSweepParam(p));
   auto grid = SweepGrid(ReadTrackerConfigOrDefault(b.config_file), grid_params);
   const size_t total = grid.size();
-  if (!o.shard.empty()) grid = Shard(grid, o.shard);
   PrepareOutputFolder(b.out_dir);
+  // grid.txt: every point of the whole grid in its order, so that `merge` of the shards
+  // lists them as the unsharded sweep does.
+  std::string names;
+  for (const auto& p : grid) names += p.name + "\n";
+  datasets::WriteFileAtomically(std::filesystem::path(b.out_dir) / "grid.txt", names);
+  if (!o.shard.empty()) grid = Shard(grid, o.shard);
   fmt::print(stderr, "sweep: {} of {} grid points{}\n", grid.size(), total,
              o.shard.empty() ? "" : " (shard " + o.shard + ")");
   RunConfigs(BatchEvalOptions(b), grid, b.out_dir, b.threads);
@@ -62,7 +67,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
 
 int RunMergeCommand(const MergeCommandOptions& o) {
   std::vector<std::filesystem::path> paths(o.dirs.begin(), o.dirs.end());
-  const auto configs = FindConfigDirs(paths);
+  const auto configs = InGridOrder(FindConfigDirs(paths), paths);
   const std::filesystem::path target =
       o.out_dir.empty() ? paths.front() : std::filesystem::path(o.out_dir);
   PrepareOutputFolder(target);

@@ -133,5 +133,32 @@ TEST(ConfigFile, NonFiniteValueFromCodeIsRejected) {
   }
 }
 
+// merge lists the shards' points in the grid's order (sweep's grid.txt), not by name:
+// "iterations=10" sorts before "iterations=5" by name.
+TEST(Merge, ShardsInTheGridsOrder) {
+  const auto root = std::filesystem::temp_directory_path() / "handtrack_merge_order";
+  std::filesystem::remove_all(root);
+  const std::vector<std::string> grid = {"iterations=5", "iterations=10", "iterations=20"};
+  std::vector<std::filesystem::path> shards = {root / "a", root / "b"};
+  for (size_t i = 0; i < grid.size(); ++i) {
+    const auto dir = shards[i % 2] / grid[i];
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "summary.json") << "{}";
+  }
+  for (const auto& s : shards) std::ofstream(s / "grid.txt") << "iterations=5\niterations=10\niterations=20\n";
+  std::filesystem::create_directories(shards[1] / "extra");
+  std::ofstream(shards[1] / "extra" / "summary.json") << "{}";
+  std::vector<std::string> names;
+  for (const auto& d : InGridOrder(FindConfigDirs(shards), shards))
+    names.push_back(d.filename().string());
+  EXPECT_EQ(names, (std::vector<std::string>{"iterations=5", "iterations=10", "iterations=20", "extra"}));
+  std::filesystem::remove(shards[0] / "grid.txt"), std::filesystem::remove(shards[1] / "grid.txt");
+  names.clear();
+  for (const auto& d : InGridOrder(FindConfigDirs(shards), shards))
+    names.push_back(d.filename().string());
+  EXPECT_EQ(names.front(), "extra");  // by name without a grid.txt
+  std::filesystem::remove_all(root);
+}
+
 }  // namespace
 }  // namespace handtrack::eval
