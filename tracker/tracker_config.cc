@@ -52,6 +52,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("user_fit.candidates", &c.user_fit.candidates);
   fn("user_fit.rounds", &c.user_fit.rounds);
   fn("user_fit.iterations_per_candidate", &c.user_fit.iterations_per_candidate);
+  fn("user_fit.compare_by_energy", &c.user_fit.compare_by_energy);
   fn("recovery.enabled", &c.recovery.enabled);
   fn("recovery.sim_ratio", &c.recovery.sim_ratio);
   fn("recovery.iou_drop", &c.recovery.iou_drop);

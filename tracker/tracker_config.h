@@ -97,7 +97,10 @@ struct UserFitOptions {
   double max_scale = 1.2;
   int candidates = 9;  // values tried per scale and round
   int rounds = 2;
-  int iterations_per_candidate = 10;  // pose iterations before E is compared
+  int iterations_per_candidate = 10;  // pose iterations before the candidates are compared
+  // Candidates compared by E, as the paper does, instead of by the silhouette IoU of
+  // model and data (user_model_fit.h says why IoU is the default).
+  bool compare_by_energy = false;
 };
 
 inline constexpr int kMaxHypothesisTurns = 5;

@@ -38,7 +38,10 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<ui
     ctx.model_self_overlap = ModelSelfOverlap(model, config.objective.collision_sigma_scale);
     const AscentResult r =
         MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
-    return std::pair{r, SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera), data)};
+    const double score = o.compare_by_energy
+                             ? r.terms.total
+                             : SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera), data);
+    return std::pair{r, score};
   };
   const auto [current, current_score] = score(best.scales, start);
   best.theta = current.theta, best.terms = current.terms, best.score = current_score;

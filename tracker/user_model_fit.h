@@ -21,7 +21,7 @@ struct UserFitResult {
   UserScales scales;
   HandPose theta;  // pose found with the fitted model
   ObjectiveTerms terms;
-  double score = 0;     // silhouette IoU of the fitted model
+  double score = 0;     // silhouette IoU of the fitted model (E with compare_by_energy)
   int evaluations = 0;  // candidate models tried
 };
 
