@@ -40,19 +40,25 @@ data: build
 dev-data: build
 	@bash scripts/make_synthetic.sh $(HANDTRACK) $(DEV_DIR) $(SEED) -1 --dev
 
+# The rows (eval/configs/README.md): the project's default tracker (the primary, "tracker"),
+# the paper's method as published ("paper"), the default without recovery and from a wrong
+# start, then the baseline.
 # EVAL_FLAGS: more options of handtrack eval, e.g. --no-pictures (the committed reference
 # results carry no pictures: 24 MB a run).
 EVAL_FLAGS ?=
 eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	@$(HANDTRACK) eval --data $(DATA) --out $(OUT) \
-	  --config eval/configs/paper.json --config eval/configs/no_recovery.json \
-	  --config eval/configs/wrong_start.json $(EVAL_FLAGS)
+	  --config eval/configs/default.json --config eval/configs/paper.json \
+	  --config eval/configs/no_recovery.json --config eval/configs/wrong_start.json $(EVAL_FLAGS)
 	@if [ -f $(DATA)/contact_sheet.png ]; then cp $(DATA)/contact_sheet.png $(OUT)/; fi
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
 
-# The paper's term ablation (Fig. 6) and leave-one-out, all sequences, into $(OUT)/ablation.
+# The paper's term ablation (Fig. 6) and leave-one-out, all sequences: of the project's
+# default tracker into $(OUT)/ablation, of the paper's method as published into
+# $(OUT)/ablation_paper.
 ablation: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
-	@$(HANDTRACK) ablate --data $(DATA) --out $(OUT)/ablation
+	@$(HANDTRACK) ablate --data $(DATA) --out $(OUT)/ablation --config eval/configs/default.json
+	@$(HANDTRACK) ablate --data $(DATA) --out $(OUT)/ablation_paper --config eval/configs/paper.json
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
 
 # Single real frames of other sensors (tests/data/real_frames), into results/real_frames.

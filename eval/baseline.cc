@@ -50,6 +50,9 @@ class BaselineRunner : public SequenceRunner {
 Method RestPoseBaseline(double near_mm, double far_mm) {
   Method m;
   m.name = "baseline";
+  m.description =
+      "an open-hand rest pose held at the centroid of the first frame's hand blob: what doing "
+      "nothing scores";
   m.config = {{"method", "rest-pose baseline"}, {"range_mm", {near_mm, far_mm}}};
   m.start = [near_mm, far_mm](const SequenceInput& input) {
     return std::make_unique<BaselineRunner>(input.camera, near_mm, far_mm);

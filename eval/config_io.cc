@@ -22,6 +22,18 @@ void Flatten(const nlohmann::json& j, const std::string& prefix,
   }
 }
 
+constexpr const char* kDescriptionKey = "description";
+
+nlohmann::json ReadJsonFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(fmt::format("{}: cannot open the config file", file.string()));
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
+    throw std::runtime_error(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
+  }
+}
+
 }  // namespace
 
 nlohmann::json ConfigToJson(const TrackerConfig& config) {
@@ -41,8 +53,14 @@ nlohmann::json ConfigToJson(const TrackerConfig& config) {
 void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const std::string& origin) {
   if (!json.is_object())
     throw std::runtime_error(fmt::format("{}: a config must be a JSON object", origin));
+  nlohmann::json settings = json;
+  if (settings.contains(kDescriptionKey)) {
+    if (!settings[kDescriptionKey].is_string())
+      throw std::runtime_error(fmt::format("{}: \"{}\" must be a string", origin, kDescriptionKey));
+    settings.erase(kDescriptionKey);
+  }
   std::vector<std::pair<std::string, nlohmann::json>> entries;
-  Flatten(json, "", entries);
+  Flatten(settings, "", entries);
   for (const auto& [key, value] : entries) {
     bool found = false;
     ForEachConfigField(config, [&](std::string_view k, ConfigValue v) {
@@ -85,17 +103,14 @@ void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const st
   if (auto e = config.Check()) throw std::runtime_error(fmt::format("{}: {}", origin, *e));
 }
 
-TrackerConfig ReadTrackerConfig(const std::filesystem::path& file, TrackerConfig base) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(fmt::format("{}: cannot open the config file", file.string()));
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
-    throw std::runtime_error(fmt::format("{}: not valid JSON: {}", file.string(), e.what()));
-  }
+TrackerConfigFile ReadTrackerConfigFile(const std::filesystem::path& file, TrackerConfig base) {
+  const nlohmann::json j = ReadJsonFile(file);
   ApplyConfigJson(j, base, file.string());
-  return base;
+  return {base, j.value(kDescriptionKey, std::string())};
+}
+
+TrackerConfig ReadTrackerConfig(const std::filesystem::path& file, TrackerConfig base) {
+  return ReadTrackerConfigFile(file, base).config;
 }
 
 TrackerConfig ReadTrackerConfigOrDefault(const std::filesystem::path& file) {

@@ -122,7 +122,7 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
                                          : recording                ? recording->sequences
                                                      : datasets::ListSequences(options.data_dir);
   if (!recording) CheckLabelled(options.data_dir, names);
-  for (const Method& m : methods) run.methods.push_back({m.name, m.config, {}, {}});
+  for (const Method& m : methods) run.methods.push_back({m.name, m.description, m.config, {}, {}});
 
   // Jobs: each sequence with a group of the methods, read, run and scored on its own, in
   // parallel; results are gathered in the order of `names`. Each group decodes the frames

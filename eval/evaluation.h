@@ -42,6 +42,7 @@ struct SequenceRun {
 
 struct MethodRun {
   std::string name;
+  std::string description;  // Method::description
   nlohmann::json config;
   std::vector<SequenceRun> sequences;
   OverallScore overall;

@@ -96,8 +96,8 @@ int main(int argc, char** argv) {
   eval->add_option("--threads", eval_o.run.threads, "Threads (0 = all cores): sequences at once")
       ->check(CLI::NonNegativeNumber);
   eval->add_option("--config", eval_o.config_files,
-                   "Tracker config (JSON), default the paper's settings; repeat to add rows named "
-                   "after the files")
+                   "Tracker config (JSON), default: every default (the project's default "
+                   "tracker); repeat to add rows named after the files")
       ->check(CLI::ExistingFile);
   eval->add_flag("--write-predictions", eval_o.write_predictions,
                  "Also write each method's fingertips to OUT/predictions/<method>/<sequence>.txt "
@@ -151,7 +151,8 @@ int main(int argc, char** argv) {
                     "Comma-separated sequence names (default: all)");
   track
       ->add_option("--config", track_o.config_file,
-                   "Tracker config (JSON), default the paper's settings")
+                   "Tracker config (JSON), default: every default (the project's default "
+                   "tracker)")
       ->check(CLI::ExistingFile);
   track->add_option("--max-frames", track_o.run.max_frames,
                     "Only the first N frames of each sequence");

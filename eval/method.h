@@ -59,7 +59,8 @@ class SequenceRunner {
 
 struct Method {
   std::string name;
-  nlohmann::json config;  // recorded in every result file
+  std::string description;  // what the row is, in a line (the report's legend); may be empty
+  nlohmann::json config;    // recorded in every result file
   // A runner for a sequence.
   std::function<std::unique_ptr<SequenceRunner>(const SequenceInput&)> start;
 };

@@ -22,8 +22,9 @@ using MethodFactory = std::function<Method(const TrackerConfig& primary)>;
 const std::vector<MethodFactory>& RegisteredMethods();
 
 // "tracker" (primary), one row per further config file named after the file's stem
-// (config_files[0] is the primary's own file and is not read again), then the
-// registered methods.
+// (config_files[0] is the primary's own file: only its description is read), then the
+// registered methods. Each tracker row's description is its file's; a primary without
+// one that holds every default is described as the project's default tracker.
 std::vector<Method> EvalMethods(const TrackerConfig& primary,
                                 const std::vector<std::string>& config_files);
 

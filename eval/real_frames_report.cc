@@ -108,7 +108,7 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
   md += fmt::format(
       "Produced by `handtrack real-frames` at `{}` on `{}` ({}). Each frame is tracked on its "
       "own from the rest-pose initialisation (the tracker's first-frame path: rest-pose "
-      "hypotheses on the hand blob, user-model fit, {} iterations), with the paper's default "
+      "hypotheses on the hand blob, user-model fit, {} iterations), with the project's default "
       "config",
       run.git_revision, run.data_dir, run.data_hash,
       run.config.value("/first_frame_iterations"_json_pointer, 0));

@@ -56,6 +56,7 @@ nlohmann::json MethodJson(const MethodRun& m) {
   }
   const StageTimes t = Stages(m);
   return {
+      {"description", m.description},
       {"config", m.config},
       {"sequences", seqs},
       {"overall",
@@ -179,8 +180,18 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     out << fmt::format(" **{:.2f}** | {} | {} |\n", m.overall.mean_error_mm, tried, reinitialised);
   }
   out << "\n";
+  // The legend: what each row is (e.g. the paper's method as published, or the project's
+  // default tracker).
+  bool described = false;
+  for (const MethodRun& m : run.methods) {
+    if (m.description.empty()) continue;
+    out << fmt::format("- **{}**: {}\n", m.name, m.description);
+    described = true;
+  }
+  if (described) out << "\n";
   for (const MethodRun& m : run.methods) {
     out << fmt::format("## {}\n\n", m.name);
+    if (!m.description.empty()) out << fmt::format("*{}*\n\n", m.description);
     out << "| sequence | frames | scored | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm | "
            "frame ms (median) | frame ms (p95) |\n";
     out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -254,7 +265,8 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
       return key == "frames" ? fmt::format("{}", v->get<int>())
                              : fmt::format("{:.1f}", v->get<double>());
     };
-    out << fmt::format("## Against the paper (Table 1), {} vs paper\n\n", m.name);
+    out << fmt::format("## Against the paper (Table 1), {} vs the paper's published figures\n\n",
+                       m.name);
     out << "| sequence | frames scored | mean error (mm) | <15 mm | <20 mm | <25 mm | <30 mm "
            "|\n|---|---:|---:|---:|---:|---:|---:|\n";
     for (const SequenceRun& s : m.sequences) {

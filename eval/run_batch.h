@@ -10,7 +10,7 @@ namespace handtrack::eval {
 struct BatchCommandOptions {
   std::string data_dir, out_dir;
   std::string sequences;    // comma-separated; empty = all
-  std::string config_file;  // the base config; empty: the paper's settings
+  std::string config_file;  // the base config; empty: the defaults
   int threads = 0;          // sequences at once, each with all configurations
   int max_frames = -1;
   std::string source_dir;  // source tree, for the git revision

@@ -14,7 +14,7 @@ namespace handtrack::eval {
 struct EvalCommandOptions {
   RunArgs run;
   std::optional<datasets::LabelAxes> label_axes;  // override of the labels' axes
-  // The first is the primary "tracker" (none: the paper's settings); further ones add rows.
+  // The first is the primary "tracker" (none: the defaults); further ones add rows.
   std::vector<std::string> config_files;
   bool write_predictions = false;  // OUT/predictions/<method>/<sequence>.txt
 };

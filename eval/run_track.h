@@ -10,7 +10,7 @@ namespace handtrack::eval {
 
 struct TrackCommandOptions {
   RunArgs run;
-  std::string config_file;  // empty: the paper's settings
+  std::string config_file;  // empty: the defaults
 };
 
 // Progress on stderr, a line per sequence on stdout; returns the exit code.

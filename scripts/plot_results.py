@@ -14,14 +14,16 @@ Reads from RESULTS_DIR:
   ablation/order.txt  (optional) the configurations to plot in Fig. 6, in order
                       (the others, e.g. leave-one-out, are only in the table)
   ablation/ablation.md (optional) the markdown ablation table
+  ablation_paper/...  (optional) the same for the paper's method as published
+                      (`make ablation`: eval/configs/paper.json)
 
 Writes into RESULTS_DIR:
   fig_mean_error.png       mean fingertip error per sequence and method (Fig. 5)
   fig_pct_below.png        % of frames below an error threshold (Table 1)
   fig_error_over_time.png  per-frame error of every sequence
   fig_frame_time.png       histograms of the per-frame time
-  fig_ablation_flexex1.png error on flexex1 per configuration (Fig. 6),
-                           only when the ablation folder is there
+  fig_ablation_flexex1.png error on flexex1 per configuration (Fig. 6), one panel
+                           per ablation folder, only when there is one
   report.html              report.md (with its pictures), the figures and ablation.md
                            in one page
 
@@ -58,9 +60,17 @@ PAPER_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "res
 SLOW_FAST_FRAME = 250
 THRESHOLDS_MM = (15, 20, 25, 30)
 ABLATION_SEQUENCE = "flexex1"
-FIXED_COLOURS = {"tracker": "tab:blue", "baseline": "tab:gray"}
-OTHER_COLOURS = ["tab:orange", "tab:green", "tab:purple", "tab:brown",
-                 "tab:pink", "tab:olive", "tab:cyan", "tab:red"]
+# The rows of `make eval` (eval/configs/README.md). Red is the paper's published figures.
+FIXED_COLOURS = {"tracker": "tab:blue", "paper": "tab:purple", "baseline": "tab:gray"}
+OTHER_COLOURS = [c for c in ["tab:orange", "tab:green", "tab:brown", "tab:pink", "tab:olive",
+                             "tab:cyan", "tab:red"]
+                 if c not in FIXED_COLOURS.values()]
+# Legend labels: the primary row is the project's default tracker, "paper" the paper's method
+# run here (not the paper's published figures, which are drawn in red).
+METHOD_LABELS = {"tracker": "tracker (project default)", "paper": "paper (as published, run here)"}
+# Ablation folders (`make ablation`) and what their base config is, one Fig. 6 panel each.
+ABLATION_DIRS = [("ablation", "the project's default tracker"),
+                 ("ablation_paper", "the paper's method as published")]
 
 plt.rcParams.update({
     "font.size": 10,
@@ -174,9 +184,10 @@ def load_per_frame(path):
 
 
 def method_order(summary, per_frame):
-    """Primary method first, then the others in summary order, then CSV-only ones."""
+    """Primary method first, then the others in report order (per_frame.csv's: summary.json
+    sorts its methods by name), then any that only summary.json has."""
     primary = summary.get("method", "tracker")
-    names = [primary] + list(summary.get("methods", {})) + sorted(per_frame)
+    names = [primary] + list(per_frame) + list(summary.get("methods", {}))
     return list(dict.fromkeys(names))
 
 
@@ -192,6 +203,10 @@ def method_sequences(summary, method):
 
 def colour_for(method, index):
     return FIXED_COLOURS.get(method, OTHER_COLOURS[index % len(OTHER_COLOURS)])
+
+
+def method_label(method):
+    return METHOD_LABELS.get(method, method)
 
 
 def method_colours(methods):
@@ -236,9 +251,9 @@ def plot_mean_error(summary, methods, paper, out_path):
         per_seq = method_sequences(summary, method)
         values = [per_seq.get(s, {}).get("mean_error_mm", math.nan) for s in sequences]
         values.append(float(np.nanmean(values)) if not all(map(math.isnan, values)) else math.nan)
-        bars = ax.bar(x - 0.4 + width * (i + 0.5), values, width, label=method,
+        bars = ax.bar(x - 0.4 + width * (i + 0.5), values, width, label=method_label(method),
                       color=colours[method], edgecolor="black", linewidth=0.4)
-        if i == 0:
+        if i == 0 or method == "paper":  # the primary, and the reproduction beside it
             ax.bar_label(bars, fmt="%.1f", padding=2, fontsize=8,
                          bbox=dict(fc="white", ec="none", alpha=0.8, pad=0.5))
         top = max(top, np.nanmax(values))
@@ -253,7 +268,7 @@ def plot_mean_error(summary, methods, paper, out_path):
     ax.set_title(f"Mean fingertip error per sequence ({summary.get('dataset', '?')}); "
                  "overall = mean of sequences")
     ax.grid(axis="x", visible=False)
-    ax.legend(loc="upper center", ncol=len(methods) + 1, frameon=True)
+    ax.legend(loc="upper center", ncol=min(len(methods) + 1, 3), frameon=True)
     fig.tight_layout()
     return save_figure(fig, out_path)
 
@@ -336,7 +351,7 @@ def plot_error_over_time(per_frame, methods, primary, out_path):
             if cols is None:
                 continue
             ax.plot(cols["frame"], cols["error_mm"], color=colours[method],
-                    linewidth=0.9 if method == primary else 0.8, label=method,
+                    linewidth=0.9 if method == primary else 0.8, label=method_label(method),
                     zorder=3 if method == primary else 2)
         cols = per_frame.get(primary, {}).get(seq)
         if cols is not None and cols["reinitialised"].any():
@@ -354,10 +369,12 @@ def plot_error_over_time(per_frame, methods, primary, out_path):
     for ax in list(axes.flat)[len(sequences):]:
         ax.set_visible(False)
     handles, labels = axes.flat[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="upper right", ncol=len(labels), frameon=True)
+    ncol = min(len(labels), 3)
+    legend_rows = math.ceil(len(labels) / ncol)
+    fig.legend(handles, labels, loc="upper right", ncol=ncol, frameon=True)
     fig.suptitle("Per-frame fingertip error (y clipped at the 99th percentile, max 100 mm)",
                  x=0.01, ha="left")
-    fig.tight_layout(rect=(0, 0, 1, 1 - 0.35 / height))
+    fig.tight_layout(rect=(0, 0, 1, 1 - (0.15 + 0.25 * legend_rows) / height))
     return save_figure(fig, out_path)
 
 
@@ -435,7 +452,9 @@ def ablation_configurations(ablation_dir):
         listed = [line.strip() for line in f if line.strip() and not line.startswith("#")]
     for name in listed:
         if name not in found:
-            print(f"note: ablation/order.txt lists '{name}' but ablation/{name}/per_frame.csv is missing")
+            folder = os.path.basename(ablation_dir)
+            print(f"note: {folder}/order.txt lists '{name}' but {folder}/{name}/per_frame.csv "
+                  "is missing")
     return [name for name in listed if name in found]
 
 
@@ -449,21 +468,23 @@ def ablation_rows(ablation_dir, name, sequence):
         primary = load_summary(summary_path).get("method") if os.path.isfile(summary_path) else None
         method = primary if primary in per_frame else next(iter(sorted(per_frame)), None)
         if method is not None:
-            print(f"note: ablation/{name}/per_frame.csv has no method '{name}', using '{method}'")
+            print(f"note: {os.path.basename(ablation_dir)}/{name}/per_frame.csv has no method "
+                  f"'{name}', using '{method}'")
     if method is None:
         return None
     return per_frame[method].get(sequence)
 
 
-def plot_ablation(ablation_dir, paper, out_path):
-    """Fig. 6: per-frame error on flexex1, one line per configuration."""
+def plot_ablation_panel(ax, ablation_dir, title, paper):
+    """One panel of Fig. 6: per-frame error on flexex1, one line per configuration of one
+    ablation folder; returns the errors drawn (None when there are none)."""
+    folder = os.path.basename(ablation_dir)
     names = ablation_configurations(ablation_dir)
     if not names:
-        print("note: ablation/ has no configuration folders, skipping fig_ablation_flexex1.png")
+        print(f"note: {folder}/ has no configuration folders, no panel for it")
         return None
-    fig, ax = plt.subplots(figsize=(12, 5.5))
     cmap = plt.get_cmap("tab10" if len(names) <= 10 else "tab20")
-    plotted, top = 0, []
+    drawn = []
     for i, name in enumerate(names):
         try:
             cols = ablation_rows(ablation_dir, name, ABLATION_SEQUENCE)
@@ -471,29 +492,47 @@ def plot_ablation(ablation_dir, paper, out_path):
             print(f"note: skipping ablation configuration '{name}': {e}")
             continue
         if cols is None:
-            print(f"note: ablation/{name} has no sequence {ABLATION_SEQUENCE}, skipped")
+            print(f"note: {folder}/{name} has no sequence {ABLATION_SEQUENCE}, skipped")
             continue
         errors = cols["error_mm"]
         ax.plot(cols["frame"], errors, color=cmap(i % cmap.N), linewidth=1.0, alpha=0.9,
                 label=f"{name} (mean {np.nanmean(errors):.1f} mm)")
-        top.append(errors[~np.isnan(errors)])
-        plotted += 1
-    if plotted == 0:
-        plt.close(fig)
-        print(f"note: no ablation configuration has {ABLATION_SEQUENCE}, "
-              "skipping fig_ablation_flexex1.png")
+        drawn.append(errors[~np.isnan(errors)])
+    if not drawn:
+        print(f"note: no configuration of {folder}/ has {ABLATION_SEQUENCE}, no panel for it")
         return None
-    values = np.concatenate(top)
-    ax.set_ylim(0, min(100.0, np.percentile(values, 99)) * 1.05 if values.size else 100)
     if paper.mean_mm is not None:
         ax.axhline(paper.mean_mm, color="tab:red", linestyle=":", linewidth=1,
                    label=paper.mean_label())
     add_slow_fast_line(ax)
     ax.set_xlim(left=0)
-    ax.set_xlabel("frame")
     ax.set_ylabel("fingertip error (mm)")
-    ax.set_title(f"Ablation: per-frame error on {ABLATION_SEQUENCE}")
-    ax.legend(loc="upper left", ncol=2 if plotted > 5 else 1)
+    ax.set_title(f"{title} ({folder}/)")
+    ax.legend(loc="upper left", ncol=2 if len(drawn) > 5 else 1)
+    return np.concatenate(drawn)
+
+
+def plot_ablation(panels, paper, out_path):
+    """Fig. 6: per-frame error on flexex1, one line per configuration, one panel per
+    ablation folder; panels = [(folder path, title)]."""
+    fig, axes = plt.subplots(len(panels), 1, figsize=(12, 5.5 * len(panels)), sharex=True,
+                             sharey=True, squeeze=False)
+    values = []
+    for ax, (ablation_dir, title) in zip(axes[:, 0], panels):
+        drawn = plot_ablation_panel(ax, ablation_dir, title, paper)
+        if drawn is None:
+            ax.set_visible(False)
+        else:
+            values.append(drawn)
+    if not values:
+        plt.close(fig)
+        print(f"note: no ablation configuration has {ABLATION_SEQUENCE}, "
+              "skipping fig_ablation_flexex1.png")
+        return None
+    values = np.concatenate(values)
+    axes[0, 0].set_ylim(0, min(100.0, np.percentile(values, 99)) * 1.05 if values.size else 100)
+    axes[-1, 0].set_xlabel("frame")
+    fig.suptitle(f"Ablation: per-frame error on {ABLATION_SEQUENCE}")
     fig.tight_layout()
     return save_figure(fig, out_path)
 
@@ -552,13 +591,20 @@ def write_html(results_dir, figures, ablation_figures, summary):
     if figures:
         parts.append("<h2>Figures</h2>")
         parts.extend(figure_html(p, c) for p, c in figures)
-    ablation_md = os.path.join(results_dir, "ablation", "ablation.md")
-    if os.path.isfile(ablation_md) or ablation_figures:
+    tables = [(os.path.join(folder, "ablation.md"), title)
+              for folder, title in ablation_folders(results_dir)]
+    tables = [(path, title) for path, title in tables if os.path.isfile(path)]
+    if tables or ablation_figures:
         parts.append('<hr>\n<section id="ablation">')
-        if os.path.isfile(ablation_md):
-            parts.append(markdown_to_html(read_text(ablation_md)))
-        else:
+        if not tables:
             parts.append("<h1>Ablation</h1>")
+        for path, title in tables:
+            # The table's own heading ("# Term ablation") names its base configuration.
+            text = read_text(path)
+            if text.startswith("# "):
+                heading, _, rest = text.partition("\n")
+                text = f"{heading} of {title}\n{rest}"
+            parts.append(markdown_to_html(text))
         parts.extend(figure_html(p, c) for p, c in ablation_figures)
         parts.append("</section>")
     title = html.escape(f"handtrack results: {summary.get('dataset', '?')} "
@@ -607,17 +653,22 @@ def make_figures(results_dir, summary, per_frame, paper):
     return written
 
 
+def ablation_folders(results_dir):
+    """[(folder path, title)] of the ablation folders present, in ABLATION_DIRS order."""
+    return [(os.path.join(results_dir, d), title) for d, title in ABLATION_DIRS
+            if os.path.isdir(os.path.join(results_dir, d))]
+
+
 def make_ablation_figures(results_dir, paper):
-    ablation_dir = os.path.join(results_dir, "ablation")
-    if not os.path.isdir(ablation_dir):
+    panels = ablation_folders(results_dir)
+    if not panels:
         print("note: no ablation/ folder, skipping fig_ablation_flexex1.png")
         return []
-    path = plot_ablation(ablation_dir, paper,
-                         os.path.join(results_dir, "fig_ablation_flexex1.png"))
+    path = plot_ablation(panels, paper, os.path.join(results_dir, "fig_ablation_flexex1.png"))
     if not path:
         return []
     return [(path, f"Per-frame error on {ABLATION_SEQUENCE} for each ablation configuration "
-                   "(cf. the paper's Fig. 6).")]
+                   f"(cf. the paper's Fig. 6): {'; '.join(t for _, t in panels)}.")]
 
 
 def main(argv):

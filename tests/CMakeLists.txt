@@ -22,7 +22,7 @@ ht_add_test(batch_test handtrack::eval GTest::gmock)
 ht_add_test(evaluation_test handtrack::eval)
 ht_add_test(frame_stream_test handtrack::eval GTest::gmock)
 ht_add_test(method_test handtrack::eval)
-ht_add_test(method_list_test handtrack::eval)
+ht_add_test(method_list_test handtrack::eval GTest::gmock)
 ht_add_test(score_test handtrack::eval GTest::gmock)
 # htrack's outputs on the real Dexter 1 against its authors' own errors (vendored data).
 ht_add_test(htrack_dexter1_test handtrack::eval)

@@ -76,8 +76,10 @@ static_assert(
   static_assert(std::is_same_v<std::remove_cvref_t<decltype(name)>, std::string>);
   static_assert(std::is_same_v<std::remove_cvref_t<decltype(camera)>, CameraIntrinsics>);
   static_assert(std::is_same_v<std::remove_cvref_t<decltype(frame_count)>, size_t>);
-  const auto& [method_name, config, start] = method;
+  // description: a line for the report's legend, written by whoever made the method.
+  const auto& [method_name, description, config, start] = method;
   static_assert(std::is_same_v<std::remove_cvref_t<decltype(method_name)>, std::string>);
+  static_assert(std::is_same_v<std::remove_cvref_t<decltype(description)>, std::string>);
   static_assert(std::is_same_v<std::remove_cvref_t<decltype(config)>, nlohmann::json>);
 }
 
