@@ -174,6 +174,30 @@ TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   EXPECT_GT(without.back(), 100.0);
 }
 
+// user_fit.frames > 1: the model is refitted once, over frames kept every frame_spacing
+// tracked frames, and the track holds through the change of model.
+TEST_F(TrackerTest, RefitsTheUserModelOverSeveralFramesOnce) {
+  TrackerConfig config = config_;
+  config.user_fit.enabled = true;
+  config.user_fit.frames = 3, config.user_fit.frame_spacing = 3;
+  Tracker tracker(camera_, config);
+  int refits = 0, refit_frame = -1;
+  for (size_t f = 0; f < frames_.size(); ++f) {
+    const FrameOutput out = tracker.Step(frames_[f]);
+    if (out.diagnostics.user_model_refitted) ++refits, refit_frame = static_cast<int>(f);
+    double e = 0;
+    for (int i = 0; i < kNumFingers; ++i)
+      e += (out.fingertips_in_camera[i] - tips_[f][i]).norm() / kNumFingers;
+    if (f >= 3) {
+      EXPECT_LT(e, 25.0) << "frame " << f;
+    }
+  }
+  EXPECT_EQ(refits, 1);
+  EXPECT_GE(refit_frame, 6);  // frames 0, 3 and 6 at the earliest
+  // The truth is the default model: the refit stays near it.
+  EXPECT_NEAR(tracker.scales().length, 1.0, 0.15);
+}
+
 // A pose far off the hand puts its wrist where the forearm cut drops all of the hand.
 // The hand is then not lost, the pose is: the tracker cuts at the wrist of the rest pose
 // on the blob instead, and recovers.

@@ -180,19 +180,20 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
       const auto fit_start = std::chrono::steady_clock::now();
       const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer,
                                                     config_.optimizer.first_frame_iterations);
-      const UserFitResult fit = FitUserModel(ctx, data_silhouette, coarse.theta, config_);
-      scales_ = fit.scales;
-      model_ = MakeHandModel(scales_);
-      model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
-      ctx.model = &model_;
-      ctx.model_self_overlap = model_self_overlap_;
-      start = fit.theta;
+      const UserFitResult fit =
+          FitUserModel(ctx, {{image, data_silhouette, coarse.theta}}, UserScales{}, config_);
+      SetUserModel(fit.scales, ctx);
+      start = fit.thetas.back();
       user_fit_ms_ = MsSince(fit_start);
     }
     result =
         MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
     diag.silhouette_iou = silhouette_iou(result.theta);
     initialised_ = true;
+    refit_pending_ = config_.user_fit.enabled && config_.user_fit.frames > 1;
+    fit_frames_.clear();
+    frames_since_fit_frame_ = 0;
+    if (refit_pending_) fit_frames_.push_back({image, data_silhouette, result.theta});
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
@@ -244,6 +245,22 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
     // the first frame, from the initial steps.
     carried_steps_.reset();
     if (!diag.reinitialised) carried_steps_ = result.steps;
+    if (refit_pending_ && KeepForRefit(diag)) {
+      fit_frames_.push_back({image, data_silhouette, result.theta});
+      if (fit_frames_.size() == static_cast<size_t>(config_.user_fit.frames)) {
+        const UserFitResult fit = FitUserModel(ctx, fit_frames_, scales_, config_);
+        SetUserModel(fit.scales, ctx);
+        fit_frames_.clear();
+        refit_pending_ = false;
+        result = MaximiseObjective(ctx, fit.thetas.back(), config_.optimizer,
+                                   config_.optimizer.iterations);
+        diag.silhouette_iou = silhouette_iou(result.theta);
+        diag.user_model_refitted = true;
+        carried_steps_.reset();
+        // The detector's medians were of the old model.
+        recent_sim_.clear(), recent_iou_.clear();
+      }
+    }
   }
   diag.terms = result.terms;
   diag.iterations = result.iterations;
@@ -260,6 +277,28 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   history_.push_back(result.theta);
   if (history_.size() > 2) history_.erase(history_.begin());
   return Output(result.theta, diag);
+}
+
+void Tracker::SetUserModel(const UserScales& scales, ObjectiveContext& ctx) {
+  scales_ = scales;
+  model_ = MakeHandModel(scales_);
+  model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
+  ctx.model = &model_;
+  ctx.model_self_overlap = model_self_overlap_;
+}
+
+bool Tracker::KeepForRefit(const FrameDiagnostics& diag) {
+  if (diag.reinitialised) {
+    // Kept at poses of a track that then failed (the first fit may itself have been made
+    // at a wrong pose): start again after this frame.
+    fit_frames_.clear();
+    frames_since_fit_frame_ = 0;
+    return false;
+  }
+  if (diag.recovery_tried) return false;
+  if (++frames_since_fit_frame_ < config_.user_fit.frame_spacing) return false;
+  frames_since_fit_frame_ = 0;
+  return true;
 }
 
 bool Tracker::LooksLost(double sim, double iou) const {

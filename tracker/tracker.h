@@ -38,6 +38,7 @@ struct FrameDiagnostics {
   // re-optimised without the motion prior) beat the tracked pose's E_sim there with no
   // lower silhouette IoU: it is refined on the full mixture and taken, the history reset.
   bool reinitialised = false;
+  bool user_model_refitted = false;  // user_fit.frames > 1: the model was refitted here
 };
 
 struct FrameOutput {
@@ -81,6 +82,11 @@ class Tracker {
   // times its median over the last frames, or the silhouette IoU fell by more than
   // recovery.iou_drop below its median, or below recovery.min_iou whatever the history.
   bool LooksLost(double sim, double iou) const;
+  // The model of `scales`, also in ctx.
+  void SetUserModel(const UserScales& scales, ObjectiveContext& ctx);
+  // Whether this tracked frame joins the frames of the refit (user_fit.frames > 1); a
+  // re-initialisation empties them first.
+  bool KeepForRefit(const FrameDiagnostics& diag);
 
   CameraIntrinsics camera_;
   TrackerConfig config_;
@@ -90,6 +96,9 @@ class Tracker {
   double user_fit_ms_ = 0;
   bool initialised_ = false;
   std::optional<HandPose> initial_pose_;
+  bool refit_pending_ = false;            // user_fit.frames > 1 and not yet refitted
+  std::vector<UserFitFrame> fit_frames_;  // kept for the refit
+  int frames_since_fit_frame_ = 0;
   std::vector<HandPose> history_;   // the last two poses, newest last
   std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
   std::vector<double> recent_sim_;  // E_sim of the last tracked frames

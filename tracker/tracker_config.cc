@@ -53,6 +53,8 @@ void ForEachConfigField(TrackerConfig& c,
   fn("user_fit.rounds", &c.user_fit.rounds);
   fn("user_fit.iterations_per_candidate", &c.user_fit.iterations_per_candidate);
   fn("user_fit.compare_by_energy", &c.user_fit.compare_by_energy);
+  fn("user_fit.frames", &c.user_fit.frames);
+  fn("user_fit.frame_spacing", &c.user_fit.frame_spacing);
   fn("recovery.enabled", &c.recovery.enabled);
   fn("recovery.sim_ratio", &c.recovery.sim_ratio);
   fn("recovery.iou_drop", &c.recovery.iou_drop);
@@ -152,6 +154,9 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (u.candidates < 1 || u.candidates > 101)
     return bad("user_fit.candidates", u.candidates, "must be in 1..101");
   if (u.rounds < 0 || u.rounds > 10) return bad("user_fit.rounds", u.rounds, "must be in 0..10");
+  if (u.frames < 1 || u.frames > 20) return bad("user_fit.frames", u.frames, "must be in 1..20");
+  if (u.frame_spacing < 1 || u.frame_spacing > 1000)
+    return bad("user_fit.frame_spacing", u.frame_spacing, "must be in 1..1000");
   if (u.iterations_per_candidate < 0 || u.iterations_per_candidate > 1000)
     return bad("user_fit.iterations_per_candidate", u.iterations_per_candidate,
                "must be in 0..1000");

@@ -94,13 +94,24 @@ struct OptimizerOptions {
 struct UserFitOptions {
   bool enabled = true;
   double min_scale = 0.8;  // range searched for each of the four scales
-  double max_scale = 1.2;
+  // 1.35: the sigma scale sat at the old 1.2 on every synthdev sequence; on synthdev
+  // 13.25 -> 12.41 mm (seed 2: 16.09 -> 14.79).
+  double max_scale = 1.35;
   int candidates = 9;  // values tried per scale and round
   int rounds = 2;
   int iterations_per_candidate = 10;  // pose iterations before the candidates are compared
   // Candidates compared by E, as the paper does, instead of by the silhouette IoU of
   // model and data (user_model_fit.h says why IoU is the default).
   bool compare_by_energy = false;
+  // > 1: after the first frame's fit, every frame_spacing-th tracked frame (those where
+  // recovery was not tried) is kept, from the first frame on, and when `frames` are kept
+  // the model is refitted over them all, from the first fit's scales; a
+  // re-initialisation before then discards the kept frames (the first fit, or some of
+  // them, may have been made at a wrong pose). 1: the first frame's fit only, the paper's.
+  // Not the default: on synthdev 4 frames 10 apart were worse (12.41 -> 13.02 mm; seed 2
+  // 14.79 -> 15.94): compared by silhouette IoU over tracked frames the lengths shrink.
+  int frames = 1;
+  int frame_spacing = 10;
 };
 
 inline constexpr int kMaxHypothesisTurns = 5;

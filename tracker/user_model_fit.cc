@@ -26,25 +26,41 @@ HandModel MakeHandModel(const UserScales& s) {
   return MakeHandModel(s.length, s.width, s.depth, s.sigma);
 }
 
-UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<uint8_t>& data,
-                           const HandPose& start, const TrackerConfig& config) {
+UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<UserFitFrame>& frames,
+                           const UserScales& start, const TrackerConfig& config) {
   const UserFitOptions& o = config.user_fit;
-  UserFitResult best;
-  best.theta = start;
-  auto score = [&](const UserScales& scales, const HandPose& from) {
+  struct Trial {
+    std::vector<HandPose> thetas;
+    ObjectiveTerms terms;
+    double score = 0;
+  };
+  auto score = [&](const UserScales& scales, const std::vector<HandPose>& from) {
     const HandModel model = MakeHandModel(scales);
     ObjectiveContext ctx = context;
     ctx.model = &model;
     ctx.model_self_overlap = ModelSelfOverlap(model, config.objective.collision_sigma_scale);
-    const AscentResult r =
-        MaximiseObjective(ctx, from, config.optimizer, o.iterations_per_candidate);
-    const double score = o.compare_by_energy
-                             ? r.terms.total
-                             : SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera), data);
-    return std::pair{r, score};
+    ctx.previous.reset(), ctx.previous2.reset();
+    Trial t;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      ctx.image = &frames[i].image;
+      const AscentResult r =
+          MaximiseObjective(ctx, from[i], config.optimizer, o.iterations_per_candidate);
+      t.thetas.push_back(r.theta);
+      t.terms = r.terms;
+      t.score += o.compare_by_energy
+                     ? r.terms.total
+                     : SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera),
+                                     frames[i].data_silhouette);
+    }
+    t.score /= static_cast<double>(frames.size());
+    return t;
   };
-  const auto [current, current_score] = score(best.scales, start);
-  best.theta = current.theta, best.terms = current.terms, best.score = current_score;
+  UserFitResult best;
+  best.scales = start;
+  std::vector<HandPose> starts;
+  for (const UserFitFrame& f : frames) starts.push_back(f.theta);
+  Trial current = score(best.scales, starts);
+  best.thetas = current.thetas, best.terms = current.terms, best.score = current.score;
   for (int round = 0; round < o.rounds; ++round) {
     for (int field = 0; field < 4; ++field) {
       const UserScales base = best.scales;
@@ -57,10 +73,10 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<ui
             1e6;
         UserScales trial = base;
         Scale(trial, field) = value;
-        const auto [r, trial_score] = score(trial, best.theta);
+        const Trial t = score(trial, best.thetas);
         ++best.evaluations;
-        if (trial_score > best.score) {
-          best.terms = r.terms, best.theta = r.theta, best.score = trial_score;
+        if (t.score > best.score) {
+          best.terms = t.terms, best.thetas = t.thetas, best.score = t.score;
           Scale(best.scales, field) = value;
         }
       }

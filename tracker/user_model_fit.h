@@ -3,7 +3,9 @@
 // each over a fixed range. Each candidate's pose is refined by a few iterations of E, and
 // the candidates are compared by the silhouette IoU of model and data (silhouette.h):
 // E_sim itself grows with the model's size and sigma whether or not data supports it, so
-// maximising E over the scales would always pick the largest.
+// maximising E over the scales would always pick the largest. With user_fit.frames > 1
+// the tracker refits over several tracked frames (tracker.h), so that one frame's pose
+// error does not set the model of the whole sequence.
 #pragma once
 
 #include "tracker/gradient_ascent.h"
@@ -17,19 +19,27 @@ struct UserScales {
 
 HandModel MakeHandModel(const UserScales& scales);
 
+// A frame the model is fitted on: its image mixture, the silhouette of the data the
+// mixture was built from (DataSilhouette), and the pose tracked there.
+struct UserFitFrame {
+  ImageMixture image;
+  std::vector<uint8_t> data_silhouette;
+  HandPose theta;
+};
+
 struct UserFitResult {
   UserScales scales;
-  HandPose theta;  // pose found with the fitted model
-  ObjectiveTerms terms;
-  double score = 0;     // silhouette IoU of the fitted model (E with compare_by_energy)
+  std::vector<HandPose> thetas;  // per frame, the pose found with the fitted model
+  ObjectiveTerms terms;          // of the last frame
+  double score = 0;     // mean silhouette IoU of the fitted model (E with compare_by_energy)
   int evaluations = 0;  // candidate models tried
 };
 
-// `context` supplies image, camera and objective options; its model is replaced by each
-// candidate in turn. `data_silhouette` is DataSilhouette of the image the mixture was
-// built from.
-UserFitResult FitUserModel(const ObjectiveContext& context,
-                           const std::vector<uint8_t>& data_silhouette, const HandPose& start,
-                           const TrackerConfig& config);
+// Greedy search from `start` over the four scales. A candidate's score is its mean over
+// the frames, each frame's pose refined by iterations_per_candidate iterations from the
+// best pose so far (the smoothness prior off: the frames are apart in time). `context`
+// supplies camera and objective options; its image and model are replaced.
+UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<UserFitFrame>& frames,
+                           const UserScales& start, const TrackerConfig& config);
 
 }  // namespace handtrack
