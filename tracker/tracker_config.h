@@ -1,6 +1,7 @@
-// Every setting of the tracker, with the project's defaults (eval/configs/paper.json sets the paper's). Each field has a dotted key
-// (e.g. "weights.col") through ForEachConfigField, which the eval layer uses to read and
-// write config files and to run sweeps; Check() validates ranges.
+// Every setting of the tracker, with the project's defaults (eval/configs/paper.json sets
+// the paper's). Each field has a dotted key (e.g. "weights.col") through
+// ForEachConfigField, which the eval layer uses to read and write config files and to run
+// sweeps; Check() validates ranges.
 #pragma once
 
 #include <functional>
