@@ -110,6 +110,27 @@ TEST(TrackerConfig, KeysParseAndChecksReject) {
   EXPECT_THROW(Tracker(Senz3dIntrinsics(), c), std::invalid_argument);
 }
 
+// Each bad value is named by its own key, and infinities do not pass as "large".
+TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
+  const double inf = std::numeric_limits<double>::infinity();
+  auto message = [](const TrackerConfig& c) { return c.Check().value_or("(passes)"); };
+  TrackerConfig c;
+  c.user_fit.min_scale = 0;
+  EXPECT_NE(message(c).find("user_fit.min_scale"), std::string::npos) << message(c);
+  c = {}, c.user_fit.max_scale = 0.5;
+  EXPECT_NE(message(c).find("user_fit.max_scale"), std::string::npos) << message(c);
+  c = {}, c.optimizer.step_grow = inf;
+  EXPECT_NE(message(c).find("step.grow"), std::string::npos) << message(c);
+  c = {}, c.objective.smo_translation_per_mm = inf;
+  EXPECT_NE(message(c).find("smoothness.translation_per_mm"), std::string::npos) << message(c);
+  c = {}, c.objective.dan_far_mm = inf;
+  EXPECT_NE(message(c).find("dangling.far_mm"), std::string::npos) << message(c);
+  c = {}, c.preprocess.quadtree_c_mm = inf;
+  EXPECT_NE(message(c).find("quadtree.c_mm"), std::string::npos) << message(c);
+  c = {}, c.user_fit.frames = 0;
+  EXPECT_NE(message(c).find("user_fit.frames"), std::string::npos) << message(c);
+}
+
 class TrackerTest : public testing::Test {
  protected:
   // A hand of the default model moving sideways and turning, 12 frames.

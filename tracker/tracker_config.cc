@@ -110,7 +110,8 @@ std::optional<std::string> TrackerConfig::Check() const {
     return bad("preprocess.far_mm", p.far_mm, "the range must satisfy 0 <= near_mm < far_mm < inf");
   if (p.median_size < 1 || p.median_size > 7 || p.median_size % 2 == 0)
     return bad("preprocess.median_size", p.median_size, "must be 1, 3, 5 or 7");
-  if (!(p.quadtree_c_mm > 0)) return bad("quadtree.c_mm", p.quadtree_c_mm, "must be positive");
+  if (!(p.quadtree_c_mm > 0 && std::isfinite(p.quadtree_c_mm)))
+    return bad("quadtree.c_mm", p.quadtree_c_mm, "must be a finite positive value");
   if (!(p.component_step_mm >= 0 && std::isfinite(p.component_step_mm)))
     return bad("preprocess.component_step_mm", p.component_step_mm,
                "must be a finite value >= 0 (0 = off)");
@@ -126,12 +127,14 @@ std::optional<std::string> TrackerConfig::Check() const {
                         {"weights.smo", w.smo}}) {
     if (!(v >= 0 && std::isfinite(v))) return bad(key, v, "must be a finite value >= 0");
   }
-  if (!(objective.dan_near_mm >= 0 && objective.dan_far_mm > objective.dan_near_mm))
+  if (!(objective.dan_near_mm >= 0 && objective.dan_far_mm > objective.dan_near_mm &&
+        std::isfinite(objective.dan_far_mm)))
     return bad("dangling.far_mm", objective.dan_far_mm, "must exceed dangling.near_mm >= 0");
   if (!(objective.collision_sigma_scale > 0 && objective.collision_sigma_scale <= 2))
     return bad("collision.sigma_scale", objective.collision_sigma_scale, "must be in (0, 2]");
-  if (!(objective.smo_translation_per_mm >= 0))
-    return bad("smoothness.translation_per_mm", objective.smo_translation_per_mm, "must be >= 0");
+  if (!(objective.smo_translation_per_mm >= 0 && std::isfinite(objective.smo_translation_per_mm)))
+    return bad("smoothness.translation_per_mm", objective.smo_translation_per_mm,
+               "must be a finite value >= 0");
   const OptimizerOptions& o = optimizer;
   if (o.iterations < 0 || o.iterations > 1000)
     return bad("iterations", o.iterations, "must be in 0..1000");
@@ -143,14 +146,17 @@ std::optional<std::string> TrackerConfig::Check() const {
                         {"step.finger_rad", o.step_finger_rad}}) {
     if (!(v > 0 && std::isfinite(v))) return bad(key, v, "must be positive");
   }
-  if (!(o.step_grow >= 1)) return bad("step.grow", o.step_grow, "must be >= 1");
+  if (!(o.step_grow >= 1 && std::isfinite(o.step_grow)))
+    return bad("step.grow", o.step_grow, "must be a finite value >= 1");
   if (!(o.step_shrink > 0 && o.step_shrink < 1))
     return bad("step.shrink", o.step_shrink, "must be in (0, 1)");
   if (!(o.carry_floor > 0 && o.carry_floor <= 1))
     return bad("step.carry_floor", o.carry_floor, "must be in (0, 1]");
   const UserFitOptions& u = user_fit;
-  if (!(u.min_scale > 0 && u.max_scale >= u.min_scale && u.max_scale < 10))
-    return bad("user_fit.max_scale", u.max_scale, "needs 0 < min_scale <= max_scale < 10");
+  if (!(u.min_scale > 0 && u.min_scale < 10))
+    return bad("user_fit.min_scale", u.min_scale, "must be in (0, 10)");
+  if (!(u.max_scale >= u.min_scale && u.max_scale < 10))
+    return bad("user_fit.max_scale", u.max_scale, "must be in [user_fit.min_scale, 10)");
   if (u.candidates < 1 || u.candidates > 101)
     return bad("user_fit.candidates", u.candidates, "must be in 1..101");
   if (u.rounds < 0 || u.rounds > 10) return bad("user_fit.rounds", u.rounds, "must be in 0..10");
