@@ -76,10 +76,12 @@ htrack-dexter1: build
 	@/usr/bin/python3 scripts/plot_results.py $(HTRACK_OUT)
 
 # Real depth sequences without labels (tests/data/real_sequences), tracked into
-# results/real_sequences: fingertips, poses, diagnostics, report, galleries, animations.
+# results/real_sequences: fingertips, poses, diagnostics, report, galleries, animations,
+# fig_mask_iou.png (the model against the hand masks over time).
 REAL_SEQ_OUT ?= results/real_sequences
 real-sequences: build
 	@$(HANDTRACK) track --data tests/data/real_sequences --out $(REAL_SEQ_OUT)
+	@/usr/bin/python3 scripts/plot_results.py $(REAL_SEQ_OUT)
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)

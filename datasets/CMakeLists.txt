@@ -12,6 +12,7 @@ add_library(handtrack_datasets
   depth_sequence.cc
   dexter_reader.cc
   file_io.cc
+  hand_mask_rule.cc
   label_axes.cc
   label_text.cc
   number_text.cc
@@ -27,5 +28,10 @@ target_include_directories(handtrack_datasets PUBLIC ${HT_SOURCE_ROOT})
 target_link_libraries(handtrack_datasets
   PUBLIC handtrack::image
   PRIVATE ${OpenCV_LIBS} PNG::PNG nlohmann_json::nlohmann_json fmt::fmt)
+
+# One-off: the real sequences' hand masks from their colour images (tests/data/real_sequences/
+# PROVENANCE.md). Not built by default.
+add_executable(make_hand_masks EXCLUDE_FROM_ALL make_hand_masks.cc)
+target_link_libraries(make_hand_masks PRIVATE handtrack::datasets fmt::fmt)
 
 add_subdirectory(synth)

@@ -6,6 +6,7 @@
 
 #include "datasets/camera_file.h"
 #include "datasets/depth_files.h"
+#include "datasets/real_frames.h"
 
 namespace handtrack::datasets {
 namespace fs = std::filesystem;
@@ -71,7 +72,30 @@ Sequence ReadDepthSequence(const Recording& recording, const std::string& name,
   if (options.max_frames >= 0 && seq.depth_files.size() > static_cast<size_t>(options.max_frames))
     seq.depth_files.resize(options.max_frames);
   if (!seq.depth_files.empty()) seq.first_depth.push_back(ReadSequenceFrame(seq, 0));
+  std::error_code ec;
+  if (fs::is_directory(depth_dir.parent_path() / "mask", ec) &&
+      recording.layout == RecordingLayout::kDexter) {
+    for (const fs::path& depth_file : seq.depth_files) {
+      fs::path mask_file = MaskFileFor(depth_file);
+      if (!fs::is_regular_file(mask_file, ec)) {
+        throw DataError(fmt::format("sequence {}: {} has no mask: {} does not exist", name,
+                                    depth_file.filename().string(), mask_file.string()));
+      }
+      seq.mask_files.push_back(std::move(mask_file));
+    }
+    if (!seq.mask_files.empty()) ReadSequenceMask(seq, 0);
+  }
   return seq;
+}
+
+fs::path MaskFileFor(const fs::path& depth_file) {
+  std::string name = depth_file.filename().string();
+  if (name.starts_with("depth")) name.replace(0, 5, "mask");
+  return depth_file.parent_path().parent_path() / "mask" / name;
+}
+
+std::vector<uint8_t> ReadSequenceMask(const Sequence& seq, size_t f) {
+  return ReadMaskPng(seq.mask_files.at(f), seq.camera);
 }
 
 }  // namespace handtrack::datasets

@@ -2,6 +2,10 @@
 //
 //   <root>/camera.json              optional (else the Senz3D intrinsics, camera_file.h)
 //   <root>/<seq>/tof/depth/*.png    depth frames, sorted by the number in the name
+//   <root>/<seq>/tof/mask/*.png     optional hand masks, one per depth frame: depth_N.png's
+//                                   is mask_N.png (MaskFileFor); 8-bit grey, the camera's
+//                                   size, non-zero = hand. Never given to a method: only
+//                                   the scoring after the run reads them.
 //
 // or a plain folder of depth PNGs with its camera, one sequence named after the folder:
 //
@@ -13,6 +17,7 @@
 // file and the problem (the depth files' own errors are those of dexter_reader.h).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -37,7 +42,17 @@ Recording FindRecording(const std::filesystem::path& root);
 // The depth frames of sequence `name` of the recording: labels empty, axis_check left at
 // its default, first_depth the first frame only (decoded now, so that a broken recording
 // stops before the run). options.max_frames applies; options.label_axes is ignored.
+// With a tof/mask folder, mask_files holds the mask of every depth frame (a missing one
+// throws, naming the file) and the first is decoded now, so a wrong size stops the run.
 Sequence ReadDepthSequence(const Recording& recording, const std::string& name,
                            const SequenceOptions& options = {});
+
+// The mask file of a depth frame: <seq>/tof/depth/depth_N.png -> <seq>/tof/mask/mask_N.png
+// (a name not starting with "depth" keeps its name).
+std::filesystem::path MaskFileFor(const std::filesystem::path& depth_file);
+
+// The hand mask of frame f (< mask_files.size()), row-major, 1 = hand. Throws DataError
+// naming the file when it is not an 8-bit grey PNG of the camera's size.
+std::vector<uint8_t> ReadSequenceMask(const Sequence& seq, size_t f);
 
 }  // namespace handtrack::datasets

@@ -48,6 +48,8 @@ struct Sequence {
   // that ReadSequenceFrame need not decode them again. The others are decoded on demand:
   // a whole sequence in memory would be 300 KB a frame.
   std::vector<DepthImage> first_depth;
+  // Hand masks, one per depth file, or none (depth_sequence.h; the Dexter 1 reader reads none).
+  std::vector<std::filesystem::path> mask_files;
   std::vector<LabelFrame> labels;  // in the canonical axes
   AxisCheck axis_check;
   std::vector<std::string> warnings;  // e.g. depth/label count mismatch

@@ -23,6 +23,9 @@ struct SequenceRun {
   nlohmann::json info;                                              // MethodOutput::info
   std::vector<std::optional<double>> errors_mm;                     // per frame, nullopt = no label
   std::vector<std::array<std::optional<double>, 5>> tip_errors_mm;  // per frame and finger
+  // Per frame the model silhouette's IoU against the sequence's hand mask (ScoreHandMasks,
+  // track_outputs.h); empty without masks, nullopt for a frame without a model pose.
+  std::vector<std::optional<double>> mask_iou;
   SequenceScore score;
 };
 
@@ -109,7 +112,7 @@ struct EvalRun {
   // handtrack score), shown beside ours; may be empty.
   nlohmann::json htrack = nlohmann::json::object();
   std::optional<PredictionSource> predictions;  // set by ScorePredictions
-  std::vector<SequencePictures> pictures;  // linked from report.md when there are any
+  std::vector<SequencePictures> pictures;       // linked from report.md when there are any
 };
 
 // Throws datasets::DataError before any work when a sequence cannot be found or, unless

@@ -15,15 +15,21 @@ int RunTrackCommand(const TrackCommandOptions& o) {
   const TrackerConfig config = ReadTrackerConfigOrDefault(o.config_file);
   PrepareOutputFolder(o.run.out_dir);
   auto run = RunEvaluation(options, {TrackerMethod(config)});
+  ScoreHandMasks(options, run);  // after the run: the tracker never sees a mask
   if (o.run.pictures) run.pictures = DrawRunPictures(run, options, o.run, config);
   WriteTrackOutputs(run, o.run.out_dir);
   for (const auto& s : run.methods.front().sequences) {
     const auto t = SummariseTrack(s);
     fmt::print(
         "{}: {} frames, {} lost, {} re-initialised, silhouette IoU median {:.3f} ({:.1f}% of "
-        "frames >= {}), frame time median {:.2f} ms (p95 {:.2f})\n",
+        "frames >= {}){}, tip motion median {:.2f} mm, frame time median {:.2f} ms (p95 "
+        "{:.2f})\n",
         s.name, t.frames, t.lost_frames, t.reinitialised_frames, t.iou_median,
-        100 * t.good_iou_fraction, kGoodIoU, t.frame_ms_median, t.frame_ms_p95);
+        100 * t.good_iou_fraction, kGoodIoU,
+        t.has_masks ? fmt::format(", mask IoU median {:.3f} ({:.1f}% >= {})", t.mask_iou_median,
+                                  100 * t.good_mask_iou_fraction, kGoodIoU)
+                    : "",
+        t.tip_motion_mm_median, t.frame_ms_median, t.frame_ms_p95);
   }
   fmt::print("results written to {}\n", o.run.out_dir);
   return 0;

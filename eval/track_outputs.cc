@@ -2,13 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
+#include "datasets/depth_sequence.h"
 #include "datasets/file_io.h"
 #include "eval/metrics.h"
 #include "eval/pictures.h"
 #include "eval/write_predictions.h"
+#include "tracker/silhouette.h"
+#include "tracker/user_model_fit.h"
 
 namespace handtrack::eval {
 namespace fs = std::filesystem;
@@ -49,15 +53,19 @@ void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
   // Columns: sequence; frame (0-based); lost (1: no hand in range, the pose was held);
   // recovery_tried (1: the method suspected a failure and tried to restart);
   // reinitialised (1: ... and did); silhouette_iou (the method's model against its data,
-  // empty when lost); preprocess_ms, optimize_ms, frame_ms (wall time).
-  out << "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,preprocess_ms,"
-         "optimize_ms,frame_ms\n";
+  // empty when lost); mask_iou (the model against the hand mask, empty without masks);
+  // preprocess_ms, optimize_ms, frame_ms (wall time).
+  out << "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,mask_iou,"
+         "preprocess_ms,optimize_ms,frame_ms\n";
+  const auto cell = [](const std::optional<double>& v) {
+    return v ? fmt::format("{:.4f}", *v) : std::string();
+  };
   for (const SequenceRun& s : m.sequences) {
     for (size_t f = 0; f < s.frames.size(); ++f) {
       const MethodFrame& x = s.frames[f];
-      out << fmt::format("{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", s.name, f, x.lost ? 1 : 0,
-                         x.recovery_tried ? 1 : 0, x.reinitialised ? 1 : 0,
-                         x.silhouette_iou ? fmt::format("{:.4f}", *x.silhouette_iou) : "",
+      out << fmt::format("{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", s.name, f, x.lost ? 1 : 0,
+                         x.recovery_tried ? 1 : 0, x.reinitialised ? 1 : 0, cell(x.silhouette_iou),
+                         cell(f < s.mask_iou.size() ? s.mask_iou[f] : std::nullopt),
                          x.preprocess_ms, x.optimize_ms, x.frame_ms());
     }
   }
@@ -76,18 +84,29 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
       "tried rest-pose hypotheses; re-initialised: one of them won. Silhouette IoU: the "
       "model's projected silhouette against the data's (its range- and forearm-cut depth, "
       "which includes whatever the hand holds), median over the frames not lost; IoU >= {} "
-      "is the share of all frames. Frame time: preprocessing and optimisation, one core per "
+      "is the share of all frames. Mask IoU: the model's silhouette against the sequence's "
+      "hand mask (`tof/mask/`, the hand alone, without the object; - without masks), the same "
+      "way. Tip motion: fingertip jitter, the median over frames and fingers of a tip's motion "
+      "from the frame before. Frame time: preprocessing and optimisation, one core per "
       "sequence ({} thread(s)).\n\n",
       kGoodIoU, run.threads);
   out << "| sequence | frames | lost | recovery tried | re-initialised | IoU median | IoU >= "
-      << kGoodIoU << " | frame ms (median) | frame ms (p95) |\n";
-  out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      << kGoodIoU << " | mask IoU median | mask IoU >= " << kGoodIoU
+      << " | tip motion mm (median) | frame ms (median) | frame ms (p95) |\n";
+  out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SequenceRun& s : m.sequences) {
     const TrackSummary t = SummariseTrack(s);
-    out << fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.1f}% | {:.2f} | {:.2f} |\n", s.name,
-                       t.frames, t.lost_frames, t.recovery_tried_frames, t.reinitialised_frames,
-                       t.iou_median, 100 * t.good_iou_fraction, t.frame_ms_median, t.frame_ms_p95);
+    const std::string mask = t.has_masks ? fmt::format("{:.3f} | {:.1f}%", t.mask_iou_median,
+                                                       100 * t.good_mask_iou_fraction)
+                                         : "- | -";
+    out << fmt::format(
+        "| {} | {} | {} | {} | {} | {:.3f} | {:.1f}% | {} | {:.2f} | {:.2f} | {:.2f} |\n", s.name,
+        t.frames, t.lost_frames, t.recovery_tried_frames, t.reinitialised_frames, t.iou_median,
+        100 * t.good_iou_fraction, mask, t.tip_motion_mm_median, t.frame_ms_median, t.frame_ms_p95);
   }
+  if (std::any_of(m.sequences.begin(), m.sequences.end(),
+                  [](const SequenceRun& s) { return !s.mask_iou.empty(); }))
+    out << "\nMask IoU over time: `fig_mask_iou.png` (scripts/plot_results.py).\n";
   out << "\nPer frame: `diagnostics.csv`; fingertips (the prediction format): "
       << fmt::format("`predictions/{}/<sequence>.txt`; poses: `poses/{}/<sequence>.csv`.\n\n",
                      m.name, m.name);
@@ -119,6 +138,23 @@ TrackSummary SummariseTrack(const SequenceRun& run) {
   }
   t.iou_frames = static_cast<int>(iou.size());
   if (!iou.empty()) t.iou_median = Median(iou);
+  std::vector<double> motion;
+  for (size_t f = 1; f < run.frames.size(); ++f)
+    for (int k = 0; k < 5; ++k)
+      motion.push_back(
+          (run.frames[f].tips_in_camera[k] - run.frames[f - 1].tips_in_camera[k]).norm());
+  if (!motion.empty()) t.tip_motion_mm_median = Median(motion);
+  t.has_masks = !run.mask_iou.empty();
+  std::vector<double> mask_iou;
+  int good_mask = 0;
+  for (const std::optional<double>& v : run.mask_iou) {
+    if (!v) continue;
+    mask_iou.push_back(*v);
+    good_mask += *v >= kGoodIoU;
+  }
+  t.mask_frames = static_cast<int>(mask_iou.size());
+  if (!mask_iou.empty()) t.mask_iou_median = Median(mask_iou);
+  if (t.frames > 0) t.good_mask_iou_fraction = double(good_mask) / t.frames;
   if (t.frames > 0) {
     t.good_iou_fraction = double(good) / t.frames;
     t.frame_ms_median = Median(ms);
@@ -150,7 +186,14 @@ nlohmann::json TrackSummaryJson(const EvalRun& run) {
          {{"median", t.iou_median},
           {"frames", t.iou_frames},
           {"fraction_at_least_" + fmt::format("{}", kGoodIoU), t.good_iou_fraction}}},
+        {"tip_motion_mm_median", t.tip_motion_mm_median},
         {"frame_ms", {{"median", t.frame_ms_median}, {"p95", t.frame_ms_p95}}}};
+    if (t.has_masks) {
+      js["mask_iou"] = {
+          {"median", t.mask_iou_median},
+          {"frames", t.mask_frames},
+          {"fraction_at_least_" + fmt::format("{}", kGoodIoU), t.good_mask_iou_fraction}};
+    }
     if (!s.info.empty()) js["info"] = s.info;
     if (i < run.sequences.size() && !run.sequences[i].warnings.empty())
       js["warnings"] = run.sequences[i].warnings;
@@ -158,6 +201,24 @@ nlohmann::json TrackSummaryJson(const EvalRun& run) {
   }
   j["sequences"] = seqs;
   return j;
+}
+
+void ScoreHandMasks(const EvalOptions& options, EvalRun& run) {
+  if (run.methods.empty()) return;
+  const datasets::Recording recording = datasets::FindRecording(options.data_dir);
+  for (SequenceRun& s : run.methods.front().sequences) {
+    const datasets::Sequence seq = datasets::ReadDepthSequence(recording, s.name, options.read);
+    s.mask_iou.clear();
+    if (seq.mask_files.empty()) continue;
+    for (size_t f = 0; f < s.frames.size() && f < seq.mask_files.size(); ++f) {
+      const std::optional<ModelPose>& pose = s.frames[f].model;
+      s.mask_iou.push_back(
+          pose ? std::optional<double>(SilhouetteIoU(
+                     ModelSilhouette(MakeHandModel(pose->scales), pose->theta, seq.camera),
+                     datasets::ReadSequenceMask(seq, f)))
+               : std::nullopt);
+    }
+  }
 }
 
 void WriteTrackOutputs(const EvalRun& run, const fs::path& out_dir) {

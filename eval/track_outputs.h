@@ -7,7 +7,7 @@
 //   poses/<method>/<seq>.csv        per frame the hand model's user scales and 26 pose
 //                                   parameters (columns documented where it is written)
 //   diagnostics.csv                 per sequence and frame: lost, recovery tried,
-//                                   re-initialised, silhouette IoU, frame times
+//                                   re-initialised, silhouette IoU, mask IoU, frame times
 //   summary.json                    provenance and config, per sequence the figures below
 //   report.md                       the same as a table, the pictures (run.pictures)
 #pragma once
@@ -30,11 +30,25 @@ struct TrackSummary {
   // Of all frames: the share whose IoU is at least kGoodIoU (a lost frame has none).
   double good_iou_fraction = 0;
   double frame_ms_median = 0, frame_ms_p95 = 0;
+  // Fingertip jitter: the median over frames f >= 1 and the five fingers of the tip's
+  // motion from frame f - 1, mm.
+  double tip_motion_mm_median = 0;
+  // Against the hand masks (SequenceRun::mask_iou), when the sequence has them.
+  bool has_masks = false;
+  int mask_frames = 0;                // frames with a mask IoU
+  double mask_iou_median = 0;         // over those frames
+  double good_mask_iou_fraction = 0;  // of all frames: mask IoU >= kGoodIoU
 };
 
 inline constexpr double kGoodIoU = 0.6;
 
 TrackSummary SummariseTrack(const SequenceRun& run);
+
+// After the run, for the primary method: each sequence with hand masks
+// (datasets/depth_sequence.h) gets per frame the IoU of its model's silhouette
+// (MakeHandModel(scales) posed by theta) against the mask. The methods never see a mask.
+// Throws datasets::DataError naming a mask file that is bad.
+void ScoreHandMasks(const EvalOptions& options, EvalRun& run);
 
 nlohmann::json TrackSummaryJson(const EvalRun& run);
 

@@ -3,6 +3,10 @@
 
 Usage: scripts/plot_results.py RESULTS_DIR
 
+For the output folder of `handtrack track` (a diagnostics.csv and no per_frame.csv) it
+writes fig_mask_iou.png alone: per sequence with hand masks, the model silhouette's IoU
+against the mask over the frames (the diagnostics' mask_iou column).
+
 Reads from RESULTS_DIR:
   summary.json        (required) per-method, per-sequence accuracy and timing
   per_frame.csv       (required) one row per method, sequence and frame
@@ -671,6 +675,36 @@ def make_ablation_figures(results_dir, paper):
                    f"(cf. the paper's Fig. 6): {'; '.join(t for _, t in panels)}.")]
 
 
+def plot_mask_iou(diagnostics_path, out_path):
+    """Per sequence, the mask IoU over the frames; None when no sequence has masks."""
+    rows = {}
+    try:
+        with open(diagnostics_path, newline="", encoding="utf-8") as f:
+            for row in csv.DictReader(f):
+                value = _float_or_nan(row.get("mask_iou"))
+                rows.setdefault(row["sequence"], []).append((int(row["frame"]), value))
+    except (OSError, KeyError, ValueError) as e:
+        raise InputError(f"cannot read {diagnostics_path}: {e}") from e
+    rows = {k: sorted(v) for k, v in rows.items() if any(not math.isnan(x) for _, x in v)}
+    if not rows:
+        return None
+    fig, axes = plt.subplots(len(rows), 1, figsize=(9, 2.4 * len(rows)), squeeze=False)
+    for ax, (seq, values) in zip(axes[:, 0], sorted(rows.items())):
+        frames = np.array([f for f, _ in values])
+        iou = np.array([x for _, x in values])
+        good = np.nanmean(iou >= 0.6) * 100
+        ax.plot(frames, iou, lw=0.8, color="tab:blue")
+        ax.axhline(0.6, color="tab:red", lw=0.8, ls="--")
+        ax.set_ylim(0, 1)
+        ax.set_xlim(frames[0], frames[-1])
+        ax.set_ylabel("mask IoU")
+        ax.set_title(f"{seq}: median {np.nanmedian(iou):.3f}, {good:.1f}% of frames >= 0.6",
+                     fontsize=9)
+    axes[-1, 0].set_xlabel("frame")
+    fig.tight_layout()
+    return save_figure(fig, out_path)
+
+
 def main(argv):
     if len(argv) != 2 or argv[1] in ("-h", "--help"):
         print(__doc__.strip().splitlines()[2], file=sys.stderr)
@@ -679,6 +713,11 @@ def main(argv):
     try:
         if not os.path.isdir(results_dir):
             raise InputError(f"results folder {results_dir} not found")
+        diagnostics = os.path.join(results_dir, "diagnostics.csv")
+        if os.path.isfile(diagnostics) and not os.path.isfile(
+                os.path.join(results_dir, "per_frame.csv")):
+            plot_mask_iou(diagnostics, os.path.join(results_dir, "fig_mask_iou.png"))
+            return 0
         summary = load_summary(os.path.join(results_dir, "summary.json"))
         per_frame = load_per_frame(os.path.join(results_dir, "per_frame.csv"))
         paper = load_paper()

@@ -30,6 +30,8 @@ ht_add_test(htrack_dexter1_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
 ht_add_test(real_frames_test handtrack::eval GTest::gmock)
+# The tracker on the vendored real sequences against their hand masks (floors).
+ht_add_test(real_sequences_test handtrack::eval)
 # The GIF writer's files are read back with giflib; the drawing is OpenCV's.
 ht_add_test(pictures_test handtrack::eval GTest::gmock GIF::GIF ${OpenCV_LIBS})
 

@@ -7,12 +7,15 @@
 
 #include "datasets/camera_file.h"
 #include "datasets/depth_png.h"
+#include "datasets/hand_mask_rule.h"
+#include "datasets/png_io.h"
 #include "test_files.h"
 
 namespace handtrack::datasets {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::AllOf;
 using testing::ElementsAre;
 using testing::HasSubstr;
 using testing_files::DataErrorOf;
@@ -33,6 +36,69 @@ class DepthSequenceTest : public testing::Test {
   const testing_files::TempFolder folder_{"depth_sequence_test"};
   const fs::path root_ = folder_.path();
 };
+
+// Masks named after the depth frames (mask_<first + i>.png), of width x height, hand = the
+// left half.
+void WriteMasks(const fs::path& dir, int frames, int first, int width, int height) {
+  fs::create_directories(dir);
+  std::vector<uint16_t> mask(width * height, 0);
+  for (int i = 0; i < width * height; ++i) mask[i] = (i % width < width / 2) ? 255 : 0;
+  for (int i = 0; i < frames; ++i)
+    WritePng(dir / ("mask_" + std::to_string(first + i) + ".png"), width, height, 1, 8, mask);
+}
+
+TEST_F(DepthSequenceTest, ReadsHandMasks) {
+  WriteCameraJson(root_ / "camera.json", TinyCamera());
+  WriteFrames(root_ / "s" / "tof" / "depth", 3, 27);
+  WriteMasks(root_ / "s" / "tof" / "mask", 3, 27, 32, 24);
+  const Sequence seq = ReadDepthSequence(FindRecording(root_), "s");
+  ASSERT_EQ(seq.mask_files.size(), 3u);
+  EXPECT_EQ(seq.mask_files[2], root_ / "s" / "tof" / "mask" / "mask_29.png");
+  const std::vector<uint8_t> mask = ReadSequenceMask(seq, 2);
+  ASSERT_EQ(mask.size(), 32u * 24u);
+  EXPECT_EQ(mask[0], 1);
+  EXPECT_EQ(mask[31], 0);
+}
+
+TEST_F(DepthSequenceTest, NoMaskFolderNoMasks) {
+  WriteCameraJson(root_ / "camera.json", TinyCamera());
+  WriteFrames(root_ / "s" / "tof" / "depth", 2);
+  EXPECT_TRUE(ReadDepthSequence(FindRecording(root_), "s").mask_files.empty());
+}
+
+TEST_F(DepthSequenceTest, RejectsAMissingOrWrongSizeMaskNamingTheFile) {
+  WriteCameraJson(root_ / "camera.json", TinyCamera());
+  WriteFrames(root_ / "s" / "tof" / "depth", 3);
+  WriteMasks(root_ / "s" / "tof" / "mask", 2, 0, 32, 24);
+  const Recording recording = FindRecording(root_);
+  EXPECT_THAT(DataErrorOf([&] { ReadDepthSequence(recording, "s"); }),
+              AllOf(HasSubstr("mask_2.png"), HasSubstr("does not exist")));
+  WriteMasks(root_ / "s" / "tof" / "mask", 1, 2, 32, 24);
+  WriteMasks(root_ / "s" / "tof" / "mask", 1, 1, 16, 24);  // frame 1: the wrong size
+  const Sequence seq = ReadDepthSequence(recording, "s");
+  EXPECT_THAT(DataErrorOf([&] { ReadSequenceMask(seq, 1); }),
+              AllOf(HasSubstr("mask_1.png"), HasSubstr("16x24"), HasSubstr("32x24")));
+  WriteMasks(root_ / "s" / "tof" / "mask", 1, 0, 32, 20);  // the first: stops the read
+  EXPECT_THAT(DataErrorOf([&] { ReadDepthSequence(recording, "s"); }),
+              AllOf(HasSubstr("mask_0.png"), HasSubstr("32x20")));
+}
+
+// The colour rule on typical pixels of the vendored sequences (their colour images).
+TEST(HandColourRuleTest, SkinAgainstTheObjectsAndTheWristband) {
+  EXPECT_TRUE(IsHandColour(200, 150, 130));   // skin
+  EXPECT_TRUE(IsHandColour(140, 100, 95));    // skin in shade
+  EXPECT_TRUE(IsHandColour(200, 160, 170));   // pinkish skin
+  EXPECT_FALSE(IsHandColour(210, 30, 50));    // the red bar
+  EXPECT_FALSE(IsHandColour(120, 20, 30));    // the red bar in shade
+  EXPECT_FALSE(IsHandColour(235, 235, 230));  // the white foam
+  EXPECT_FALSE(IsHandColour(40, 90, 170));    // the blue wristband
+  EXPECT_FALSE(IsHandColour(0, 0, 0));        // no colour (outside the colour image)
+  DepthImage depth;
+  depth.width = 2, depth.height = 1;
+  depth.depth_mm = {300, 0};
+  const std::vector<uint16_t> rgb = {200, 150, 130, 200, 150, 130};
+  EXPECT_THAT(HandMaskFromColour(rgb, depth), ElementsAre(1, 0));  // no depth: not hand
+}
 
 TEST_F(DepthSequenceTest, DexterLayoutWithoutLabels) {
   WriteCameraJson(root_ / "camera.json", TinyCamera());

@@ -1,0 +1,47 @@
+// The tracker on the vendored real sequences (tests/data/real_sequences, PROVENANCE.md
+// there), default config, all frames, scored after the run against the hand masks made
+// by the colour rule (datasets/hand_mask_rule.h).
+//
+// The floors are guards, not targets: a little below what the tracker reached when they
+// were set (results/real_sequences/report.md), so that a regression fails them. The
+// issue's target, mask IoU >= 0.6 on 90% of the frames, is far off: the model covers the
+// fingers behind the object, which the mask does not.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "eval/track_outputs.h"
+#include "eval/tracker_method.h"
+
+namespace handtrack::eval {
+namespace {
+
+TEST(RealSequencesTest, MaskIoUFloors) {
+  EvalOptions options;
+  options.data_dir = std::filesystem::path(HT_TEST_DATA_DIR) / "real_sequences";
+  options.depth_only = true;
+  options.progress = false;
+  options.source_dir = HT_SOURCE_DIR;
+  EvalRun run = RunEvaluation(options, {TrackerMethod(TrackerConfig{})});
+  ScoreHandMasks(options, run);
+  // Floors of the median mask IoU and of the share of frames with mask IoU >= 0.3, 0.05
+  // below what was reached when set: bar_red 0.346 and 80.4%, cube_white 0.235 and 29.3%.
+  // (No frame reaches 0.6 yet, so a floor on that share would guard nothing.)
+  const std::map<std::string, std::pair<double, double>> floors = {{"bar_red", {0.30, 0.75}},
+                                                                   {"cube_white", {0.19, 0.24}}};
+  ASSERT_EQ(run.methods.front().sequences.size(), floors.size());
+  for (const SequenceRun& s : run.methods.front().sequences) {
+    const TrackSummary t = SummariseTrack(s);
+    ASSERT_TRUE(t.has_masks) << s.name;
+    EXPECT_EQ(t.mask_frames, t.frames) << s.name;
+    EXPECT_GE(t.mask_iou_median, floors.at(s.name).first) << s.name;
+    const double fair =
+        std::count_if(s.mask_iou.begin(), s.mask_iou.end(),
+                      [](const std::optional<double>& v) { return v && *v >= 0.3; });
+    EXPECT_GE(fair / t.frames, floors.at(s.name).second) << s.name;
+  }
+}
+
+}  // namespace
+}  // namespace handtrack::eval
