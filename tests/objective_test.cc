@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -216,7 +215,8 @@ TEST(PoseManifold, RetractAndDifferenceAreInverses) {
     for (int p = 0; p < kNumPoseParams; ++p) a[p] = n(rng), b[p] = n(rng);
     // Rotation vectors up to just under pi, and exactly the old singular pose.
     a.segment<3>(3) *= 0.9;
-    if (trial == 0) SetGlobalRotation(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), a);
+    if (trial == 0)
+      SetGlobalRotation(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), a);
     const HandPose d = Difference(a, b);
     EXPECT_LT((GlobalRotation(Retract(b, d)) - GlobalRotation(a)).norm(), 1e-9);
     EXPECT_LT((Retract(b, d) - a).tail<20>().norm() + (Retract(b, d) - a).head<3>().norm(), 1e-9);
@@ -228,8 +228,9 @@ TEST(PoseManifold, RetractAndDifferenceAreInverses) {
 }
 
 TEST(PoseManifold, InverseLeftJacobianMatchesFiniteDifferences) {
-  for (const Eigen::Vector3d& phi : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1e-5, 0, 2e-5),
-                                    Eigen::Vector3d(0.3, -0.2, 0.5), Eigen::Vector3d(1.5, 1.2, -0.4)}) {
+  for (const Eigen::Vector3d& phi :
+       {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1e-5, 0, 2e-5), Eigen::Vector3d(0.3, -0.2, 0.5),
+        Eigen::Vector3d(1.5, 1.2, -0.4)}) {
     const Eigen::Matrix3d a = RotationExp(phi);
     Eigen::Matrix3d numeric;
     for (int k = 0; k < 3; ++k) {
@@ -284,13 +285,15 @@ TEST(DepthIndex, CountsAsABinarySearchDoes) {
     const int n = trial == 0 ? 0 : 1 + trial * 15;
     for (int i = 0; i < n; ++i) {
       // Some depths repeated and some a hair apart, as leaves of one flat region are.
-      const double d = i % 4 == 3 ? gaussians.back().depth_mm + (i % 8 == 3 ? 0.0 : 1e-9)
-                                  : depth_mm(rng);
+      const double d =
+          i % 4 == 3 ? gaussians.back().depth_mm + (i % 8 == 3 ? 0.0 : 1e-9) : depth_mm(rng);
       gaussians.push_back({0, 0, 1, d, Eigen::Vector3d(0, 0, d)});
     }
     const ImageMixture m = MakeImageMixture(gaussians);
     std::vector<double> queries = {0, 299, 341, 1e9, -1e9};
-    for (const double d : m.depth_mm) queries.insert(queries.end(), {d, d + near(rng), std::nextafter(d, 0.0), std::nextafter(d, 1e9)});
+    for (const double d : m.depth_mm)
+      queries.insert(queries.end(),
+                     {d, d + near(rng), std::nextafter(d, 0.0), std::nextafter(d, 1e9)});
     for (int q = 0; q < 200; ++q) queries.push_back(depth_mm(rng));
     const double* begin = m.depth_mm.data();
     const double* end = begin + m.depth_mm.size();

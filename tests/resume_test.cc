@@ -23,7 +23,6 @@
 #include <sstream>
 #include <thread>
 
-#include "datasets/depth_png.h"
 #include "datasets/label_text.h"
 #include "eval/evaluation.h"
 #include "eval/sequence_result.h"
@@ -57,12 +56,9 @@ void WriteDataset(const fs::path& root, const std::vector<int>& frames) {
       datasets::LabelFrame label;
       for (int i = 0; i < kNumFingers; ++i) label.point_mm[i] = tips[i], label.valid[i] = true;
       labels.push_back(label);
-      const DepthImage depth = testing_scenes::PaintModel(model, theta, camera);
-      std::vector<uint16_t> raw(depth.depth_mm.size());
-      for (size_t p = 0; p < raw.size(); ++p)
-        raw[p] = static_cast<uint16_t>(std::lround(depth.depth_mm[p]));
-      datasets::WriteDepthPng(dir / "tof" / "depth" / ("depth_" + std::to_string(f) + ".png"),
-                              camera.width, camera.height, raw);
+      testing_files::WriteDepthFrame(
+          dir / "tof" / "depth" / ("depth_" + std::to_string(f) + ".png"),
+          testing_scenes::PaintModel(model, theta, camera));
     }
     datasets::WritePos3D(dir / "annotations" / "Pos3D.txt", labels);
   }

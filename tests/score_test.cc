@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "datasets/depth_png.h"
 #include "datasets/label_text.h"
 #include "datasets/prediction_text.h"
 #include "datasets/sequence_labels.h"
@@ -253,12 +252,9 @@ class EvalThenScoreTest : public testing::Test {
       }
       if (f == 2) label.valid[1] = false;  // a missing marker
       labels.push_back(label);
-      const DepthImage depth = testing_scenes::PaintModel(model, theta, camera);
-      std::vector<uint16_t> raw(depth.depth_mm.size());
-      for (size_t p = 0; p < raw.size(); ++p)
-        raw[p] = static_cast<uint16_t>(std::lround(depth.depth_mm[p]));
-      datasets::WriteDepthPng(dir / "tof" / "depth" / ("depth_" + std::to_string(f) + ".png"),
-                              camera.width, camera.height, raw);
+      testing_files::WriteDepthFrame(
+          dir / "tof" / "depth" / ("depth_" + std::to_string(f) + ".png"),
+          testing_scenes::PaintModel(model, theta, camera));
     }
     datasets::WritePos3D(dir / "annotations" / "Pos3D.txt", labels);
   }

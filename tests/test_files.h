@@ -5,13 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "datasets/data_error.h"
+#include "datasets/depth_png.h"
 #include "tracker/depth_image.h"
 
 namespace handtrack::testing_files {
@@ -47,6 +51,14 @@ class TempFolder {
  private:
   std::filesystem::path path_;
 };
+
+// `depth` (mm) written as a Dexter 1 depth PNG, rounded to whole mm.
+inline void WriteDepthFrame(const std::filesystem::path& file, const DepthImage& depth) {
+  std::vector<uint16_t> raw(depth.depth_mm.size());
+  for (size_t p = 0; p < raw.size(); ++p)
+    raw[p] = static_cast<uint16_t>(std::lround(depth.depth_mm[p]));
+  datasets::WriteDepthPng(file, depth.width, depth.height, raw);
+}
 
 inline std::string ReadText(const std::filesystem::path& file) {
   std::stringstream s;

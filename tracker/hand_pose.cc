@@ -13,7 +13,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 std::string_view PoseParamName(int index) {
   static constexpr std::array<std::string_view, kNumPoseParams> kNames = {
       "tx_mm",           "ty_mm",           "tz_mm",           "rotvec_x_rad",    "rotvec_y_rad",
-      "rotvec_z_rad",          "thumb_cmc_abd",   "thumb_cmc_flex",  "thumb_mcp_flex",  "thumb_ip_flex",
+      "rotvec_z_rad",    "thumb_cmc_abd",   "thumb_cmc_flex",  "thumb_mcp_flex",  "thumb_ip_flex",
       "index_mcp_abd",   "index_mcp_flex",  "index_pip_flex",  "index_dip_flex",  "middle_mcp_abd",
       "middle_mcp_flex", "middle_pip_flex", "middle_dip_flex", "ring_mcp_abd",    "ring_mcp_flex",
       "ring_pip_flex",   "ring_dip_flex",   "little_mcp_abd",  "little_mcp_flex", "little_pip_flex",
@@ -54,9 +54,7 @@ Eigen::Vector3d RotationLog(const Eigen::Matrix3d& r) {
   return aa.angle() * aa.axis();
 }
 
-Eigen::Matrix3d GlobalRotation(const HandPose& theta) {
-  return RotationExp(theta.segment<3>(3));
-}
+Eigen::Matrix3d GlobalRotation(const HandPose& theta) { return RotationExp(theta.segment<3>(3)); }
 
 void SetGlobalRotation(const Eigen::Matrix3d& camera_from_hand, HandPose& theta) {
   theta.segment<3>(3) = RotationLog(camera_from_hand);
