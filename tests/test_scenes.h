@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "tracker/depth_image.h"
 #include "tracker/hand_model.h"
 
 namespace handtrack::testing_scenes {

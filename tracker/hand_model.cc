@@ -3,9 +3,9 @@
 namespace handtrack {
 
 HandModel MakeHandModel(double length_scale, double width_scale, double depth_scale,
-                        double sigma_scale) {
+                        double sigma_scale, HandSide side) {
   HandModel m;
-  m.shape = DefaultHandShape().Scaled(length_scale, width_scale, depth_scale);
+  m.shape = DefaultHandShape(side).Scaled(length_scale, width_scale, depth_scale);
   auto add = [&](int bone, Eigen::Vector3d offset, double sigma, int finger) {
     m.gaussians.push_back({bone, offset, sigma * sigma_scale, finger});
   };
@@ -19,7 +19,9 @@ HandModel MakeHandModel(double length_scale, double width_scale, double depth_sc
   // Wrist and the start of the forearm, rigid with the palm: the forearm is in view in
   // desktop recordings, and without these the palm slides down onto it.
   for (double y : {12.0, 38.0}) {
-    for (double x : {-13.0, 11.0}) add(kPalmBone, {x * width_scale, y * length_scale, 0}, 13.0, -1);
+    for (double x : {-13.0, 11.0}) {
+      add(kPalmBone, {MirrorSign(side) * x * width_scale, y * length_scale, 0}, 13.0, -1);
+    }
   }
   // Fingers: two Gaussians per phalanx; the last one sits at the end of the distal bone.
   const double sigma_finger[3] = {9.0, 8.0, 7.5};

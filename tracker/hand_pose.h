@@ -14,9 +14,10 @@
 //           fingers: MCP abduction, MCP flexion, PIP flexion, DIP flexion)
 //
 // Hand frame at Theta = 0 is aligned with the camera: fingers point along -y (up in the
-// image), the thumb lies towards +x, the palm faces the camera (-z). It is a right hand.
-// Positive flexion curls a finger towards the palm side; positive abduction turns it
-// towards the thumb.
+// image), the thumb lies towards +x, the palm faces the camera (-z) for a right hand; a
+// left hand is its mirror image (thumb towards -x; hand_skeleton.h). On both, positive
+// flexion curls a finger towards the palm side and positive abduction turns it towards the
+// thumb.
 #pragma once
 
 #include <Eigen/Core>

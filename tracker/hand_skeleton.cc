@@ -30,8 +30,9 @@ HandShape HandShape::Scaled(double length, double width, double depth) const {
   return s;
 }
 
-HandShape DefaultHandShape() {
+HandShape DefaultHandShape(HandSide side) {
   HandShape s;
+  s.side = side;
   // Hand frame: origin at the wrist centre, fingers along -y, thumb towards +x,
   // palm surface towards -z. Middle finger 90 mm from wrist to MCP, 90 mm MCP to tip.
   s.fingers[kThumb] = {{20, -22, -8}, 42 * kDeg, 50 * kDeg, {44, 32, 24}};
@@ -39,6 +40,13 @@ HandShape DefaultHandShape() {
   s.fingers[kMiddle] = {{7, -90, 0}, 0, 0, {46, 28, 16}};
   s.fingers[kRing] = {{-11, -86, 0}, -4 * kDeg, 0, {43, 27, 16}};
   s.fingers[kLittle] = {{-28, -78, 0}, -9 * kDeg, 0, {35, 20, 15}};
+  // The left hand: x mirrored; a rotation about z or y (splay, roll) turns the other way.
+  const double mirror = MirrorSign(side);
+  for (FingerShape& f : s.fingers) {
+    f.base_in_hand.x() *= mirror;
+    f.splay_rad *= mirror;
+    f.roll_rad *= mirror;
+  }
   return s;
 }
 
@@ -59,6 +67,7 @@ SkeletonPose ForwardKinematics(const HandShape& shape, const HandPose& theta) {
   palm.translation() = wrist;
   out.camera_from_bone[kPalmBone] = palm;
 
+  const double mirror = MirrorSign(shape.side);  // abduction turns about -z on a left hand
   for (int f = 0; f < kNumFingers; ++f) {
     const FingerShape& fs = shape.fingers[f];
     // Base frame: at the base joint, rest rotation (splay, then roll about the bone).
@@ -66,9 +75,9 @@ SkeletonPose ForwardKinematics(const HandShape& shape, const HandPose& theta) {
     base.translate(fs.base_in_hand);
     base.rotate(RotZ(fs.splay_rad) * RotY(fs.roll_rad));
     const int p0 = FingerParam(f, 0);
-    out.axis_in_camera[p0] = base.linear().col(2);
+    out.axis_in_camera[p0] = mirror * base.linear().col(2);
     out.pivot_in_camera[p0] = base.translation();
-    base.rotate(RotZ(theta[p0]));
+    base.rotate(RotZ(mirror * theta[p0]));
 
     Eigen::Isometry3d bone = base;
     for (int k = 0; k < 3; ++k) {

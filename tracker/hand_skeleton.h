@@ -1,10 +1,17 @@
-// Kinematic skeleton of a right hand: a rigid palm (the root, at the wrist) and five
-// chains of three bones: the tracker's, under its Gaussian model. (The synthetic
+// Kinematic skeleton of a hand: a rigid palm (the root, at the wrist) and five chains of
+// three bones: the tracker's, under its Gaussian model. (The synthetic
 // benchmark's subjects have kinematics of their own: datasets/synth/subject_pose.h.)
 //
 // Bone b in 0..15: 0 = palm; 1 + 3f + k = bone k (0 proximal .. 2 distal) of finger f.
 // Every bone's local frame has its origin at the bone's proximal joint and the bone
 // running along local -y (so local -y of the distal bone points at the fingertip).
+//
+// A left hand is the mirror image of the right one in the hand frame's x: its finger bases,
+// splay and thumb roll are mirrored, and its abduction joints turn the other way about
+// their axes, so that the same theta means the same anatomical pose for both sides
+// (positive abduction towards the thumb, positive flexion towards the palm) and the joint
+// limits (hand_pose.h) are shared. Every point of a posed left hand, in the hand frame, is
+// the right hand's with x negated.
 #pragma once
 
 #include <Eigen/Core>
@@ -12,6 +19,7 @@
 #include <array>
 
 #include "tracker/hand_pose.h"
+#include "tracker/hand_side.h"
 
 namespace handtrack {
 
@@ -27,7 +35,8 @@ struct FingerShape {
 };
 
 struct HandShape {
-  std::array<FingerShape, kNumFingers> fingers;
+  HandSide side = HandSide::kRight;
+  std::array<FingerShape, kNumFingers> fingers;  // of this side (mirrored for the left)
 
   // Same shape with lengths along the fingers scaled by `length`, widths across the hand
   // by `width` and the palm-normal direction by `depth` (the user-specific model scales).
@@ -35,8 +44,12 @@ struct HandShape {
 };
 
 // Proportions of an average adult hand (wrist to middle fingertip about 180 mm, palm
-// width about 84 mm): the tracker's default model.
-HandShape DefaultHandShape();
+// width about 84 mm): the tracker's default model, as a right or a left hand.
+HandShape DefaultHandShape(HandSide side = HandSide::kRight);
+
+// +1 for a right hand, -1 for a left one: the sign of hand-frame x (and of the abduction
+// axes) against the right hand's.
+inline double MirrorSign(HandSide side) { return side == HandSide::kLeft ? -1.0 : 1.0; }
 
 // A posed skeleton in the camera frame.
 struct SkeletonPose {

@@ -23,7 +23,7 @@ double& Scale(UserScales& s, int i) {
 }  // namespace
 
 HandModel MakeHandModel(const UserScales& s) {
-  return MakeHandModel(s.length, s.width, s.depth, s.sigma);
+  return MakeHandModel(s.length, s.width, s.depth, s.sigma, s.side);
 }
 
 UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<UserFitFrame>& frames,

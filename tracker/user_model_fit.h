@@ -13,8 +13,10 @@
 
 namespace handtrack {
 
+// The user-specific model: the four scales of the default model, and which hand it is.
 struct UserScales {
   double length = 1, width = 1, depth = 1, sigma = 1;
+  HandSide side = HandSide::kRight;
 };
 
 HandModel MakeHandModel(const UserScales& scales);
