@@ -71,6 +71,8 @@ void ApplyConfigJson(const nlohmann::json& json, TrackerConfig& config, const st
             using T = std::remove_pointer_t<decltype(p)>;
             if constexpr (std::is_same_v<T, bool>) {
               if (!value.is_boolean()) return false;
+            } else if constexpr (std::is_same_v<T, std::string>) {
+              if (!value.is_string()) return false;
             } else if constexpr (std::is_same_v<T, int>) {
               if (!value.is_number_integer()) return false;
               // get<int>() would wrap: 4294967306 would become 10.

@@ -28,12 +28,21 @@ class TrackerRunner : public SequenceRunner {
 
   nlohmann::json Info() const override {
     const UserScales& s = tracker_.scales();
-    return {{"user_scales",
-             {{"length", s.length}, {"width", s.width}, {"depth", s.depth}, {"sigma", s.sigma}}},
-            {"user_fit_ms", tracker_.user_fit_ms()},
-            {"lost_frames", lost_},
-            {"recovery_tried_frames", tried_},
-            {"reinitialised_frames", reinitialised_}};
+    nlohmann::json info = {
+        {"user_scales",
+         {{"length", s.length}, {"width", s.width}, {"depth", s.depth}, {"sigma", s.sigma}}},
+        {"side", HandSideName(s.side)},
+        {"user_fit_ms", tracker_.user_fit_ms()},
+        {"lost_frames", lost_},
+        {"recovery_tried_frames", tried_},
+        {"reinitialised_frames", reinitialised_}};
+    if (const auto d = tracker_.side_decision()) {
+      info["side_decision"] = {{"side", HandSideName(d->side)},
+                               {"frames", d->frames},
+                               {"sim_sum", {{"right", d->sim_sum[0]}, {"left", d->sim_sum[1]}}},
+                               {"iou_sum", {{"right", d->iou_sum[0]}, {"left", d->iou_sum[1]}}}};
+    }
+    return info;
   }
 
  private:

@@ -129,6 +129,15 @@ TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
   EXPECT_NE(message(c).find("quadtree.c_mm"), std::string::npos) << message(c);
   c = {}, c.user_fit.frames = 0;
   EXPECT_NE(message(c).find("user_fit.frames"), std::string::npos) << message(c);
+  c = {};
+  EXPECT_TRUE(SetConfigField(c, "hands.side", "left"));
+  EXPECT_EQ(c.hands.side, "left");
+  EXPECT_EQ(message(c), "(passes)");
+  c.hands.side = "both";
+  EXPECT_NE(message(c).find("hands.side = both: must be right, left or auto"), std::string::npos)
+      << message(c);
+  c = {}, c.hands.side_frames = 0;
+  EXPECT_NE(message(c).find("hands.side_frames"), std::string::npos) << message(c);
 }
 
 class TrackerTest : public testing::Test {
@@ -146,6 +155,7 @@ class TrackerTest : public testing::Test {
       tips_.push_back(ModelFingertips(model, ForwardKinematics(model.shape, theta)));
     }
     config_.user_fit.enabled = false;  // the truth is the default model
+    config_.hands.side = "right";      // ... a right hand (TellsALeftHand... tests auto)
   }
 
   CameraIntrinsics camera_;
@@ -237,6 +247,49 @@ TEST_F(TrackerTest, APoseFarOffTheHandDoesNotCutTheHandAway) {
       EXPECT_LT(e, 25.0) << "frame " << f;
     }
   }
+}
+
+// hands.side = auto on a painted right and a painted left hand (the same motion, the left
+// hand's model the mirror image): each is told apart on the first frames, and the left
+// one tracked with the left model as well as the right one with the right model.
+TEST_F(TrackerTest, TellsALeftHandFromARightOneAndTracksEach) {
+  const HandModel left_model = MakeHandModel(1, 1, 1, 1, HandSide::kLeft);
+  std::vector<DepthImage> left_frames;
+  std::vector<std::array<Eigen::Vector3d, kNumFingers>> left_tips;
+  for (const HandPose& theta : truth_) {
+    left_frames.push_back(PaintModel(left_model, theta, camera_));
+    left_tips.push_back(ModelFingertips(left_model, ForwardKinematics(left_model.shape, theta)));
+  }
+  TrackerConfig config = config_;
+  config.hands.side = "auto";
+  config.hands.side_frames = 4;
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    SCOPED_TRACE(HandSideName(side));
+    const bool left = side == HandSide::kLeft;
+    const TrackResult r = Track(left ? left_frames : frames_, camera_, config);
+    ASSERT_TRUE(r.side_decision);
+    EXPECT_EQ(r.side_decision->side, side);
+    EXPECT_EQ(r.side_decision->frames, 4);
+    EXPECT_EQ(r.scales.side, side);
+    for (size_t f = 0; f < r.frames.size(); ++f) {
+      EXPECT_EQ(r.frames[f].diagnostics.side_decided, f == 3) << "frame " << f;
+      if (f < 4) continue;
+      EXPECT_EQ(r.frames[f].side, side);
+      double e = 0;
+      for (int i = 0; i < kNumFingers; ++i)
+        e += (r.frames[f].fingertips_in_camera[i] - (left ? left_tips : tips_)[f][i]).norm() /
+             kNumFingers;
+      EXPECT_LT(e, 15.0) << "frame " << f;
+    }
+  }
+  // A fixed side is not decided, and a left hand given to the right model is tracked badly:
+  // what auto avoids.
+  const TrackResult wrong = Track(left_frames, camera_, config_);
+  EXPECT_FALSE(wrong.side_decision);
+  double e = 0;
+  for (int i = 0; i < kNumFingers; ++i)
+    e += (wrong.frames.back().fingertips_in_camera[i] - left_tips.back()[i]).norm() / kNumFingers;
+  EXPECT_GT(e, 20.0);
 }
 
 TEST_F(TrackerTest, SameInputSameBits) {
@@ -345,6 +398,9 @@ TEST(Tracker, PalmAwayHypothesesFindTheBackOfTheHand) {
   auto error = [&](bool palm_away) {
     TrackerConfig config;
     config.user_fit.enabled = false;
+    // A right hand's back looks like a left hand's palm (hands.side = auto would take the
+    // left model here: 10 mm, on one frame): this test is of the right model's hypotheses.
+    config.hands.side = "right";
     config.optimizer.palm_away_hypotheses = palm_away;
     const FrameOutput out = Tracker(camera, config).Step(frame);
     double err = 0;

@@ -14,6 +14,7 @@ add_library(handtrack_tracker
   hand_model.cc
   hand_pose.cc
   hand_skeleton.cc
+  hand_tracker.cc
   largest_component.cc
   objective.cc
   objective_reference.cc

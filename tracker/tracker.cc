@@ -1,315 +1,76 @@
 #include "tracker/tracker.h"
 
-#include <fmt/format.h>
-
-#include <algorithm>
-#include <array>
-#include <chrono>
-#include <limits>
-#include <numbers>
 #include <stdexcept>
-#include <utility>
-
-#include "tracker/gradient_ascent.h"
-#include "tracker/hand_blob.h"
-#include "tracker/largest_component.h"
-#include "tracker/preprocess.h"
-#include "tracker/silhouette.h"
 
 namespace handtrack {
-namespace {
-
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-}  // namespace
 
 Tracker::Tracker(const CameraIntrinsics& camera, const TrackerConfig& config)
-    : camera_(camera), config_(config), model_(MakeHandModel(UserScales{})) {
-  if (auto e = camera.Check()) throw std::invalid_argument("camera: " + *e);
+    : side_frames_(config.hands.side_frames) {
   if (auto e = config.Check()) throw std::invalid_argument(*e);
-  model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
-}
-
-std::vector<HandPose> Tracker::InitialPoses(const DepthImage& filtered, int turns,
-                                           int shifts) const {
-  const HandBlob blob =
-      FindHandBlob(filtered, camera_, config_.preprocess.near_mm, config_.preprocess.far_mm);
-  // Fingers towards the upper end of the blob (in the image) along its principal axis.
-  const int tip_end = blob.axis_ends_in_camera[0].y() < blob.axis_ends_in_camera[1].y() ? 0 : 1;
-  const Eigen::Vector3d tip = blob.axis_ends_in_camera[tip_end];
-  Eigen::Vector3d axis = tip - blob.axis_ends_in_camera[1 - tip_end];
-  axis.z() = 0;  // assume the hand roughly parallel to the image plane
-  axis = axis.norm() > 1e-6 ? axis.normalized() : Eigen::Vector3d(0, -1, 0);
-  const SkeletonPose rest = ForwardKinematics(model_.shape, HandPose::Zero());
-  const double palm_sigma = model_.gaussians.front().sigma_mm;
-  std::vector<HandPose> poses;
-  // (facing, in-plane turn): the palm towards the camera (+1); with init.palm_away also
-  // the back of the hand (-1), after all the palm-towards ones so that the first
-  // hypothesis stays the same. The first `turns` of the turns, nearest the axis first.
-  constexpr std::array<double, kMaxHypothesisTurns> kTurnsDeg = {0.0, -20.0, 20.0, -40.0, 40.0};
-  // Shifts (mm along the axis towards the fingers, and across it along the hand's x), the
-  // ones that won re-initialisations most often on the development data first.
-  const std::array<Eigen::Vector2d, kMaxHypothesisShifts> kShiftsMm = {
-      Eigen::Vector2d(0, 0), Eigen::Vector2d(25, 0), Eigen::Vector2d(0, 15),
-      Eigen::Vector2d(-25, 0), Eigen::Vector2d(0, -15)};
-  std::vector<std::pair<double, double>> orientations;
-  for (const double facing : {1.0, -1.0}) {
-    if (facing < 0 && !config_.optimizer.palm_away_hypotheses) break;
-    for (int i = 0; i < turns; ++i) orientations.emplace_back(facing, kTurnsDeg[i]);
-  }
-  for (const auto& [facing, turn_deg] : orientations) {
-    const Eigen::Vector3d fingers =
-        Eigen::AngleAxisd(turn_deg * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) * axis;
-    // Hand frame: y from the fingers to the wrist, z away from the camera (palm facing it)
-    // or, palm away, towards it.
-    Eigen::Matrix3d rot;
-    rot.col(1) = -fingers;
-    rot.col(2) = facing * Eigen::Vector3d::UnitZ();
-    rot.col(0) = rot.col(1).cross(rot.col(2));
-    const Eigen::Vector3d across = rot.col(0);
-    for (int i = 0; i < shifts; ++i) {
-      const Eigen::Vector2d& shift_mm = kShiftsMm[i];
-      HandPose theta = HandPose::Zero();
-      SetGlobalRotation(rot, theta);
-      // Middle fingertip near the blob's tip end, the palm's Gaussians just behind the surface.
-      theta.head<3>() =
-          tip + shift_mm.x() * axis + shift_mm.y() * across - rot * rest.tip_in_camera[kMiddle];
-      theta[2] = blob.centroid_in_camera.z() + palm_sigma;
-      poses.push_back(theta);
-    }
-  }
-  return poses;
-}
-
-FrameOutput Tracker::Output(const HandPose& theta, FrameDiagnostics diagnostics) const {
-  FrameOutput out;
-  out.theta = theta;
-  out.fingertips_in_camera = ModelFingertips(model_, ForwardKinematics(model_.shape, theta));
-  out.diagnostics = diagnostics;
-  return out;
-}
-
-void Tracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose,
-                         DepthImage& cut) const {
-  cut = filtered;
-  if (config_.preprocess.forearm_cut_mm > 0) {
-    const Eigen::Isometry3d palm =
-        ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
-    CutForearm(cut, camera_, palm.translation(), palm.linear().col(1),
-               config_.preprocess.forearm_cut_mm);
+  const std::optional<HandSide> side = ParseHandSide(config.hands.side);
+  if (side) {
+    hands_.emplace_back(camera, config, *side);
+  } else {  // auto
+    hands_.emplace_back(camera, config, HandSide::kRight);
+    hands_.emplace_back(camera, config, HandSide::kLeft);
+    comparing_ = auto_side_ = true;
   }
 }
 
-Tracker::Winner Tracker::BestHypothesis(const ObjectiveContext& ctx,
-                                        const std::vector<HandPose>& hypotheses) const {
-  Winner best;
-  best.result.terms.total = -std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < hypotheses.size(); ++i) {
-    AscentResult r =
-        MaximiseObjective(ctx, hypotheses[i], config_.optimizer, config_.optimizer.iterations);
-    if (r.terms.total > best.result.terms.total) best = {std::move(r), i};
-  }
-  return best;
+void Tracker::SetInitialPose(const HandPose& theta) {
+  for (HandTracker& hand : hands_) hand.SetInitialPose(theta);
+}
+
+size_t Tracker::Leader() const {
+  if (hands_.size() == 1) return 0;
+  // The left side when its model explains the data better by both measures, E_sim and the
+  // silhouette IoU; else the right, the common case. Either alone can be fooled: on the
+  // real cube_white (a right hand) the IoU chose the left by 1% (E_sim the right by 4%),
+  // and on paintings of the tracker's own right model (tests) E_sim chose the left, whose
+  // user-model fit went better. On synthdev and its mirror image (12 sequences, 30
+  // frames) both chose the true side every time, E_sim by 10-21%, the IoU by 5-19%.
+  const bool left = decision_.sim_sum[1] > decision_.sim_sum[0] &&
+                    decision_.iou_sum[1] > decision_.iou_sum[0];
+  return left ? 1 : 0;
 }
 
 FrameOutput Tracker::Step(const DepthImage& depth) {
-  if (depth.width != camera_.width || depth.height != camera_.height ||
-      depth.depth_mm.size() != static_cast<size_t>(depth.width) * depth.height) {
-    throw std::invalid_argument(fmt::format("depth frame is {}x{} but the camera is {}x{}",
-                                            depth.width, depth.height, camera_.width,
-                                            camera_.height));
+  if (!comparing_) return hands_.front().Step(depth);
+  FrameOutput right = hands_[0].Step(depth);
+  FrameOutput left = hands_[1].Step(depth);
+  if (!right.diagnostics.lost && !left.diagnostics.lost) {
+    ++decision_.frames;
+    decision_.sim_sum[0] += right.diagnostics.terms.sim;
+    decision_.sim_sum[1] += left.diagnostics.terms.sim;
+    decision_.iou_sum[0] += right.diagnostics.silhouette_iou;
+    decision_.iou_sum[1] += left.diagnostics.silhouette_iou;
   }
-  FrameDiagnostics diag;
-  const auto t0 = std::chrono::steady_clock::now();
-  FilterDepth(depth, config_.preprocess, filtered_);
-  if (config_.preprocess.component_step_mm > 0) {
-    KeepLargestComponent(filtered_, config_.preprocess.component_step_mm);
+  const size_t leader = Leader();
+  decision_.side = leader == 1 ? HandSide::kLeft : HandSide::kRight;
+  FrameOutput out = leader == 1 ? left : right;
+  // Both sides' time: this frame cost both.
+  out.diagnostics.preprocess_ms = right.diagnostics.preprocess_ms + left.diagnostics.preprocess_ms;
+  out.diagnostics.optimize_ms = right.diagnostics.optimize_ms + left.diagnostics.optimize_ms;
+  if (decision_.frames >= side_frames_) {
+    dropped_user_fit_ms_ = hands_[1 - leader].user_fit_ms();
+    HandTracker kept = std::move(hands_[leader]);
+    hands_.clear();
+    hands_.push_back(std::move(kept));
+    comparing_ = false;
+    out.diagnostics.side_decided = true;
   }
-  const DepthImage& filtered = filtered_;
-  // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
-  // wrist of the rest-pose hypothesis below the blob's tip end.
-  std::vector<HandPose> hypotheses;
-  HandPose predicted;
-  if (!initialised_) {
-    if (initial_pose_) {
-      hypotheses = {*initial_pose_};
-    } else if (config_.optimizer.wrong_start) {
-      HandPose wrong = HandPose::Zero();
-      wrong[2] = 400, wrong[5] = std::numbers::pi / 2;
-      hypotheses = {wrong};
-    } else {
-      hypotheses = InitialPoses(filtered, kMaxHypothesisTurns, kMaxHypothesisShifts);
-    }
-    predicted = hypotheses.front();
-  } else {
-    const HandPose& last = history_.back();
-    const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
-    predicted = Extrapolate(last, before, config_.optimizer.alpha);
-  }
-  CutAtWrist(filtered, predicted, hand_);
-  ImageMixture image = BuildImageMixture(hand_, camera_, config_.preprocess);
-  if (image.gaussians.empty()) {
-    // A predicted wrist far off the hand can cut all of it away: then the prediction is
-    // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
-    CutAtWrist(filtered, InitialPoses(filtered, 1, 1).front(), hand_);
-    image = BuildImageMixture(hand_, camera_, config_.preprocess);
-  }
-  const DepthImage& hand = hand_;
-  const std::vector<uint8_t> data_silhouette = DataSilhouette(hand);
-  auto silhouette_iou = [&](const HandPose& theta) {
-    return SilhouetteIoU(ModelSilhouette(model_, theta, camera_), data_silhouette);
-  };
-  diag.image_gaussians = static_cast<int>(image.gaussians.size());
-  diag.preprocess_ms = MsSince(t0);
-
-  const auto t1 = std::chrono::steady_clock::now();
-  if (image.gaussians.empty()) {
-    diag.lost = true;
-    diag.optimize_ms = MsSince(t1);
-    return Output(history_.empty() ? HandPose::Zero() : history_.back(), diag);
-  }
-  ObjectiveContext ctx{&image, &camera_, &model_, &config_.objective, model_self_overlap_, {}, {}};
-  AscentResult result;
-  if (!initialised_) {
-    // The hypotheses compete for a few iterations each; the best by E goes on.
-    HandPose start = BestHypothesis(ctx, hypotheses).result.theta;
-    if (config_.user_fit.enabled) {
-      const auto fit_start = std::chrono::steady_clock::now();
-      const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer,
-                                                    config_.optimizer.first_frame_iterations);
-      const UserFitResult fit =
-          FitUserModel(ctx, {{image, data_silhouette, coarse.theta}}, UserScales{}, config_);
-      SetUserModel(fit.scales, ctx);
-      start = fit.thetas.back();
-      user_fit_ms_ = MsSince(fit_start);
-    }
-    result =
-        MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
-    diag.silhouette_iou = silhouette_iou(result.theta);
-    initialised_ = true;
-    refit_pending_ = config_.user_fit.enabled && config_.user_fit.frames > 1;
-    fit_frames_.clear();
-    frames_since_fit_frame_ = 0;
-    if (refit_pending_) fit_frames_.push_back({image, data_silhouette, result.theta});
-  } else {
-    ctx.previous = history_.back();
-    ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
-    result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations,
-                               config_.optimizer.carry_steps && carried_steps_
-                                   ? &*carried_steps_
-                                   : nullptr);
-    diag.silhouette_iou = silhouette_iou(result.theta);
-    if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou)) {
-      // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
-      // tracked pose without the smoothness prior (the motion history is what failed), on
-      // a coarse mixture of the frame cut at the blob's wrist (recovery.min_leaf_px).
-      diag.recovery_tried = true;
-      const std::vector<HandPose> restarts =
-          InitialPoses(filtered, config_.recovery.turns, config_.recovery.shifts);
-      CutAtWrist(filtered, restarts.front(), fresh_hand_);
-      PreprocessOptions coarse_options = config_.preprocess;
-      coarse_options.min_leaf_px = config_.recovery.min_leaf_px;
-      const ImageMixture coarse = BuildImageMixture(fresh_hand_, camera_, coarse_options);
-      ObjectiveContext coarse_ctx = ctx;
-      coarse_ctx.image = &coarse;
-      coarse_ctx.previous.reset(), coarse_ctx.previous2.reset();
-      std::vector<HandPose> candidates = restarts;
-      candidates.push_back(result.theta);  // last
-      const Winner best = BestHypothesis(coarse_ctx, candidates);
-      // Taken when it explains the coarse data better than the tracked pose and does not
-      // fit the data's silhouette worse. (Without E_dan, as in the ablation, a candidate
-      // whose E_sim is below 0 drifts away from the camera, where E_sim rises towards 0
-      // as the model shrinks.)
-      if (best.result.terms.sim > EvaluateObjective(coarse_ctx, result.theta).sim &&
-          silhouette_iou(best.result.theta) >= diag.silhouette_iou) {
-        // Refined on the full mixture: a restart on the blob-cut frame's, the tracked pose
-        // on the one it was tracked on.
-        ImageMixture fresh;
-        ObjectiveContext refine_ctx = coarse_ctx;
-        refine_ctx.image = &image;
-        if (best.index + 1 < candidates.size()) {
-          fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
-          refine_ctx.image = &fresh;
-        }
-        result = MaximiseObjective(refine_ctx, best.result.theta, config_.optimizer,
-                                   config_.optimizer.iterations);
-        history_.clear();
-        diag.reinitialised = true;
-        diag.silhouette_iou = silhouette_iou(result.theta);
-      }
-    }
-    // The next frame starts from this frame's steps; after a re-initialisation, or on
-    // the first frame, from the initial steps.
-    carried_steps_.reset();
-    if (!diag.reinitialised) carried_steps_ = result.steps;
-    if (refit_pending_ && KeepForRefit(diag)) {
-      fit_frames_.push_back({image, data_silhouette, result.theta});
-      if (fit_frames_.size() == static_cast<size_t>(config_.user_fit.frames)) {
-        const UserFitResult fit = FitUserModel(ctx, fit_frames_, scales_, config_);
-        SetUserModel(fit.scales, ctx);
-        fit_frames_.clear();
-        refit_pending_ = false;
-        result = MaximiseObjective(ctx, fit.thetas.back(), config_.optimizer,
-                                   config_.optimizer.iterations);
-        diag.silhouette_iou = silhouette_iou(result.theta);
-        diag.user_model_refitted = true;
-        carried_steps_.reset();
-        // The detector's medians were of the old model.
-        recent_sim_.clear(), recent_iou_.clear();
-      }
-    }
-  }
-  diag.terms = result.terms;
-  diag.iterations = result.iterations;
-  diag.accepted_steps = result.accepted;
-  diag.optimize_ms = MsSince(t1);
-  if (!diag.reinitialised) {
-    recent_sim_.push_back(result.terms.sim);
-    recent_iou_.push_back(diag.silhouette_iou);
-    if (recent_sim_.size() > static_cast<size_t>(config_.recovery.window)) {
-      recent_sim_.erase(recent_sim_.begin());
-      recent_iou_.erase(recent_iou_.begin());
-    }
-  }
-  history_.push_back(result.theta);
-  if (history_.size() > 2) history_.erase(history_.begin());
-  return Output(result.theta, diag);
+  return out;
 }
 
-void Tracker::SetUserModel(const UserScales& scales, ObjectiveContext& ctx) {
-  scales_ = scales;
-  model_ = MakeHandModel(scales_);
-  model_self_overlap_ = ModelSelfOverlap(model_, config_.objective.collision_sigma_scale);
-  ctx.model = &model_;
-  ctx.model_self_overlap = model_self_overlap_;
+double Tracker::user_fit_ms() const {
+  double ms = dropped_user_fit_ms_;
+  for (const HandTracker& hand : hands_) ms += hand.user_fit_ms();
+  return ms;
 }
 
-bool Tracker::KeepForRefit(const FrameDiagnostics& diag) {
-  if (diag.reinitialised) {
-    // Kept at poses of a track that then failed (the first fit may itself have been made
-    // at a wrong pose): start again after this frame.
-    fit_frames_.clear();
-    frames_since_fit_frame_ = 0;
-    return false;
-  }
-  if (diag.recovery_tried) return false;
-  if (++frames_since_fit_frame_ < config_.user_fit.frame_spacing) return false;
-  frames_since_fit_frame_ = 0;
-  return true;
-}
-
-bool Tracker::LooksLost(double sim, double iou) const {
-  if (iou < config_.recovery.min_iou) return true;
-  if (recent_sim_.size() < 3) return false;
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
-  return sim < config_.recovery.sim_ratio * median(recent_sim_) ||
-         iou < median(recent_iou_) - config_.recovery.iou_drop;
+std::optional<SideDecision> Tracker::side_decision() const {
+  if (!auto_side_) return std::nullopt;
+  return decision_;
 }
 
 TrackResult Track(const std::vector<DepthImage>& frames, const CameraIntrinsics& camera,
@@ -320,6 +81,7 @@ TrackResult Track(const std::vector<DepthImage>& frames, const CameraIntrinsics&
   for (const DepthImage& frame : frames) result.frames.push_back(tracker.Step(frame));
   result.scales = tracker.scales();
   result.user_fit_ms = tracker.user_fit_ms();
+  result.side_decision = tracker.side_decision();
   return result;
 }
 

@@ -6,10 +6,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tracker/hand_side.h"
+
 namespace handtrack {
 
 void ForEachConfigField(TrackerConfig& c,
                         const std::function<void(std::string_view, ConfigValue)>& fn) {
+  fn("hands.side", &c.hands.side);
+  fn("hands.side_frames", &c.hands.side_frames);
   fn("preprocess.near_mm", &c.preprocess.near_mm);
   fn("preprocess.far_mm", &c.preprocess.far_mm);
   fn("preprocess.median_size", &c.preprocess.median_size);
@@ -86,6 +90,8 @@ bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_vie
       const auto r = std::from_chars(s.data(), s.data() + s.size(), parsed);
       if (r.ec != std::errc() || r.ptr != s.data() + s.size()) fail();
       **i = parsed;
+    } else if (auto* str = std::get_if<std::string*>(&v)) {
+      **str = s;
     } else if (auto* d = std::get_if<double*>(&v)) {
       size_t used = 0;
       double parsed = 0;
@@ -105,6 +111,10 @@ std::optional<std::string> TrackerConfig::Check() const {
   auto bad = [](std::string_view key, auto value, std::string_view why) {
     return std::optional<std::string>(fmt::format("config key {} = {}: {}", key, value, why));
   };
+  if (!ParseHandSide(hands.side) && hands.side != "auto")
+    return bad("hands.side", hands.side, "must be right, left or auto");
+  if (hands.side_frames < 1 || hands.side_frames > 1000)
+    return bad("hands.side_frames", hands.side_frames, "must be in 1..1000");
   const PreprocessOptions& p = preprocess;
   if (!(p.near_mm >= 0 && p.far_mm > p.near_mm && std::isfinite(p.far_mm)))
     return bad("preprocess.far_mm", p.far_mm, "the range must satisfy 0 <= near_mm < far_mm < inf");

@@ -139,7 +139,16 @@ struct RecoveryOptions {
   int min_leaf_px = 8;
 };
 
+// Which hand is tracked (tracker.h).
+struct HandsOptions {
+  std::string side = "auto";  // "right", "left" or "auto": decided from the data
+  // auto: frames with a hand over which both sides are compared. On synthdev and its
+  // mirror image the smallest margin of E_sim was 5% over 10 frames, 13% over 30.
+  int side_frames = 30;
+};
+
 struct TrackerConfig {
+  HandsOptions hands;
   PreprocessOptions preprocess;
   ObjectiveOptions objective;
   OptimizerOptions optimizer;
@@ -150,13 +159,13 @@ struct TrackerConfig {
   std::optional<std::string> Check() const;
 };
 
-using ConfigValue = std::variant<double*, int*, bool*>;
+using ConfigValue = std::variant<double*, int*, bool*, std::string*>;
 
 // Calls fn(key, pointer) for every field, in a fixed order.
 void ForEachConfigField(TrackerConfig& config,
                         const std::function<void(std::string_view, ConfigValue)>& fn);
 
-// Sets one field from its text ("0.5", "10", "true"); false when the key is unknown,
+// Sets one field from its text ("0.5", "10", "true", "left"); false when the key is unknown,
 // throws std::invalid_argument when the value does not parse.
 bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view value);
 

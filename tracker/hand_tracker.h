@@ -1,0 +1,114 @@
+// One hand of a known side, tracked frame by frame: what Tracker (tracker.h) runs once
+// per hand. Deterministic (the same frames and config give bit-identical poses), no I/O,
+// no global state.
+//
+// Per frame: preprocess (range cut, median, quadtree mixture), then 10 iterations of
+// gradient ascent on E from theta(t-1) + alpha (theta(t-1) - theta(t-2)).
+// First frame with a hand: open-hand rest poses placed on the hand blob (fingers towards
+// the blob's upper end along its principal axis, palm towards the camera, and with
+// init.palm_away also away from it; a few in-plane rotations and shifts of it), the best
+// by E after a few iterations, more iterations, then the user-specific model fit, then the
+// same iterations with the fitted model. A frame without a hand in range keeps the last
+// pose and is marked lost. With preprocess.component_step_mm > 0 every frame's data is
+// first reduced to its largest connected surface (largest_component.h).
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "tracker/depth_image.h"
+#include "tracker/gradient_ascent.h"
+#include "tracker/objective.h"
+#include "tracker/preprocess.h"
+#include "tracker/tracker_config.h"
+#include "tracker/user_model_fit.h"
+
+namespace handtrack {
+
+struct FrameDiagnostics {
+  ObjectiveTerms terms;
+  int iterations = 0;
+  int accepted_steps = 0;
+  int image_gaussians = 0;
+  double silhouette_iou = 0;  // model against data silhouette (silhouette.h), forearm cut
+  double preprocess_ms = 0;
+  double optimize_ms = 0;      // includes the user-model fit on the first frame
+  bool lost = false;           // no hand in range: the pose was held
+  bool recovery_tried = false;  // the frame looked lost and the hypotheses were tried
+  // ... and the winner on the coarse mixture (a rest-pose hypothesis, or the tracked pose
+  // re-optimised without the motion prior) beat the tracked pose's E_sim there with no
+  // lower silhouette IoU: it is refined on the full mixture and taken, the history reset.
+  bool reinitialised = false;
+  bool user_model_refitted = false;  // user_fit.frames > 1: the model was refitted here
+  bool side_decided = false;  // hands.side = auto decided the side on this frame (tracker.h)
+};
+
+struct FrameOutput {
+  HandSide side = HandSide::kRight;  // of the model that theta poses
+  HandPose theta;
+  std::array<Eigen::Vector3d, kNumFingers> fingertips_in_camera;  // thumb..little, model surface
+  FrameDiagnostics diagnostics;
+};
+
+// One frame at a time.
+class HandTracker {
+ public:
+  // Throws std::invalid_argument when the config or the camera fails its Check(). The
+  // config's hands.side is not read: `side` is this tracker's.
+  HandTracker(const CameraIntrinsics& camera, const TrackerConfig& config, HandSide side);
+
+  // Throws std::invalid_argument when the frame's size is not the camera's.
+  FrameOutput Step(const DepthImage& depth);
+
+  // Starts the first frame from this pose instead of the rest-pose hypotheses (for
+  // experiments: recovery from a wrong start, or an initial pose given by the user).
+  void SetInitialPose(const HandPose& theta) { initial_pose_ = theta; }
+
+  const UserScales& scales() const { return scales_; }
+  const HandModel& model() const { return model_; }
+  double user_fit_ms() const { return user_fit_ms_; }
+
+ private:
+  // Rest-pose hypotheses on the hand blob: `turns` in-plane turns about its principal
+  // axis (1 to kMaxHypothesisTurns) times `shifts` shifts (1 to kMaxHypothesisShifts),
+  // times 2 with init.palm_away.
+  std::vector<HandPose> InitialPoses(const DepthImage& filtered, int turns, int shifts) const;
+  FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
+  // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
+  void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out) const;
+  // The hypothesis that reaches the highest E after optimizer.iterations iterations.
+  struct Winner {
+    AscentResult result;
+    size_t index = 0;  // in the hypotheses
+  };
+  Winner BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
+  // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
+  // times its median over the last frames, or the silhouette IoU fell by more than
+  // recovery.iou_drop below its median, or below recovery.min_iou whatever the history.
+  bool LooksLost(double sim, double iou) const;
+  // The model of `scales`, also in ctx.
+  void SetUserModel(const UserScales& scales, ObjectiveContext& ctx);
+  // Whether this tracked frame joins the frames of the refit (user_fit.frames > 1); a
+  // re-initialisation empties them first.
+  bool KeepForRefit(const FrameDiagnostics& diag);
+
+  CameraIntrinsics camera_;
+  TrackerConfig config_;
+  UserScales scales_;
+  HandModel model_;
+  double model_self_overlap_ = 1;
+  double user_fit_ms_ = 0;
+  bool initialised_ = false;
+  std::optional<HandPose> initial_pose_;
+  bool refit_pending_ = false;            // user_fit.frames > 1 and not yet refitted
+  std::vector<UserFitFrame> fit_frames_;  // kept for the refit
+  int frames_since_fit_frame_ = 0;
+  std::vector<HandPose> history_;   // the last two poses, newest last
+  std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
+  std::vector<double> recent_sim_;  // E_sim of the last tracked frames
+  std::vector<double> recent_iou_;  // and their silhouette IoU
+  // Per-frame images, kept only so that their storage is reused (no state between frames).
+  DepthImage filtered_, hand_, fresh_hand_;
+};
+
+}  // namespace handtrack
