@@ -29,6 +29,7 @@ ht_add_test(score_test handtrack::eval GTest::gmock)
 ht_add_test(htrack_dexter1_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(hand_side_test handtrack::tracker)
+ht_add_test(two_hands_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
 ht_add_test(real_frames_test handtrack::eval GTest::gmock)
 # The tracker on the vendored real sequences against their hand masks (floors).

@@ -18,6 +18,7 @@ add_library(handtrack_tracker
   largest_component.cc
   objective.cc
   objective_reference.cc
+  other_hand.cc
   pair_sums.cc
   preprocess.cc
   silhouette.cc

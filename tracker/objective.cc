@@ -161,6 +161,34 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     // Each pair counted twice.
     self += 2 * ModelPairOverlaps(columns, want_grad, -2 * sim_scale, self_u.data(),
                                   self_v.data(), self_s.data(), self_d.data());
+    if (ctx.other_hand) {
+      // The pairs of this hand and the other (other_hand.h), each counted twice, with the
+      // same 2D overlap and depth window as the pairs above (pair_sums.cc).
+      const OtherHand& other = *ctx.other_hand;
+      for (size_t k = 0; k < other.centre_in_camera.size(); ++k) {
+        const Eigen::Vector3d& ck = other.centre_in_camera[k];
+        if (ck.z() < kMinDepthMm) continue;
+        const double sigma_k = other.sigma_mm[k];
+        const double uk = cam.fx * ck.x() / ck.z() + cam.cx, vk = cam.fy * ck.y() / ck.z() + cam.cy;
+        const double sk = sigma_k * focal / ck.z(), dk = ck.z() - sigma_k;
+        for (int j = 0; j < n_model; ++j) {
+          if (!vis[j]) continue;
+          const double du = uk - pu[j], dv = vk - pv[j], dd = pd[j] - dk;
+          const double sj = ps[j], inv = 1 / (sk * sk + sj * sj), r2 = du * du + dv * dv;
+          const double inv_window = 1 / (sigma_k + sig[j]);
+          const double overlap = kTwoPi * sj * sj * sk * sk * inv * std::exp(-0.5 * r2 * inv);
+          const double delta = std::max(0.0, 1 - std::abs(dd) * inv_window);
+          const double w = delta * overlap;
+          self += 2 * w;
+          if (want_grad && w > 0) {
+            const double g = -2 * sim_scale;
+            self_u[j] += g * w * du * inv, self_v[j] += g * w * dv * inv;
+            self_s[j] += g * w * (2 / sj - 2 * sj * inv + r2 * sj * inv * inv);
+            self_d[j] -= g * overlap * (dd > 0 ? 1.0 : (dd < 0 ? -1.0 : 0.0)) * inv_window;
+          }
+        }
+      }
+    }
     t.sim -= self * sim_scale;
   }
 
@@ -214,6 +242,27 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
   t.col = col_scale * CollisionOverlaps(n_model, cx.data(), cy.data(), cz.data(), sc2.data(),
                                         finger.data(), want_grad, -w_col * col_scale,
                                         col_x.data(), col_y.data(), col_z.data());
+  if (ctx.other_hand) {
+    // Every pair of this hand's and the other hand's Gaussians (other_hand.h).
+    const OtherHand& other = *ctx.other_hand;
+    const double kappa2 = opt.collision_sigma_scale * opt.collision_sigma_scale;
+    double cross = 0;
+    for (size_t k = 0; k < other.centre_in_camera.size(); ++k) {
+      const double var_k = kappa2 * other.sigma_mm[k] * other.sigma_mm[k];
+      for (int j = 0; j < n_model; ++j) {
+        const Eigen::Vector3d d = centres[j] - other.centre_in_camera[k];
+        const double inv = 1 / (sc2[j] + var_k), k3 = kTwoPi * sc2[j] * var_k * inv;
+        const double overlap = k3 * std::sqrt(k3) * std::exp(-0.5 * d.squaredNorm() * inv);
+        cross += overlap;
+        // dE/dc_j = w_c col_scale overlap inv (c_j - c_k): away from the other hand.
+        if (want_grad) {
+          const Eigen::Vector3d g = (w_col * col_scale * overlap * inv) * d;
+          col_x[j] += g.x(), col_y[j] += g.y(), col_z[j] += g.z();
+        }
+      }
+    }
+    t.col += col_scale * cross;
+  }
   if (want_grad) {
     for (int j = 0; j < n_model; ++j) d_centre[j] += Eigen::Vector3d(col_x[j], col_y[j], col_z[j]);
   }

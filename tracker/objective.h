@@ -25,6 +25,8 @@
 //        difference theta_t - 2 theta_{t-1} + theta_{t-2}, angles in rad, translations in mm
 //        times smo_translation_per_mm; for the global rotation, the change of the angular
 //        velocity log(R_{t-1}^T R_t) - log(R_{t-2}^T R_{t-1}). Zero without two past poses.
+// With another hand in the context (two hands), E_sim and E_col gain its cross terms
+// (other_hand.h).
 //
 // The gradient is analytic, with respect to a step delta of the pose (hand_pose.h:
 // translation and joints added, the global rotation R <- R exp(delta)): per model
@@ -35,6 +37,7 @@
 #include <vector>
 
 #include "tracker/hand_model.h"
+#include "tracker/other_hand.h"
 #include "tracker/preprocess.h"
 
 namespace handtrack {
@@ -53,6 +56,7 @@ struct ObjectiveContext {
   double model_self_overlap = 1;     // E(C_h, C_h) at the rest pose: ModelSelfOverlap(model, kappa)
   std::optional<HandPose> previous;  // theta_{t-1}
   std::optional<HandPose> previous2;  // theta_{t-2}
+  const OtherHand* other_hand = nullptr;  // two hands: the other one, held fixed
 };
 
 // 3D overlap integral of two unnormalised isotropic Gaussians (peak 1).

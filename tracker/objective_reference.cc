@@ -47,6 +47,19 @@ double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vect
         self += delta * Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);
       }
     }
+    if (ctx.other_hand) {  // E(C_h, C_o) twice (other_hand.h)
+      const OtherHand& o = *ctx.other_hand;
+      for (size_t j = 0; j < centres.size(); ++j) {
+        for (size_t k = 0; k < o.centre_in_camera.size(); ++k) {
+          const double sj = ctx.model->gaussians[j].sigma_mm, sk = o.sigma_mm[k];
+          const Projection a = Project(*ctx.camera, centres[j], sj),
+                           b = Project(*ctx.camera, o.centre_in_camera[k], sk);
+          if (!a.visible || !b.visible) continue;
+          const double delta = std::max(0.0, 1 - std::abs(a.depth_mm - b.depth_mm) / (sj + sk));
+          self += 2 * delta * Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);
+        }
+      }
+    }
     sum = 2 * sum - self;
   }
   return ctx.image->self_overlap > 0 ? sum / ctx.image->self_overlap : 0;
@@ -60,6 +73,15 @@ double CollisionTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vecto
       if (g[j].finger < 0 || g[k].finger < 0 || g[j].finger == g[k].finger) continue;
       const double kappa = ctx.options->collision_sigma_scale;
       sum += Overlap3d(centres[j] - centres[k], kappa * g[j].sigma_mm, kappa * g[k].sigma_mm);
+    }
+  }
+  if (ctx.other_hand) {  // every pair of the two hands (other_hand.h)
+    const OtherHand& o = *ctx.other_hand;
+    const double kappa = ctx.options->collision_sigma_scale;
+    for (size_t j = 0; j < centres.size(); ++j) {
+      for (size_t k = 0; k < o.centre_in_camera.size(); ++k)
+        sum += Overlap3d(centres[j] - o.centre_in_camera[k], kappa * g[j].sigma_mm,
+                         kappa * o.sigma_mm[k]);
     }
   }
   return sum / ctx.model_self_overlap;
