@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "gradient_check.h"
 #include "test_scenes.h"
 #include "tracker/hand_model.h"
 #include "tracker/objective.h"
@@ -95,28 +96,19 @@ TEST(LeftHand, GradientOfEveryTermMatchesFiniteDifferences) {
   ObjectiveOptions options;
   HandPose previous2 = truth, previous = truth;
   previous2[0] -= 4, previous[0] -= 1, previous2[FingerParam(kIndex, 0)] = 0.1;
-  ObjectiveContext ctx{&image, &camera, &model, &options,
-                       ModelSelfOverlap(model, options.collision_sigma_scale), previous,
-                       previous2};
+  ObjectiveContext ctx{
+      &image,   &camera,  &model, &options, ModelSelfOverlap(model, options.collision_sigma_scale),
+      previous, previous2};
   HandPose theta = truth;
   theta[1] += 3, theta[4] += 0.05;
   theta[FingerParam(kIndex, 0)] = 0.45;  // beyond its limit: E_lim active
   theta[FingerParam(kMiddle, 0)] = 0.05, theta[FingerParam(kRing, 0)] = -0.05;  // touching: E_col
   theta[FingerParam(kLittle, 1)] = 1.2;
-  HandPose analytic;
-  const ObjectiveTerms terms = EvaluateObjective(ctx, theta, &analytic);
+  const ObjectiveTerms terms = EvaluateObjective(ctx, theta);
   EXPECT_GT(terms.col, 0);
   EXPECT_GT(terms.lim, 0);
   EXPECT_GT(terms.smo, 0);
-  for (int p = 0; p < kNumPoseParams; ++p) {
-    const double h = p < 3 ? 1e-5 : 1e-7;
-    const HandPose step = h * HandPose::Unit(p);
-    const double numeric = (EvaluateObjective(ctx, Retract(theta, step)).total -
-                            EvaluateObjective(ctx, Retract(theta, -step)).total) /
-                           (2 * h);
-    EXPECT_NEAR(analytic[p], numeric, 1e-4 * std::max(std::abs(numeric), 1e-2))
-        << "parameter " << p << " (" << PoseParamName(p) << ")";
-  }
+  testing_gradient::ExpectGradientMatches(ctx, theta);
   // And the reference objective agrees with the fast one on the left hand.
   EXPECT_NEAR(EvaluateObjectiveReference(ctx, theta).total, terms.total, 1e-9);
 }

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <random>
 
+#include "gradient_check.h"
 #include "test_scenes.h"
 #include "tracker/preprocess.h"
 
@@ -41,26 +42,9 @@ class ObjectiveTest : public testing::Test {
             {}};
   }
 
-  // Checks dE/d delta against central differences of E(Retract(theta, +-h e_p)), per
-  // parameter (the global rotation stepped in its tangent space, as the optimiser does).
   static void ExpectGradientMatches(const ObjectiveContext& ctx, const HandPose& theta,
                                     double tolerance = 1e-4) {
-    HandPose analytic;
-    EvaluateObjective(ctx, theta, &analytic);
-    HandPose numeric;
-    for (int p = 0; p < kNumPoseParams; ++p) {
-      const double h = p < 3 ? 1e-5 : 1e-7;
-      const HandPose step = h * HandPose::Unit(p);
-      const HandPose plus = Retract(theta, step), minus = Retract(theta, -step);
-      numeric[p] =
-          (EvaluateObjective(ctx, plus).total - EvaluateObjective(ctx, minus).total) / (2 * h);
-    }
-    const double scale = numeric.cwiseAbs().maxCoeff();
-    ASSERT_GT(scale, 0) << "the term is flat here: the test would prove nothing";
-    for (int p = 0; p < kNumPoseParams; ++p) {
-      EXPECT_NEAR(analytic[p], numeric[p], tolerance * std::max(std::abs(numeric[p]), 1e-2 * scale))
-          << "parameter " << p << " (" << PoseParamName(p) << ")";
-    }
+    testing_gradient::ExpectGradientMatches(ctx, theta, tolerance);
   }
 
   static ObjectiveOptions Only(bool sim, bool col, bool dan, bool lim, bool smo) {

@@ -3,6 +3,7 @@
 // between the hands by the objective.
 #include <gtest/gtest.h>
 
+#include "gradient_check.h"
 #include "test_scenes.h"
 #include "tracker/objective.h"
 #include "tracker/preprocess.h"
@@ -30,9 +31,13 @@ class TwoHandsObjective : public testing::Test {
   }
 
   ObjectiveContext RightContext(const OtherHand* other) const {
-    ObjectiveContext ctx{&image_,   &camera_, &right_, &options_,
+    ObjectiveContext ctx{&image_,
+                         &camera_,
+                         &right_,
+                         &options_,
                          ModelSelfOverlap(right_, options_.collision_sigma_scale),
-                         {},        {}};
+                         {},
+                         {}};
     ctx.other_hand = other;
     return ctx;
   }
@@ -51,20 +56,11 @@ TEST_F(TwoHandsObjective, GradientWithTheOtherHandMatchesFiniteDifferences) {
   HandPose theta = right_pose_;
   theta[0] -= 38, theta[2] += 4, theta[5] += 0.1;  // into the left hand: both cross terms act
   theta[FingerParam(kThumb, 0)] = 0.4;
-  HandPose analytic;
-  const ObjectiveTerms with = EvaluateObjective(ctx, theta, &analytic);
+  const ObjectiveTerms with = EvaluateObjective(ctx, theta);
   const ObjectiveTerms without = EvaluateObjective(RightContext(nullptr), theta);
   EXPECT_GT(with.col, without.col + 1e-3) << "the hands overlap: E_col must see it";
   EXPECT_LT(with.sim, without.sim - 1e-3) << "data the left hand explains are paid for";
-  for (int p = 0; p < kNumPoseParams; ++p) {
-    const double h = p < 3 ? 1e-5 : 1e-7;
-    const HandPose step = h * HandPose::Unit(p);
-    const double numeric = (EvaluateObjective(ctx, Retract(theta, step)).total -
-                            EvaluateObjective(ctx, Retract(theta, -step)).total) /
-                           (2 * h);
-    EXPECT_NEAR(analytic[p], numeric, 1e-4 * std::max(std::abs(numeric), 1e-2))
-        << "parameter " << p << " (" << PoseParamName(p) << ")";
-  }
+  testing_gradient::ExpectGradientMatches(ctx, theta);
   const ObjectiveTerms reference = EvaluateObjectiveReference(ctx, theta);
   EXPECT_NEAR(reference.sim, with.sim, 1e-9);
   EXPECT_NEAR(reference.col, with.col, 1e-12);

@@ -29,8 +29,8 @@ size_t Tracker::Leader() const {
   // and on paintings of the tracker's own right model (tests) E_sim chose the left, whose
   // user-model fit went better. On synthdev and its mirror image (12 sequences, 30
   // frames) both chose the true side every time, E_sim by 10-21%, the IoU by 5-19%.
-  const bool left = decision_.sim_sum[1] > decision_.sim_sum[0] &&
-                    decision_.iou_sum[1] > decision_.iou_sum[0];
+  const bool left =
+      decision_.sim_sum[1] > decision_.sim_sum[0] && decision_.iou_sum[1] > decision_.iou_sum[0];
   return left ? 1 : 0;
 }
 

@@ -21,7 +21,7 @@ namespace handtrack {
 // How hands.side = auto chose.
 struct SideDecision {
   HandSide side = HandSide::kRight;
-  int frames = 0;  // compared over this many frames with a hand
+  int frames = 0;                   // compared over this many frames with a hand
   std::array<double, 2> sim_sum{};  // summed E_sim of the right [0] and the left [1] model
   std::array<double, 2> iou_sum{};  // summed silhouette IoU, likewise
 };
@@ -50,8 +50,8 @@ class Tracker {
   size_t Leader() const;
 
   std::vector<HandTracker> hands_;  // one, or while auto compares, right [0] and left [1]
-  bool auto_side_ = false;  // hands.side = auto
-  bool comparing_ = false;  // ... and not yet decided
+  bool auto_side_ = false;          // hands.side = auto
+  bool comparing_ = false;          // ... and not yet decided
   SideDecision decision_;
   double dropped_user_fit_ms_ = 0;  // spent by the side that was dropped
   int side_frames_ = 0;
