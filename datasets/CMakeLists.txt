@@ -12,7 +12,9 @@ add_library(handtrack_datasets
   depth_sequence.cc
   dexter_reader.cc
   file_io.cc
+  hand_labels.cc
   hand_mask_rule.cc
+  hands_overlap_text.cc
   label_axes.cc
   label_text.cc
   number_text.cc

@@ -9,6 +9,7 @@
 #include "datasets/camera_file.h"
 #include "datasets/depth_files.h"
 #include "datasets/depth_png.h"
+#include "datasets/hands_overlap_text.h"
 
 // Frame indices in messages are 0-based (the index into the returned vectors).
 
@@ -51,30 +52,53 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
 
   // The depth first: an empty sequence folder is reported as such, not as missing labels.
   seq.depth_files = ListDepthFiles(seq.dir / "tof" / "depth", name, seq.warnings);
-  const fs::path label_file = seq.dir / "annotations" / "Pos3D.txt";
-  std::vector<LabelFrame> raw_labels = ReadPos3D(label_file);
-  if (raw_labels.empty()) {
-    throw DataError(fmt::format("sequence {}: {} contains no frames", name, label_file.string()));
+  const std::vector<HandLabelFile> label_files = FindHandLabelFiles(seq.dir, name);
+  std::vector<std::vector<LabelFrame>> raw_labels;
+  for (const HandLabelFile& file : label_files) {
+    raw_labels.push_back(ReadPos3D(file.file));
+    if (raw_labels.back().empty()) {
+      throw DataError(
+          fmt::format("sequence {}: {} contains no frames", name, file.file.string()));
+    }
   }
+  const fs::path overlap_file = seq.dir / "annotations" / "hands_overlap.txt";
+  const bool has_overlap = fs::exists(overlap_file, ec);
+  if (has_overlap) seq.hands_overlap_px = ReadHandsOverlap(overlap_file);
 
   if (options.max_frames >= 0) {
     const size_t limit = static_cast<size_t>(options.max_frames);
-    if (raw_labels.size() > limit) raw_labels.resize(limit);
+    for (std::vector<LabelFrame>& labels : raw_labels) {
+      if (labels.size() > limit) labels.resize(limit);
+    }
     if (seq.depth_files.size() > limit) seq.depth_files.resize(limit);
+    if (seq.hands_overlap_px.size() > limit) seq.hands_overlap_px.resize(limit);
   }
-  if (seq.depth_files.size() != raw_labels.size()) {
-    const size_t common = std::min(seq.depth_files.size(), raw_labels.size());
-    seq.warnings.push_back(
-        fmt::format("sequence {}: {} depth frames but {} label frames; using the first {}", name,
-                    seq.depth_files.size(), raw_labels.size(), common));
-    seq.depth_files.resize(common);
-    raw_labels.resize(common);
+  size_t common = seq.depth_files.size();
+  for (const std::vector<LabelFrame>& labels : raw_labels) common = std::min(common, labels.size());
+  if (has_overlap) common = std::min(common, seq.hands_overlap_px.size());
+  for (size_t h = 0; h < raw_labels.size(); ++h) {
+    if (raw_labels[h].size() == seq.depth_files.size()) continue;
+    // Dexter 1's own layout keeps its message; a side folder's names its file.
+    seq.warnings.push_back(fmt::format(
+        "sequence {}: {} depth frames but {} label frames{}; using the first {}", name,
+        seq.depth_files.size(), raw_labels[h].size(),
+        label_files[h].in_side_folder ? " in " + label_files[h].file.string() : "", common));
   }
+  if (has_overlap && seq.hands_overlap_px.size() != seq.depth_files.size()) {
+    seq.warnings.push_back(fmt::format(
+        "sequence {}: {} depth frames but {} lines in {}; using the first {}", name,
+        seq.depth_files.size(), seq.hands_overlap_px.size(), overlap_file.string(), common));
+  }
+  seq.depth_files.resize(common);
+  for (std::vector<LabelFrame>& labels : raw_labels) labels.resize(common);
+  if (has_overlap) seq.hands_overlap_px.resize(common);
 
   const size_t first = std::min<size_t>(kAxisCheckFrames, seq.depth_files.size());
   for (size_t f = 0; f < first; ++f) seq.first_depth.push_back(ReadSequenceFrame(seq, f));
 
-  seq.axis_check = CheckLabelAxes(seq.first_depth, raw_labels, seq.camera);
+  std::vector<const std::vector<LabelFrame>*> all_labels;
+  for (const std::vector<LabelFrame>& labels : raw_labels) all_labels.push_back(&labels);
+  seq.axis_check = CheckLabelAxesOfHands(seq.first_depth, all_labels, seq.camera);
   if (options.label_axes) {
     // The caller knows better; the fractions stay for reporting.
     seq.axis_check.overridden = true;
@@ -96,10 +120,15 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
     }
   }
 
-  seq.labels.reserve(raw_labels.size());
-  for (const LabelFrame& frame : raw_labels) {
-    seq.labels.push_back(ApplyLabelAxes(seq.axis_check.chosen, frame));
+  for (size_t h = 0; h < raw_labels.size(); ++h) {
+    HandLabels hand{label_files[h].side, label_files[h].file, {}};
+    hand.frames.reserve(raw_labels[h].size());
+    for (const LabelFrame& frame : raw_labels[h]) {
+      hand.frames.push_back(ApplyLabelAxes(seq.axis_check.chosen, frame));
+    }
+    seq.hands.push_back(std::move(hand));
   }
+  seq.labels = seq.hands[kPrimaryHand].frames;
   return seq;
 }
 

@@ -63,14 +63,14 @@ LabelFrame ApplyLabelAxes(LabelAxes axes, const LabelFrame& frame) {
   return result;
 }
 
-AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
-                         const std::vector<LabelFrame>& labels, const CameraIntrinsics& camera,
-                         int max_frames, double tolerance_mm) {
+namespace {
+
+// Counts, per convention, the points of `labels` that agree with the depth.
+void CountAgreeing(const std::vector<DepthImage>& depth, const std::vector<LabelFrame>& labels,
+                   const CameraIntrinsics& camera, int max_frames, double tolerance_mm,
+                   std::array<int, 4>& agreeing, int& points_tested) {
   size_t frames = std::min(depth.size(), labels.size());
   if (max_frames >= 0) frames = std::min(frames, static_cast<size_t>(max_frames));
-
-  AxisCheck check;
-  std::array<int, 4> agreeing{};
   for (size_t f = 0; f < frames; ++f) {
     const DepthImage& image = depth[f];
     if (image.depth_mm.size() != static_cast<size_t>(image.width) * image.height) {
@@ -79,7 +79,7 @@ AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
     }
     for (int i = 0; i < kNumLabelPoints; ++i) {
       if (!labels[f].valid[i] || !labels[f].point_mm[i].allFinite()) continue;
-      ++check.points_tested;
+      ++points_tested;
       for (int c = 0; c < 4; ++c) {
         const Eigen::Vector3d p = ApplyLabelAxes(static_cast<LabelAxes>(c), labels[f]).point_mm[i];
         const std::optional<Eigen::Vector2d> pixel = camera.Project(p);
@@ -93,6 +93,11 @@ AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
       }
     }
   }
+}
+
+AxisCheck Decide(const std::array<int, 4>& agreeing, int points_tested) {
+  AxisCheck check;
+  check.points_tested = points_tested;
   if (check.points_tested == 0) return check;  // nothing to judge: agrees stays false
 
   for (int c = 0; c < 4; ++c) {
@@ -104,6 +109,28 @@ AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
   }
   check.agrees = check.agree_fraction[static_cast<int>(check.chosen)] >= 0.5;
   return check;
+}
+
+}  // namespace
+
+AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
+                         const std::vector<LabelFrame>& labels, const CameraIntrinsics& camera,
+                         int max_frames, double tolerance_mm) {
+  std::array<int, 4> agreeing{};
+  int points_tested = 0;
+  CountAgreeing(depth, labels, camera, max_frames, tolerance_mm, agreeing, points_tested);
+  return Decide(agreeing, points_tested);
+}
+
+AxisCheck CheckLabelAxesOfHands(const std::vector<DepthImage>& depth,
+                                const std::vector<const std::vector<LabelFrame>*>& hands,
+                                const CameraIntrinsics& camera, int max_frames,
+                                double tolerance_mm) {
+  std::array<int, 4> agreeing{};
+  int points_tested = 0;
+  for (const std::vector<LabelFrame>* labels : hands)
+    CountAgreeing(depth, *labels, camera, max_frames, tolerance_mm, agreeing, points_tested);
+  return Decide(agreeing, points_tested);
 }
 
 }  // namespace handtrack::datasets

@@ -46,4 +46,11 @@ AxisCheck CheckLabelAxes(const std::vector<DepthImage>& depth,
                          const std::vector<LabelFrame>& labels, const CameraIntrinsics& camera,
                          int max_frames = kAxisCheckFrames, double tolerance_mm = 25.0);
 
+// The same over the label sets of several hands on the same depth (a two-hand sequence):
+// one convention for all of them, from all their points.
+AxisCheck CheckLabelAxesOfHands(const std::vector<DepthImage>& depth,
+                                const std::vector<const std::vector<LabelFrame>*>& hands,
+                                const CameraIntrinsics& camera, int max_frames = kAxisCheckFrames,
+                                double tolerance_mm = 25.0);
+
 }  // namespace handtrack::datasets

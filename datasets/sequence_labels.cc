@@ -5,14 +5,12 @@
 #include <algorithm>
 #include <system_error>
 
+#include "datasets/hand_labels.h"
+
 namespace handtrack::datasets {
 namespace fs = std::filesystem;
 
 namespace {
-
-fs::path LayoutLabelFile(const fs::path& root, const std::string& name) {
-  return root / name / "annotations" / "Pos3D.txt";
-}
 
 fs::path FlatLabelFile(const fs::path& root, const std::string& name) {
   return root / (name + ".txt");
@@ -23,7 +21,7 @@ std::vector<std::string> LayoutSequences(const fs::path& root) {
   std::vector<std::string> names;
   for (const fs::directory_entry& entry : fs::directory_iterator(root, ec)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_directory(ec) && fs::is_regular_file(LayoutLabelFile(root, name), ec))
+    if (entry.is_directory(ec) && HasHandLabelFiles(root / name))
       names.push_back(name);
   }
   std::sort(names.begin(), names.end());
@@ -71,14 +69,14 @@ SequenceLabels ReadSequenceLabels(const fs::path& root, const std::string& name,
   result.name = name;
   if (fs::is_directory(root / name / "tof" / "depth", ec)) {
     Sequence seq = ReadSequence(root, name, options);
-    result.label_file = LayoutLabelFile(root, name);
+    result.label_file = seq.hands[kPrimaryHand].file;
     result.labels = std::move(seq.labels);
     result.axis_check = seq.axis_check;
     result.warnings = std::move(seq.warnings);
     return result;
   }
 
-  result.label_file = LayoutLabelFile(root, name);
+  result.label_file = FindHandLabelFiles(root / name, name)[kPrimaryHand].file;
   if (!fs::is_regular_file(result.label_file, ec)) {
     const fs::path flat = FlatLabelFile(root, name);
     if (!fs::is_regular_file(flat, ec)) {

@@ -2,7 +2,9 @@
 // needed. Two layouts are read:
 //
 //   <root>/<seq>/annotations/Pos3D.txt   the Dexter 1 layout (dexter_reader.h), with or
-//                                        without <root>/<seq>/tof/depth/
+//                                        without <root>/<seq>/tof/depth/; or its side
+//                                        folders (annotations/left/, right/), of which
+//                                        the single-hand labels are read (Sequence::labels)
 //   <root>/<seq>.txt                     a flat folder of Pos3D files, such as the vendored
 //                                        Dexter 1 labels (datasets/dexter1_annotations/)
 //
@@ -31,7 +33,7 @@ struct SequenceLabels {
 };
 
 // The sequences of a dataset that has labels, sorted: the folders with
-// annotations/Pos3D.txt; when there is none, the <seq>.txt files of a flat folder.
+// annotations/Pos3D.txt (or annotations/left/ or right/ Pos3D.txt); when there is none, the <seq>.txt files of a flat folder.
 // Throws DataError when root is missing or holds neither.
 std::vector<std::string> ListLabelSequences(const std::filesystem::path& root);
 

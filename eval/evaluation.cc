@@ -13,6 +13,7 @@
 
 #include "datasets/depth_files.h"
 #include "datasets/depth_sequence.h"
+#include "datasets/hand_labels.h"
 #include "eval/frame_stream.h"
 #include "eval/parallel.h"
 #include "eval/progress_line.h"
@@ -105,9 +106,10 @@ void CheckLabelled(const std::filesystem::path& root, const std::vector<std::str
   for (const std::string& name : names) {
     const std::filesystem::path dir = root / name, labels = dir / "annotations" / "Pos3D.txt";
     std::error_code ec;
-    // A missing sequence folder is the reader's error; only missing labels are ours.
+    // A missing sequence folder is the reader's error; only missing labels are ours (of
+    // either layout: datasets/hand_labels.h).
     if (std::filesystem::is_directory(dir / "tof" / "depth", ec) &&
-        !std::filesystem::exists(labels, ec)) {
+        !datasets::HasHandLabelFiles(dir)) {
       throw datasets::DataError(fmt::format(
           "sequence {}: no labels ({} does not exist), so there is nothing to score; {}", name,
           labels.string(), track));

@@ -60,7 +60,9 @@ int main(int argc, char** argv) {
   handtrack::datasets::SynthCommandOptions synth_o;
   synth_o.annotations_dir = HT_ANNOTATIONS_DIR;
   CLI::App* synth = app.add_subcommand(
-      "synth", "Write the synthetic test set (synthdexter) or, with --dev, the development set");
+      "synth",
+      "Write the synthetic test set (synthdexter), with --dev the development set, with "
+      "--two-hands the two-hand set (synthtwohands)");
   synth->add_option("--out", synth_o.out_dir, "Output folder")->required();
   synth->add_option("--seed", synth_o.seed, "Noise seed")->capture_default_str();
   synth
@@ -74,9 +76,21 @@ int main(int argc, char** argv) {
                    "Folder of Dexter 1 label files <seq>.txt")
       ->capture_default_str()
       ->check(CLI::ExistingDirectory);
-  synth->add_flag("--dev", synth_o.dev,
-                  "Write the development set (synthdev: subjects 1-6, procedural motion) instead "
-                  "of synthdexter");
+  CLI::Option* dev_flag =
+      synth->add_flag("--dev", synth_o.dev,
+                      "Write the development set (synthdev: subjects 1-6, procedural motion) "
+                      "instead of synthdexter");
+  CLI::Option* two_hands_flag =
+      synth
+          ->add_flag("--two-hands", synth_o.two_hands,
+                     "Write the two-hand set (synthtwohands: subjects 7 and 8, a left and a right "
+                     "hand, Dexter 1 motion) instead of synthdexter")
+          ->excludes(dev_flag);
+  synth
+      ->add_flag("--mirror", synth_o.mirror,
+                 "Write the same set as a left hand: every scene mirrored in the camera's x, "
+                 "labels in <seq>/annotations/left/ (synthdexter or --dev)")
+      ->excludes(two_hands_flag);
   synth->add_option("--sequences", synth_o.sequences, "Comma-separated subset (default: all 7)");
   synth->add_option("--max-frames", synth_o.max_frames, "Only the first N frames of each sequence");
 

@@ -16,7 +16,7 @@ ht_add_test(png_io_test handtrack::datasets GTest::gmock)
 ht_add_test(file_io_test handtrack::datasets GTest::gmock)
 ht_add_test(depth_sequence_test handtrack::datasets GTest::gmock)
 # The generator's tests link the generator alone: it needs nothing of the tracker.
-ht_add_test(synth_test handtrack::synth)
+ht_add_test(synth_test handtrack::synth GTest::gmock)
 ht_add_test(metrics_test handtrack::eval)
 ht_add_test(regression_test handtrack::eval GTest::gmock)
 ht_add_test(batch_test handtrack::eval GTest::gmock)

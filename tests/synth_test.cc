@@ -1,4 +1,5 @@
 // The synthetic benchmark: renderer geometry, noise, inverse kinematics, determinism.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -246,7 +247,7 @@ TEST(Subjects, DrawnFromASeededDistributionOfAdultHands) {
 // The benchmark's subject owes nothing to the tracker: no file of datasets/synth/ includes
 // a tracker/ header other than the plain image and camera types, and the dataset stamp
 // hashes no other tracker/ file.
-TEST(SubjectIndependence, SynthIncludesNoTrackerHeaderButTheImageTypes) {
+TEST(SubjectIndependence, SynthIncludesNoTrackerHeaderButTheImageTypesAndHandSide) {
   const std::regex include_re(R"re(#include\s+"(tracker/[^"]+)")re");
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(
@@ -255,7 +256,9 @@ TEST(SubjectIndependence, SynthIncludesNoTrackerHeaderButTheImageTypes) {
     ++files;
     for (auto it = std::sregex_iterator(text.begin(), text.end(), include_re);
          it != std::sregex_iterator(); ++it) {
-      EXPECT_EQ((*it)[1].str(), "tracker/depth_image.h") << entry.path();
+      // The plain image and camera types, and which hand (an enum and its names).
+      EXPECT_THAT((*it)[1].str(), testing::AnyOf("tracker/depth_image.h", "tracker/hand_side.h"))
+          << entry.path();
     }
   }
   EXPECT_GT(files, 10);
@@ -264,7 +267,9 @@ TEST(SubjectIndependence, SynthIncludesNoTrackerHeaderButTheImageTypes) {
   const std::regex tracker_re(R"re(tracker/[A-Za-z_.*]+)re");
   for (auto it = std::sregex_iterator(stamp.begin(), stamp.end(), tracker_re);
        it != std::sregex_iterator(); ++it) {
-    EXPECT_EQ(it->str().rfind("tracker/depth_image.", 0), 0u) << it->str();
+    EXPECT_TRUE(it->str().rfind("tracker/depth_image.", 0) == 0 ||
+                it->str() == "tracker/hand_side.h")
+        << it->str();
   }
 }
 

@@ -3,15 +3,19 @@
 # motion), rendered with time-of-flight noise and written in the Dexter 1 layout
 # (datasets/). The subjects have their own kinematics: nothing here links the tracker.
 add_library(handtrack_synth
+  dexter_fit.cc
   ground_truth_points.cc
+  hands_overlap.cc
   label_ik.cc
   procedural_motion.cc
   run_synth.cc
+  scene_mirror.cc
   subject_hand.cc
   subject_pose.cc
   surface_renderer.cc
   synth_dev.cc
   synth_dexter.cc
+  synth_two_hands.cc
   synth_writer.cc
   tof_noise.cc
 )

@@ -7,6 +7,7 @@
 #include "datasets/comma_list.h"
 #include "datasets/synth/synth_dev.h"
 #include "datasets/synth/synth_dexter.h"
+#include "datasets/synth/synth_two_hands.h"
 
 namespace handtrack::datasets {
 namespace {
@@ -21,6 +22,7 @@ int RunSynthDexter(const SynthCommandOptions& o) {
   options.annotations_dir = o.annotations_dir;
   options.sequences = SplitCommaList(o.sequences);
   options.max_frames = o.max_frames;
+  if (o.mirror) options.side = HandSide::kLeft;
   const auto report = GenerateSynthDexter(options, PrintProgress);
   int frames = 0;
   for (const auto& s : report.sequences) frames += s.frames;
@@ -34,6 +36,7 @@ int RunSynthDev(const SynthCommandOptions& o) {
   options.out_dir = o.out_dir;
   options.seed = o.seed;
   options.max_frames = o.max_frames;
+  if (o.mirror) options.side = HandSide::kLeft;
   const auto start = std::chrono::steady_clock::now();
   const int frames = GenerateSynthDev(options, PrintProgress);
   fmt::print("synth: wrote the development set, {} frames, to {} in {:.1f} s\n", frames, o.out_dir,
@@ -41,9 +44,26 @@ int RunSynthDev(const SynthCommandOptions& o) {
   return 0;
 }
 
+int RunSynthTwoHands(const SynthCommandOptions& o) {
+  SynthTwoHandsOptions options;
+  options.annotations_dir = o.annotations_dir;
+  options.out_dir = o.out_dir;
+  options.seed = o.seed;
+  options.max_frames = o.max_frames;
+  const auto start = std::chrono::steady_clock::now();
+  const auto reports = GenerateSynthTwoHands(options, PrintProgress);
+  int frames = 0;
+  for (const auto& r : reports) frames += r.frames;
+  fmt::print("synth: wrote the two-hand set, {} frames of {} sequences, to {} in {:.1f} s\n",
+             frames, reports.size(), o.out_dir,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return 0;
+}
+
 }  // namespace
 
 int RunSynthCommand(const SynthCommandOptions& options) {
+  if (options.two_hands) return RunSynthTwoHands(options);
   return options.dev ? RunSynthDev(options) : RunSynthDexter(options);
 }
 

@@ -1,4 +1,5 @@
-// `handtrack synth`: writes synthdexter or, with dev, synthdev, and prints what it wrote.
+// `handtrack synth`: writes synthdexter, with dev synthdev, with two_hands synthtwohands, and
+// prints what it wrote.
 #pragma once
 
 #include <cstdint>
@@ -9,10 +10,12 @@ namespace handtrack::datasets {
 struct SynthCommandOptions {
   std::string out_dir;
   uint64_t seed = 1;
-  bool dev = false;  // the development set (synthdev) instead of the test set
-  // synthdexter only: the subject (0 = its default), the label files, a subset.
+  bool dev = false;        // the development set (synthdev) instead of the test set
+  bool two_hands = false;  // the two-hand set (synthtwohands) instead of the test set
+  bool mirror = false;     // synthdexter or synthdev as a left hand (scene_mirror.h)
+  std::string annotations_dir;  // the Dexter 1 label files (synthdexter, synthtwohands)
+  // synthdexter only: the subject (0 = its default), a subset.
   int subject = 0;
-  std::string annotations_dir;
   std::string sequences;  // comma-separated; empty = all seven
   int max_frames = -1;
 };

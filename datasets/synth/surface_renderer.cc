@@ -79,7 +79,8 @@ double RoundedBox::SignedDistance(const Eigen::Vector3d& p_in_camera) const {
 }
 
 SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
-                          const Eigen::Vector3d& wall_normal, double wall_offset_mm) {
+                          const Eigen::Vector3d& wall_normal, double wall_offset_mm,
+                          bool with_forearm) {
   SurfaceScene scene;
   scene.wall_normal = wall_normal.normalized();
   scene.wall_offset_mm = wall_offset_mm;
@@ -93,9 +94,11 @@ SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
     }
   }
   const Eigen::Isometry3d& wrist = posed.camera_from_wrist;
-  scene.capsules.push_back({wrist * subject.forearm_near_in_wrist_mm,
-                            wrist * subject.forearm_far_in_wrist_mm, subject.forearm_near_radius_mm,
-                            subject.forearm_far_radius_mm});
+  if (with_forearm) {
+    scene.capsules.push_back({wrist * subject.forearm_near_in_wrist_mm,
+                              wrist * subject.forearm_far_in_wrist_mm,
+                              subject.forearm_near_radius_mm, subject.forearm_far_radius_mm});
+  }
   Eigen::Isometry3d camera_from_box = wrist;
   camera_from_box.translate(subject.palm_box_centre_in_wrist_mm);
   scene.boxes.push_back(

@@ -33,9 +33,11 @@ struct SurfaceScene {
   double wall_offset_mm = 850;
 };
 
-// The subject's surface in a pose (PoseSubjectHand), in front of a wall.
+// The subject's surface in a pose (PoseSubjectHand), in front of a wall; without the forearm
+// when with_forearm is false (the hand's own silhouette, synth_writer.h).
 SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
-                          const Eigen::Vector3d& wall_normal, double wall_offset_mm);
+                          const Eigen::Vector3d& wall_normal, double wall_offset_mm,
+                          bool with_forearm = true);
 
 // Distance along the unit ray from the camera centre to the first surface hit; a
 // negative value when nothing is hit within max_range_mm.

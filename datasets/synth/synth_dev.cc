@@ -7,6 +7,7 @@
 
 #include "datasets/camera_file.h"
 #include "datasets/synth/procedural_motion.h"
+#include "datasets/synth/scene_mirror.h"
 #include "datasets/synth/synth_writer.h"
 
 namespace handtrack::datasets {
@@ -29,17 +30,21 @@ int GenerateSynthDev(const SynthDevOptions& options,
     motion.theme = themes[i];
     SyntheticSequence sequence;
     sequence.name = fmt::format("{}_s{}", themes[i], subject_id);
-    sequence.subject = MakeSubject(SubjectMeasurementsOf(subject_id));
-    sequence.poses = ProceduralMotion(sequence.subject, motion, seed);
+    SyntheticHand hand{options.side, MakeSubject(SubjectMeasurementsOf(subject_id)), {}};
+    hand.poses = ProceduralMotion(hand.subject, motion, seed);
+    const SubjectMeasurements measurements = hand.subject.measurements;
+    sequence.hands.push_back(std::move(hand));
     NoiseRng wall(seed ^ 0xA11ull);
     sequence.wall_normal = {0.2 * wall.Uniform() - 0.1, 0.2 * wall.Uniform() - 0.1, 1.0};
+    // A left hand: the right hand's scene mirrored, the wall with it.
+    if (options.side == HandSide::kLeft) sequence.wall_normal = MirrorX(sequence.wall_normal);
     sequence.wall_offset_mm = 750 + 250 * wall.Uniform();
     const WrittenSequence written =
         WriteSyntheticSequence(options.out_dir, sequence, options.noise, options.seed,
                                static_cast<int>(i), options.threads);
     for (const ContactTile& t : written.tiles) tiles.push_back(t);
-    const nlohmann::json speed = FingertipSpeed(written.truth);
-    subjects[std::to_string(subject_id)] = sequence.subject.measurements.ToJson();
+    const nlohmann::json speed = FingertipSpeed(written.truth[0]);
+    subjects[std::to_string(subject_id)] = measurements.ToJson();
     sequences[sequence.name] = {{"frames", motion.frames},
                                 {"subject", subject_id},
                                 {"theme", themes[i]},
@@ -50,12 +55,12 @@ int GenerateSynthDev(const SynthDevOptions& options,
       progress(fmt::format(
           "synth-dev: {:<12} {:4d} frames, subject {} (hand length {:.0f} mm), fingertip speed "
           "median {:.1f} mm/frame, p95 {:.1f}",
-          sequence.name, motion.frames, subject_id, sequence.subject.measurements.hand_length_mm,
+          sequence.name, motion.frames, subject_id, measurements.hand_length_mm,
           speed["median_mm_per_frame"].get<double>(), speed["p95_mm_per_frame"].get<double>()));
     }
   }
   WriteContactSheet(options.out_dir / "contact_sheet.png", tiles);
-  const nlohmann::json info = {
+  nlohmann::json info = {
       {"dataset", "synthdev"},
       {"role", "development"},
       {"motion", "procedural (datasets/synth/procedural_motion.h), not Dexter 1's"},
@@ -63,6 +68,11 @@ int GenerateSynthDev(const SynthDevOptions& options,
       {"subjects", subjects},
       {"noise", NoiseJson(options.noise)},
       {"sequences", sequences}};
+  // Only a mirrored set says so: the right-hand one's file stays as it was before left hands.
+  if (options.side == HandSide::kLeft) {
+    info["side"] = std::string(HandSideName(options.side));
+    info["mirror"] = "each right-hand scene mirrored in the camera frame's x (scene_mirror.h)";
+  }
   std::ofstream(options.out_dir / "synth_info.json") << info.dump(2) << "\n";
   return total;
 }

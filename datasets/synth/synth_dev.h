@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "datasets/synth/tof_noise.h"
+#include "tracker/hand_side.h"
 
 namespace handtrack::datasets {
 
@@ -19,6 +20,9 @@ struct SynthDevOptions {
   int frames_per_sequence = 520;
   int max_frames = -1;  // -1 = frames_per_sequence
   int threads = 0;      // rendering threads; 0 = hardware concurrency
+  // kLeft: every sequence as a left hand, the right hand's scene (and wall) mirrored in the
+  // camera frame's x, its labels in <seq>/annotations/left/ (dexter_reader.h).
+  HandSide side = HandSide::kRight;
   TofNoiseOptions noise;
 };
 

@@ -20,6 +20,7 @@
 #include "datasets/synth/label_ik.h"
 #include "datasets/synth/synth_writer.h"
 #include "datasets/synth/tof_noise.h"
+#include "tracker/hand_side.h"
 
 namespace handtrack::datasets {
 
@@ -34,6 +35,9 @@ struct SynthOptions {
   std::vector<std::string> sequences;  // empty = all seven
   int max_frames = -1;                 // -1 = every labelled frame
   int threads = 0;                     // rendering threads; 0 = hardware concurrency
+  // kLeft: every sequence as a left hand, the right hand's scene (and wall) mirrored in the
+  // camera frame's x, its labels in <seq>/annotations/left/ (dexter_reader.h).
+  HandSide side = HandSide::kRight;
   LabelIkOptions ik;
   TofNoiseOptions noise;
   Eigen::Vector3d wall_normal{0.08, -0.05, 1.0};
@@ -54,7 +58,8 @@ struct SynthReport {
 };
 
 // Writes the benchmark under options.out_dir (camera.json, synth_info.json,
-// contact_sheet.png, <seq>/tof/depth/*.png, <seq>/annotations/Pos3D.txt, Pos2D.txt).
+// contact_sheet.png, <seq>/tof/depth/*.png, <seq>/annotations/Pos3D.txt, Pos2D.txt; a
+// left hand's in annotations/left/).
 // `progress` receives one line per finished sequence.
 SynthReport GenerateSynthDexter(const SynthOptions& options,
                                 const std::function<void(const std::string&)>& progress = {});

@@ -3,12 +3,15 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <thread>
 
 #include "datasets/depth_png.h"
+#include "datasets/hands_overlap_text.h"
 #include "datasets/label_text.h"
 #include "datasets/synth/ground_truth_points.h"
-#include "datasets/synth/surface_renderer.h"
+#include "datasets/synth/hands_overlap.h"
+#include "datasets/synth/scene_mirror.h"
 
 namespace handtrack::datasets {
 namespace {
@@ -23,6 +26,31 @@ DepthImage RawToDepth(const std::vector<uint16_t>& raw, int w, int h) {
   DepthImage d(w, h);
   for (size_t i = 0; i < raw.size(); ++i) d.depth_mm[i] = raw[i] < kNoDepth ? raw[i] : 0.f;
   return d;
+}
+
+// A wall beyond CastRay's range: none.
+constexpr double kNoWallMm = 1e9;
+
+void Append(const SurfaceScene& part, SurfaceScene& scene) {
+  scene.capsules.insert(scene.capsules.end(), part.capsules.begin(), part.capsules.end());
+  scene.boxes.insert(scene.boxes.end(), part.boxes.begin(), part.boxes.end());
+}
+
+void CheckSequence(const SyntheticSequence& s) {
+  auto fail = [&](const std::string& what) {
+    throw std::invalid_argument(fmt::format("synthetic sequence {}: {}", s.name, what));
+  };
+  if (s.hands.empty() || s.hands.size() > 2)
+    fail(fmt::format("{} hands (one or two)", s.hands.size()));
+  if (s.hands.size() == 2 && s.hands[0].side == s.hands[1].side)
+    fail(fmt::format("two {} hands", HandSideName(s.hands[0].side)));
+  for (const SyntheticHand& hand : s.hands) {
+    if (hand.poses.size() != s.hands[0].poses.size())
+      fail(fmt::format("{} and {} poses", s.hands[0].poses.size(), hand.poses.size()));
+  }
+  if (!s.objects.empty() && s.objects.size() != s.hands[0].poses.size())
+    fail(fmt::format("{} frames of objects for {} poses", s.objects.size(),
+                     s.hands[0].poses.size()));
 }
 
 }  // namespace
@@ -43,7 +71,7 @@ nlohmann::json NoiseJson(const TofNoiseOptions& noise) {
           {"dropout_probability", noise.dropout_probability}};
 }
 
-nlohmann::json FingertipSpeed(const std::vector<std::array<Eigen::Vector3d, kDigits + 1>>& truth) {
+nlohmann::json FingertipSpeed(const std::vector<LandmarkPoints>& truth) {
   std::vector<double> speed;
   for (size_t f = 1; f < truth.size(); ++f) {
     double sum = 0;
@@ -60,8 +88,11 @@ WrittenSequence WriteSyntheticSequence(const std::filesystem::path& out_dir,
                                        const SyntheticSequence& sequence,
                                        const TofNoiseOptions& noise, uint64_t seed,
                                        int sequence_index, int threads) {
+  CheckSequence(sequence);
   const CameraIntrinsics camera = Senz3dIntrinsics();
-  const size_t n = sequence.poses.size();
+  const std::vector<SyntheticHand>& hands = sequence.hands;
+  const bool two_hands = hands.size() == 2;
+  const size_t n = hands[0].poses.size();
   if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
   const std::filesystem::path seq_dir = out_dir / sequence.name;
   const std::filesystem::path depth_dir = seq_dir / "tof" / "depth";
@@ -69,17 +100,40 @@ WrittenSequence WriteSyntheticSequence(const std::filesystem::path& out_dir,
   std::filesystem::create_directories(seq_dir / "annotations");
 
   WrittenSequence out;
-  out.truth.resize(n);
+  out.truth.assign(hands.size(), std::vector<LandmarkPoints>(n));
+  if (two_hands) out.hands_overlap_px.resize(n);
   std::vector<std::vector<uint16_t>> raw(n);
   // Frames are independent: each worker renders every threads-th one.
   auto render = [&](int worker) {
     for (size_t f = worker; f < n; f += threads) {
-      const PosedSubject posed = PoseSubjectHand(sequence.subject, sequence.poses[f]);
-      out.truth[f] = GroundTruthPoints(sequence.subject, posed);
-      const SurfaceScene scene =
-          SubjectScene(sequence.subject, posed, sequence.wall_normal, sequence.wall_offset_mm);
+      SurfaceScene scene;
+      scene.wall_normal = sequence.wall_normal.normalized();
+      scene.wall_offset_mm = sequence.wall_offset_mm;
+      std::vector<DepthImage> alone;  // two hands: each hand's own silhouette
+      for (size_t h = 0; h < hands.size(); ++h) {
+        const SyntheticHand& hand = hands[h];
+        const bool mirror = hand.side == HandSide::kLeft;
+        const PosedSubject posed = PoseSubjectHand(hand.subject, hand.poses[f]);
+        out.truth[h][f] = GroundTruthPoints(hand.subject, posed);
+        SurfaceScene part = SubjectScene(hand.subject, posed, scene.wall_normal, 0);
+        if (mirror) {
+          part = MirrorX(part);
+          for (Eigen::Vector3d& p : out.truth[h][f]) p = MirrorX(p);
+        }
+        Append(part, scene);
+        if (two_hands) {
+          SurfaceScene silhouette = SubjectScene(hand.subject, posed, Eigen::Vector3d::UnitZ(),
+                                                 kNoWallMm, /*with_forearm=*/false);
+          if (mirror) silhouette = MirrorX(silhouette);
+          alone.push_back(RenderDepth(silhouette, camera));
+        }
+      }
+      if (!sequence.objects.empty()) {
+        for (const TaperedCapsule& c : sequence.objects[f]) scene.capsules.push_back(c);
+      }
       raw[f] = ApplyTofNoise(RenderDepth(scene, camera), noise,
                              FrameSeed(seed, sequence_index, static_cast<int>(f)));
+      if (two_hands) out.hands_overlap_px[f] = HandsOverlapPx(alone[0], alone[1]);
       WriteDepthPng(depth_dir / fmt::format("depth_{:05d}.png", f), camera.width, camera.height,
                     raw[f]);
     }
@@ -88,25 +142,38 @@ WrittenSequence WriteSyntheticSequence(const std::filesystem::path& out_dir,
   for (int t = 0; t < threads; ++t) pool.emplace_back(render, t);
   for (std::thread& t : pool) t.join();
 
-  std::vector<LabelFrame> truth(n);
-  std::vector<Label2dFrame> truth_2d(n);
-  for (size_t f = 0; f < n; ++f) {
-    for (int i = 0; i < kNumLabelPoints; ++i) {
-      truth[f].point_mm[i] = out.truth[f][i];
-      truth[f].valid[i] = true;
-      truth_2d[f].uv[i] = camera.Project(out.truth[f][i]).value_or(Eigen::Vector2d(-1, -1));
-      truth_2d[f].valid[i] = out.truth[f][i].z() > 0;
+  std::vector<std::vector<Label2dFrame>> truth_2d(hands.size());
+  for (size_t h = 0; h < hands.size(); ++h) {
+    std::vector<LabelFrame> truth(n);
+    truth_2d[h].resize(n);
+    for (size_t f = 0; f < n; ++f) {
+      for (int i = 0; i < kNumLabelPoints; ++i) {
+        const Eigen::Vector3d& p = out.truth[h][f][i];
+        truth[f].point_mm[i] = p;
+        truth[f].valid[i] = true;
+        truth_2d[h][f].uv[i] = camera.Project(p).value_or(Eigen::Vector2d(-1, -1));
+        truth_2d[h][f].valid[i] = p.z() > 0;
+      }
     }
+    // One right hand: Dexter 1's own layout; otherwise a folder per side.
+    const std::filesystem::path label_dir =
+        hands.size() == 1 && hands[h].side == HandSide::kRight
+            ? seq_dir / "annotations"
+            : seq_dir / "annotations" / std::string(HandSideName(hands[h].side));
+    std::filesystem::create_directories(label_dir);
+    WritePos3D(label_dir / "Pos3D.txt", truth);
+    WritePos2D(label_dir / "Pos2D.txt", truth_2d[h]);
   }
-  WritePos3D(seq_dir / "annotations" / "Pos3D.txt", truth);
-  WritePos2D(seq_dir / "annotations" / "Pos2D.txt", truth_2d);
+  if (two_hands) WriteHandsOverlap(seq_dir / "annotations" / "hands_overlap.txt", out.hands_overlap_px);
 
   for (size_t f : {n / 5, (3 * n) / 5}) {
     if (f >= n) continue;
     ContactTile tile{RawToDepth(raw[f], camera.width, camera.height),
                      {},
                      fmt::format("{} #{}", sequence.name, f)};
-    for (int i = 0; i < kNumLabelPoints; ++i) tile.points.push_back(truth_2d[f].uv[i]);
+    for (size_t h = 0; h < hands.size(); ++h) {
+      for (int i = 0; i < kNumLabelPoints; ++i) tile.points.push_back(truth_2d[h][f].uv[i]);
+    }
     out.tiles.push_back(std::move(tile));
   }
   return out;
