@@ -872,5 +872,144 @@ TEST_F(DexterAxesTest, OverrideIsHonoured) {
   EXPECT_TRUE(seq.warnings.empty());
 }
 
+
+// ---------------------------------------------------------------- hands: left, two
+
+class HandLayoutTest : public DexterAxesTest {
+ protected:
+  // The square scene's depth, and labels in annotations/<side>/Pos3D.txt per side given.
+  fs::path SideLabelFile(const std::string& seq, HandSide side) {
+    const fs::path dir = root_ / seq / "annotations" / std::string(HandSideName(side));
+    fs::create_directories(dir);
+    return dir / "Pos3D.txt";
+  }
+  void MakeSquareDepth(const std::string& seq, int frames) {
+    const CameraIntrinsics cam = TinyCamera();
+    for (int i = 0; i < frames; ++i) {
+      WriteDepthPng(DepthDir(seq) / ("depth_" + std::to_string(i) + ".png"), cam.width,
+                    cam.height, SquareRaw());
+    }
+  }
+  // Labels that differ from CanonicalSquareLabels in a way a test can see (x shifted 1 mm).
+  static LabelFrame Shifted(LabelFrame frame, double dx_mm) {
+    for (int i = 0; i < kNumLabelPoints; ++i) frame.point_mm[i].x() += dx_mm;
+    return frame;
+  }
+};
+
+TEST_F(HandLayoutTest, LeftHandLayoutReadsBackWithItsSide) {
+  MakeSquareDepth("seq", 3);
+  WritePos3D(SideLabelFile("seq", HandSide::kLeft),
+             std::vector<LabelFrame>(3, CanonicalSquareLabels()));
+  const Sequence seq = ReadSequence(root_, "seq");
+  ASSERT_EQ(seq.hands.size(), 1u);
+  EXPECT_EQ(seq.hands[0].side, HandSide::kLeft);
+  EXPECT_EQ(seq.hands[0].file, SideLabelFile("seq", HandSide::kLeft));
+  ASSERT_EQ(seq.labels.size(), 3u);
+  EXPECT_EQ(seq.hands[0].frames.size(), 3u);
+  EXPECT_EQ(seq.labels[2].point_mm[0], seq.hands[0].frames[2].point_mm[0]);
+  EXPECT_EQ(seq.axis_check.chosen, LabelAxes::kAsIs);
+  EXPECT_TRUE(seq.axis_check.agrees);
+  EXPECT_TRUE(seq.warnings.empty());
+  EXPECT_TRUE(seq.hands_overlap_px.empty());
+}
+
+TEST_F(HandLayoutTest, DexterLayoutIsOneRightHand) {
+  MakeSquareSequence("seq", LabelAxes::kAsIs, 2);
+  const Sequence seq = ReadSequence(root_, "seq");
+  ASSERT_EQ(seq.hands.size(), 1u);
+  EXPECT_EQ(seq.hands[0].side, HandSide::kRight);
+  EXPECT_EQ(seq.hands[0].file, LabelFile("seq"));
+}
+
+TEST_F(HandLayoutTest, TwoHandsReadBackRightFirstWithTheOverlapCounts) {
+  MakeSquareDepth("seq", 3);
+  WritePos3D(SideLabelFile("seq", HandSide::kLeft),
+             std::vector<LabelFrame>(3, Shifted(CanonicalSquareLabels(), 1)));
+  WritePos3D(SideLabelFile("seq", HandSide::kRight),
+             std::vector<LabelFrame>(3, CanonicalSquareLabels()));
+  WriteText(fs::path("seq") / "annotations" / "hands_overlap.txt", "0\n17\r\n250\n");
+  const Sequence seq = ReadSequence(root_, "seq");
+  ASSERT_EQ(seq.hands.size(), 2u);
+  EXPECT_EQ(seq.hands[0].side, HandSide::kRight);
+  EXPECT_EQ(seq.hands[1].side, HandSide::kLeft);
+  const Eigen::Vector3d right_tip = CanonicalSquareLabels().point_mm[0];
+  EXPECT_LT((seq.hands[0].frames[1].point_mm[0] - right_tip).norm(), 1e-3);
+  EXPECT_LT((seq.hands[1].frames[1].point_mm[0] - right_tip - Eigen::Vector3d(1, 0, 0)).norm(),
+            1e-3);
+  // The single-hand labels of a two-hand sequence are the right hand's.
+  EXPECT_LT((seq.labels[1].point_mm[0] - right_tip).norm(), 1e-3);
+  EXPECT_EQ(seq.hands_overlap_px, (std::vector<int>{0, 17, 250}));
+  EXPECT_EQ(seq.axis_check.points_tested, 2 * 3 * (kNumLabelPoints - 1));
+  EXPECT_TRUE(seq.warnings.empty());
+}
+
+TEST_F(HandLayoutTest, AxisCheckUsesEveryHandsPoints) {
+  // The right hand has no valid point: the check must be made on the left hand's.
+  MakeSquareDepth("seq", 2);
+  LabelFrame none;
+  WritePos3D(SideLabelFile("seq", HandSide::kRight), std::vector<LabelFrame>(2, none));
+  WritePos3D(SideLabelFile("seq", HandSide::kLeft),
+             std::vector<LabelFrame>(2, ApplyLabelAxes(LabelAxes::kNegateY,
+                                                        CanonicalSquareLabels())));
+  const Sequence seq = ReadSequence(root_, "seq");
+  EXPECT_EQ(seq.axis_check.points_tested, 2 * (kNumLabelPoints - 1));
+  EXPECT_EQ(seq.axis_check.chosen, LabelAxes::kNegateY);
+  EXPECT_TRUE(seq.axis_check.agrees);
+}
+
+TEST_F(HandLayoutTest, LabelsInBothLayoutsThrowNamingBothFiles) {
+  MakeSquareSequence("seq", LabelAxes::kAsIs, 2);
+  for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    SCOPED_TRACE(HandSideName(side));
+    const fs::path side_file = SideLabelFile("seq", side);
+    WritePos3D(side_file, std::vector<LabelFrame>(2, CanonicalSquareLabels()));
+    const std::string message = DataErrorOf([&] { ReadSequence(root_, "seq"); });
+    EXPECT_THAT(message, HasSubstr(LabelFile("seq").string()));
+    EXPECT_THAT(message, HasSubstr(side_file.string()));
+    fs::remove(side_file);
+  }
+}
+
+TEST_F(HandLayoutTest, HandLabelCountsThatDifferFromTheDepthWarnNamingTheFile) {
+  MakeSquareDepth("seq", 5);
+  WritePos3D(SideLabelFile("seq", HandSide::kLeft),
+             std::vector<LabelFrame>(4, CanonicalSquareLabels()));
+  WritePos3D(SideLabelFile("seq", HandSide::kRight),
+             std::vector<LabelFrame>(5, CanonicalSquareLabels()));
+  WriteText(fs::path("seq") / "annotations" / "hands_overlap.txt", "1\n2\n3\n4\n5\n6\n");
+  const Sequence seq = ReadSequence(root_, "seq");
+  EXPECT_EQ(seq.depth_files.size(), 4u);
+  EXPECT_EQ(seq.hands[0].frames.size(), 4u);
+  EXPECT_EQ(seq.hands[1].frames.size(), 4u);
+  EXPECT_EQ(seq.labels.size(), 4u);
+  EXPECT_EQ(seq.hands_overlap_px, (std::vector<int>{1, 2, 3, 4}));
+  ASSERT_EQ(seq.warnings.size(), 2u);
+  EXPECT_THAT(seq.warnings[0],
+              HasSubstr("5 depth frames but 4 label frames in " +
+                        SideLabelFile("seq", HandSide::kLeft).string() + "; using the first 4"));
+  EXPECT_THAT(seq.warnings[1], HasSubstr("5 depth frames but 6 lines in "));
+  EXPECT_THAT(seq.warnings[1], HasSubstr("hands_overlap.txt"));
+}
+
+TEST_F(HandLayoutTest, BadOverlapFileThrowsNamingFileAndLine) {
+  MakeSquareDepth("seq", 3);
+  WritePos3D(SideLabelFile("seq", HandSide::kLeft),
+             std::vector<LabelFrame>(3, CanonicalSquareLabels()));
+  for (const char* bad : {"0\n-3\n1\n", "0\n1.5\n1\n", "0\n\n1\n", "0\nabc\n1\n"}) {
+    SCOPED_TRACE(bad);
+    const fs::path file = WriteText(fs::path("seq") / "annotations" / "hands_overlap.txt", bad);
+    const std::string message = DataErrorOf([&] { ReadSequence(root_, "seq"); });
+    EXPECT_THAT(message, HasSubstr(file.string() + ": line 2 (frame 1)"));
+  }
+}
+
+TEST_F(HandLayoutTest, EmptySideLabelFileThrowsNamingIt) {
+  MakeSquareDepth("seq", 2);
+  const fs::path file = WriteText(fs::path("seq") / "annotations" / "right" / "Pos3D.txt", "\n");
+  EXPECT_THAT(DataErrorOf([&] { ReadSequence(root_, "seq"); }),
+              HasSubstr(file.string() + " contains no frames"));
+}
+
 }  // namespace
 }  // namespace handtrack::datasets

@@ -15,11 +15,14 @@
 #include "datasets/label_axes.h"
 #include "datasets/label_text.h"
 #include "datasets/synth/ground_truth_points.h"
+#include "datasets/synth/hands_overlap.h"
 #include "datasets/synth/label_ik.h"
 #include "datasets/synth/procedural_motion.h"
+#include "datasets/synth/scene_mirror.h"
 #include "datasets/synth/surface_renderer.h"
 #include "datasets/synth/synth_dev.h"
 #include "datasets/synth/synth_dexter.h"
+#include "datasets/synth/synth_two_hands.h"
 #include "datasets/synth/synth_writer.h"
 #include "datasets/synth/tof_noise.h"
 
@@ -358,6 +361,198 @@ TEST(SynthDev, SixSequencesOfSubjectsOneToSixMarkedDevelopment) {
   }
   EXPECT_EQ(subjects.size(), 6u);
   EXPECT_EQ(subjects.count(0), 0u);  // never synthdexter's subject
+  std::filesystem::remove_all(tmp);
+}
+
+// ---------------------------------------------------------------- left hands, two hands
+
+SurfaceScene PosedScene(const SubjectHand& subject, const SubjectPose& pose) {
+  return SubjectScene(subject, PoseSubjectHand(subject, pose), Eigen::Vector3d(0.08, -0.05, 1),
+                      850);
+}
+
+TEST(SceneMirror, MirroredSceneMeetsTheMirroredRayAtTheSameDistance) {
+  std::mt19937 rng(11);
+  const SubjectHand subject = Subject0();
+  const SurfaceScene scene = PosedScene(subject, RandomPose(rng, {0.3, -0.4, 0.2}));
+  const SurfaceScene mirrored = MirrorX(scene);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  int hand_hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d dir = Eigen::Vector3d(u(rng), u(rng), 1).normalized();
+    const double t = CastRay(scene, dir);
+    ASSERT_EQ(CastRay(mirrored, MirrorX(dir)), t) << dir.transpose();  // exact: no rounding
+    hand_hits += t > 0 && t < 800;
+  }
+  EXPECT_GT(hand_hits, 500);
+  // A whole frame: pixel u of the original is pixel 2 cx - u of the mirror (cx = 160).
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  const DepthImage original = RenderDepth(scene, camera);
+  const DepthImage left = RenderDepth(mirrored, camera);
+  for (int v = 0; v < camera.height; ++v) {
+    for (int x = 1; x < camera.width; ++x) {
+      ASSERT_EQ(left.at(camera.width - x, v), original.at(x, v)) << x << "," << v;
+    }
+  }
+  // Not the same image: the mirror is a left hand, not the right one again.
+  EXPECT_NE(left.depth_mm, original.depth_mm);
+}
+
+TEST(SurfaceRenderer, RenderPrimitivesIsRenderDepthWithoutTheWall) {
+  std::mt19937 rng(5);
+  const SubjectHand subject = Subject0();
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  for (const Eigen::Vector3d& wrist :
+       {Eigen::Vector3d(0, 60, 350), Eigen::Vector3d(-190, 40, 300), Eigen::Vector3d(150, -90, 250)}) {
+    SubjectPose pose = RandomPose(rng, {0.2, 0.5, -0.3});
+    pose.wrist_in_camera_mm = wrist;  // near the image's edges too
+    SurfaceScene scene = PosedScene(subject, pose);
+    const DepthImage fast = RenderPrimitives(scene, camera);
+    scene.wall_offset_mm = 1e9;
+    const DepthImage all = RenderDepth(scene, camera);
+    EXPECT_EQ(fast.depth_mm, all.depth_mm) << wrist.transpose();
+    EXPECT_GT(std::count_if(all.depth_mm.begin(), all.depth_mm.end(), [](float d) { return d > 0; }),
+              500);
+  }
+}
+
+TEST(HandsOverlap, CountsPixelsNearBothSilhouettes) {
+  auto box = [](int u0, int u1) {
+    DepthImage d(40, 10);
+    for (int v = 2; v < 8; ++v)
+      for (int u = u0; u <= u1; ++u) d.at(u, v) = 400;
+    return d;
+  };
+  // 4 empty columns between them: apart; 3: within 4 px, one column of 10 rows counts.
+  EXPECT_EQ(HandsOverlapPx(box(0, 10), box(15, 25)), 0);
+  EXPECT_EQ(HandsOverlapPx(box(0, 10), box(14, 25)), 10);
+  // Overlapping by 5 columns: those and the 2-px margins on each side, 9 columns of 10 rows.
+  EXPECT_EQ(HandsOverlapPx(box(0, 10), box(6, 25)), 90);
+  EXPECT_EQ(HandsOverlapPx(box(0, 10), box(6, 25)), HandsOverlapPx(box(6, 25), box(0, 10)));
+  EXPECT_THROW(HandsOverlapPx(box(0, 1), DepthImage(3, 3)), std::invalid_argument);
+}
+
+TEST(SynthWriter, RejectsTwoHandsOfOneSideAndMismatchedCounts) {
+  const SubjectHand subject = Subject0();
+  SyntheticSequence s;
+  s.name = "bad";
+  EXPECT_THROW(WriteSyntheticSequence("/nonexistent", s, {}, 1, 0, 1), std::invalid_argument);
+  s.hands = {{HandSide::kLeft, subject, {SubjectPose()}}, {HandSide::kLeft, subject, {SubjectPose()}}};
+  EXPECT_THROW(WriteSyntheticSequence("/nonexistent", s, {}, 1, 0, 1), std::invalid_argument);
+  s.hands[1].side = HandSide::kRight;
+  s.hands[1].poses.push_back(SubjectPose());
+  EXPECT_THROW(WriteSyntheticSequence("/nonexistent", s, {}, 1, 0, 1), std::invalid_argument);
+}
+
+TEST(SynthDexter, MirroredIsALeftHandInItsOwnFolderWithXNegated) {
+  const auto tmp = std::filesystem::temp_directory_path() / "ht_synth_mirror";
+  std::filesystem::remove_all(tmp);
+  SynthOptions options;
+  options.annotations_dir = std::filesystem::path(HT_SOURCE_DIR) / "datasets/dexter1_annotations";
+  options.sequences = {"pinch"};
+  options.max_frames = 4;
+  options.out_dir = tmp / "right";
+  GenerateSynthDexter(options);
+  options.out_dir = tmp / "left";
+  options.side = HandSide::kLeft;
+  GenerateSynthDexter(options);
+
+  EXPECT_FALSE(std::filesystem::exists(tmp / "left/pinch/annotations/Pos3D.txt"));
+  EXPECT_FALSE(std::filesystem::exists(tmp / "right/pinch/annotations/left"));
+  const auto right = ReadPos3D(tmp / "right/pinch/annotations/Pos3D.txt");
+  const auto left = ReadPos3D(tmp / "left/pinch/annotations/left/Pos3D.txt");
+  const auto right_2d = ReadPos2D(tmp / "right/pinch/annotations/Pos2D.txt");
+  const auto left_2d = ReadPos2D(tmp / "left/pinch/annotations/left/Pos2D.txt");
+  ASSERT_EQ(left.size(), 4u);
+  ASSERT_EQ(right.size(), 4u);
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  for (size_t f = 0; f < 4; ++f) {
+    for (int i = 0; i < kNumLabelPoints; ++i) {
+      EXPECT_NEAR(left[f].point_mm[i].x(), -right[f].point_mm[i].x(), 1e-3);
+      EXPECT_NEAR(left[f].point_mm[i].y(), right[f].point_mm[i].y(), 1e-3);
+      EXPECT_NEAR(left[f].point_mm[i].z(), right[f].point_mm[i].z(), 1e-3);
+      // Re-projected: u mirrored about cx.
+      EXPECT_NEAR(left_2d[f].uv[i].x(), 2 * camera.cx - right_2d[f].uv[i].x(), 1e-2);
+      EXPECT_NEAR(left_2d[f].uv[i].y(), right_2d[f].uv[i].y(), 1e-2);
+    }
+  }
+  const Sequence seq = ReadSequence(tmp / "left", "pinch");
+  ASSERT_EQ(seq.hands.size(), 1u);
+  EXPECT_EQ(seq.hands[0].side, HandSide::kLeft);
+  EXPECT_EQ(seq.axis_check.chosen, LabelAxes::kAsIs);
+  EXPECT_GE(seq.axis_check.agree_fraction[0], 0.95);
+  EXPECT_EQ(nlohmann::json::parse(ReadBytes(tmp / "left/synth_info.json"))["side"], "left");
+  EXPECT_FALSE(nlohmann::json::parse(ReadBytes(tmp / "right/synth_info.json")).contains("side"));
+  std::filesystem::remove_all(tmp);
+}
+
+TEST(SynthDev, MirroredIsALeftHand) {
+  const auto tmp = std::filesystem::temp_directory_path() / "ht_synth_dev_mirror";
+  std::filesystem::remove_all(tmp);
+  SynthDevOptions options;
+  options.out_dir = tmp;
+  options.max_frames = 2;
+  options.side = HandSide::kLeft;
+  GenerateSynthDev(options);
+  const auto info = nlohmann::json::parse(ReadBytes(tmp / "synth_info.json"));
+  EXPECT_EQ(info["side"], "left");
+  for (const auto& [name, seq] : info["sequences"].items()) {
+    const Sequence read = ReadSequence(tmp, name);
+    ASSERT_EQ(read.hands.size(), 1u) << name;
+    EXPECT_EQ(read.hands[0].side, HandSide::kLeft) << name;
+    EXPECT_TRUE(read.warnings.empty()) << name;
+  }
+  std::filesystem::remove_all(tmp);
+}
+
+TEST(SynthTwoHands, FourSequencesOfTwoSubjectsWithBothHandsAndOverlapCounts) {
+  const auto tmp = std::filesystem::temp_directory_path() / "ht_synth_two_hands";
+  std::filesystem::remove_all(tmp);
+  SynthTwoHandsOptions options;
+  options.annotations_dir = std::filesystem::path(HT_SOURCE_DIR) / "datasets/dexter1_annotations";
+  options.out_dir = tmp;
+  options.max_frames = 12;  // the scripted paths still run their whole course
+  const auto reports = GenerateSynthTwoHands(options);
+  ASSERT_EQ(reports.size(), 4u);
+  const auto info = nlohmann::json::parse(ReadBytes(tmp / "synth_info.json"));
+  EXPECT_EQ(info["sides"]["left"], kTwoHandsLeftSubject);
+  EXPECT_EQ(info["sides"]["right"], kTwoHandsRightSubject);
+  EXPECT_EQ(info["subjects"].size(), 2u);
+  EXPECT_TRUE(std::filesystem::exists(tmp / "contact_sheet.png"));
+  std::set<std::string> dexter_sequences;
+  for (const auto& r : reports) {
+    SCOPED_TRACE(r.name);
+    const Sequence seq = ReadSequence(tmp, r.name);
+    EXPECT_TRUE(seq.warnings.empty());
+    ASSERT_EQ(seq.hands.size(), 2u);
+    EXPECT_EQ(seq.hands[0].side, HandSide::kRight);
+    EXPECT_EQ(seq.hands[1].side, HandSide::kLeft);
+    ASSERT_EQ(seq.hands[0].frames.size(), 12u);
+    ASSERT_EQ(seq.hands[1].frames.size(), 12u);
+    ASSERT_EQ(seq.hands_overlap_px.size(), 12u);
+    EXPECT_EQ(seq.axis_check.chosen, LabelAxes::kAsIs);
+    EXPECT_TRUE(seq.axis_check.agrees);
+    // The right hand on the image's left, the left hand on its right, at the start.
+    EXPECT_LT(seq.hands[0].frames[0].point_mm[kPalmPoint].x(), -50);
+    EXPECT_GT(seq.hands[1].frames[0].point_mm[kPalmPoint].x(), 50);
+    int overlapping = 0;
+    for (int px : seq.hands_overlap_px) overlapping += px > 0;
+    EXPECT_EQ(overlapping, r.frames_overlapping);
+    EXPECT_EQ(r.frames_with_label_outside_image, 0);
+    EXPECT_GE(r.min_label_depth_mm, 240);
+    EXPECT_LE(r.max_label_depth_mm, 560);
+    if (r.name == "sidebyside") {
+      EXPECT_EQ(overlapping, 0);
+    } else {
+      EXPECT_GT(overlapping, 0);  // they come together, cross or touch
+    }
+    const auto& hands = info["sequences"][r.name]["hands"];
+    EXPECT_NE(hands["left"]["dexter1_sequence"], hands["right"]["dexter1_sequence"]);
+    dexter_sequences.insert(hands["left"]["dexter1_sequence"].get<std::string>());
+    dexter_sequences.insert(hands["right"]["dexter1_sequence"].get<std::string>());
+  }
+  EXPECT_GE(dexter_sequences.size(), 6u);
+  EXPECT_EQ(info["sequences"]["ball"]["ball"]["diameter_mm"], 68);
   std::filesystem::remove_all(tmp);
 }
 

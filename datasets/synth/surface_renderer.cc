@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace handtrack::datasets {
 namespace {
@@ -44,6 +45,22 @@ Bound BoundOf(const TaperedCapsule& c) {
 
 Bound BoundOf(const RoundedBox& b) {
   return {b.camera_from_box.translation(), b.half_extent.norm() + b.rounding};
+}
+
+// Pixel range [lo, hi] along one image axis that rays through a bound can take: the
+// sphere's tangents in the plane of that axis and z, where it is a disc of the same radius.
+void PixelRange(double along, double z, double radius, double focal, double centre, int size,
+                int& lo, int& hi) {
+  const double rho = std::hypot(along, z);
+  const double theta = std::atan2(along, z);
+  lo = 0, hi = size - 1;
+  if (rho <= radius) return;  // the camera inside the bound: anywhere
+  const double alpha = std::asin(radius / rho);
+  constexpr double kRightAngle = 1.5707963267948966;
+  if (theta + alpha < kRightAngle)
+    hi = static_cast<int>(std::min<double>(size - 1, std::ceil(centre + focal * std::tan(theta + alpha)) + 1));
+  if (theta - alpha > -kRightAngle)
+    lo = static_cast<int>(std::max<double>(0, std::floor(centre + focal * std::tan(theta - alpha)) - 1));
 }
 
 }  // namespace
@@ -106,11 +123,23 @@ SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
   return scene;
 }
 
-double CastRay(const SurfaceScene& scene, const Eigen::Vector3d& dir, double max_range_mm) {
+namespace {
+
+// The primitives' bounds, capsules first, computed once for all the rays of an image.
+std::vector<Bound> BoundsOf(const SurfaceScene& scene) {
+  std::vector<Bound> bounds;
+  for (const TaperedCapsule& c : scene.capsules) bounds.push_back(BoundOf(c));
+  for (const RoundedBox& b : scene.boxes) bounds.push_back(BoundOf(b));
+  return bounds;
+}
+
+double CastRayWithBounds(const SurfaceScene& scene, const std::vector<Bound>& bounds,
+                         const Eigen::Vector3d& dir, double max_range_mm) {
   double best = std::numeric_limits<double>::infinity();
+  size_t k = 0;
   auto consider = [&](const auto& shape) {
     double t_in, t_out;
-    if (!RaySphere(dir, BoundOf(shape), t_in, t_out) || t_in >= best) return;
+    if (!RaySphere(dir, bounds[k++], t_in, t_out) || t_in >= best) return;
     const double t = TraceConvex(shape, dir, t_in, std::min(t_out, best));
     if (t >= 0 && t < best) best = t;
   };
@@ -121,12 +150,44 @@ double CastRay(const SurfaceScene& scene, const Eigen::Vector3d& dir, double max
   return best <= max_range_mm ? best : -1.0;
 }
 
+}  // namespace
+
+double CastRay(const SurfaceScene& scene, const Eigen::Vector3d& dir, double max_range_mm) {
+  return CastRayWithBounds(scene, BoundsOf(scene), dir, max_range_mm);
+}
+
 DepthImage RenderDepth(const SurfaceScene& scene, const CameraIntrinsics& camera) {
+  const std::vector<Bound> bounds = BoundsOf(scene);
   DepthImage image(camera.width, camera.height);
   for (int v = 0; v < camera.height; ++v) {
     for (int u = 0; u < camera.width; ++u) {
       const Eigen::Vector3d dir = camera.Unproject(u, v, 1.0).normalized();
-      const double t = CastRay(scene, dir);
+      const double t = CastRayWithBounds(scene, bounds, dir, kMaxRangeMm);
+      if (t > 0) image.at(u, v) = static_cast<float>(t * dir.z());
+    }
+  }
+  return image;
+}
+
+DepthImage RenderPrimitives(const SurfaceScene& scene, const CameraIntrinsics& camera) {
+  SurfaceScene no_wall = scene;
+  no_wall.wall_normal = Eigen::Vector3d::UnitZ();
+  no_wall.wall_offset_mm = 1e9;  // beyond CastRay's range
+  int u_lo = camera.width, u_hi = -1, v_lo = camera.height, v_hi = -1;
+  auto cover = [&](const Bound& b) {
+    int lo, hi;
+    PixelRange(b.centre.x(), b.centre.z(), b.radius, camera.fx, camera.cx, camera.width, lo, hi);
+    u_lo = std::min(u_lo, lo), u_hi = std::max(u_hi, hi);
+    PixelRange(b.centre.y(), b.centre.z(), b.radius, camera.fy, camera.cy, camera.height, lo, hi);
+    v_lo = std::min(v_lo, lo), v_hi = std::max(v_hi, hi);
+  };
+  const std::vector<Bound> bounds = BoundsOf(scene);
+  for (const Bound& b : bounds) cover(b);
+  DepthImage image(camera.width, camera.height);
+  for (int v = v_lo; v <= v_hi; ++v) {
+    for (int u = u_lo; u <= u_hi; ++u) {
+      const Eigen::Vector3d dir = camera.Unproject(u, v, 1.0).normalized();
+      const double t = CastRayWithBounds(no_wall, bounds, dir, kMaxRangeMm);
       if (t > 0) image.at(u, v) = static_cast<float>(t * dir.z());
     }
   }

@@ -41,10 +41,16 @@ SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
 
 // Distance along the unit ray from the camera centre to the first surface hit; a
 // negative value when nothing is hit within max_range_mm.
+inline constexpr double kMaxRangeMm = 3000;  // RenderDepth's range
 double CastRay(const SurfaceScene& scene, const Eigen::Vector3d& ray_direction,
-               double max_range_mm = 3000);
+               double max_range_mm = kMaxRangeMm);
 
 // Noise-free z-depth image (mm, 0 = no hit), one ray through each pixel centre.
 DepthImage RenderDepth(const SurfaceScene& scene, const CameraIntrinsics& camera);
+
+// The same of the capsules and boxes alone (the wall left out), casting rays only through
+// the pixels that the primitives' bounding spheres can cover: the image of one hand for its
+// silhouette (hands_overlap.h) in a fraction of RenderDepth's time.
+DepthImage RenderPrimitives(const SurfaceScene& scene, const CameraIntrinsics& camera);
 
 }  // namespace handtrack::datasets

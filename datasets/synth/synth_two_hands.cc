@@ -51,9 +51,9 @@ const std::vector<Scenario>& TwoHandScenarios() {
   using V = Eigen::Vector3d;
   static const std::vector<Scenario> kScenarios = {
       {"sidebyside",
-       "side by side throughout, 220 mm apart",
-       {"fingerwave", {{0, V(110, 10, 420)}, {0.5, V(100, 0, 400)}, {1, V(115, 15, 430)}}},
-       {"adbadd", {{0, V(-110, 10, 400)}, {0.5, V(-105, -5, 420)}, {1, V(-110, 10, 390)}}}},
+       "side by side throughout, the palms 260-280 mm apart",
+       {"fingerwave", {{0, V(140, 10, 430)}, {0.5, V(130, 0, 410)}, {1, V(140, 15, 440)}}},
+       {"adbadd", {{0, V(-135, 10, 410)}, {0.5, V(-130, -5, 430)}, {1, V(-135, 10, 400)}}}},
       {"approach",
        "side by side, then approaching until the hands touch and overlap a little, then apart",
        {"flexex1",
@@ -61,12 +61,12 @@ const std::vector<Scenario>& TwoHandScenarios() {
        {"fingercount",
         {{0, V(-120, 10, 390)}, {0.35, V(-50, 5, 390)}, {0.6, V(-45, 0, 385)}, {1, V(-115, 10, 395)}}}},
       {"crossing",
-       "crossing in depth: the right hand (320-330 mm) passes in front of the left (470-480 mm), "
-       "occluding part of it, and back",
+       "crossing in depth: the right hand (palm at 365-375 mm) passes in front of the left "
+       "(480-490 mm), occluding part of it, and back",
        {"pinch",
-        {{0, V(120, 10, 470)}, {0.45, V(-30, 10, 480)}, {0.6, V(-30, 10, 480)}, {1, V(110, 10, 470)}}},
+        {{0, V(125, 10, 480)}, {0.45, V(-30, 10, 490)}, {0.6, V(-30, 10, 490)}, {1, V(115, 10, 480)}}},
        {"random",
-        {{0, V(-110, 15, 330)}, {0.45, V(40, 5, 320)}, {0.6, V(40, 5, 320)}, {1, V(-100, 15, 330)}}}},
+        {{0, V(-120, 15, 375)}, {0.45, V(40, 5, 365)}, {0.6, V(40, 5, 365)}, {1, V(-110, 15, 375)}}}},
       {"ball",
        "the right hand holds a 68 mm ball against its palm; the left hand comes close and goes",
        {"adbadd", {{0, V(115, 10, 430)}, {0.4, V(55, 5, 430)}, {0.6, V(55, 5, 430)}, {1, V(110, 10, 420)}}},

@@ -8,7 +8,7 @@
 // Written by synth_writer.h in the two-hand layout (dexter_reader.h): annotations/left/,
 // annotations/right/ and annotations/hands_overlap.txt (hands_overlap.h).
 //
-// The sequences (TwoHandScenarios()): side by side throughout; approaching until the
+// The sequences (synth_two_hands.cc): side by side throughout; approaching until the
 // hands touch and parting; crossing in depth, the right hand passing in front of the left;
 // the right hand holding a ball (a 68 mm sphere against its palm, part of the scene and not
 // labelled) while the left comes close.

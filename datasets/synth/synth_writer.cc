@@ -28,9 +28,6 @@ DepthImage RawToDepth(const std::vector<uint16_t>& raw, int w, int h) {
   return d;
 }
 
-// A wall beyond CastRay's range: none.
-constexpr double kNoWallMm = 1e9;
-
 void Append(const SurfaceScene& part, SurfaceScene& scene) {
   scene.capsules.insert(scene.capsules.end(), part.capsules.begin(), part.capsules.end());
   scene.boxes.insert(scene.boxes.end(), part.boxes.begin(), part.boxes.end());
@@ -122,10 +119,10 @@ WrittenSequence WriteSyntheticSequence(const std::filesystem::path& out_dir,
         }
         Append(part, scene);
         if (two_hands) {
-          SurfaceScene silhouette = SubjectScene(hand.subject, posed, Eigen::Vector3d::UnitZ(),
-                                                 kNoWallMm, /*with_forearm=*/false);
+          SurfaceScene silhouette = SubjectScene(hand.subject, posed, scene.wall_normal, 0,
+                                                 /*with_forearm=*/false);
           if (mirror) silhouette = MirrorX(silhouette);
-          alone.push_back(RenderDepth(silhouette, camera));
+          alone.push_back(RenderPrimitives(silhouette, camera));
         }
       }
       if (!sequence.objects.empty()) {
