@@ -5,6 +5,7 @@ JOBS      ?= 2
 SEED      ?= 1
 SYNTH_DIR ?= data/synthdexter
 DEV_DIR   ?= data/synthdev
+SYNTH2_DIR ?= data/synthtwohands
 DATA      ?= $(SYNTH_DIR)
 OUT       ?= results/latest
 HANDTRACK := $(BUILD_DIR)/eval/handtrack
@@ -18,7 +19,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data clean
+.PHONY: all deps build eval ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data two-hands-data clean
 
 all: build
 
@@ -30,10 +31,16 @@ build: deps
 	  (cat $(BUILD_DIR).configure.log; exit 1)
 	@cmake --build $(BUILD_DIR) -j$(JOBS)
 
-# The synthetic test set (synthdexter), regenerated only when the generator, its inputs or
-# the seed change.
+# The synthetic test set (synthdexter) and the two-hand set (synthtwohands), each
+# regenerated only when the generator, its inputs or the seed change.
 data: build
 	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH_DIR) $(SEED)
+	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH2_DIR) $(SEED) -1 --two-hands
+
+# The two-hand set alone (synthtwohands: a left and a right hand, subjects 7 and 8, Dexter 1
+# motion on scripted paths, a held ball).
+two-hands-data: build
+	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH2_DIR) $(SEED) -1 --two-hands
 
 # The development set (synthdev: its own subjects and procedural motion): tune here, never
 # on synthdexter.

@@ -57,8 +57,7 @@ Sequence ReadSequence(const fs::path& root, const std::string& name,
   for (const HandLabelFile& file : label_files) {
     raw_labels.push_back(ReadPos3D(file.file));
     if (raw_labels.back().empty()) {
-      throw DataError(
-          fmt::format("sequence {}: {} contains no frames", name, file.file.string()));
+      throw DataError(fmt::format("sequence {}: {} contains no frames", name, file.file.string()));
     }
   }
   const fs::path overlap_file = seq.dir / "annotations" / "hands_overlap.txt";

@@ -21,7 +21,8 @@ std::vector<HandLabelFile> FindHandLabelFiles(const fs::path& seq_dir, const std
   std::error_code ec;
   std::vector<HandLabelFile> files;
   for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
-    if (fs::exists(SideFile(seq_dir, side), ec)) files.push_back({side, SideFile(seq_dir, side), true});
+    if (fs::exists(SideFile(seq_dir, side), ec))
+      files.push_back({side, SideFile(seq_dir, side), true});
   }
   const fs::path single = SingleHandFile(seq_dir);
   if (files.empty()) return {{HandSide::kRight, single, false}};

@@ -20,7 +20,7 @@ namespace handtrack::datasets {
 
 struct HandLabelFile {
   HandSide side = HandSide::kRight;
-  std::filesystem::path file;  // the Pos3D.txt
+  std::filesystem::path file;   // the Pos3D.txt
   bool in_side_folder = false;  // annotations/<side>/, not Dexter 1's annotations/ itself
 };
 

@@ -21,8 +21,7 @@ std::vector<std::string> LayoutSequences(const fs::path& root) {
   std::vector<std::string> names;
   for (const fs::directory_entry& entry : fs::directory_iterator(root, ec)) {
     const std::string name = entry.path().filename().string();
-    if (entry.is_directory(ec) && HasHandLabelFiles(root / name))
-      names.push_back(name);
+    if (entry.is_directory(ec) && HasHandLabelFiles(root / name)) names.push_back(name);
   }
   std::sort(names.begin(), names.end());
   return names;

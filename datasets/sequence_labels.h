@@ -33,8 +33,8 @@ struct SequenceLabels {
 };
 
 // The sequences of a dataset that has labels, sorted: the folders with
-// annotations/Pos3D.txt (or annotations/left/ or right/ Pos3D.txt); when there is none, the <seq>.txt files of a flat folder.
-// Throws DataError when root is missing or holds neither.
+// annotations/Pos3D.txt (or annotations/left/ or right/ Pos3D.txt); when there is none, the
+// <seq>.txt files of a flat folder. Throws DataError when root is missing or holds neither.
 std::vector<std::string> ListLabelSequences(const std::filesystem::path& root);
 
 // Whether `root` is a flat folder of label files (no sequence folder with labels).

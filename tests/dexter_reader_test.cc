@@ -872,7 +872,6 @@ TEST_F(DexterAxesTest, OverrideIsHonoured) {
   EXPECT_TRUE(seq.warnings.empty());
 }
 
-
 // ---------------------------------------------------------------- hands: left, two
 
 class HandLayoutTest : public DexterAxesTest {
@@ -886,8 +885,8 @@ class HandLayoutTest : public DexterAxesTest {
   void MakeSquareDepth(const std::string& seq, int frames) {
     const CameraIntrinsics cam = TinyCamera();
     for (int i = 0; i < frames; ++i) {
-      WriteDepthPng(DepthDir(seq) / ("depth_" + std::to_string(i) + ".png"), cam.width,
-                    cam.height, SquareRaw());
+      WriteDepthPng(DepthDir(seq) / ("depth_" + std::to_string(i) + ".png"), cam.width, cam.height,
+                    SquareRaw());
     }
   }
   // Labels that differ from CanonicalSquareLabels in a way a test can see (x shifted 1 mm).
@@ -949,9 +948,9 @@ TEST_F(HandLayoutTest, AxisCheckUsesEveryHandsPoints) {
   MakeSquareDepth("seq", 2);
   LabelFrame none;
   WritePos3D(SideLabelFile("seq", HandSide::kRight), std::vector<LabelFrame>(2, none));
-  WritePos3D(SideLabelFile("seq", HandSide::kLeft),
-             std::vector<LabelFrame>(2, ApplyLabelAxes(LabelAxes::kNegateY,
-                                                        CanonicalSquareLabels())));
+  WritePos3D(
+      SideLabelFile("seq", HandSide::kLeft),
+      std::vector<LabelFrame>(2, ApplyLabelAxes(LabelAxes::kNegateY, CanonicalSquareLabels())));
   const Sequence seq = ReadSequence(root_, "seq");
   EXPECT_EQ(seq.axis_check.points_tested, 2 * (kNumLabelPoints - 1));
   EXPECT_EQ(seq.axis_check.chosen, LabelAxes::kNegateY);

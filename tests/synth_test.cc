@@ -402,8 +402,8 @@ TEST(SurfaceRenderer, RenderPrimitivesIsRenderDepthWithoutTheWall) {
   std::mt19937 rng(5);
   const SubjectHand subject = Subject0();
   const CameraIntrinsics camera = Senz3dIntrinsics();
-  for (const Eigen::Vector3d& wrist :
-       {Eigen::Vector3d(0, 60, 350), Eigen::Vector3d(-190, 40, 300), Eigen::Vector3d(150, -90, 250)}) {
+  for (const Eigen::Vector3d& wrist : {Eigen::Vector3d(0, 60, 350), Eigen::Vector3d(-190, 40, 300),
+                                       Eigen::Vector3d(150, -90, 250)}) {
     SubjectPose pose = RandomPose(rng, {0.2, 0.5, -0.3});
     pose.wrist_in_camera_mm = wrist;  // near the image's edges too
     SurfaceScene scene = PosedScene(subject, pose);
@@ -411,8 +411,9 @@ TEST(SurfaceRenderer, RenderPrimitivesIsRenderDepthWithoutTheWall) {
     scene.wall_offset_mm = 1e9;
     const DepthImage all = RenderDepth(scene, camera);
     EXPECT_EQ(fast.depth_mm, all.depth_mm) << wrist.transpose();
-    EXPECT_GT(std::count_if(all.depth_mm.begin(), all.depth_mm.end(), [](float d) { return d > 0; }),
-              500);
+    EXPECT_GT(
+        std::count_if(all.depth_mm.begin(), all.depth_mm.end(), [](float d) { return d > 0; }),
+        500);
   }
 }
 
@@ -437,7 +438,8 @@ TEST(SynthWriter, RejectsTwoHandsOfOneSideAndMismatchedCounts) {
   SyntheticSequence s;
   s.name = "bad";
   EXPECT_THROW(WriteSyntheticSequence("/nonexistent", s, {}, 1, 0, 1), std::invalid_argument);
-  s.hands = {{HandSide::kLeft, subject, {SubjectPose()}}, {HandSide::kLeft, subject, {SubjectPose()}}};
+  s.hands = {{HandSide::kLeft, subject, {SubjectPose()}},
+             {HandSide::kLeft, subject, {SubjectPose()}}};
   EXPECT_THROW(WriteSyntheticSequence("/nonexistent", s, {}, 1, 0, 1), std::invalid_argument);
   s.hands[1].side = HandSide::kRight;
   s.hands[1].poses.push_back(SubjectPose());

@@ -14,7 +14,6 @@ namespace handtrack::datasets {
 inline constexpr int kHandsOverlapMarginPx = 2;
 
 // `a` and `b`: depth of each hand alone (0 = not the hand), the same size.
-int HandsOverlapPx(const DepthImage& a, const DepthImage& b,
-                   int margin_px = kHandsOverlapMarginPx);
+int HandsOverlapPx(const DepthImage& a, const DepthImage& b, int margin_px = kHandsOverlapMarginPx);
 
 }  // namespace handtrack::datasets

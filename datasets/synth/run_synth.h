@@ -10,9 +10,9 @@ namespace handtrack::datasets {
 struct SynthCommandOptions {
   std::string out_dir;
   uint64_t seed = 1;
-  bool dev = false;        // the development set (synthdev) instead of the test set
-  bool two_hands = false;  // the two-hand set (synthtwohands) instead of the test set
-  bool mirror = false;     // synthdexter or synthdev as a left hand (scene_mirror.h)
+  bool dev = false;             // the development set (synthdev) instead of the test set
+  bool two_hands = false;       // the two-hand set (synthtwohands) instead of the test set
+  bool mirror = false;          // synthdexter or synthdev as a left hand (scene_mirror.h)
   std::string annotations_dir;  // the Dexter 1 label files (synthdexter, synthtwohands)
   // synthdexter only: the subject (0 = its default), a subset.
   int subject = 0;

@@ -58,9 +58,11 @@ void PixelRange(double along, double z, double radius, double focal, double cent
   const double alpha = std::asin(radius / rho);
   constexpr double kRightAngle = 1.5707963267948966;
   if (theta + alpha < kRightAngle)
-    hi = static_cast<int>(std::min<double>(size - 1, std::ceil(centre + focal * std::tan(theta + alpha)) + 1));
+    hi = static_cast<int>(
+        std::min<double>(size - 1, std::ceil(centre + focal * std::tan(theta + alpha)) + 1));
   if (theta - alpha > -kRightAngle)
-    lo = static_cast<int>(std::max<double>(0, std::floor(centre + focal * std::tan(theta - alpha)) - 1));
+    lo = static_cast<int>(
+        std::max<double>(0, std::floor(centre + focal * std::tan(theta - alpha)) - 1));
 }
 
 }  // namespace

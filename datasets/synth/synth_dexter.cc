@@ -60,8 +60,7 @@ SynthReport GenerateSynthDexter(const SynthOptions& options,
     // motion: a straight finger's PIP, the thumb's opposition at rest).
     nlohmann::json held = nlohmann::json::object();
     for (int i = 0; i < kNumSubjectDofs; ++i) {
-      if (fit.dof_at_limit[i] > 0)
-        held[SubjectDofs()[i].name] = double(fit.dof_at_limit[i]) / n;
+      if (fit.dof_at_limit[i] > 0) held[SubjectDofs()[i].name] = double(fit.dof_at_limit[i]) / n;
     }
     info_sequences[name] = {{"frames", seq.frames},
                             {"subject", options.subject},

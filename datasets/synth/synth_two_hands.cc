@@ -59,17 +59,27 @@ const std::vector<Scenario>& TwoHandScenarios() {
        {"flexex1",
         {{0, V(120, 10, 415)}, {0.35, V(50, 5, 415)}, {0.6, V(45, 5, 420)}, {1, V(115, 10, 410)}}},
        {"fingercount",
-        {{0, V(-120, 10, 390)}, {0.35, V(-50, 5, 390)}, {0.6, V(-45, 0, 385)}, {1, V(-115, 10, 395)}}}},
+        {{0, V(-120, 10, 390)},
+         {0.35, V(-50, 5, 390)},
+         {0.6, V(-45, 0, 385)},
+         {1, V(-115, 10, 395)}}}},
       {"crossing",
        "crossing in depth: the right hand (palm at 365-375 mm) passes in front of the left "
        "(480-490 mm), occluding part of it, and back",
        {"pinch",
-        {{0, V(125, 10, 480)}, {0.45, V(-30, 10, 490)}, {0.6, V(-30, 10, 490)}, {1, V(115, 10, 480)}}},
+        {{0, V(125, 10, 480)},
+         {0.45, V(-30, 10, 490)},
+         {0.6, V(-30, 10, 490)},
+         {1, V(115, 10, 480)}}},
        {"random",
-        {{0, V(-120, 15, 375)}, {0.45, V(40, 5, 365)}, {0.6, V(40, 5, 365)}, {1, V(-110, 15, 375)}}}},
+        {{0, V(-120, 15, 375)},
+         {0.45, V(40, 5, 365)},
+         {0.6, V(40, 5, 365)},
+         {1, V(-110, 15, 375)}}}},
       {"ball",
        "the right hand holds a 68 mm ball against its palm; the left hand comes close and goes",
-       {"adbadd", {{0, V(115, 10, 430)}, {0.4, V(55, 5, 430)}, {0.6, V(55, 5, 430)}, {1, V(110, 10, 420)}}},
+       {"adbadd",
+        {{0, V(115, 10, 430)}, {0.4, V(55, 5, 430)}, {0.6, V(55, 5, 430)}, {1, V(110, 10, 420)}}},
        {"tigergrasp", {{0, V(-90, 15, 380)}, {0.5, V(-65, 5, 370)}, {1, V(-85, 15, 385)}}},
        true},
   };
@@ -104,8 +114,7 @@ std::vector<SubjectPose> ScriptedPoses(const SubjectHand& subject, const DexterF
     Eigen::Vector3d target = PathAt(path, t);
     if (side == HandSide::kLeft) target = MirrorX(target);
     const Eigen::Vector3d palm = target + kOwnTranslationGain * (palm_of(fit.poses[f]) - mean);
-    out[f].wrist_in_camera_mm =
-        palm - out[f].camera_from_wrist * subject.palm_landmark_in_wrist_mm;
+    out[f].wrist_in_camera_mm = palm - out[f].camera_from_wrist * subject.palm_landmark_in_wrist_mm;
   }
   return out;
 }
@@ -115,9 +124,9 @@ TaperedCapsule BallInHand(const SubjectHand& subject, const SubjectPose& pose) {
   const double palm_half_thickness_mm = LandmarkDepthsMm(subject)[kDigits];
   const Eigen::Vector3d centre_in_wrist =
       subject.palm_landmark_in_wrist_mm +
-      Eigen::Vector3d(kBallDistalMm, 0, -(palm_half_thickness_mm + kBallRadiusMm - kBallIntoPalmMm));
-  const Eigen::Vector3d centre =
-      pose.wrist_in_camera_mm + pose.camera_from_wrist * centre_in_wrist;
+      Eigen::Vector3d(kBallDistalMm, 0,
+                      -(palm_half_thickness_mm + kBallRadiusMm - kBallIntoPalmMm));
+  const Eigen::Vector3d centre = pose.wrist_in_camera_mm + pose.camera_from_wrist * centre_in_wrist;
   return {centre, centre, kBallRadiusMm, kBallRadiusMm};
 }
 
@@ -171,12 +180,12 @@ std::vector<TwoHandsSequenceReport> GenerateSynthTwoHands(
 
     SyntheticSequence sequence;
     sequence.name = scenario.name;
-    sequence.hands.push_back({HandSide::kLeft, left_subject,
-                              ScriptedPoses(left_subject, left_fit, scenario.left.path,
-                                            HandSide::kLeft)});
-    sequence.hands.push_back({HandSide::kRight, right_subject,
-                              ScriptedPoses(right_subject, right_fit, scenario.right.path,
-                                            HandSide::kRight)});
+    sequence.hands.push_back(
+        {HandSide::kLeft, left_subject,
+         ScriptedPoses(left_subject, left_fit, scenario.left.path, HandSide::kLeft)});
+    sequence.hands.push_back(
+        {HandSide::kRight, right_subject,
+         ScriptedPoses(right_subject, right_fit, scenario.right.path, HandSide::kRight)});
     if (scenario.ball_in_right_hand) {
       for (const SubjectPose& pose : sequence.hands[1].poses)
         sequence.objects.push_back({BallInHand(right_subject, pose)});
@@ -219,9 +228,8 @@ std::vector<TwoHandsSequenceReport> GenerateSynthTwoHands(
         {"label_depth_mm", {report.min_label_depth_mm, report.max_label_depth_mm}},
         {"frames_with_a_label_outside_the_image", report.frames_with_label_outside_image}};
     if (scenario.ball_in_right_hand) {
-      seq_info["ball"] = {{"diameter_mm", 2 * kBallRadiusMm},
-                          {"held_by", "right"},
-                          {"labelled", false}};
+      seq_info["ball"] = {
+          {"diameter_mm", 2 * kBallRadiusMm}, {"held_by", "right"}, {"labelled", false}};
     }
     info_sequences[scenario.name] = seq_info;
     if (progress) {

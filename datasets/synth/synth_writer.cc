@@ -161,7 +161,8 @@ WrittenSequence WriteSyntheticSequence(const std::filesystem::path& out_dir,
     WritePos3D(label_dir / "Pos3D.txt", truth);
     WritePos2D(label_dir / "Pos2D.txt", truth_2d[h]);
   }
-  if (two_hands) WriteHandsOverlap(seq_dir / "annotations" / "hands_overlap.txt", out.hands_overlap_px);
+  if (two_hands)
+    WriteHandsOverlap(seq_dir / "annotations" / "hands_overlap.txt", out.hands_overlap_px);
 
   for (size_t f : {n / 5, (3 * n) / 5}) {
     if (f >= n) continue;
