@@ -18,6 +18,7 @@
 #include "datasets/label_axes.h"
 #include "datasets/label_text.h"
 #include "datasets/png_io.h"
+#include "datasets/sequence_labels.h"
 #include "test_files.h"
 
 namespace handtrack::datasets {
@@ -1008,6 +1009,23 @@ TEST_F(HandLayoutTest, EmptySideLabelFileThrowsNamingIt) {
   const fs::path file = WriteText(fs::path("seq") / "annotations" / "right" / "Pos3D.txt", "\n");
   EXPECT_THAT(DataErrorOf([&] { ReadSequence(root_, "seq"); }),
               HasSubstr(file.string() + " contains no frames"));
+}
+
+TEST_F(HandLayoutTest, LabelsAloneFindTheSideFolders) {
+  // No depth: `handtrack score`'s reader lists and reads the single-hand labels.
+  WritePos3D(SideLabelFile("only_left", HandSide::kLeft),
+             std::vector<LabelFrame>(2, CanonicalSquareLabels()));
+  WritePos3D(SideLabelFile("two", HandSide::kLeft),
+             std::vector<LabelFrame>(3, Shifted(CanonicalSquareLabels(), 1)));
+  WritePos3D(SideLabelFile("two", HandSide::kRight),
+             std::vector<LabelFrame>(3, CanonicalSquareLabels()));
+  EXPECT_EQ(ListLabelSequences(root_), (std::vector<std::string>{"only_left", "two"}));
+  const SequenceLabels left = ReadSequenceLabels(root_, "only_left");
+  EXPECT_EQ(left.label_file, SideLabelFile("only_left", HandSide::kLeft));
+  EXPECT_EQ(left.labels.size(), 2u);
+  const SequenceLabels two = ReadSequenceLabels(root_, "two");
+  EXPECT_EQ(two.label_file, SideLabelFile("two", HandSide::kRight));
+  EXPECT_EQ(two.labels.size(), 3u);
 }
 
 }  // namespace

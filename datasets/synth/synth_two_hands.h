@@ -6,7 +6,9 @@
 // of the fit's own translation about its mean, so that the hands stay in view (palms at
 // 320-480 mm from the camera) and come together, cross in depth and occlude each other.
 // Written by synth_writer.h in the two-hand layout (dexter_reader.h): annotations/left/,
-// annotations/right/ and annotations/hands_overlap.txt (hands_overlap.h).
+// annotations/right/ and annotations/hands_overlap.txt (hands_overlap.h). The labels are
+// every point of each hand, occluded or not: each lies on its own hand's surface
+// (ground_truth_points.h).
 //
 // The sequences (synth_two_hands.cc): side by side throughout; approaching until the
 // hands touch and parting; crossing in depth, the right hand passing in front of the left;
