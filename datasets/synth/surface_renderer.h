@@ -33,16 +33,24 @@ struct SurfaceScene {
   double wall_offset_mm = 850;
 };
 
-// The subject's surface in a pose (PoseSubjectHand), in front of a wall.
+// The subject's surface in a pose (PoseSubjectHand), in front of a wall; without the forearm
+// when with_forearm is false (the hand's own silhouette, synth_writer.h).
 SurfaceScene SubjectScene(const SubjectHand& subject, const PosedSubject& posed,
-                          const Eigen::Vector3d& wall_normal, double wall_offset_mm);
+                          const Eigen::Vector3d& wall_normal, double wall_offset_mm,
+                          bool with_forearm = true);
 
 // Distance along the unit ray from the camera centre to the first surface hit; a
 // negative value when nothing is hit within max_range_mm.
+inline constexpr double kMaxRangeMm = 3000;  // RenderDepth's range
 double CastRay(const SurfaceScene& scene, const Eigen::Vector3d& ray_direction,
-               double max_range_mm = 3000);
+               double max_range_mm = kMaxRangeMm);
 
 // Noise-free z-depth image (mm, 0 = no hit), one ray through each pixel centre.
 DepthImage RenderDepth(const SurfaceScene& scene, const CameraIntrinsics& camera);
+
+// The same of the capsules and boxes alone (the wall left out), casting rays only through
+// the pixels that the primitives' bounding spheres can cover: the image of one hand for its
+// silhouette (hands_overlap.h) in a fraction of RenderDepth's time.
+DepthImage RenderPrimitives(const SurfaceScene& scene, const CameraIntrinsics& camera);
 
 }  // namespace handtrack::datasets
