@@ -7,6 +7,7 @@
 #include "test_scenes.h"
 #include "tracker/objective.h"
 #include "tracker/preprocess.h"
+#include "tracker/two_hand_tracker.h"
 
 namespace handtrack {
 namespace {
@@ -78,6 +79,47 @@ TEST_F(TwoHandsObjective, DataTheOtherHandExplainsDoNotPayTwice) {
     return EvaluateObjective(ctx, right_pose_).total - EvaluateObjective(ctx, on_left).total;
   };
   EXPECT_GT(margin(&other_), margin(nullptr) + 0.1);
+}
+
+// Painted right and left hands (the right on the image's left), apart on the first frame,
+// then approaching until their fingers are 10 mm apart: both are tracked, each about as
+// well as one hand alone.
+TEST(TwoHandTracker, TracksTwoApproachingHandsEachWithItsOwnModel) {
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  const HandModel right = MakeHandModel(1, 1, 1, 1, HandSide::kRight);
+  const HandModel left = MakeHandModel(1, 1, 1, 1, HandSide::kLeft);
+  TrackerConfig config;
+  config.user_fit.enabled = false;  // the truth is the default model
+  if (getenv("HT_NOREC")) config.recovery.enabled = false;
+  TwoHandTracker tracker(camera, config);
+  double worst_mm = 0;
+  for (int f = 0; f < 14; ++f) {
+    const double x = 110 - 4.0 * f;  // the wrists 220 mm apart, then 116 mm
+    HandPose rp = OpenHandAt(-x, 60, 380), lp = OpenHandAt(x, 60, 385);
+    rp[5] = 0.02 * f, lp[5] = -0.02 * f;
+    rp[FingerParam(kIndex, 1)] = 0.2 + 0.04 * f;
+    DepthImage depth = testing_scenes::PaintModel(right, rp, camera);
+    const DepthImage l = testing_scenes::PaintModel(left, lp, camera);
+    for (size_t p = 0; p < depth.depth_mm.size(); ++p) {
+      if (l.depth_mm[p] > 0 && (depth.depth_mm[p] == 0 || l.depth_mm[p] < depth.depth_mm[p]))
+        depth.depth_mm[p] = l.depth_mm[p];
+    }
+    const std::array<FrameOutput, 2> out = tracker.Step(depth);
+    EXPECT_EQ(out[0].side, HandSide::kRight);
+    EXPECT_EQ(out[1].side, HandSide::kLeft);
+    const auto rt = ModelFingertips(right, ForwardKinematics(right.shape, rp));
+    const auto lt = ModelFingertips(left, ForwardKinematics(left.shape, lp));
+    double er = 0, el = 0;
+    for (int i = 0; i < kNumFingers; ++i) {
+      er += (out[0].fingertips_in_camera[i] - rt[i]).norm() / kNumFingers;
+      el += (out[1].fingertips_in_camera[i] - lt[i]).norm() / kNumFingers;
+    }
+    if (getenv("HT_DBG")) fprintf(stderr, "f%d R %.1f iou %.2f rec %d/%d sim %.3f | L %.1f iou %.2f rec %d/%d sim %.3f\n", f, er, out[0].diagnostics.silhouette_iou, out[0].diagnostics.recovery_tried, out[0].diagnostics.reinitialised, out[0].diagnostics.terms.sim, el, out[1].diagnostics.silhouette_iou, out[1].diagnostics.recovery_tried, out[1].diagnostics.reinitialised, out[1].diagnostics.terms.sim);
+    EXPECT_LT(er, 15.0) << "right hand, frame " << f;
+    EXPECT_LT(el, 15.0) << "left hand, frame " << f;
+    worst_mm = std::max({worst_mm, er, el});
+  }
+  RecordProperty("worst_mm", std::to_string(worst_mm));
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ add_library(handtrack_tracker
   silhouette.cc
   tracker.cc
   tracker_config.cc
+  two_hand_tracker.cc
   user_model_fit.cc
 )
 add_library(handtrack::tracker ALIAS handtrack_tracker)

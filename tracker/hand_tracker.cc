@@ -24,6 +24,29 @@ double MsSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+// With two hands, the data silhouette that this hand's model is compared with: the data
+// (already without the other hand's silhouette) inside the model silhouette's bounding
+// box grown by half its size on each side, so that data of the other hand beyond it do not
+// count against this one.
+std::vector<uint8_t> NearSilhouette(const std::vector<uint8_t>& data,
+                                    const std::vector<uint8_t>& model, int width) {
+  const int height = static_cast<int>(model.size()) / width;
+  int u0 = width, u1 = -1, v0 = height, v1 = -1;
+  for (size_t i = 0; i < model.size(); ++i) {
+    if (!model[i]) continue;
+    const int u = static_cast<int>(i % width), v = static_cast<int>(i / width);
+    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+  }
+  std::vector<uint8_t> near(data.size(), 0);
+  if (u1 < 0) return near;
+  const int gu = (u1 - u0) / 2, gv = (v1 - v0) / 2;
+  u0 = std::max(0, u0 - gu), u1 = std::min(width - 1, u1 + gu);
+  v0 = std::max(0, v0 - gv), v1 = std::min(height - 1, v1 + gv);
+  for (int v = v0; v <= v1; ++v)
+    for (int u = u0; u <= u1; ++u) near[v * width + u] = data[v * width + u];
+  return near;
+}
+
 }  // namespace
 
 HandTracker::HandTracker(const CameraIntrinsics& camera, const TrackerConfig& config,
@@ -97,13 +120,13 @@ FrameOutput HandTracker::Output(const HandPose& theta, FrameDiagnostics diagnost
 }
 
 void HandTracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose,
-                         DepthImage& cut) const {
+                             DepthImage& cut, double cut_radius_mm) const {
   cut = filtered;
   if (config_.preprocess.forearm_cut_mm > 0) {
     const Eigen::Isometry3d palm =
         ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
     CutForearm(cut, camera_, palm.translation(), palm.linear().col(1),
-               config_.preprocess.forearm_cut_mm);
+               config_.preprocess.forearm_cut_mm, cut_radius_mm);
   }
 }
 
@@ -119,7 +142,7 @@ HandTracker::Winner HandTracker::BestHypothesis(const ObjectiveContext& ctx,
   return best;
 }
 
-FrameOutput HandTracker::Step(const DepthImage& depth) {
+FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* other) {
   if (depth.width != camera_.width || depth.height != camera_.height ||
       depth.depth_mm.size() != static_cast<size_t>(depth.width) * depth.height) {
     throw std::invalid_argument(fmt::format("depth frame is {}x{} but the camera is {}x{}",
@@ -132,7 +155,29 @@ FrameOutput HandTracker::Step(const DepthImage& depth) {
   if (config_.preprocess.component_step_mm > 0) {
     KeepLargestComponent(filtered_, config_.preprocess.component_step_mm);
   }
+  const double cut_radius_mm =
+      other ? kTwoHandCutRadiusMm : std::numeric_limits<double>::infinity();
+  if (other && config_.preprocess.forearm_cut_mm > 0) {
+    CutForearm(filtered_, camera_, other->camera_from_palm.translation(),
+               other->camera_from_palm.linear().col(1), config_.preprocess.forearm_cut_mm,
+               cut_radius_mm);
+  }
+  const bool first_frame_masked =
+      !initialised_ && first_frame_mask_.size() == filtered_.depth_mm.size();
+  if (first_frame_masked) {
+    for (size_t i = 0; i < first_frame_mask_.size(); ++i)
+      if (!first_frame_mask_[i]) filtered_.depth_mm[i] = 0.f;
+  }
   const DepthImage& filtered = filtered_;
+  // Where this hand's blob is searched (rest-pose hypotheses): not in the other hand's
+  // silhouette.
+  const DepthImage* blob_source = &filtered_;
+  if (other && other->silhouette.size() == filtered_.depth_mm.size()) {
+    blob_source_ = filtered_;
+    for (size_t i = 0; i < other->silhouette.size(); ++i)
+      if (other->silhouette[i]) blob_source_.depth_mm[i] = 0.f;
+    blob_source = &blob_source_;
+  }
   // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
   // wrist of the rest-pose hypothesis below the blob's tip end.
   std::vector<HandPose> hypotheses;
@@ -145,7 +190,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth) {
       wrong[2] = 400, wrong[5] = std::numbers::pi / 2;
       hypotheses = {wrong};
     } else {
-      hypotheses = InitialPoses(filtered, kMaxHypothesisTurns, kMaxHypothesisShifts);
+      hypotheses = InitialPoses(*blob_source, kMaxHypothesisTurns, kMaxHypothesisShifts);
     }
     predicted = hypotheses.front();
   } else {
@@ -153,18 +198,25 @@ FrameOutput HandTracker::Step(const DepthImage& depth) {
     const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
     predicted = Extrapolate(last, before, config_.optimizer.alpha);
   }
-  CutAtWrist(filtered, predicted, hand_);
+  CutAtWrist(filtered, predicted, hand_, cut_radius_mm);
   ImageMixture image = BuildImageMixture(hand_, camera_, config_.preprocess);
   if (image.gaussians.empty()) {
     // A predicted wrist far off the hand can cut all of it away: then the prediction is
     // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
-    CutAtWrist(filtered, InitialPoses(filtered, 1, 1).front(), hand_);
+    CutAtWrist(filtered, InitialPoses(*blob_source, 1, 1).front(), hand_, cut_radius_mm);
     image = BuildImageMixture(hand_, camera_, config_.preprocess);
   }
   const DepthImage& hand = hand_;
-  const std::vector<uint8_t> data_silhouette = DataSilhouette(hand);
+  std::vector<uint8_t> data_silhouette = DataSilhouette(hand);
+  if (other && other->silhouette.size() == data_silhouette.size()) {
+    for (size_t i = 0; i < data_silhouette.size(); ++i)
+      data_silhouette[i] &= !other->silhouette[i];
+  }
   auto silhouette_iou = [&](const HandPose& theta) {
-    return SilhouetteIoU(ModelSilhouette(model_, theta, camera_), data_silhouette);
+    const std::vector<uint8_t> model_silhouette = ModelSilhouette(model_, theta, camera_);
+    if (!other) return SilhouetteIoU(model_silhouette, data_silhouette);
+    return SilhouetteIoU(model_silhouette,
+                         NearSilhouette(data_silhouette, model_silhouette, camera_.width));
   };
   diag.image_gaussians = static_cast<int>(image.gaussians.size());
   diag.preprocess_ms = MsSince(t0);
@@ -176,6 +228,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth) {
     return Output(history_.empty() ? HandPose::Zero() : history_.back(), diag);
   }
   ObjectiveContext ctx{&image, &camera_, &model_, &config_.objective, model_self_overlap_, {}, {}};
+  if (other) ctx.other_hand = &other->gaussians;
   AscentResult result;
   if (!initialised_) {
     // The hypotheses compete for a few iterations each; the best by E goes on.
@@ -212,8 +265,8 @@ FrameOutput HandTracker::Step(const DepthImage& depth) {
       // a coarse mixture of the frame cut at the blob's wrist (recovery.min_leaf_px).
       diag.recovery_tried = true;
       const std::vector<HandPose> restarts =
-          InitialPoses(filtered, config_.recovery.turns, config_.recovery.shifts);
-      CutAtWrist(filtered, restarts.front(), fresh_hand_);
+          InitialPoses(*blob_source, config_.recovery.turns, config_.recovery.shifts);
+      CutAtWrist(filtered, restarts.front(), fresh_hand_, cut_radius_mm);
       PreprocessOptions coarse_options = config_.preprocess;
       coarse_options.min_leaf_px = config_.recovery.min_leaf_px;
       const ImageMixture coarse = BuildImageMixture(fresh_hand_, camera_, coarse_options);
@@ -270,7 +323,8 @@ FrameOutput HandTracker::Step(const DepthImage& depth) {
   diag.iterations = result.iterations;
   diag.accepted_steps = result.accepted;
   diag.optimize_ms = MsSince(t1);
-  if (!diag.reinitialised) {
+  // The first frame of two hands saw only this hand's data: not a frame to compare with.
+  if (!diag.reinitialised && !first_frame_masked) {
     recent_sim_.push_back(result.terms.sim);
     recent_iou_.push_back(diag.silhouette_iou);
     if (recent_sim_.size() > static_cast<size_t>(config_.recovery.window)) {

@@ -50,6 +50,17 @@ struct FrameOutput {
   FrameDiagnostics diagnostics;
 };
 
+// With two hands (tracker.h): what one hand's step is told of the other, held fixed there.
+struct OtherHandInFrame {
+  OtherHand gaussians;                 // posed: the objective's cross terms (other_hand.h)
+  Eigen::Isometry3d camera_from_palm;  // its forearm is cut too (within kTwoHandCutRadiusMm)
+  std::vector<uint8_t> silhouette;     // its model's: not this hand's data (blob, IoU)
+};
+
+// With two hands each forearm cut takes only data within this distance of that forearm's
+// axis (preprocess.h), so that it leaves the other hand alone.
+inline constexpr double kTwoHandCutRadiusMm = 60;
+
 // One frame at a time.
 class HandTracker {
  public:
@@ -57,8 +68,15 @@ class HandTracker {
   // config's hands.side is not read: `side` is this tracker's.
   HandTracker(const CameraIntrinsics& camera, const TrackerConfig& config, HandSide side);
 
-  // Throws std::invalid_argument when the frame's size is not the camera's.
-  FrameOutput Step(const DepthImage& depth);
+  // Throws std::invalid_argument when the frame's size is not the camera's. With `other`,
+  // the other hand of two takes part in the objective, its forearm is cut, and its
+  // silhouette's data are neither searched for this hand's blob nor counted in its IoU.
+  FrameOutput Step(const DepthImage& depth, const OtherHandInFrame* other = nullptr);
+
+  // Two hands: on the first frame with a hand only the data inside this mask (row-major,
+  // 1 = this hand's) are seen.
+  void SetFirstFrameMask(std::vector<uint8_t> mask) { first_frame_mask_ = std::move(mask); }
+  bool initialised() const { return initialised_; }
 
   // Starts the first frame from this pose instead of the rest-pose hypotheses (for
   // experiments: recovery from a wrong start, or an initial pose given by the user).
@@ -75,7 +93,9 @@ class HandTracker {
   std::vector<HandPose> InitialPoses(const DepthImage& filtered, int turns, int shifts) const;
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
   // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
-  void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out) const;
+  // With two hands (cut_radius_mm finite) only near the forearm's axis.
+  void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out,
+                  double cut_radius_mm) const;
   // The hypothesis that reaches the highest E after optimizer.iterations iterations.
   struct Winner {
     AscentResult result;
@@ -100,6 +120,7 @@ class HandTracker {
   double user_fit_ms_ = 0;
   bool initialised_ = false;
   std::optional<HandPose> initial_pose_;
+  std::vector<uint8_t> first_frame_mask_;
   bool refit_pending_ = false;            // user_fit.frames > 1 and not yet refitted
   std::vector<UserFitFrame> fit_frames_;  // kept for the refit
   int frames_since_fit_frame_ = 0;
@@ -108,7 +129,7 @@ class HandTracker {
   std::vector<double> recent_sim_;  // E_sim of the last tracked frames
   std::vector<double> recent_iou_;  // and their silhouette IoU
   // Per-frame images, kept only so that their storage is reused (no state between frames).
-  DepthImage filtered_, hand_, fresh_hand_;
+  DepthImage filtered_, hand_, fresh_hand_, blob_source_;
 };
 
 }  // namespace handtrack

@@ -135,9 +135,23 @@ DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options
 }
 
 void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eigen::Vector3d& wrist,
-                const Eigen::Vector3d& towards_elbow, double margin_mm) {
+                const Eigen::Vector3d& towards_elbow, double margin_mm, double max_radius_mm) {
   // The point at (u, v, d) lies d (a_u + b_v) along towards_elbow.
   const double limit = wrist.dot(towards_elbow) + margin_mm;
+  if (std::isfinite(max_radius_mm)) {
+    const double r2 = max_radius_mm * max_radius_mm;
+    for (int v = 0; v < filtered.height; ++v) {
+      float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
+      for (int u = 0; u < filtered.width; ++u) {
+        if (!(row[u] > 0)) continue;
+        const Eigen::Vector3d p = camera.Unproject(u, v, row[u]) - wrist;
+        const double along = p.dot(towards_elbow);
+        if (along > margin_mm && (p - along * towards_elbow).squaredNorm() < r2)
+          row[u] = 0.f;
+      }
+    }
+    return;
+  }
   std::vector<double> a(filtered.width);
   for (int u = 0; u < filtered.width; ++u) a[u] = towards_elbow.x() * (u - camera.cx) / camera.fx;
   for (int v = 0; v < filtered.height; ++v) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "tracker/depth_image.h"
@@ -67,9 +68,13 @@ void FilterDepth(const DepthImage& depth, const PreprocessOptions& options, Dept
 // Removes the forearm: invalidates pixels whose 3D point lies more than margin_mm past
 // the wrist along towards_elbow (unit, camera frame). A model of the hand alone cannot
 // explain the forearm, and without the cut the large flat forearm draws the model onto it.
+// A finite max_radius_mm cuts only points within that distance of the forearm's axis (the
+// line through the wrist along towards_elbow): with two hands, one hand's cut must not
+// take the other hand's data.
 void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera,
                 const Eigen::Vector3d& wrist_in_camera, const Eigen::Vector3d& towards_elbow,
-                double margin_mm);
+                double margin_mm,
+                double max_radius_mm = std::numeric_limits<double>::infinity());
 
 // Quadtree leaves of a filtered depth image (invalid = 0). Root cells are max_leaf_px
 // wide, from the image origin; cells that overhang the image border contain only the
