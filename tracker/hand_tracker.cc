@@ -49,8 +49,7 @@ std::vector<uint8_t> NearSilhouette(const std::vector<uint8_t>& data,
 
 }  // namespace
 
-HandTracker::HandTracker(const CameraIntrinsics& camera, const TrackerConfig& config,
-                         HandSide side)
+HandTracker::HandTracker(const CameraIntrinsics& camera, const TrackerConfig& config, HandSide side)
     : camera_(camera), config_(config) {
   scales_.side = side;
   model_ = MakeHandModel(scales_);
@@ -60,7 +59,7 @@ HandTracker::HandTracker(const CameraIntrinsics& camera, const TrackerConfig& co
 }
 
 std::vector<HandPose> HandTracker::InitialPoses(const DepthImage& filtered, int turns,
-                                           int shifts) const {
+                                                int shifts) const {
   const HandBlob blob =
       FindHandBlob(filtered, camera_, config_.preprocess.near_mm, config_.preprocess.far_mm);
   // Fingers towards the upper end of the blob (in the image) along its principal axis.
@@ -131,7 +130,7 @@ void HandTracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_p
 }
 
 HandTracker::Winner HandTracker::BestHypothesis(const ObjectiveContext& ctx,
-                                        const std::vector<HandPose>& hypotheses) const {
+                                                const std::vector<HandPose>& hypotheses) const {
   Winner best;
   best.result.terms.total = -std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < hypotheses.size(); ++i) {
@@ -209,8 +208,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   const DepthImage& hand = hand_;
   std::vector<uint8_t> data_silhouette = DataSilhouette(hand);
   if (other && other->silhouette.size() == data_silhouette.size()) {
-    for (size_t i = 0; i < data_silhouette.size(); ++i)
-      data_silhouette[i] &= !other->silhouette[i];
+    for (size_t i = 0; i < data_silhouette.size(); ++i) data_silhouette[i] &= !other->silhouette[i];
   }
   auto silhouette_iou = [&](const HandPose& theta) {
     const std::vector<uint8_t> model_silhouette = ModelSilhouette(model_, theta, camera_);
@@ -237,8 +235,8 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
       const auto fit_start = std::chrono::steady_clock::now();
       const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer,
                                                     config_.optimizer.first_frame_iterations);
-      const UserFitResult fit =
-          FitUserModel(ctx, {{image, data_silhouette, coarse.theta}}, UserScales{.side = scales_.side}, config_);
+      const UserFitResult fit = FitUserModel(ctx, {{image, data_silhouette, coarse.theta}},
+                                             UserScales{.side = scales_.side}, config_);
       SetUserModel(fit.scales, ctx);
       start = fit.thetas.back();
       user_fit_ms_ = MsSince(fit_start);
@@ -254,10 +252,9 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
-    result = MaximiseObjective(ctx, predicted, config_.optimizer, config_.optimizer.iterations,
-                               config_.optimizer.carry_steps && carried_steps_
-                                   ? &*carried_steps_
-                                   : nullptr);
+    result = MaximiseObjective(
+        ctx, predicted, config_.optimizer, config_.optimizer.iterations,
+        config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr);
     diag.silhouette_iou = silhouette_iou(result.theta);
     if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou)) {
       // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the

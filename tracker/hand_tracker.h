@@ -32,15 +32,15 @@ struct FrameDiagnostics {
   int image_gaussians = 0;
   double silhouette_iou = 0;  // model against data silhouette (silhouette.h), forearm cut
   double preprocess_ms = 0;
-  double optimize_ms = 0;      // includes the user-model fit on the first frame
-  bool lost = false;           // no hand in range: the pose was held
+  double optimize_ms = 0;       // includes the user-model fit on the first frame
+  bool lost = false;            // no hand in range: the pose was held
   bool recovery_tried = false;  // the frame looked lost and the hypotheses were tried
   // ... and the winner on the coarse mixture (a rest-pose hypothesis, or the tracked pose
   // re-optimised without the motion prior) beat the tracked pose's E_sim there with no
   // lower silhouette IoU: it is refined on the full mixture and taken, the history reset.
   bool reinitialised = false;
   bool user_model_refitted = false;  // user_fit.frames > 1: the model was refitted here
-  bool side_decided = false;  // hands.side = auto decided the side on this frame (tracker.h)
+  bool side_decided = false;         // hands.side = auto decided the side on this frame (tracker.h)
 };
 
 struct FrameOutput {
@@ -124,10 +124,10 @@ class HandTracker {
   bool refit_pending_ = false;            // user_fit.frames > 1 and not yet refitted
   std::vector<UserFitFrame> fit_frames_;  // kept for the refit
   int frames_since_fit_frame_ = 0;
-  std::vector<HandPose> history_;   // the last two poses, newest last
+  std::vector<HandPose> history_;          // the last two poses, newest last
   std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
-  std::vector<double> recent_sim_;  // E_sim of the last tracked frames
-  std::vector<double> recent_iou_;  // and their silhouette IoU
+  std::vector<double> recent_sim_;         // E_sim of the last tracked frames
+  std::vector<double> recent_iou_;         // and their silhouette IoU
   // Per-frame images, kept only so that their storage is reused (no state between frames).
   DepthImage filtered_, hand_, fresh_hand_, blob_source_;
 };

@@ -1,14 +1,14 @@
 #include "tracker/preprocess.h"
 
-#include "tracker/pair_sums.h"
-
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+
+#include "tracker/pair_sums.h"
 
 namespace handtrack {
 
@@ -37,7 +37,7 @@ PixelBox RangeCut(const DepthImage& depth, const PreprocessOptions& o, DepthImag
     const float* in = &depth.depth_mm[static_cast<size_t>(v) * depth.width];
     float* cut = &out.depth_mm[static_cast<size_t>(v) * depth.width];
     uint8_t row_valid = 0;
-    for (int u = 0; u < depth.width; ++u) {  // branch-free, so that it vectorises
+    for (int u = 0; u < depth.width; ++u) {             // branch-free, so that it vectorises
       const bool keep = in[u] >= near && in[u] <= far;  // false for NaN
       cut[u] = keep ? in[u] : 0.f;
       column_valid[u] |= keep;
@@ -49,7 +49,8 @@ PixelBox RangeCut(const DepthImage& depth, const PreprocessOptions& o, DepthImag
   box.u0 = static_cast<int>(std::find(column_valid.begin(), column_valid.end(), 1) -
                             column_valid.begin());
   box.u1 = static_cast<int>(column_valid.rend() -
-                            std::find(column_valid.rbegin(), column_valid.rend(), 1)) - 1;
+                            std::find(column_valid.rbegin(), column_valid.rend(), 1)) -
+           1;
   return box;
 }
 
@@ -61,8 +62,8 @@ void Sort2(float& a, float& b) {
 // Sorts nine values in place by a 25-exchange network (rows, columns, then diagonals of
 // the 3x3 window; valid by the 0-1 principle, and tests/tracker_test.cc compares the
 // filter with a plain median). No branches, so the rows of an image vectorise.
-void Sort9(float& x0, float& x1, float& x2, float& x3, float& x4, float& x5, float& x6,
-           float& x7, float& x8) {
+void Sort9(float& x0, float& x1, float& x2, float& x3, float& x4, float& x5, float& x6, float& x7,
+           float& x8) {
   Sort2(x0, x1), Sort2(x3, x4), Sort2(x6, x7), Sort2(x1, x2), Sort2(x4, x5), Sort2(x7, x8);
   Sort2(x0, x1), Sort2(x3, x4), Sort2(x6, x7);  // rows
   Sort2(x0, x3), Sort2(x3, x6), Sort2(x0, x3), Sort2(x1, x4), Sort2(x4, x7), Sort2(x1, x4);
@@ -122,10 +123,10 @@ void FilterDepth(const DepthImage& depth, const PreprocessOptions& options, Dept
   const PixelBox valid = RangeCut(depth, options, out);
   if (options.median_size <= 1 || valid.empty()) return;
   const int r = options.median_size / 2;
-  MedianFilterInPlace(out, options.median_size,
-                      {std::max(0, valid.u0 - r), std::max(0, valid.v0 - r),
-                       std::min(depth.width - 1, valid.u1 + r),
-                       std::min(depth.height - 1, valid.v1 + r)});
+  MedianFilterInPlace(
+      out, options.median_size,
+      {std::max(0, valid.u0 - r), std::max(0, valid.v0 - r),
+       std::min(depth.width - 1, valid.u1 + r), std::min(depth.height - 1, valid.v1 + r)});
 }
 
 DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options) {
@@ -146,8 +147,7 @@ void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eige
         if (!(row[u] > 0)) continue;
         const Eigen::Vector3d p = camera.Unproject(u, v, row[u]) - wrist;
         const double along = p.dot(towards_elbow);
-        if (along > margin_mm && (p - along * towards_elbow).squaredNorm() < r2)
-          row[u] = 0.f;
+        if (along > margin_mm && (p - along * towards_elbow).squaredNorm() < r2) row[u] = 0.f;
       }
     }
     return;
@@ -157,8 +157,7 @@ void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eige
   for (int v = 0; v < filtered.height; ++v) {
     const double b = towards_elbow.y() * (v - camera.cy) / camera.fy + towards_elbow.z();
     float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
-    for (int u = 0; u < filtered.width; ++u)
-      row[u] = row[u] * (a[u] + b) > limit ? 0.f : row[u];
+    for (int u = 0; u < filtered.width; ++u) row[u] = row[u] * (a[u] + b) > limit ? 0.f : row[u];
   }
 }
 
@@ -239,7 +238,8 @@ double MixtureSelfOverlap(const ImageMixture& m) {
         auto lo = std::lower_bound(b.u.begin(), b.u.end(), a.u[i] - reach) - b.u.begin();
         const auto hi = std::upper_bound(b.u.begin(), b.u.end(), a.u[i] + reach) - b.u.begin();
         if (la == lb) lo = std::max<Eigen::Index>(lo, i + 1);
-        if (lo < hi) sum += GaussSumOverRun(b.u.data(), b.v.data(), lo, hi, a.u[i], a.v[i], 0.5 / s);
+        if (lo < hi)
+          sum += GaussSumOverRun(b.u.data(), b.v.data(), lo, hi, a.u[i], a.v[i], 0.5 / s);
       }
       pairs += a.s2 * b.s2 / s * sum;
     }
@@ -252,10 +252,9 @@ double MixtureSelfOverlap(const ImageMixture& m) {
 
 ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
   ImageMixture m;
-  std::stable_sort(gaussians.begin(), gaussians.end(),
-                   [](const ImageGaussian& a, const ImageGaussian& b) {
-                     return a.depth_mm < b.depth_mm;
-                   });
+  std::stable_sort(
+      gaussians.begin(), gaussians.end(),
+      [](const ImageGaussian& a, const ImageGaussian& b) { return a.depth_mm < b.depth_mm; });
   m.gaussians = std::move(gaussians);
   const Eigen::Index n = static_cast<Eigen::Index>(m.gaussians.size());
   m.u_px.resize(n), m.v_px.resize(n), m.sigma2_px2.resize(n), m.depth_mm.resize(n);
@@ -316,7 +315,8 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
   // 2x2 cells wholly inside the image, without branches (the common case); none when the
   // smallest cells are single pixels.
   const bool pairs = base.size == 2;
-  const int cells_u = pairs ? (u_end - u_begin) / 2 : 0, cells_v = pairs ? (v_end - v_begin) / 2 : 0;
+  const int cells_u = pairs ? (u_end - u_begin) / 2 : 0,
+            cells_v = pairs ? (v_end - v_begin) / 2 : 0;
   const float inf = std::numeric_limits<float>::infinity();
   for (int k = 0; k < cells_v; ++k) {
     const int v = v_begin + 2 * k;
@@ -341,7 +341,8 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
   for (int v = v_begin; v < v_end; ++v) {
     const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
     for (int u = v < v_begin + 2 * cells_v ? u_begin + 2 * cells_u : u_begin; u < u_end; ++u) {
-      if (const float d = row[u]; d > 0) base.Add(base.Index(u / base.size, v / base.size), d, d, d, 1);
+      if (const float d = row[u]; d > 0)
+        base.Add(base.Index(u / base.size, v / base.size), d, d, d, 1);
     }
   }
   // Each cell from its four children: every level covers the same whole root cells, so
@@ -354,8 +355,10 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
       const size_t out = static_cast<size_t>(j) * c.cells_u;
       for (int i = 0; i < c.cells_u; ++i) {
         const size_t a = top + 2 * i, b = bottom + 2 * i;
-        c.min[out + i] = std::min(std::min(f.min[a], f.min[a + 1]), std::min(f.min[b], f.min[b + 1]));
-        c.max[out + i] = std::max(std::max(f.max[a], f.max[a + 1]), std::max(f.max[b], f.max[b + 1]));
+        c.min[out + i] =
+            std::min(std::min(f.min[a], f.min[a + 1]), std::min(f.min[b], f.min[b + 1]));
+        c.max[out + i] =
+            std::max(std::max(f.max[a], f.max[a + 1]), std::max(f.max[b], f.max[b + 1]));
         c.sum[out + i] = f.sum[a] + f.sum[a + 1] + f.sum[b] + f.sum[b + 1];
         c.count[out + i] = f.count[a] + f.count[a + 1] + f.count[b] + f.count[b + 1];
       }

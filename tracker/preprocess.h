@@ -73,8 +73,7 @@ void FilterDepth(const DepthImage& depth, const PreprocessOptions& options, Dept
 // take the other hand's data.
 void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera,
                 const Eigen::Vector3d& wrist_in_camera, const Eigen::Vector3d& towards_elbow,
-                double margin_mm,
-                double max_radius_mm = std::numeric_limits<double>::infinity());
+                double margin_mm, double max_radius_mm = std::numeric_limits<double>::infinity());
 
 // Quadtree leaves of a filtered depth image (invalid = 0). Root cells are max_leaf_px
 // wide, from the image origin; cells that overhang the image border contain only the

@@ -7,6 +7,9 @@ namespace handtrack {
 Tracker::Tracker(const CameraIntrinsics& camera, const TrackerConfig& config)
     : side_frames_(config.hands.side_frames) {
   if (auto e = config.Check()) throw std::invalid_argument(*e);
+  if (config.hands.count != 1)
+    throw std::invalid_argument(
+        "hands.count = 2 is tracked by TwoHandTracker (two_hand_tracker.h)");
   const std::optional<HandSide> side = ParseHandSide(config.hands.side);
   if (side) {
     hands_.emplace_back(camera, config, *side);

@@ -12,6 +12,7 @@ namespace handtrack {
 
 void ForEachConfigField(TrackerConfig& c,
                         const std::function<void(std::string_view, ConfigValue)>& fn) {
+  fn("hands.count", &c.hands.count);
   fn("hands.side", &c.hands.side);
   fn("hands.side_frames", &c.hands.side_frames);
   fn("preprocess.near_mm", &c.preprocess.near_mm);
@@ -111,6 +112,8 @@ std::optional<std::string> TrackerConfig::Check() const {
   auto bad = [](std::string_view key, auto value, std::string_view why) {
     return std::optional<std::string>(fmt::format("config key {} = {}: {}", key, value, why));
   };
+  if (hands.count < 1 || hands.count > 2)
+    return bad("hands.count", hands.count, "must be 1 or 2");
   if (!ParseHandSide(hands.side) && hands.side != "auto")
     return bad("hands.side", hands.side, "must be right, left or auto");
   if (hands.side_frames < 1 || hands.side_frames > 1000)

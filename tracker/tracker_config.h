@@ -139,8 +139,10 @@ struct RecoveryOptions {
   int min_leaf_px = 8;
 };
 
-// Which hand is tracked (tracker.h).
+// Which hands are tracked (tracker.h, two_hand_tracker.h).
 struct HandsOptions {
+  // 1, or 2: a right and a left hand at once (TwoHandTracker; `side` is then not read).
+  int count = 1;
   std::string side = "auto";  // "right", "left" or "auto": decided from the data
   // auto: frames with a hand over which both sides are compared. On synthdev and its
   // mirror image the smallest margin of E_sim was 5% over 10 frames, 13% over 30.

@@ -1,6 +1,5 @@
 #include "tracker/two_hand_tracker.h"
 
-#include <cstdlib>
 #include "tracker/preprocess.h"
 #include "tracker/silhouette.h"
 
@@ -72,17 +71,16 @@ void TwoHandTracker::SplitFirstFrame(const DepthImage& depth) {
 }
 
 std::array<FrameOutput, 2> TwoHandTracker::Step(const DepthImage& depth) {
-  if (!hands_[0].initialised() && !hands_[1].initialised() &&
-      depth.width == camera_.width && depth.height == camera_.height &&
+  if (!hands_[0].initialised() && !hands_[1].initialised() && depth.width == camera_.width &&
+      depth.height == camera_.height &&
       depth.depth_mm.size() == static_cast<size_t>(depth.width) * depth.height)
     SplitFirstFrame(depth);
   std::optional<OtherHandInFrame> left_view;
   if (left_pose_) left_view = View(1, *left_pose_);
   std::array<FrameOutput, 2> out;
-  if (getenv("HT_NOOTHER")) left_view.reset();
   out[0] = hands_[0].Step(depth, left_view ? &*left_view : nullptr);
   const OtherHandInFrame right_view = View(0, out[0].theta);
-  out[1] = hands_[1].Step(depth, hands_[0].initialised() && !getenv("HT_NOOTHER") ? &right_view : nullptr);
+  out[1] = hands_[1].Step(depth, hands_[0].initialised() ? &right_view : nullptr);
   if (hands_[1].initialised()) left_pose_ = out[1].theta;
   return out;
 }

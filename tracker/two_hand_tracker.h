@@ -37,7 +37,7 @@ class TwoHandTracker {
 
   CameraIntrinsics camera_;
   TrackerConfig config_;
-  std::array<HandTracker, 2> hands_;  // right, left
+  std::array<HandTracker, 2> hands_;   // right, left
   std::optional<HandPose> left_pose_;  // the left hand's last pose, once it has one
 };
 
