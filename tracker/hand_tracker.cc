@@ -150,188 +150,212 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   }
   FrameDiagnostics diag;
   const auto t0 = std::chrono::steady_clock::now();
-  FilterDepth(depth, config_.preprocess, filtered_);
-  if (config_.preprocess.component_step_mm > 0) {
-    KeepLargestComponent(filtered_, config_.preprocess.component_step_mm);
-  }
-  const double cut_radius_mm =
-      other ? kTwoHandCutRadiusMm : std::numeric_limits<double>::infinity();
-  if (other && config_.preprocess.forearm_cut_mm > 0) {
-    CutForearm(filtered_, camera_, other->camera_from_palm.translation(),
-               other->camera_from_palm.linear().col(1), config_.preprocess.forearm_cut_mm,
-               cut_radius_mm);
-  }
-  const bool first_frame_masked =
-      !initialised_ && first_frame_mask_.size() == filtered_.depth_mm.size();
-  if (first_frame_masked) {
-    for (size_t i = 0; i < first_frame_mask_.size(); ++i)
-      if (!first_frame_mask_[i]) filtered_.depth_mm[i] = 0.f;
-  }
-  const DepthImage& filtered = filtered_;
-  // Where this hand's blob is searched (rest-pose hypotheses): not in the other hand's
-  // silhouette.
-  const DepthImage* blob_source = &filtered_;
-  if (other && other->silhouette.size() == filtered_.depth_mm.size()) {
-    blob_source_ = filtered_;
-    for (size_t i = 0; i < other->silhouette.size(); ++i)
-      if (other->silhouette[i]) blob_source_.depth_mm[i] = 0.f;
-    blob_source = &blob_source_;
-  }
+  FrameData data = PrepareData(depth, other);
   // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
-  // wrist of the rest-pose hypothesis below the blob's tip end.
-  std::vector<HandPose> hypotheses;
-  HandPose predicted;
-  if (!initialised_) {
-    if (initial_pose_) {
-      hypotheses = {*initial_pose_};
-    } else if (config_.optimizer.wrong_start) {
-      HandPose wrong = HandPose::Zero();
-      wrong[2] = 400, wrong[5] = std::numbers::pi / 2;
-      hypotheses = {wrong};
-    } else {
-      hypotheses = InitialPoses(*blob_source, kMaxHypothesisTurns, kMaxHypothesisShifts);
-    }
-    predicted = hypotheses.front();
-  } else {
-    const HandPose& last = history_.back();
-    const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
-    predicted = Extrapolate(last, before, config_.optimizer.alpha);
-  }
-  CutAtWrist(filtered, predicted, hand_, cut_radius_mm);
-  ImageMixture image = BuildImageMixture(hand_, camera_, config_.preprocess);
-  if (image.gaussians.empty()) {
+  // wrist of the first start hypothesis (on the blob, below its tip end).
+  const std::vector<HandPose> hypotheses =
+      initialised_ ? std::vector<HandPose>{} : StartHypotheses(*data.blob_source);
+  const HandPose predicted = initialised_ ? Predict() : hypotheses.front();
+  CutAtWrist(filtered_, predicted, hand_, data.cut_radius_mm);
+  data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
+  if (data.image.gaussians.empty()) {
     // A predicted wrist far off the hand can cut all of it away: then the prediction is
     // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
-    CutAtWrist(filtered, InitialPoses(*blob_source, 1, 1).front(), hand_, cut_radius_mm);
-    image = BuildImageMixture(hand_, camera_, config_.preprocess);
+    CutAtWrist(filtered_, InitialPoses(*data.blob_source, 1, 1).front(), hand_, data.cut_radius_mm);
+    data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
   }
-  const DepthImage& hand = hand_;
-  std::vector<uint8_t> data_silhouette = DataSilhouette(hand);
-  if (other && other->silhouette.size() == data_silhouette.size()) {
-    for (size_t i = 0; i < data_silhouette.size(); ++i) data_silhouette[i] &= !other->silhouette[i];
+  data.silhouette = DataSilhouette(hand_);
+  if (other && other->silhouette.size() == data.silhouette.size()) {
+    for (size_t i = 0; i < data.silhouette.size(); ++i) data.silhouette[i] &= !other->silhouette[i];
   }
-  auto silhouette_iou = [&](const HandPose& theta) {
-    const std::vector<uint8_t> model_silhouette = ModelSilhouette(model_, theta, camera_);
-    if (!other) return SilhouetteIoU(model_silhouette, data_silhouette);
-    return SilhouetteIoU(model_silhouette,
-                         NearSilhouette(data_silhouette, model_silhouette, camera_.width));
-  };
-  diag.image_gaussians = static_cast<int>(image.gaussians.size());
+  diag.image_gaussians = static_cast<int>(data.image.gaussians.size());
   diag.preprocess_ms = MsSince(t0);
 
   const auto t1 = std::chrono::steady_clock::now();
-  if (image.gaussians.empty()) {
+  if (data.image.gaussians.empty()) {
     diag.lost = true;
     diag.optimize_ms = MsSince(t1);
     return Output(history_.empty() ? HandPose::Zero() : history_.back(), diag);
   }
-  ObjectiveContext ctx{&image, &camera_, &model_, &config_.objective, model_self_overlap_, {}, {}};
+  ObjectiveContext ctx{&data.image,         &camera_, &model_, &config_.objective,
+                       model_self_overlap_, {},       {}};
   if (other) ctx.other_hand = &other->gaussians;
   AscentResult result;
   if (!initialised_) {
-    // The hypotheses compete for a few iterations each; the best by E goes on.
-    HandPose start = BestHypothesis(ctx, hypotheses).result.theta;
-    if (config_.user_fit.enabled) {
-      const auto fit_start = std::chrono::steady_clock::now();
-      const AscentResult coarse = MaximiseObjective(ctx, start, config_.optimizer,
-                                                    config_.optimizer.first_frame_iterations);
-      const UserFitResult fit = FitUserModel(ctx, {{image, data_silhouette, coarse.theta}},
-                                             UserScales{.side = scales_.side}, config_);
-      SetUserModel(fit.scales, ctx);
-      start = fit.thetas.back();
-      user_fit_ms_ = MsSince(fit_start);
-    }
-    result =
-        MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
-    diag.silhouette_iou = silhouette_iou(result.theta);
-    initialised_ = true;
-    refit_pending_ = config_.user_fit.enabled && config_.user_fit.frames > 1;
-    fit_frames_.clear();
-    frames_since_fit_frame_ = 0;
-    if (refit_pending_) fit_frames_.push_back({image, data_silhouette, result.theta});
+    result = Initialise(ctx, hypotheses, data);
+    diag.silhouette_iou = IoU(result.theta, data);
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
     result = MaximiseObjective(
         ctx, predicted, config_.optimizer, config_.optimizer.iterations,
         config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr);
-    diag.silhouette_iou = silhouette_iou(result.theta);
-    if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou)) {
-      // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the
-      // tracked pose without the smoothness prior (the motion history is what failed), on
-      // a coarse mixture of the frame cut at the blob's wrist (recovery.min_leaf_px).
-      diag.recovery_tried = true;
-      const std::vector<HandPose> restarts =
-          InitialPoses(*blob_source, config_.recovery.turns, config_.recovery.shifts);
-      CutAtWrist(filtered, restarts.front(), fresh_hand_, cut_radius_mm);
-      PreprocessOptions coarse_options = config_.preprocess;
-      coarse_options.min_leaf_px = config_.recovery.min_leaf_px;
-      const ImageMixture coarse = BuildImageMixture(fresh_hand_, camera_, coarse_options);
-      ObjectiveContext coarse_ctx = ctx;
-      coarse_ctx.image = &coarse;
-      coarse_ctx.previous.reset(), coarse_ctx.previous2.reset();
-      std::vector<HandPose> candidates = restarts;
-      candidates.push_back(result.theta);  // last
-      const Winner best = BestHypothesis(coarse_ctx, candidates);
-      // Taken when it explains the coarse data better than the tracked pose and does not
-      // fit the data's silhouette worse. (Without E_dan, as in the ablation, a candidate
-      // whose E_sim is below 0 drifts away from the camera, where E_sim rises towards 0
-      // as the model shrinks.)
-      if (best.result.terms.sim > EvaluateObjective(coarse_ctx, result.theta).sim &&
-          silhouette_iou(best.result.theta) >= diag.silhouette_iou) {
-        // Refined on the full mixture: a restart on the blob-cut frame's, the tracked pose
-        // on the one it was tracked on.
-        ImageMixture fresh;
-        ObjectiveContext refine_ctx = coarse_ctx;
-        refine_ctx.image = &image;
-        if (best.index + 1 < candidates.size()) {
-          fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
-          refine_ctx.image = &fresh;
-        }
-        result = MaximiseObjective(refine_ctx, best.result.theta, config_.optimizer,
-                                   config_.optimizer.iterations);
-        history_.clear();
-        diag.reinitialised = true;
-        diag.silhouette_iou = silhouette_iou(result.theta);
-      }
-    }
+    diag.silhouette_iou = IoU(result.theta, data);
+    if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou))
+      Recover(ctx, data, result, diag);
     // The next frame starts from this frame's steps; after a re-initialisation, or on
     // the first frame, from the initial steps.
     carried_steps_.reset();
     if (!diag.reinitialised) carried_steps_ = result.steps;
-    if (refit_pending_ && KeepForRefit(diag)) {
-      fit_frames_.push_back({image, data_silhouette, result.theta});
-      if (fit_frames_.size() == static_cast<size_t>(config_.user_fit.frames)) {
-        const UserFitResult fit = FitUserModel(ctx, fit_frames_, scales_, config_);
-        SetUserModel(fit.scales, ctx);
-        fit_frames_.clear();
-        refit_pending_ = false;
-        result = MaximiseObjective(ctx, fit.thetas.back(), config_.optimizer,
-                                   config_.optimizer.iterations);
-        diag.silhouette_iou = silhouette_iou(result.theta);
-        diag.user_model_refitted = true;
-        carried_steps_.reset();
-        // The detector's medians were of the old model.
-        recent_sim_.clear(), recent_iou_.clear();
-      }
-    }
+    if (refit_pending_ && KeepForRefit(diag)) RefitWhenDue(ctx, data, result, diag);
   }
   diag.terms = result.terms;
   diag.iterations = result.iterations;
   diag.accepted_steps = result.accepted;
   diag.optimize_ms = MsSince(t1);
+  Remember(result.theta, diag, data.first_frame_masked);
+  return Output(result.theta, diag);
+}
+
+HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
+                                                const OtherHandInFrame* other) {
+  FrameData data;
+  data.other = other;
+  FilterDepth(depth, config_.preprocess, filtered_);
+  if (config_.preprocess.component_step_mm > 0) {
+    KeepLargestComponent(filtered_, config_.preprocess.component_step_mm);
+  }
+  data.cut_radius_mm = other ? kTwoHandCutRadiusMm : std::numeric_limits<double>::infinity();
+  if (other && config_.preprocess.forearm_cut_mm > 0) {
+    CutForearm(filtered_, camera_, other->camera_from_palm.translation(),
+               other->camera_from_palm.linear().col(1), config_.preprocess.forearm_cut_mm,
+               data.cut_radius_mm);
+  }
+  data.first_frame_masked = !initialised_ && first_frame_mask_.size() == filtered_.depth_mm.size();
+  if (data.first_frame_masked) {
+    for (size_t i = 0; i < first_frame_mask_.size(); ++i)
+      if (!first_frame_mask_[i]) filtered_.depth_mm[i] = 0.f;
+  }
+  // Where this hand's blob is searched (rest-pose hypotheses): not in the other hand's
+  // silhouette.
+  data.blob_source = &filtered_;
+  if (other && other->silhouette.size() == filtered_.depth_mm.size()) {
+    blob_source_ = filtered_;
+    for (size_t i = 0; i < other->silhouette.size(); ++i)
+      if (other->silhouette[i]) blob_source_.depth_mm[i] = 0.f;
+    data.blob_source = &blob_source_;
+  }
+  return data;
+}
+
+std::vector<HandPose> HandTracker::StartHypotheses(const DepthImage& blob_source) const {
+  if (initial_pose_) return {*initial_pose_};
+  if (config_.optimizer.wrong_start) {
+    HandPose wrong = HandPose::Zero();
+    wrong[2] = 400, wrong[5] = std::numbers::pi / 2;
+    return {wrong};
+  }
+  return InitialPoses(blob_source, kMaxHypothesisTurns, kMaxHypothesisShifts);
+}
+
+HandPose HandTracker::Predict() const {
+  const HandPose& last = history_.back();
+  const HandPose before = history_.size() > 1 ? history_[history_.size() - 2] : last;
+  return Extrapolate(last, before, config_.optimizer.alpha);
+}
+
+double HandTracker::IoU(const HandPose& theta, const FrameData& data) const {
+  const std::vector<uint8_t> model_silhouette = ModelSilhouette(model_, theta, camera_);
+  if (!data.other) return SilhouetteIoU(model_silhouette, data.silhouette);
+  return SilhouetteIoU(model_silhouette,
+                       NearSilhouette(data.silhouette, model_silhouette, camera_.width));
+}
+
+AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
+                                     const FrameData& data) {
+  // The hypotheses compete for a few iterations each; the best by E goes on.
+  HandPose start = BestHypothesis(ctx, hypotheses).result.theta;
+  if (config_.user_fit.enabled) {
+    const auto fit_start = std::chrono::steady_clock::now();
+    const AscentResult coarse =
+        MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
+    const UserFitResult fit = FitUserModel(ctx, {{data.image, data.silhouette, coarse.theta}},
+                                           UserScales{.side = scales_.side}, config_);
+    SetUserModel(fit.scales, ctx);
+    start = fit.thetas.back();
+    user_fit_ms_ = MsSince(fit_start);
+  }
+  AscentResult result =
+      MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
+  initialised_ = true;
+  refit_pending_ = config_.user_fit.enabled && config_.user_fit.frames > 1;
+  fit_frames_.clear();
+  frames_since_fit_frame_ = 0;
+  if (refit_pending_) fit_frames_.push_back({data.image, data.silhouette, result.theta});
+  return result;
+}
+
+void HandTracker::Recover(const ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
+                          FrameDiagnostics& diag) {
+  // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the tracked
+  // pose without the smoothness prior (the motion history is what failed), on a coarse
+  // mixture of the frame cut at the blob's wrist (recovery.min_leaf_px).
+  diag.recovery_tried = true;
+  const std::vector<HandPose> restarts =
+      InitialPoses(*data.blob_source, config_.recovery.turns, config_.recovery.shifts);
+  CutAtWrist(filtered_, restarts.front(), fresh_hand_, data.cut_radius_mm);
+  PreprocessOptions coarse_options = config_.preprocess;
+  coarse_options.min_leaf_px = config_.recovery.min_leaf_px;
+  const ImageMixture coarse = BuildImageMixture(fresh_hand_, camera_, coarse_options);
+  ObjectiveContext coarse_ctx = ctx;
+  coarse_ctx.image = &coarse;
+  coarse_ctx.previous.reset(), coarse_ctx.previous2.reset();
+  std::vector<HandPose> candidates = restarts;
+  candidates.push_back(result.theta);  // last
+  const Winner best = BestHypothesis(coarse_ctx, candidates);
+  // Taken when it explains the coarse data better than the tracked pose and does not fit
+  // the data's silhouette worse. (Without E_dan, as in the ablation, a candidate whose
+  // E_sim is below 0 drifts away from the camera, where E_sim rises towards 0 as the
+  // model shrinks.)
+  if (!(best.result.terms.sim > EvaluateObjective(coarse_ctx, result.theta).sim &&
+        IoU(best.result.theta, data) >= diag.silhouette_iou))
+    return;
+  // Refined on the full mixture: a restart on the blob-cut frame's, the tracked pose on
+  // the one it was tracked on.
+  ImageMixture fresh;
+  ObjectiveContext refine_ctx = coarse_ctx;
+  refine_ctx.image = &data.image;
+  if (best.index + 1 < candidates.size()) {
+    fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
+    refine_ctx.image = &fresh;
+  }
+  result = MaximiseObjective(refine_ctx, best.result.theta, config_.optimizer,
+                             config_.optimizer.iterations);
+  history_.clear();
+  diag.reinitialised = true;
+  diag.silhouette_iou = IoU(result.theta, data);
+}
+
+void HandTracker::RefitWhenDue(ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
+                               FrameDiagnostics& diag) {
+  fit_frames_.push_back({data.image, data.silhouette, result.theta});
+  if (fit_frames_.size() < static_cast<size_t>(config_.user_fit.frames)) return;
+  const UserFitResult fit = FitUserModel(ctx, fit_frames_, scales_, config_);
+  SetUserModel(fit.scales, ctx);
+  fit_frames_.clear();
+  refit_pending_ = false;
+  result =
+      MaximiseObjective(ctx, fit.thetas.back(), config_.optimizer, config_.optimizer.iterations);
+  diag.silhouette_iou = IoU(result.theta, data);
+  diag.user_model_refitted = true;
+  carried_steps_.reset();
+  // The detector's medians were of the old model.
+  recent_sim_.clear(), recent_iou_.clear();
+}
+
+void HandTracker::Remember(const HandPose& theta, const FrameDiagnostics& diag,
+                           bool first_frame_masked) {
   // The first frame of two hands saw only this hand's data: not a frame to compare with.
   if (!diag.reinitialised && !first_frame_masked) {
-    recent_sim_.push_back(result.terms.sim);
+    recent_sim_.push_back(diag.terms.sim);
     recent_iou_.push_back(diag.silhouette_iou);
     if (recent_sim_.size() > static_cast<size_t>(config_.recovery.window)) {
       recent_sim_.erase(recent_sim_.begin());
       recent_iou_.erase(recent_iou_.begin());
     }
   }
-  history_.push_back(result.theta);
+  history_.push_back(theta);
   if (history_.size() > 2) history_.erase(history_.begin());
-  return Output(result.theta, diag);
 }
 
 void HandTracker::SetUserModel(const UserScales& scales, ObjectiveContext& ctx) {

@@ -92,6 +92,31 @@ class HandTracker {
   // times 2 with init.palm_away.
   std::vector<HandPose> InitialPoses(const DepthImage& filtered, int turns, int shifts) const;
   FrameOutput Output(const HandPose& theta, FrameDiagnostics diagnostics) const;
+
+  // A frame's data as this hand sees them.
+  struct FrameData {
+    const OtherHandInFrame* other = nullptr;
+    double cut_radius_mm = 0;                 // of the forearm cuts (two hands: finite)
+    bool first_frame_masked = false;          // two hands, first frame: only this hand's region
+    const DepthImage* blob_source = nullptr;  // where the blob is searched
+    ImageMixture image;                       // cut at the predicted wrist
+    std::vector<uint8_t> silhouette;          // of the image's data (two hands: not the other's)
+  };
+  // The stages of Step: preprocessing (the filtered frame, in filtered_), the first
+  // frame's start hypotheses or the prediction from the last two poses, the first frame's
+  // initialisation with the user-model fit, recovery when the frame looks lost, the
+  // multi-frame refit, and what the next frame remembers of this one.
+  FrameData PrepareData(const DepthImage& depth, const OtherHandInFrame* other);
+  std::vector<HandPose> StartHypotheses(const DepthImage& blob_source) const;
+  HandPose Predict() const;
+  double IoU(const HandPose& theta, const FrameData& data) const;  // model against data
+  AscentResult Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
+                          const FrameData& data);
+  void Recover(const ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
+               FrameDiagnostics& diag);
+  void RefitWhenDue(ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
+                    FrameDiagnostics& diag);
+  void Remember(const HandPose& theta, const FrameDiagnostics& diag, bool first_frame_masked);
   // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
   // With two hands (cut_radius_mm finite) only near the forearm's axis.
   void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out,
