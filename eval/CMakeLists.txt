@@ -7,6 +7,8 @@ add_library(handtrack_eval
   frame_drawing.cc
   frame_stream.cc
   gif_writer.cc
+  hand_report.cc
+  hand_scores.cc
   method_list.cc
   metrics.cc
   parallel.cc

@@ -15,6 +15,7 @@
 #include "datasets/depth_sequence.h"
 #include "datasets/hand_labels.h"
 #include "eval/frame_stream.h"
+#include "eval/hand_scores.h"
 #include "eval/parallel.h"
 #include "eval/progress_line.h"
 #include "eval/provenance.h"
@@ -74,7 +75,7 @@ std::vector<SequenceRun> RunSequence(const std::vector<const Method*>& methods, 
   for (size_t k = 0; k < methods.size(); ++k) {
     runs[k].name = seq.name;
     runs[k].info = runners[k]->Info();
-    if (score) ScoreSequenceRun(seq.labels, runs[k]);
+    if (score) ScoreSequenceRun(seq.hands, seq.labels, seq.hands_overlap_px, runs[k]);
   }
   return runs;
 }
@@ -202,8 +203,10 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
             recording ? datasets::ReadDepthSequence(*recording, names[s], options.read)
                       : datasets::ReadSequence(options.data_dir, names[s], options.read));
         const datasets::Sequence& seq = stream->sequence();
-        const SequenceInfo info{seq.name, seq.axis_check, seq.warnings,
-                                static_cast<int>(seq.labels.size())};
+        SequenceInfo info{seq.name, seq.axis_check, seq.warnings,
+                          static_cast<int>(seq.labels.size())};
+        for (const datasets::HandLabels& h : seq.hands) info.labelled_sides.push_back(h.side);
+        info.hands_overlap_px = seq.hands_overlap_px;
         if (job.first) {
           infos[s] = info;
           for (const std::string& w : seq.warnings) progress.Print(fmt::format("warning: {}\n", w));
@@ -234,6 +237,12 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
     if (recording) break;  // nothing to score
     ScoreMethodRun(m);
   }
+  if (!recording) {
+    for (const std::string& w : SideWarnings(run.sequences, run.methods)) {
+      progress.Print(fmt::format("warning: {}\n", w));
+      run.warnings.push_back(w);
+    }
+  }
   return run;
 }
 
@@ -253,6 +262,21 @@ void ScoreSequenceRun(const std::vector<datasets::LabelFrame>& labels, SequenceR
     sr.tip_errors_mm.push_back(tips);
   }
   ScoreFromErrors(sr);
+}
+
+void ScoreSequenceRun(const std::vector<datasets::HandLabels>& hands,
+                      const std::vector<datasets::LabelFrame>& primary,
+                      const std::vector<int>& hands_overlap_px, SequenceRun& sr) {
+  // Per frame the labels of the frame's own hand: of its side when that side is labelled.
+  std::vector<datasets::LabelFrame> labels = primary;
+  for (size_t f = 0; f < std::min(labels.size(), sr.frames.size()); ++f) {
+    const std::optional<HandSide> side = sr.frames[f].side;
+    for (const datasets::HandLabels& h : hands) {
+      if (side && h.side == *side && f < h.frames.size()) labels[f] = h.frames[f];
+    }
+  }
+  ScoreSequenceRun(labels, sr);
+  if (hands.size() == 2) ScoreHands(hands, hands_overlap_px, sr);
 }
 
 void ScoreFromErrors(SequenceRun& sr) {

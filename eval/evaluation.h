@@ -17,12 +17,29 @@
 
 namespace handtrack::eval {
 
+// One hand of a two-hand sequence, a method's frames scored against that side's labels
+// (hand_scores.h).
+struct HandRun {
+  HandSide side = HandSide::kRight;
+  // Per frame the method's hand of this side against this side's labels; nullopt where
+  // the frame has no valid label of it or the method gave no hand of this side.
+  std::vector<std::optional<double>> errors_mm;
+  int reported_frames = 0;  // frames in which the method gave a hand of this side
+  SequenceScore score;      // every frame
+  SequenceScore overlap;    // the frames where the hands overlap (hands_overlap_px > 0)
+  SequenceScore apart;      // the others
+};
+
 struct SequenceRun {
   std::string name;
   std::vector<MethodFrame> frames;
   nlohmann::json info;                                              // MethodOutput::info
   std::vector<std::optional<double>> errors_mm;                     // per frame, nullopt = no label
   std::vector<std::array<std::optional<double>, 5>> tip_errors_mm;  // per frame and finger
+  // The errors above are of the method's own hand of each frame (MethodFrame::side)
+  // against the labels of its side, or without a side the single-hand labels.
+  // A two-hand sequence: each labelled hand, right then left; empty for one hand.
+  std::vector<HandRun> hands;
   // Per frame the model silhouette's IoU against the sequence's hand mask (ScoreHandMasks,
   // track_outputs.h); empty without masks, nullopt for a frame without a model pose.
   std::vector<std::optional<double>> mask_iou;
@@ -42,6 +59,9 @@ struct SequenceInfo {
   datasets::AxisCheck axis_check;
   std::vector<std::string> warnings;
   int label_frames = 0;  // frames of labels read (after --max-frames and the depth's count)
+  std::vector<HandSide> labelled_sides;  // Sequence::hands' sides, right before left
+  std::vector<int> hands_overlap_px;     // Sequence::hands_overlap_px; empty when absent
+  bool two_hands() const { return labelled_sides.size() == 2; }
 };
 
 // A method's run of a sequence that an earlier run finished (read back by
@@ -95,6 +115,8 @@ struct SequencePictures {
   std::string animation;        // pictures/<seq>.gif
   std::string shows;            // what the gallery holds, for the report
   std::string animation_shows;  // e.g. "every 4th frame at 10 fps"
+  std::string overlap_gallery;  // pictures/<seq>_overlap.png, two hands only
+  std::string overlap_shows;
 };
 
 struct EvalRun {
@@ -122,6 +144,14 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
 // A method's frames of a sequence against its labels: fills errors_mm, tip_errors_mm and
 // score. Frame f is scored against labels[f]; labels beyond the frames are not scored.
 void ScoreSequenceRun(const std::vector<datasets::LabelFrame>& labels, SequenceRun& run);
+
+// The same against a sequence's hands (Sequence::hands): each frame's own hand against the
+// labels of its side (MethodFrame::side; a frame without a side, or of a side that is not
+// labelled, against `primary`, the single-hand labels); of two hands also `hands`
+// (hand_scores.h).
+void ScoreSequenceRun(const std::vector<datasets::HandLabels>& hands,
+                      const std::vector<datasets::LabelFrame>& primary,
+                      const std::vector<int>& hands_overlap_px, SequenceRun& run);
 
 // Fills score from errors_mm (one per frame, already set) and the frames' times: the last
 // step of ScoreSequenceRun, and all of it for a run read back with its errors.

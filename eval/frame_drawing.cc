@@ -13,6 +13,39 @@ cv::Scalar Colour(int k) {
   return cv::Scalar(c[0], c[1], c[2]);
 }
 
+// A hand's model (its Gaussians' 1-sigma circles), its fingertips (dots) and the true ones
+// (crosses) on `tile`.
+void DrawHand(cv::Mat& tile, const CameraIntrinsics& camera, double scale, int line,
+              const std::optional<ModelPose>& pose,
+              const std::array<std::optional<Eigen::Vector2d>, 5>& tips_px,
+              const std::array<std::optional<Eigen::Vector2d>, 5>& true_tips_px) {
+  if (pose) {
+    const HandModel model = MakeHandModel(pose->scales);
+    const std::vector<Eigen::Vector3d> centres =
+        GaussianCentres(model, ForwardKinematics(model.shape, pose->theta));
+    for (size_t j = 0; j < centres.size(); ++j) {
+      const auto uv = camera.Project(centres[j]);
+      if (!uv) continue;
+      const double r = model.gaussians[j].sigma_mm * camera.MeanFocal() / centres[j].z() * scale;
+      const int finger = model.gaussians[j].finger;
+      const cv::Scalar colour = finger < 0 ? cv::Scalar(255, 255, 255) : Colour(finger);
+      cv::circle(tile, cv::Point2d(uv->x() * scale, uv->y() * scale), std::max(1, int(r + 0.5)),
+                 colour, 1, line);
+    }
+  }
+  for (int f = 0; f < kNumFingers; ++f) {
+    if (!tips_px[f]) continue;
+    const cv::Point2d p(tips_px[f]->x() * scale, tips_px[f]->y() * scale);
+    cv::circle(tile, p, 4, Colour(f), cv::FILLED, line);
+  }
+  for (int f = 0; f < kNumFingers; ++f) {
+    if (!true_tips_px[f]) continue;
+    const cv::Point2d p(true_tips_px[f]->x() * scale, true_tips_px[f]->y() * scale);
+    // 8-connected either way: the crosses of the real-frames figures have always been.
+    cv::drawMarker(tile, p, Colour(f), cv::MARKER_CROSS, 10, 2, cv::LINE_8);
+  }
+}
+
 }  // namespace
 
 cv::Mat DrawFrame(const FrameDrawing& d, const CameraIntrinsics& camera, double scale,
@@ -41,30 +74,10 @@ cv::Mat DrawFrame(const FrameDrawing& d, const CameraIntrinsics& camera, double 
     cv::findContours(big, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
     cv::drawContours(tile, contours, -1, Colour(5), 1, line);
   }
-  if (d.model) {
-    const HandModel model = MakeHandModel(d.model->scales);
-    const std::vector<Eigen::Vector3d> centres =
-        GaussianCentres(model, ForwardKinematics(model.shape, d.model->theta));
-    for (size_t j = 0; j < centres.size(); ++j) {
-      const auto uv = camera.Project(centres[j]);
-      if (!uv) continue;
-      const double r = model.gaussians[j].sigma_mm * camera.MeanFocal() / centres[j].z() * scale;
-      const int finger = model.gaussians[j].finger;
-      const cv::Scalar colour = finger < 0 ? cv::Scalar(255, 255, 255) : Colour(finger);
-      cv::circle(tile, cv::Point2d(uv->x() * scale, uv->y() * scale), std::max(1, int(r + 0.5)),
-                 colour, 1, line);
-    }
-  }
-  for (int f = 0; f < kNumFingers; ++f) {
-    if (!d.tips_px[f]) continue;
-    const cv::Point2d p(d.tips_px[f]->x() * scale, d.tips_px[f]->y() * scale);
-    cv::circle(tile, p, 4, Colour(f), cv::FILLED, line);
-  }
-  for (int f = 0; f < kNumFingers; ++f) {
-    if (!d.true_tips_px[f]) continue;
-    const cv::Point2d p(d.true_tips_px[f]->x() * scale, d.true_tips_px[f]->y() * scale);
-    // 8-connected either way: the crosses of the real-frames figures have always been.
-    cv::drawMarker(tile, p, Colour(f), cv::MARKER_CROSS, 10, 2, cv::LINE_8);
+  DrawHand(tile, camera, scale, line, d.model, d.tips_px, d.true_tips_px);
+  if (d.second_hand) {
+    DrawHand(tile, camera, scale, line, d.second_hand->model, d.second_hand->tips_px,
+             d.second_hand->true_tips_px);
   }
   if (!d.caption.empty()) {
     cv::putText(tile, d.caption, cv::Point(6, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5,

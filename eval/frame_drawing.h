@@ -20,6 +20,14 @@
 
 namespace handtrack::eval {
 
+// A second hand drawn the same way as the first (two hands): its model, its fingertips and
+// the true ones.
+struct DrawnHand {
+  std::optional<ModelPose> model;
+  std::array<std::optional<Eigen::Vector2d>, 5> tips_px;       // thumb..little, pixels
+  std::array<std::optional<Eigen::Vector2d>, 5> true_tips_px;  // thumb..little, pixels
+};
+
 struct FrameDrawing {
   const DepthImage* depth = nullptr;           // required
   double near_mm = 150, far_mm = 600;          // the grey ramp: the method's range cut
@@ -27,6 +35,7 @@ struct FrameDrawing {
   std::optional<ModelPose> model;
   std::array<std::optional<Eigen::Vector2d>, 5> tips_px;       // thumb..little, pixels
   std::array<std::optional<Eigen::Vector2d>, 5> true_tips_px;  // thumb..little, pixels
+  std::optional<DrawnHand> second_hand;
   std::string caption;
 };
 

@@ -1,4 +1,5 @@
-// What the evaluation runner needs of a method: fingertips and timings per frame.
+// What the evaluation runner needs of a method: fingertips and timings per frame, of one
+// hand or of two.
 //
 // A method is given the camera and the depth frames, nothing else: the labels go to the
 // scorer alone (evaluation.cc), so a method cannot fit to them, even by mistake. This
@@ -15,6 +16,7 @@
 
 #include "eval/fingertips.h"
 #include "tracker/depth_image.h"
+#include "tracker/hand_side.h"
 #include "tracker/user_model_fit.h"
 
 namespace handtrack::eval {
@@ -27,6 +29,18 @@ struct ModelPose {
   UserScales scales;
 };
 
+// A method's second hand in a frame (a method that tracks two): the same per-hand facts as
+// MethodFrame's own hand.
+struct SecondHand {
+  Fingertips tips_in_camera;
+  std::optional<ModelPose> model;
+  bool lost = false;
+  std::optional<double> silhouette_iou;
+};
+
+// What a method gives for a frame: its hand (the fields from tips_in_camera to lost and
+// silhouette_iou), and, for a method that tracks two hands, the other (second_hand). The
+// times and the recovery flags are the frame's, both hands together.
 struct MethodFrame {
   Fingertips tips_in_camera;
   std::optional<ModelPose> model;  // empty for a method without this project's hand model
@@ -36,6 +50,13 @@ struct MethodFrame {
   bool recovery_tried = false;           // the method suspected a failure and tried to restart
   bool reinitialised = false;            // ... and did restart
   std::optional<double> silhouette_iou;  // the method's own fit to the data, when it has one
+  // Which hand the fields above are of, when the method says (the tracker does). A method
+  // that does not say is scored against a sequence's single-hand labels (Sequence::labels:
+  // the only hand's, or of two hands the right one's), as before hands had sides.
+  std::optional<HandSide> side;
+  // The other side's hand (OtherSide(*side); `side` must be set), for a method that tracks
+  // two hands; empty for a single-hand method.
+  std::optional<SecondHand> second_hand;
   double frame_ms() const { return preprocess_ms + optimize_ms; }
 };
 

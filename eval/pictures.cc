@@ -40,6 +40,27 @@ std::vector<size_t> EvenlySpaced(size_t count, int n) {
   return frames;
 }
 
+// The labels of `side` in frame f: of that side's hand when the sequence labels it, else
+// the single-hand labels (a method's hand without a side, or of another side, is scored
+// against those: evaluation.h).
+const datasets::LabelFrame* LabelsOf(const datasets::Sequence& seq, std::optional<HandSide> side,
+                                     size_t f) {
+  for (const datasets::HandLabels& h : seq.hands) {
+    if (side && h.side == *side && f < h.frames.size()) return &h.frames[f];
+  }
+  return f < seq.labels.size() ? &seq.labels[f] : nullptr;
+}
+
+std::array<std::optional<Eigen::Vector2d>, 5> TrueTipsPx(const CameraIntrinsics& camera,
+                                                         const datasets::LabelFrame* labels) {
+  std::array<std::optional<Eigen::Vector2d>, 5> px;
+  if (!labels) return px;
+  for (int k = 0; k < 5; ++k) {
+    if (labels->valid[k]) px[k] = camera.Project(labels->point_mm[k]);
+  }
+  return px;
+}
+
 FrameDrawing Drawing(const datasets::Sequence& seq, const SequenceRun& run, size_t f,
                      const DepthImage& depth, const PictureOptions& o) {
   const MethodFrame& m = run.frames[f];
@@ -48,10 +69,15 @@ FrameDrawing Drawing(const datasets::Sequence& seq, const SequenceRun& run, size
   d.near_mm = o.near_mm, d.far_mm = o.far_mm;
   d.model = m.model;
   d.tips_px = ProjectTips(m.tips_in_camera, seq.camera);
-  if (f < seq.labels.size()) {
-    for (int k = 0; k < 5; ++k) {
-      if (seq.labels[f].valid[k]) d.true_tips_px[k] = seq.camera.Project(seq.labels[f].point_mm[k]);
-    }
+  d.true_tips_px = TrueTipsPx(seq.camera, LabelsOf(seq, m.side, f));
+  if (m.second_hand && m.side) {
+    const HandSide other = OtherSide(*m.side);
+    const bool labelled = std::any_of(seq.hands.begin(), seq.hands.end(),
+                                      [&](const auto& h) { return h.side == other; });
+    d.second_hand = DrawnHand{m.second_hand->model,
+                              ProjectTips(m.second_hand->tips_in_camera, seq.camera),
+                              labelled ? TrueTipsPx(seq.camera, LabelsOf(seq, other, f))
+                                       : std::array<std::optional<Eigen::Vector2d>, 5>{}};
   }
   return d;
 }
@@ -60,7 +86,13 @@ FrameDrawing Drawing(const datasets::Sequence& seq, const SequenceRun& run, size
 std::string FrameFacts(const SequenceRun& run, size_t f) {
   const MethodFrame& m = run.frames[f];
   std::string facts;
-  if (f < run.errors_mm.size() && run.errors_mm[f]) {
+  if (!run.hands.empty()) {  // two hands: each hand's error
+    for (const HandRun& h : run.hands) {
+      if (f < h.errors_mm.size() && h.errors_mm[f])
+        facts += fmt::format("  {} {:.1f} mm", h.side == HandSide::kLeft ? "L" : "R",
+                             *h.errors_mm[f]);
+    }
+  } else if (f < run.errors_mm.size() && run.errors_mm[f]) {
     facts += fmt::format("  {:.1f} mm", *run.errors_mm[f]);
   } else if (m.silhouette_iou) {
     facts += fmt::format("  IoU {:.2f}", *m.silhouette_iou);
@@ -94,6 +126,29 @@ SequencePictures Draw(const SequenceRun& run, const EvalOptions& options, const 
   const cv::Mat sheet = TileSheet(tiles, scored ? o.columns : o.track_columns);
   datasets::WriteBgrPng(out_dir / pictures.gallery, sheet.cols, sheet.rows, sheet.ptr<uint8_t>(),
                         sheet.step);
+  // Two hands: a gallery of the frames where they overlap in the image.
+  std::vector<size_t> overlap;
+  for (size_t f = 0; f < run.frames.size() && f < seq.hands_overlap_px.size(); ++f)
+    if (seq.hands_overlap_px[f] > 0) overlap.push_back(f);
+  if (seq.hands.size() == 2 && !overlap.empty()) {
+    std::vector<cv::Mat> overlap_tiles;
+    const std::vector<size_t> shown = EvenlySpaced(overlap.size(), o.overlap_frames);
+    for (size_t i : shown) {
+      const size_t f = overlap[i];
+      const DepthImage depth = datasets::ReadSequenceFrame(seq, f);
+      FrameDrawing d = Drawing(seq, run, f, depth, o);
+      d.caption = fmt::format("{} {}{}  overlap {} px", run.name, f, FrameFacts(run, f),
+                              seq.hands_overlap_px[f]);
+      overlap_tiles.push_back(DrawFrame(d, camera, double(o.tile_width) / camera.width));
+    }
+    pictures.overlap_gallery = "pictures/" + run.name + "_overlap.png";
+    const cv::Mat overlap_sheet = TileSheet(overlap_tiles, o.columns);
+    datasets::WriteBgrPng(out_dir / pictures.overlap_gallery, overlap_sheet.cols,
+                          overlap_sheet.rows, overlap_sheet.ptr<uint8_t>(), overlap_sheet.step);
+    pictures.overlap_shows =
+        fmt::format("{} of the {} frames where the hands overlap in the image, evenly spaced",
+                    shown.size(), overlap.size());
+  }
   int worst = 0, even = 0, reinits_shown = 0, reinits = 0;
   for (const GalleryFrame& g : chosen) {
     worst += g.why.rfind("worst", 0) == 0, even += g.why == "even",
@@ -186,12 +241,17 @@ std::string PicturesMarkdown(const std::vector<SequencePictures>& pictures) {
         fmt::format("### {}\n\nGallery: {}. Animation ({}): [{}]({}).\n\n![{} gallery]({})\n\n",
                     p.sequence, p.shows, p.animation_shows,
                     fs::path(p.animation).filename().string(), p.animation, p.sequence, p.gallery);
+    if (!p.overlap_gallery.empty())
+      md += fmt::format("Overlap gallery: {}.\n\n![{} overlap gallery]({})\n\n", p.overlap_shows,
+                        p.sequence, p.overlap_gallery);
   }
   if (md.empty()) return md;
   return "## Pictures\n\nDepth in grey (near white), the model's Gaussians as projected 1-sigma "
          "circles (palm white; thumb, index, middle, ring, little red, orange, yellow, cyan, "
          "magenta), its fingertips as dots, the true fingertips (when labelled) as crosses; "
-         "captions give the frame (0-based) and its error or the tracker's silhouette IoU.\n\n" +
+         "captions give the frame (0-based) and its error (of two hands: each hand's, R and L) or "
+         "the tracker's silhouette IoU. Two hands: both drawn alike, each with the true "
+         "fingertips of its side.\n\n" +
          md;
 }
 

@@ -7,6 +7,9 @@
 //                               its error or silhouette IoU.
 //   pictures/<seq>.gif          every animation_step-th frame of the depth with the model
 //                               over it (gif_writer.h).
+//   pictures/<seq>_overlap.png  of a two-hand sequence: frames where the hands overlap in
+//                               the image (hands_overlap_px > 0), evenly spaced among them.
+// A method that gives two hands has both drawn.
 // The poses come from the run (MethodFrame::model); only the frames drawn are decoded
 // again, so that the pictures cost a small part of the run. Deterministic: the same run
 // gives the same bytes.
@@ -35,6 +38,7 @@ struct PictureOptions {
   int tile_width = 400;  // eval gallery tiles, px
   int track_columns = 6;
   int track_tile_width = 320;  // track gallery tiles, px (many more of them)
+  int overlap_frames = 10;  // two hands: frames of the overlap gallery
   int animation_step = 4;
   int animation_fps = 10;
   int animation_width = 320;           // larger frames are downscaled to this width

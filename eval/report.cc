@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "datasets/file_io.h"
+#include "eval/hand_report.h"
+#include "eval/hand_scores.h"
 #include "eval/pictures.h"
 #include "eval/published_results.h"
 
@@ -54,9 +56,11 @@ nlohmann::json MethodJson(const MethodRun& m) {
   for (const SequenceRun& s : m.sequences) {
     seqs[s.name] = SequenceJson(s.score);
     if (!s.info.empty()) seqs[s.name]["info"] = s.info;
+    if (const auto side = TrackedSide(s)) seqs[s.name]["tracked_side"] = HandSideName(*side);
+    if (!s.hands.empty()) seqs[s.name]["hands"] = SequenceHandsJson(s);
   }
   const StageTimes t = Stages(m);
-  return {
+  nlohmann::json j = {
       {"description", m.description},
       {"config", m.config},
       {"sequences", seqs},
@@ -72,6 +76,9 @@ nlohmann::json MethodJson(const MethodRun& m) {
          {{"frames", t.frames - t.recovery_frames},
           {"median", t.other_median},
           {"p95", t.other_p95}}}}}};
+  if (const nlohmann::json hands = OverallHandsJson(m); !hands.is_null())
+    j["overall"]["hands"] = hands;
+  return j;
 }
 
 // The paper's timings (results/paper_dexter1.json "timing"): preprocessing, and the
@@ -96,19 +103,38 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   // optimize_ms (wall time of the method's two stages); lost (1 when the method reported
   // no hand in the frame); reinitialised (1 when it detected a failure and restarted);
   // recovery_tried (1 when it suspected a failure and tried to restart); silhouette_iou
-  // (the method's own model-data silhouette IoU, empty when it has none).
+  // (the method's own model-data silhouette IoU, empty when it has none). A dataset with
+  // two-hand sequences has four more: side (of the method's own hand, which the columns
+  // above are of; empty when the method does not say); right_error_mm and left_error_mm
+  // (each labelled hand against the method's hand of its side, empty when unscored: no
+  // label, no such hand, or a single-hand sequence); hands_overlap_px (pixels where the
+  // two hands meet in the image; empty without annotations/hands_overlap.txt).
+  const bool two_hands = HasTwoHandSequences(run);
   std::string out =
       "method,sequence,frame,error_mm,thumb_mm,index_mm,middle_mm,ring_mm,little_mm,"
-      "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried,silhouette_iou\n";
+      "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried,silhouette_iou";
+  out += two_hands ? ",side,right_error_mm,left_error_mm,hands_overlap_px\n" : "\n";
   for (const MethodRun& m : run.methods) {
-    for (const SequenceRun& s : m.sequences) {
+    for (size_t i = 0; i < m.sequences.size(); ++i) {
+      const SequenceRun& s = m.sequences[i];
       for (size_t f = 0; f < s.frames.size(); ++f) {
         const auto& t = s.tip_errors_mm[f];
-        out += fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}\n", m.name, s.name,
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}", m.name, s.name,
                            f, Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]), Cell(t[3]),
                            Cell(t[4]), s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
                            s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0,
                            s.frames[f].recovery_tried ? 1 : 0, Cell(s.frames[f].silhouette_iou));
+        if (two_hands) {
+          std::array<std::optional<double>, 2> hand_mm;  // right, left
+          for (const HandRun& h : s.hands) hand_mm[h.side == HandSide::kLeft] = h.errors_mm[f];
+          const std::vector<int>& overlap =
+              i < run.sequences.size() ? run.sequences[i].hands_overlap_px : std::vector<int>{};
+          out += fmt::format(",{},{},{},{}",
+                             s.frames[f].side ? HandSideName(*s.frames[f].side) : "",
+                             Cell(hand_mm[0]), Cell(hand_mm[1]),
+                             f < overlap.size() ? std::to_string(overlap[f]) : "");
+        }
+        out += "\n";
       }
     }
   }
@@ -182,6 +208,10 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     out << fmt::format(" **{:.2f}** | {} | {} |\n", m.overall.mean_error_mm, tried, reinitialised);
   }
   out << "\n";
+  if (HasTwoHandSequences(run))
+    out << "Two-hand sequences: each frame's error here is of the method's own hand (a "
+           "two-hand method's right hand) against the labels of its side; every hand is in "
+           "\"Two hands\" below.\n\n";
   // The legend: what each row is (e.g. the paper's method as published, or the project's
   // default tracker).
   bool described = false;
@@ -191,6 +221,7 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     described = true;
   }
   if (described) out << "\n";
+  out << TwoHandsMarkdown(run) << HandSideMarkdown(run);
   for (const MethodRun& m : run.methods) {
     out << fmt::format("## {}\n\n", m.name);
     if (!m.description.empty()) out << fmt::format("*{}*\n\n", m.description);
@@ -356,9 +387,12 @@ nlohmann::json SummaryJson(const EvalRun& run) {
   }
   nlohmann::json labels = nlohmann::json::object();
   for (const SequenceInfo& s : run.sequences) {
+    std::vector<std::string> sides;
+    for (HandSide side : s.labelled_sides) sides.emplace_back(HandSideName(side));
     labels[s.name] = {
         {"frames", s.label_frames},
         {"axes", datasets::LabelAxesName(s.axis_check.chosen)},
+        {"hands", sides},
         {"axes_from",
          s.axis_check.without_depth
              ? (s.axis_check.overridden ? "--label-axes, no depth" : "default, no depth")

@@ -3,19 +3,55 @@
 #include <fmt/format.h>
 
 #include "datasets/file_io.h"
+#include "eval/hand_scores.h"
 
 namespace handtrack::eval {
 namespace {
 
 using nlohmann::json;
 
-constexpr int kFormat = 1;  // raised when the file's layout changes
+// Raised when the file's layout changes. 2: hand sides, a second hand, per-hand errors.
+constexpr int kFormat = 2;
 
 json Optional(const std::optional<double>& x) { return x ? json(*x) : json(); }
 
 std::optional<double> OptionalOf(const json& j) {
   if (j.is_null()) return std::nullopt;
   return j.get<double>();
+}
+
+HandSide SideOf(const json& j) {
+  const auto side = ParseHandSide(j.get<std::string>());
+  if (!side) throw std::invalid_argument("not a hand side: " + j.dump());
+  return *side;
+}
+
+json TipsJson(const Fingertips& tips_in_camera) {
+  json tips = json::array();
+  for (const Eigen::Vector3d& t : tips_in_camera) tips.insert(tips.end(), {t.x(), t.y(), t.z()});
+  return tips;
+}
+
+Fingertips TipsOf(const json& j) {
+  const auto tips = j.get<std::array<double, 15>>();
+  Fingertips out;
+  for (int k = 0; k < 5; ++k) out[k] = {tips[3 * k], tips[3 * k + 1], tips[3 * k + 2]};
+  return out;
+}
+
+json ModelJson(const ModelPose& model) {
+  const UserScales& s = model.scales;
+  return {{"scales", {s.length, s.width, s.depth, s.sigma}},
+          {"side", HandSideName(s.side)},
+          {"theta", std::vector<double>(model.theta.data(), model.theta.data() + kNumPoseParams)}};
+}
+
+ModelPose ModelOf(const json& j) {
+  const auto s = j.at("scales").get<std::array<double, 4>>();
+  const auto theta = j.at("theta").get<std::array<double, kNumPoseParams>>();
+  ModelPose model{Eigen::Map<const HandPose>(theta.data()), {s[0], s[1], s[2], s[3]}};
+  model.scales.side = SideOf(j.at("side"));
+  return model;
 }
 
 json ReadOptionsJson(const datasets::SequenceOptions& read) {
@@ -26,9 +62,13 @@ json ReadOptionsJson(const datasets::SequenceOptions& read) {
 
 json SequenceInfoJson(const SequenceInfo& s) {
   const datasets::AxisCheck& a = s.axis_check;
+  json sides = json::array();
+  for (HandSide side : s.labelled_sides) sides.push_back(HandSideName(side));
   return {{"name", s.name},
           {"label_frames", s.label_frames},
           {"warnings", s.warnings},
+          {"labelled_sides", sides},
+          {"hands_overlap_px", s.hands_overlap_px},
           {"axis_check",
            {{"chosen", datasets::LabelAxesName(a.chosen)},
             {"agree_fraction", a.agree_fraction},
@@ -43,6 +83,8 @@ SequenceInfo SequenceInfoOf(const json& j) {
   s.name = j.at("name").get<std::string>();
   s.label_frames = j.at("label_frames").get<int>();
   s.warnings = j.at("warnings").get<std::vector<std::string>>();
+  for (const json& side : j.at("labelled_sides")) s.labelled_sides.push_back(SideOf(side));
+  s.hands_overlap_px = j.at("hands_overlap_px").get<std::vector<int>>();
   const json& a = j.at("axis_check");
   const auto chosen = datasets::ParseLabelAxes(a.at("chosen").get<std::string>());
   if (!chosen) throw std::invalid_argument("axis_check.chosen is not a label axes name");
@@ -58,20 +100,26 @@ SequenceInfo SequenceInfoOf(const json& j) {
 // One frame: what the method gave and, when scored, its errors.
 json FrameJson(const SequenceRun& run, size_t f) {
   const MethodFrame& m = run.frames[f];
-  json tips = json::array();
-  for (const Eigen::Vector3d& t : m.tips_in_camera) tips.insert(tips.end(), {t.x(), t.y(), t.z()});
-  json j = {{"tips_mm", tips},
+  json j = {{"tips_mm", TipsJson(m.tips_in_camera)},
             {"preprocess_ms", m.preprocess_ms},
             {"optimize_ms", m.optimize_ms},
             {"lost", m.lost},
             {"recovery_tried", m.recovery_tried},
             {"reinitialised", m.reinitialised},
             {"silhouette_iou", Optional(m.silhouette_iou)}};
-  if (m.model) {
-    const UserScales& s = m.model->scales;
-    j["model"] = {{"scales", {s.length, s.width, s.depth, s.sigma}},
-                  {"theta", std::vector<double>(m.model->theta.data(),
-                                                m.model->theta.data() + kNumPoseParams)}};
+  if (m.model) j["model"] = ModelJson(*m.model);
+  if (m.side) j["side"] = HandSideName(*m.side);
+  if (m.second_hand) {
+    const SecondHand& h = *m.second_hand;
+    j["second_hand"] = {{"tips_mm", TipsJson(h.tips_in_camera)},
+                        {"lost", h.lost},
+                        {"silhouette_iou", Optional(h.silhouette_iou)}};
+    if (h.model) j["second_hand"]["model"] = ModelJson(*h.model);
+  }
+  if (!run.hands.empty()) {
+    json hands = json::array();
+    for (const HandRun& h : run.hands) hands.push_back(Optional(h.errors_mm[f]));
+    j["hand_errors_mm"] = hands;  // per run.hands, right before left
   }
   if (!run.errors_mm.empty()) {
     j["error_mm"] = Optional(run.errors_mm[f]);
@@ -84,20 +132,30 @@ json FrameJson(const SequenceRun& run, size_t f) {
 
 void AddFrame(const json& j, SequenceRun& run) {
   MethodFrame m;
-  const auto tips = j.at("tips_mm").get<std::array<double, 15>>();
-  for (int k = 0; k < 5; ++k) m.tips_in_camera[k] = {tips[3 * k], tips[3 * k + 1], tips[3 * k + 2]};
+  m.tips_in_camera = TipsOf(j.at("tips_mm"));
   m.preprocess_ms = j.at("preprocess_ms").get<double>();
   m.optimize_ms = j.at("optimize_ms").get<double>();
   m.lost = j.at("lost").get<bool>();
   m.recovery_tried = j.at("recovery_tried").get<bool>();
   m.reinitialised = j.at("reinitialised").get<bool>();
   m.silhouette_iou = OptionalOf(j.at("silhouette_iou"));
-  if (j.contains("model")) {
-    const auto s = j["model"].at("scales").get<std::array<double, 4>>();
-    const auto theta = j["model"].at("theta").get<std::array<double, kNumPoseParams>>();
-    m.model = ModelPose{Eigen::Map<const HandPose>(theta.data()), {s[0], s[1], s[2], s[3]}};
+  if (j.contains("model")) m.model = ModelOf(j["model"]);
+  if (j.contains("side")) m.side = SideOf(j["side"]);
+  if (j.contains("second_hand")) {
+    const json& h = j["second_hand"];
+    SecondHand second{TipsOf(h.at("tips_mm")), std::nullopt, h.at("lost").get<bool>(),
+                      OptionalOf(h.at("silhouette_iou"))};
+    if (h.contains("model")) second.model = ModelOf(h["model"]);
+    m.second_hand = second;
   }
   run.frames.push_back(m);
+  if (j.contains("hand_errors_mm")) {
+    const json& errors = j["hand_errors_mm"];
+    for (size_t h = 0; h < run.hands.size() && h < errors.size(); ++h) {
+      run.hands[h].errors_mm.push_back(OptionalOf(errors[h]));
+      run.hands[h].reported_frames += HandTips(m, run.hands[h].side) != nullptr;
+    }
+  }
   if (!j.contains("error_mm")) return;
   run.errors_mm.push_back(OptionalOf(j["error_mm"]));
   const json& tip_errors = j.at("tip_errors_mm");
@@ -170,12 +228,22 @@ SavedResult ReadSequenceResult(const std::filesystem::path& file, const ResultOr
     }
     done.run.name = done.sequence.name;
     done.run.info = j.at("info");
+    // A two-hand sequence's runs hold an error per labelled hand (once scored).
+    const std::vector<HandSide>& sides = done.sequence.labelled_sides;
+    if (sides.size() == 2 && !j.at("frames").empty() && j["frames"][0].contains("hand_errors_mm")) {
+      for (HandSide side : sides) done.run.hands.push_back(HandRun{side});
+    }
     for (const json& frame : j.at("frames")) AddFrame(frame, done.run);
     if (!done.run.errors_mm.empty()) {
       if (done.run.errors_mm.size() != done.run.frames.size())
         throw std::invalid_argument("some frames have errors, others not");
       ScoreFromErrors(done.run);
     }
+    for (const HandRun& h : done.run.hands) {
+      if (h.errors_mm.size() != done.run.frames.size())
+        throw std::invalid_argument("some frames have hand errors, others not");
+    }
+    if (!done.run.hands.empty()) ScoreHandsFromErrors(done.sequence.hands_overlap_px, done.run);
     saved.run = std::move(done);
   } catch (const std::exception& e) {  // not JSON, or not the layout written above
     saved.mismatch = fmt::format("not a sequence result: {}", e.what());

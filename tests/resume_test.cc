@@ -192,7 +192,7 @@ TEST(SequenceResult, AResultOfAnotherRunIsRefusedSayingWhy) {
   folder.Write("cut.json", bytes.substr(0, bytes.size() / 2));
   EXPECT_THAT(ReadSequenceResult(folder.path() / "cut.json", Origin()).mismatch,
               HasSubstr("not a sequence result"));
-  folder.Write("other.json", R"({"format": 1})");
+  folder.Write("other.json", R"({"format": 2})");
   EXPECT_THAT(ReadSequenceResult(folder.path() / "other.json", Origin()).mismatch,
               HasSubstr("not a sequence result"));
 }
