@@ -19,7 +19,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data two-hands-data clean
+.PHONY: all deps build eval eval-two-hands ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data two-hands-data clean
 
 all: build
 
@@ -59,6 +59,17 @@ eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	  --config eval/configs/no_recovery.json --config eval/configs/wrong_start.json $(EVAL_FLAGS)
 	@if [ -f $(DATA)/contact_sheet.png ]; then cp $(DATA)/contact_sheet.png $(OUT)/; fi
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
+	@$(if $(TWO_HANDS_EVAL),$(MAKE) eval-two-hands OUT=$(OUT) EVAL_FLAGS="$(EVAL_FLAGS)")
+
+# The two-hand set (synthtwohands) into $(OUT)/synthtwohands: the two-hand tracker
+# (two_hands.json, the primary) and the single-hand default beside it, for accuracy and
+# frame time in one run. `make eval` runs it after the eval of the default DATA
+# (TWO_HANDS_EVAL empty: not).
+TWO_HANDS_EVAL ?= $(if $(filter $(SYNTH_DIR),$(DATA)),yes)
+eval-two-hands: build two-hands-data
+	@$(HANDTRACK) eval --data $(SYNTH2_DIR) --out $(OUT)/synthtwohands \
+	  --config eval/configs/two_hands.json --config eval/configs/default.json $(EVAL_FLAGS)
+	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands
 
 # The paper's term ablation (Fig. 6) and leave-one-out, all sequences: of the project's
 # default tracker into $(OUT)/ablation, of the paper's method as published into

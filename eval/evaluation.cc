@@ -203,8 +203,9 @@ EvalRun RunEvaluation(const EvalOptions& options, const std::vector<Method>& met
             recording ? datasets::ReadDepthSequence(*recording, names[s], options.read)
                       : datasets::ReadSequence(options.data_dir, names[s], options.read));
         const datasets::Sequence& seq = stream->sequence();
-        SequenceInfo info{seq.name, seq.axis_check, seq.warnings,
-                          static_cast<int>(seq.labels.size())};
+        SequenceInfo info;
+        info.name = seq.name, info.axis_check = seq.axis_check, info.warnings = seq.warnings;
+        info.label_frames = static_cast<int>(seq.labels.size());
         for (const datasets::HandLabels& h : seq.hands) info.labelled_sides.push_back(h.side);
         info.hands_overlap_px = seq.hands_overlap_px;
         if (job.first) {

@@ -181,11 +181,10 @@ std::string HandSideMarkdown(const EvalRun& run) {
         iou = fmt::format("{:.2f} / {:.2f}", d["iou_sum"].value("right", 0.0),
                           d["iou_sum"].value("left", 0.0));
       }
-      rows << fmt::format("| {} | {} | {} | {}{} | {} | {} |\n", m.name, s.name,
-                          HandSideName(info.labelled_sides[0]),
-                          tracked ? HandSideName(*tracked) : "–",
-                          tracked && *tracked != info.labelled_sides[0] ? " **(differs)**" : "",
-                          sim, iou);
+      rows << fmt::format(
+          "| {} | {} | {} | {}{} | {} | {} |\n", m.name, s.name,
+          HandSideName(info.labelled_sides[0]), tracked ? HandSideName(*tracked) : "–",
+          tracked && *tracked != info.labelled_sides[0] ? " **(differs)**" : "", sim, iou);
     }
   }
   if (rows.str().empty()) return "";

@@ -27,8 +27,8 @@ const Fingertips* HandTips(const MethodFrame& frame, HandSide side) {
   return nullptr;
 }
 
-void ScoreHands(const std::vector<datasets::HandLabels>& hands,
-                const std::vector<int>& overlap_px, SequenceRun& run) {
+void ScoreHands(const std::vector<datasets::HandLabels>& hands, const std::vector<int>& overlap_px,
+                SequenceRun& run) {
   run.hands.clear();
   for (const datasets::HandLabels& labels : hands) {
     if (labels.frames.size() < run.frames.size()) {

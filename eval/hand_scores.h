@@ -20,8 +20,8 @@ const Fingertips* HandTips(const MethodFrame& frame, HandSide side);
 
 // Fills run.hands, one per labelled hand (right before left), each hand's errors, scores
 // and overlap split. overlap_px: one count per frame, or empty (every frame apart).
-void ScoreHands(const std::vector<datasets::HandLabels>& hands,
-                const std::vector<int>& overlap_px, SequenceRun& run);
+void ScoreHands(const std::vector<datasets::HandLabels>& hands, const std::vector<int>& overlap_px,
+                SequenceRun& run);
 
 // The scores of run.hands from their errors (set already): ScoreHands' last step, and all
 // of it for a run read back with its errors.

@@ -74,10 +74,10 @@ FrameDrawing Drawing(const datasets::Sequence& seq, const SequenceRun& run, size
     const HandSide other = OtherSide(*m.side);
     const bool labelled = std::any_of(seq.hands.begin(), seq.hands.end(),
                                       [&](const auto& h) { return h.side == other; });
-    d.second_hand = DrawnHand{m.second_hand->model,
-                              ProjectTips(m.second_hand->tips_in_camera, seq.camera),
-                              labelled ? TrueTipsPx(seq.camera, LabelsOf(seq, other, f))
-                                       : std::array<std::optional<Eigen::Vector2d>, 5>{}};
+    d.second_hand =
+        DrawnHand{m.second_hand->model, ProjectTips(m.second_hand->tips_in_camera, seq.camera),
+                  labelled ? TrueTipsPx(seq.camera, LabelsOf(seq, other, f))
+                           : std::array<std::optional<Eigen::Vector2d>, 5>{}};
   }
   return d;
 }
@@ -89,8 +89,8 @@ std::string FrameFacts(const SequenceRun& run, size_t f) {
   if (!run.hands.empty()) {  // two hands: each hand's error
     for (const HandRun& h : run.hands) {
       if (f < h.errors_mm.size() && h.errors_mm[f])
-        facts += fmt::format("  {} {:.1f} mm", h.side == HandSide::kLeft ? "L" : "R",
-                             *h.errors_mm[f]);
+        facts +=
+            fmt::format("  {} {:.1f} mm", h.side == HandSide::kLeft ? "L" : "R", *h.errors_mm[f]);
     }
   } else if (f < run.errors_mm.size() && run.errors_mm[f]) {
     facts += fmt::format("  {:.1f} mm", *run.errors_mm[f]);

@@ -38,7 +38,7 @@ struct PictureOptions {
   int tile_width = 400;  // eval gallery tiles, px
   int track_columns = 6;
   int track_tile_width = 320;  // track gallery tiles, px (many more of them)
-  int overlap_frames = 10;  // two hands: frames of the overlap gallery
+  int overlap_frames = 10;     // two hands: frames of the overlap gallery
   int animation_step = 4;
   int animation_fps = 10;
   int animation_width = 320;           // larger frames are downscaled to this width

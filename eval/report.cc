@@ -129,10 +129,10 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
           for (const HandRun& h : s.hands) hand_mm[h.side == HandSide::kLeft] = h.errors_mm[f];
           const std::vector<int>& overlap =
               i < run.sequences.size() ? run.sequences[i].hands_overlap_px : std::vector<int>{};
-          out += fmt::format(",{},{},{},{}",
-                             s.frames[f].side ? HandSideName(*s.frames[f].side) : "",
-                             Cell(hand_mm[0]), Cell(hand_mm[1]),
-                             f < overlap.size() ? std::to_string(overlap[f]) : "");
+          out +=
+              fmt::format(",{},{},{},{}", s.frames[f].side ? HandSideName(*s.frames[f].side) : "",
+                          Cell(hand_mm[0]), Cell(hand_mm[1]),
+                          f < overlap.size() ? std::to_string(overlap[f]) : "");
         }
         out += "\n";
       }

@@ -125,8 +125,9 @@ EvalRun ScorePredictions(const ScoreOptions& options) {
     }
     ScoreSequenceRun(labels.labels, sr);
     method.sequences.push_back(std::move(sr));
-    run.sequences.push_back(
-        {name, labels.axis_check, std::move(labels.warnings), static_cast<int>(frames)});
+    SequenceInfo& info = run.sequences.emplace_back();
+    info.name = name, info.axis_check = labels.axis_check;
+    info.warnings = std::move(labels.warnings), info.label_frames = static_cast<int>(frames);
   }
 
   // Prediction files that no sequence of the dataset claims: named, so that a misspelt

@@ -231,7 +231,7 @@ SavedResult ReadSequenceResult(const std::filesystem::path& file, const ResultOr
     // A two-hand sequence's runs hold an error per labelled hand (once scored).
     const std::vector<HandSide>& sides = done.sequence.labelled_sides;
     if (sides.size() == 2 && !j.at("frames").empty() && j["frames"][0].contains("hand_errors_mm")) {
-      for (HandSide side : sides) done.run.hands.push_back(HandRun{side});
+      for (HandSide side : sides) done.run.hands.emplace_back().side = side;
     }
     for (const json& frame : j.at("frames")) AddFrame(frame, done.run);
     if (!done.run.errors_mm.empty()) {

@@ -50,12 +50,10 @@ class TrackerRunner : public SequenceRunner {
 
   nlohmann::json Info() const override {
     const UserScales& s = tracker_.scales();
-    nlohmann::json info = {{"user_scales", ScalesJson(s)},
-                           {"side", HandSideName(s.side)},
-                           {"user_fit_ms", tracker_.user_fit_ms()},
-                           {"lost_frames", counts_.lost},
-                           {"recovery_tried_frames", counts_.tried},
-                           {"reinitialised_frames", counts_.reinitialised}};
+    nlohmann::json info = {
+        {"user_scales", ScalesJson(s)},           {"side", HandSideName(s.side)},
+        {"user_fit_ms", tracker_.user_fit_ms()},  {"lost_frames", counts_.lost},
+        {"recovery_tried_frames", counts_.tried}, {"reinitialised_frames", counts_.reinitialised}};
     if (const auto d = tracker_.side_decision()) {
       info["side_decision"] = {{"side", HandSideName(d->side)},
                                {"frames", d->frames},
@@ -83,8 +81,7 @@ class TwoHandRunner : public SequenceRunner {
     const auto start = std::chrono::steady_clock::now();
     const std::array<FrameOutput, 2> out = tracker_.Step(depth);
     const double step_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     MethodFrame f;
     CopyHand(out[0], tracker_.hand(HandSide::kRight).scales(), f);
     MethodFrame left;

@@ -26,6 +26,9 @@ Writes into RESULTS_DIR:
   fig_pct_below.png        % of frames below an error threshold (Table 1)
   fig_error_over_time.png  per-frame error of every sequence
   fig_frame_time.png       histograms of the per-frame time
+  fig_two_hands.png        of a two-hand dataset: per method, per sequence and hand, the
+                           mean error on the frames where the hands overlap in the image
+                           and on the others (summary.json's "hands")
   fig_ablation_flexex1.png error on flexex1 per configuration (Fig. 6), one panel
                            per ablation folder, only when there is one
   report.html              report.md (with its pictures), the figures and ablation.md
@@ -273,6 +276,61 @@ def plot_mean_error(summary, methods, paper, out_path):
                  "overall = mean of sequences")
     ax.grid(axis="x", visible=False)
     ax.legend(loc="upper center", ncol=min(len(methods) + 1, 3), frameon=True)
+    fig.tight_layout()
+    return save_figure(fig, out_path)
+
+
+HAND_COLOURS = {"right": "tab:blue", "left": "tab:orange"}
+
+
+def plot_two_hands(summary, methods, out_path):
+    """Per method with per-hand scores, a panel: per sequence (and overall) and hand, the
+    mean error on the frames apart and on the overlap frames (hatched); None without any."""
+    panels = []
+    for method in methods:
+        per_seq = method_sequences(summary, method)
+        if any("hands" in v for v in per_seq.values()):
+            panels.append((method, per_seq))
+    if not panels:
+        return None
+    fig, axes = plt.subplots(len(panels), 1, figsize=(10, 3.6 * len(panels)), squeeze=False)
+    for ax, (method, per_seq) in zip(axes[:, 0], panels):
+        sequences = sorted(s for s, v in per_seq.items() if "hands" in v)
+        overall = (summary.get("methods", {}).get(method, {}).get("overall", {}).get("hands", {}))
+        groups = sequences + ["overall"]
+        x = np.arange(len(groups))
+        width = 0.2
+        top = 0.0
+        for h, hand in enumerate(("right", "left")):
+            for p, part in enumerate(("apart", "overlap")):
+                values = []
+                for seq in sequences:
+                    v = per_seq[seq]["hands"].get(hand, {})
+                    frames = v.get(part, {}).get("frames", 0) if v.get("reported_frames") else 0
+                    values.append(v[part]["mean_error_mm"] if frames else math.nan)
+                o = overall.get(hand, {})
+                values.append(o[part]["mean_error_mm"] if o.get(part, {}).get("frames") else
+                              math.nan)
+                offset = -0.4 + width * (2 * h + p + 0.5)
+                bars = ax.bar(x + offset, values, width, color=HAND_COLOURS[hand],
+                              hatch="//" if part == "overlap" else None, edgecolor="black",
+                              linewidth=0.4, label=f"{hand} hand, {part}")
+                ax.bar_label(bars, fmt="%.0f", padding=1, fontsize=7)
+                if not all(map(math.isnan, values)):
+                    top = max(top, np.nanmax(values))
+            for i, seq in enumerate(sequences):
+                if not per_seq[seq]["hands"].get(hand, {}).get("reported_frames"):
+                    ax.text(x[i] - 0.4 + width * (2 * h + 1), 1, "unscored", rotation=90,
+                            ha="center", va="bottom", fontsize=7)
+        ax.axvline(len(sequences) - 0.5, color="k", linewidth=0.6, alpha=0.5)
+        ax.set_xticks(x)
+        ax.set_xticklabels(groups)
+        ax.set_ylabel("mean fingertip error (mm)")
+        ax.set_ylim(0, max(top, 1) * 1.25)
+        ax.set_title(f"{method}: each hand on the frames apart and where the "
+                     "hands overlap (hatched)", fontsize=10)
+        ax.grid(axis="x", visible=False)
+        ax.legend(loc="upper left", ncol=4, fontsize=8, frameon=True)
     fig.tight_layout()
     return save_figure(fig, out_path)
 
@@ -645,6 +703,10 @@ def make_figures(results_dir, summary, per_frame, paper):
         (lambda p: plot_frame_time(per_frame, primary, summary, paper, p), "fig_frame_time.png",
          f"Per-frame time of '{primary}' (preprocess + optimise), and the two parts "
          f"separately. {paper.time_note()}."),
+        (lambda p: plot_two_hands(summary, methods, p), "fig_two_hands.png",
+         "Two hands: per method, sequence and hand, the mean error on the frames where the "
+         "hands are apart in the image and where they overlap (hatched); overall = over all "
+         "those frames. A single-hand method's other hand is unscored."),
     ]
     written = []
     for plot, name, caption in jobs:

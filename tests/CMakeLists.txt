@@ -21,6 +21,8 @@ ht_add_test(metrics_test handtrack::eval)
 ht_add_test(regression_test handtrack::eval GTest::gmock)
 ht_add_test(batch_test handtrack::eval GTest::gmock)
 ht_add_test(evaluation_test handtrack::eval)
+# Two-hand sequences scored per hand, the overlap frames apart, the side warning.
+ht_add_test(two_hand_eval_test handtrack::eval GTest::gmock)
 ht_add_test(frame_stream_test handtrack::eval GTest::gmock)
 ht_add_test(method_test handtrack::eval)
 ht_add_test(method_list_test handtrack::eval GTest::gmock)

@@ -105,7 +105,7 @@ ResultOrigin Origin() {
 TEST(SequenceResult, ReadsBackBitForBit) {
   const testing_files::TempFolder folder("resume_test");
   const SequenceRun run = AwkwardRun();
-  SequenceInfo info{"s0", {}, {"a warning"}, 3};
+  SequenceInfo info{"s0", {}, {"a warning"}, 3, {}, {}};
   info.axis_check.chosen = datasets::LabelAxes::kNegateY;
   info.axis_check.agree_fraction = {0.1, 0.2, 0.97, 1.0 / 3};
   info.axis_check.points_tested = 150;
@@ -158,7 +158,7 @@ TEST(SequenceResult, ReadsBackBitForBit) {
 TEST(SequenceResult, AResultOfAnotherRunIsRefusedSayingWhy) {
   const testing_files::TempFolder folder("resume_test");
   const fs::path file = folder.path() / "s0.json";
-  WriteSequenceResult(file, Origin(), SequenceInfo{"s0", {}, {}, 3}, AwkwardRun());
+  WriteSequenceResult(file, Origin(), SequenceInfo{"s0", {}, {}, 3, {}, {}}, AwkwardRun());
   auto mismatch = [&](const std::function<void(ResultOrigin&)>& change) {
     ResultOrigin o = Origin();
     change(o);
