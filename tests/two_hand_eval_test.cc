@@ -92,7 +92,8 @@ class FakeRunner : public SequenceRunner {
     m.optimize_ms = 1;
     if (second_) {
       const double dx = kOverlapPx[frame_] > 0 ? second_overlap_mm_ : second_mm_;
-      m.second_hand = SecondHand{TipsAt(HandAt(OtherSide(own)) + Eigen::Vector3d(dx, 0, 0))};
+      m.second_hand = SecondHand{TipsAt(HandAt(OtherSide(own)) + Eigen::Vector3d(dx, 0, 0)),
+                                 std::nullopt, false, std::nullopt};
     }
     ++frame_;
     return m;
