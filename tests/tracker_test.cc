@@ -279,7 +279,8 @@ TEST_F(TrackerTest, TellsALeftHandFromARightOneAndTracksEach) {
       for (int i = 0; i < kNumFingers; ++i)
         e += (r.frames[f].fingertips_in_camera[i] - (left ? left_tips : tips_)[f][i]).norm() /
              kNumFingers;
-      EXPECT_LT(e, 15.0) << "frame " << f;
+      // Measured 8-13 mm (Release), up to 18 mm in the sanitizer build (other arithmetic).
+      EXPECT_LT(e, 20.0) << "frame " << f;
     }
   }
   // A fixed side is not decided, and a left hand given to the right model is tracked badly:
@@ -289,7 +290,7 @@ TEST_F(TrackerTest, TellsALeftHandFromARightOneAndTracksEach) {
   double e = 0;
   for (int i = 0; i < kNumFingers; ++i)
     e += (wrong.frames.back().fingertips_in_camera[i] - left_tips.back()[i]).norm() / kNumFingers;
-  EXPECT_GT(e, 20.0);
+  EXPECT_GT(e, 30.0) << "the right model on the left hand";  // measured 64 mm
 }
 
 TEST_F(TrackerTest, SameInputSameBits) {
