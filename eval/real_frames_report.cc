@@ -43,7 +43,8 @@ nlohmann::json RealFramesJson(const RealFramesRun& run) {
   for (const RealFrameScore& s : run.frames) {
     nlohmann::json tips = nlohmann::json::object();
     for (int f = 0; f < kNumFingers; ++f) {
-      tips[kFingerNames[f]] = {{"camera_mm", Vec(s.tips_mm[f], 1)}, {"pixel", Vec(s.tips_px[f], 1)}};
+      tips[kFingerNames[f]] = {{"camera_mm", Vec(s.tips_mm[f], 1)},
+                               {"pixel", Vec(s.tips_px[f], 1)}};
     }
     nlohmann::json j = {
         {"sensor", s.sensor},
@@ -65,6 +66,7 @@ nlohmann::json RealFramesJson(const RealFramesRun& run) {
           {"width", s.scales.width},
           {"depth", s.scales.depth},
           {"sigma", s.scales.sigma}}},
+        {"side", HandSideName(s.scales.side)},
         {"theta", Vec(s.theta, 5)}};
     if (const RealFrameScore* b = Find(run.base_config_frames, s)) {
       j["base_config"] = {
@@ -77,13 +79,14 @@ nlohmann::json RealFramesJson(const RealFramesRun& run) {
     if (s.nyu) {
       nlohmann::json per_tip = nlohmann::json::object();
       for (int f = 0; f < kNumFingers; ++f) {
-        per_tip[kFingerNames[f]] = {{"label_mm", Vec(s.nyu->label_mm[f], 1)},
-                                    {"error_mm", Round(s.nyu->error_mm[f], 1)},
-                                    {"error_px", Round(s.nyu->error_px[f], 1)},
-                                    {"label_behind_surface_mm",
-                                     std::isfinite(s.nyu->label_behind_surface_mm[f])
-                                         ? nlohmann::json(Round(s.nyu->label_behind_surface_mm[f], 1))
-                                         : nlohmann::json()}};
+        per_tip[kFingerNames[f]] = {
+            {"label_mm", Vec(s.nyu->label_mm[f], 1)},
+            {"error_mm", Round(s.nyu->error_mm[f], 1)},
+            {"error_px", Round(s.nyu->error_px[f], 1)},
+            {"label_behind_surface_mm",
+             std::isfinite(s.nyu->label_behind_surface_mm[f])
+                 ? nlohmann::json(Round(s.nyu->label_behind_surface_mm[f], 1))
+                 : nlohmann::json()}};
       }
       j["nyu_label"] = {{"mean_error_mm", Round(s.nyu->mean_error_mm, 2)},
                         {"mean_error_px", Round(s.nyu->mean_error_px, 2)},
@@ -91,9 +94,12 @@ nlohmann::json RealFramesJson(const RealFramesRun& run) {
     }
     frames.push_back(j);
   }
-  return {{"git_revision", run.git_revision}, {"data_dir", run.data_dir},
-          {"data_hash", run.data_hash},       {"config", run.config},
-          {"sensor_overrides", run.sensor_overrides}, {"frames", frames}};
+  return {{"git_revision", run.git_revision},
+          {"data_dir", run.data_dir},
+          {"data_hash", run.data_hash},
+          {"config", run.config},
+          {"sensor_overrides", run.sensor_overrides},
+          {"frames", frames}};
 }
 
 std::string RealFramesMarkdown(const RealFramesRun& run) {
@@ -133,8 +139,10 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
   for (const auto& s : run.frames) any_mask = any_mask || s.mask_iou;
   if (any_mask) {
     md += "## Silhouette IoU against the hand mask\n\n";
-    md += "| frame | mask IoU | base config only | control | data IoU | image Gaussians | time (ms) | scales (l, w, d, s) |\n";
-    md += "|---|---|---|---|---|---|---|---|\n";
+    md +=
+        "| frame | mask IoU | base config only | control | data IoU | image Gaussians | time (ms) "
+        "| scales (l, w, d, s) | side |\n";
+    md += "|---|---|---|---|---|---|---|---|---|\n";
     double sum = 0, min = 1, base_sum = 0, control_sum = 0;
     int n = 0, base_n = 0;
     for (const auto& s : run.frames) {
@@ -143,10 +151,11 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
       std::optional<double> base_iou;
       if (b != nullptr && b->mask_iou.has_value()) base_iou = b->mask_iou.value();
       md += fmt::format(
-          "| {}/{} | {:.3f} | {} | {} | {:.3f} | {} | {:.0f} | {:.2f}, {:.2f}, {:.2f}, {:.2f} |\n",
+          "| {}/{} | {:.3f} | {} | {} | {:.3f} | {} | {:.0f} | {:.2f}, {:.2f}, {:.2f}, {:.2f} | {} "
+          "|\n",
           s.sensor, s.frame, *s.mask_iou, Optional(base_iou), Optional(s.control_mask_iou),
-          s.data_iou, s.image_gaussians, s.time_ms, s.scales.length, s.scales.width,
-          s.scales.depth, s.scales.sigma);
+          s.data_iou, s.image_gaussians, s.time_ms, s.scales.length, s.scales.width, s.scales.depth,
+          s.scales.sigma, HandSideName(s.scales.side));
       sum += *s.mask_iou, min = std::min(min, *s.mask_iou), ++n;
       control_sum += s.control_mask_iou.value_or(0);
       if (base_iou) base_sum += *base_iou, ++base_n;
@@ -161,7 +170,9 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
   md +=
       "*tips on data*: fingertips with measured depth within 15 mm of them (across the image) "
       "and 40 mm (in depth); the others float off the hand.\n\n";
-  md += "| frame | range (mm) | lost | image Gaussians | tips in image | tips in range | tips on data | data IoU | time (ms) |\n";
+  md +=
+      "| frame | range (mm) | lost | image Gaussians | tips in image | tips in range | tips on "
+      "data | data IoU | time (ms) |\n";
   md += "|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : run.frames) {
     std::string off;
@@ -175,7 +186,9 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
                       s.tips_in_range ? "yes" : "no", s.tips_on_data, off, s.data_iou, s.time_ms);
   }
 
-  md += "\n## Fingertips found\n\nCamera frame (x right, y down, z forward), mm, and pixel (u, v).\n\n";
+  md +=
+      "\n## Fingertips found\n\nCamera frame (x right, y down, z forward), mm, and pixel (u, "
+      "v).\n\n";
   md += "| frame | thumb | index | middle | ring | little |\n|---|---|---|---|---|---|\n";
   for (const auto& s : run.frames) {
     md += fmt::format("| {}/{} |", s.sensor, s.frame);
@@ -201,7 +214,8 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
     md += fmt::format(" {:.1f} |\n| error (px) |", s.nyu->mean_error_mm);
     for (int f = 0; f < kNumFingers; ++f) md += fmt::format(" {:.1f} |", s.nyu->error_px[f]);
     md += fmt::format(" {:.1f} |\n| label behind surface (mm) |", s.nyu->mean_error_px);
-    for (int f = 0; f < kNumFingers; ++f) md += fmt::format(" {:.1f} |", s.nyu->label_behind_surface_mm[f]);
+    for (int f = 0; f < kNumFingers; ++f)
+      md += fmt::format(" {:.1f} |", s.nyu->label_behind_surface_mm[f]);
     md += " |\n";
   }
   return md;
