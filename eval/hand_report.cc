@@ -5,16 +5,10 @@
 #include <sstream>
 
 #include "eval/hand_scores.h"
+#include "eval/report.h"
 
 namespace handtrack::eval {
 namespace {
-
-nlohmann::json PctJson(const SequenceScore& s) {
-  nlohmann::json pct;
-  for (size_t k = 0; k < kErrorThresholdsMm.size(); ++k)
-    pct[std::to_string(kErrorThresholdsMm[k])] = s.pct_below[k];
-  return pct;
-}
 
 nlohmann::json PartJson(int frames, double mean_error_mm) {
   return {{"frames", frames}, {"mean_error_mm", mean_error_mm}};
@@ -81,7 +75,7 @@ nlohmann::json SequenceHandsJson(const SequenceRun& run) {
         {"reported_frames", h.reported_frames},
         {"valid_frames", h.score.valid_frames},
         {"mean_error_mm", h.score.mean_error_mm},
-        {"pct_below_mm", PctJson(h.score)},
+        {"pct_below_mm", PctBelowJson(h.score)},
         {"overlap", PartJson(h.overlap.valid_frames, h.overlap.mean_error_mm)},
         {"apart", PartJson(h.apart.valid_frames, h.apart.mean_error_mm)},
         {"overlap_ratio", RatioJson(Ratio(h))}};

@@ -16,13 +16,10 @@ namespace handtrack::eval {
 namespace {
 
 nlohmann::json SequenceJson(const SequenceScore& s) {
-  nlohmann::json pct;
-  for (size_t k = 0; k < kErrorThresholdsMm.size(); ++k)
-    pct[std::to_string(kErrorThresholdsMm[k])] = s.pct_below[k];
   return {{"frames", s.frames},
           {"valid_frames", s.valid_frames},
           {"mean_error_mm", s.mean_error_mm},
-          {"pct_below_mm", pct},
+          {"pct_below_mm", PctBelowJson(s)},
           {"frame_ms", {{"median", s.frame_ms_median}, {"p95", s.frame_ms_p95}}}};
 }
 
@@ -363,6 +360,13 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
 }
 
 }  // namespace
+
+nlohmann::json PctBelowJson(const SequenceScore& score) {
+  nlohmann::json pct;
+  for (size_t k = 0; k < kErrorThresholdsMm.size(); ++k)
+    pct[std::to_string(kErrorThresholdsMm[k])] = score.pct_below[k];
+  return pct;
+}
 
 nlohmann::json SummaryJson(const EvalRun& run) {
   nlohmann::json methods = nlohmann::json::object();

@@ -15,6 +15,9 @@ namespace handtrack::eval {
 // (first) method's; "methods" repeats them for every method, the primary included.
 nlohmann::json SummaryJson(const EvalRun& run);
 
+// A score's "pct_below_mm" of summary.json: {"15", "20", "25", "30"} (kErrorThresholdsMm).
+nlohmann::json PctBelowJson(const SequenceScore& score);
+
 // Creates out_dir (and its parents) and checks that a file can be written in it; throws
 // std::runtime_error naming the folder and the problem. The commands call it before they
 // start, so that an unwritable output folder stops a run before its work, not after.

@@ -28,7 +28,7 @@ class TwoHandsObjective : public testing::Test {
       if (z > 0 && (depth.depth_mm[p] == 0 || z < depth.depth_mm[p])) depth.depth_mm[p] = z;
     }
     image_ = BuildImageMixture(FilterDepth(depth, {}), camera_, {});
-    other_ = PosedOtherHand(left_, left_pose_);
+    other_ = PosedOtherHand(left_, ForwardKinematics(left_.shape, left_pose_));
   }
 
   ObjectiveContext RightContext(const OtherHand* other) const {

@@ -24,6 +24,6 @@ struct OtherHand {
   std::vector<double> sigma_mm;
 };
 
-OtherHand PosedOtherHand(const HandModel& model, const HandPose& theta);
+OtherHand PosedOtherHand(const HandModel& model, const SkeletonPose& pose);
 
 }  // namespace handtrack

@@ -13,8 +13,8 @@ TwoHandTracker::TwoHandTracker(const CameraIntrinsics& camera, const TrackerConf
 
 OtherHandInFrame TwoHandTracker::View(size_t hand, const HandPose& theta) const {
   const HandModel& model = hands_[hand].model();
-  return {PosedOtherHand(model, theta),
-          ForwardKinematics(model.shape, theta).camera_from_bone[kPalmBone],
+  const SkeletonPose pose = ForwardKinematics(model.shape, theta);
+  return {PosedOtherHand(model, pose), pose.camera_from_bone[kPalmBone],
           ModelSilhouette(model, theta, camera_)};
 }
 
