@@ -133,8 +133,8 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const auto r2 = (image.u_px.segment(lo, n) - pu[j]).square() +
                       (image.v_px.segment(lo, n) - pv[j]).square();
       explained.segment(lo, n) +=
-          (1 - (image.depth_mm.segment(lo, n) - pd[j]).abs() / window).max(0.0) *
-          (kTwoPi * s2) * s_i / (s_i + s2) * (-0.5 * r2 / (s_i + s2)).exp();
+          (1 - (image.depth_mm.segment(lo, n) - pd[j]).abs() / window).max(0.0) * (kTwoPi * s2) *
+          s_i / (s_i + s2) * (-0.5 * r2 / (s_i + s2)).exp();
     }
     const ArrayXd self = std::numbers::pi * image.sigma2_px2;
     keep = (explained > self).select(ArrayXd::Zero(n_image), 1.0);
@@ -156,38 +156,31 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       self += std::numbers::pi * ps[j] * ps[j];
       self_s[j] -= sim_scale * kTwoPi * ps[j];
     }
-    const ModelColumns columns{n_model, pu.data(), pv.data(), ps.data(), pd.data(), sig.data(),
-                               vis.data()};
+    const ModelColumns columns{n_model,   pu.data(),  pv.data(), ps.data(),
+                               pd.data(), sig.data(), vis.data()};
     // Each pair counted twice.
-    self += 2 * ModelPairOverlaps(columns, want_grad, -2 * sim_scale, self_u.data(),
-                                  self_v.data(), self_s.data(), self_d.data());
+    self += 2 * ModelPairOverlaps(columns, want_grad, -2 * sim_scale, self_u.data(), self_v.data(),
+                                  self_s.data(), self_d.data());
     if (ctx.other_hand) {
       // The pairs of this hand and the other (other_hand.h), each counted twice, with the
-      // same 2D overlap and depth window as the pairs above (pair_sums.cc).
+      // same 2D overlap and depth window as the pairs above.
       const OtherHand& other = *ctx.other_hand;
-      for (size_t k = 0; k < other.centre_in_camera.size(); ++k) {
+      const int n_other = static_cast<int>(other.centre_in_camera.size());
+      ArrayXd ou(n_other), ov(n_other), os(n_other), od(n_other), vis_o(n_other);
+      for (int k = 0; k < n_other; ++k) {
         const Eigen::Vector3d& ck = other.centre_in_camera[k];
-        if (ck.z() < kMinDepthMm) continue;
         const double sigma_k = other.sigma_mm[k];
-        const double uk = cam.fx * ck.x() / ck.z() + cam.cx, vk = cam.fy * ck.y() / ck.z() + cam.cy;
-        const double sk = sigma_k * focal / ck.z(), dk = ck.z() - sigma_k;
-        for (int j = 0; j < n_model; ++j) {
-          if (!vis[j]) continue;
-          const double du = uk - pu[j], dv = vk - pv[j], dd = pd[j] - dk;
-          const double sj = ps[j], inv = 1 / (sk * sk + sj * sj), r2 = du * du + dv * dv;
-          const double inv_window = 1 / (sigma_k + sig[j]);
-          const double overlap = kTwoPi * sj * sj * sk * sk * inv * std::exp(-0.5 * r2 * inv);
-          const double delta = std::max(0.0, 1 - std::abs(dd) * inv_window);
-          const double w = delta * overlap;
-          self += 2 * w;
-          if (want_grad && w > 0) {
-            const double g = -2 * sim_scale;
-            self_u[j] += g * w * du * inv, self_v[j] += g * w * dv * inv;
-            self_s[j] += g * w * (2 / sj - 2 * sj * inv + r2 * sj * inv * inv);
-            self_d[j] -= g * overlap * (dd > 0 ? 1.0 : (dd < 0 ? -1.0 : 0.0)) * inv_window;
-          }
-        }
+        const bool visible = ck.z() >= kMinDepthMm;
+        vis_o[k] = visible;
+        ou[k] = visible ? cam.fx * ck.x() / ck.z() + cam.cx : 0.0;
+        ov[k] = visible ? cam.fy * ck.y() / ck.z() + cam.cy : 0.0;
+        os[k] = visible ? sigma_k * focal / ck.z() : 1.0;
+        od[k] = visible ? ck.z() - sigma_k : 0.0;
       }
+      const ModelColumns other_columns{
+          n_other, ou.data(), ov.data(), os.data(), od.data(), other.sigma_mm.data(), vis_o.data()};
+      self += 2 * CrossPairOverlaps(columns, other_columns, want_grad, -2 * sim_scale,
+                                    self_u.data(), self_v.data(), self_s.data(), self_d.data());
     }
     t.sim -= self * sim_scale;
   }
@@ -240,28 +233,23 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
   ArrayXd col_x = ArrayXd::Zero(n_model), col_y = ArrayXd::Zero(n_model),
           col_z = ArrayXd::Zero(n_model);  // dE/dc from E_col (E carries -w_c)
   t.col = col_scale * CollisionOverlaps(n_model, cx.data(), cy.data(), cz.data(), sc2.data(),
-                                        finger.data(), want_grad, -w_col * col_scale,
-                                        col_x.data(), col_y.data(), col_z.data());
+                                        finger.data(), want_grad, -w_col * col_scale, col_x.data(),
+                                        col_y.data(), col_z.data());
   if (ctx.other_hand) {
     // Every pair of this hand's and the other hand's Gaussians (other_hand.h).
     const OtherHand& other = *ctx.other_hand;
+    const int n_other = static_cast<int>(other.centre_in_camera.size());
     const double kappa2 = opt.collision_sigma_scale * opt.collision_sigma_scale;
-    double cross = 0;
-    for (size_t k = 0; k < other.centre_in_camera.size(); ++k) {
-      const double var_k = kappa2 * other.sigma_mm[k] * other.sigma_mm[k];
-      for (int j = 0; j < n_model; ++j) {
-        const Eigen::Vector3d d = centres[j] - other.centre_in_camera[k];
-        const double inv = 1 / (sc2[j] + var_k), k3 = kTwoPi * sc2[j] * var_k * inv;
-        const double overlap = k3 * std::sqrt(k3) * std::exp(-0.5 * d.squaredNorm() * inv);
-        cross += overlap;
-        // dE/dc_j = w_c col_scale overlap inv (c_j - c_k): away from the other hand.
-        if (want_grad) {
-          const Eigen::Vector3d g = (w_col * col_scale * overlap * inv) * d;
-          col_x[j] += g.x(), col_y[j] += g.y(), col_z[j] += g.z();
-        }
-      }
+    ArrayXd ox(n_other), oy(n_other), oz(n_other), ovar(n_other);
+    for (int k = 0; k < n_other; ++k) {
+      ox[k] = other.centre_in_camera[k].x(), oy[k] = other.centre_in_camera[k].y();
+      oz[k] = other.centre_in_camera[k].z();
+      ovar[k] = kappa2 * other.sigma_mm[k] * other.sigma_mm[k];
     }
-    t.col += col_scale * cross;
+    t.col += col_scale *
+             CrossCollisionOverlaps(n_model, cx.data(), cy.data(), cz.data(), sc2.data(), n_other,
+                                    ox.data(), oy.data(), oz.data(), ovar.data(), want_grad,
+                                    -w_col * col_scale, col_x.data(), col_y.data(), col_z.data());
   }
   if (want_grad) {
     for (int j = 0; j < n_model; ++j) d_centre[j] += Eigen::Vector3d(col_x[j], col_y[j], col_z[j]);
@@ -304,8 +292,7 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     if (want_grad && opt.use_smo) {
       HandPose d_acc = 2 * kMean * acc;  // dE_smo / d theta, through acc
       d_acc.head<3>() *= opt.smo_translation_per_mm;
-      d_acc.segment<3>(3) =
-          InverseLeftJacobian(velocity.segment<3>(3)) * d_acc.segment<3>(3);
+      d_acc.segment<3>(3) = InverseLeftJacobian(velocity.segment<3>(3)) * d_acc.segment<3>(3);
       *gradient -= opt.weights.smo * d_acc;
     }
   }

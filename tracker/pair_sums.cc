@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace handtrack {
@@ -33,8 +33,8 @@ namespace {
 
 }  // namespace
 
-PairSums SumOverRun(const ImageMixture& image, const double* keep, Eigen::Index lo,
-                    Eigen::Index hi, const ProjectedGaussian& g, bool with_gradient) {
+PairSums SumOverRun(const ImageMixture& image, const double* keep, Eigen::Index lo, Eigen::Index hi,
+                    const ProjectedGaussian& g, bool with_gradient) {
   const double* __restrict u_i = image.u_px.data();
   const double* __restrict v_i = image.v_px.data();
   const double* __restrict s2_i = image.sigma2_px2.data();
@@ -124,7 +124,8 @@ double ModelPairLoops(const ModelColumns& m, double grad_scale, double* __restri
       }
     }
     total += sum;
-    if constexpr (kGradient) d_u[j] += g_u, d_v[j] += g_v, d_s[j] += grad_scale * g_s, d_d[j] += g_d;
+    if constexpr (kGradient)
+      d_u[j] += g_u, d_v[j] += g_v, d_s[j] += grad_scale * g_s, d_d[j] += g_d;
   }
   return total;
 }
@@ -132,8 +133,8 @@ double ModelPairLoops(const ModelColumns& m, double grad_scale, double* __restri
 template <bool kGradient>
 double CollisionLoops(int n, const double* __restrict x, const double* __restrict y,
                       const double* __restrict z, const double* __restrict var,
-                      const double* __restrict finger, double grad_scale,
-                      double* __restrict g_x, double* __restrict g_y, double* __restrict g_z) {
+                      const double* __restrict finger, double grad_scale, double* __restrict g_x,
+                      double* __restrict g_y, double* __restrict g_z) {
   constexpr double kTwoPi = 2 * std::numbers::pi;
   double total = 0;
   for (int j = 0; j < n; ++j) {
@@ -163,10 +164,101 @@ double CollisionLoops(int n, const double* __restrict x, const double* __restric
   return total;
 }
 
+// The cross loops of two hands: for each of this hand's Gaussians j, the sum over the
+// other hand's k, so that the inner loop is a plain reduction.
+template <bool kGradient>
+double CrossPairLoops(const ModelColumns& m, const ModelColumns& o, double grad_scale,
+                      double* __restrict d_u, double* __restrict d_v, double* __restrict d_s,
+                      double* __restrict d_d) {
+  const double* __restrict u = o.u_px;
+  const double* __restrict v = o.v_px;
+  const double* __restrict s = o.sigma_px;
+  const double* __restrict d = o.depth_mm;
+  const double* __restrict sigma = o.sigma_mm;
+  const double* __restrict vis = o.vis;
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  double total = 0;
+  for (int j = 0; j < m.n; ++j) {
+    if (!m.vis[j]) continue;
+    const double uj = m.u_px[j], vj = m.v_px[j], sj = m.sigma_px[j], sj2 = sj * sj;
+    const double dj = m.depth_mm[j], sigj = m.sigma_mm[j];
+    double sum = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;
+    for (int k = 0; k < o.n; ++k) {
+      const double du = u[k] - uj, dv = v[k] - vj, dd = dj - d[k];
+      const double sk = s[k], inv = 1 / (sk * sk + sj2), r2 = du * du + dv * dv;
+      const double inv_window = 1 / (sigma[k] + sigj);
+      const double overlap = kTwoPi * sj2 * sk * sk * inv * ExpNonPositive(-0.5 * r2 * inv);
+      const double delta = std::max(0.0, 1 - std::abs(dd) * inv_window) * vis[k];
+      const double w = delta * overlap;
+      sum += w;
+      if constexpr (kGradient) {
+        g_u += w * du * inv, g_v += w * dv * inv;
+        g_s += w * (2 / sj - 2 * sj * inv + r2 * sj * inv * inv);
+        const double sign = dd > 0 ? 1.0 : (dd < 0 ? -1.0 : 0.0);
+        g_d += delta > 0 ? -overlap * sign * inv_window : 0.0;
+      }
+    }
+    total += sum;
+    if constexpr (kGradient) {
+      d_u[j] += grad_scale * g_u, d_v[j] += grad_scale * g_v;
+      d_s[j] += grad_scale * g_s, d_d[j] += grad_scale * g_d;
+    }
+  }
+  return total;
+}
+
+template <bool kGradient>
+double CrossCollisionLoops(int n, const double* __restrict x, const double* __restrict y,
+                           const double* __restrict z, const double* __restrict var, int n_other,
+                           const double* __restrict o_x, const double* __restrict o_y,
+                           const double* __restrict o_z, const double* __restrict o_var,
+                           double grad_scale, double* __restrict g_x, double* __restrict g_y,
+                           double* __restrict g_z) {
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  double total = 0;
+  for (int j = 0; j < n; ++j) {
+    const double xj = x[j], yj = y[j], zj = z[j], vj = var[j];
+    double sum = 0, gx = 0, gy = 0, gz = 0;
+    for (int k = 0; k < n_other; ++k) {
+      const double dx = xj - o_x[k], dy = yj - o_y[k], dz = zj - o_z[k];
+      const double inv = 1 / (vj + o_var[k]);
+      const double k3 = kTwoPi * vj * o_var[k] * inv;
+      const double overlap =
+          k3 * std::sqrt(k3) * ExpNonPositive(-0.5 * (dx * dx + dy * dy + dz * dz) * inv);
+      sum += overlap;
+      if constexpr (kGradient) {
+        // d overlap / d c_j = -overlap (c_j - c_k) inv.
+        const double f = overlap * inv;
+        gx += f * dx, gy += f * dy, gz += f * dz;
+      }
+    }
+    total += sum;
+    if constexpr (kGradient)
+      g_x[j] -= grad_scale * gx, g_y[j] -= grad_scale * gy, g_z[j] -= grad_scale * gz;
+  }
+  return total;
+}
+
 }  // namespace
 
-double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_scale,
-                         double* d_u, double* d_v, double* d_s, double* d_d) {
+double CrossPairOverlaps(const ModelColumns& m, const ModelColumns& o, bool with_gradient,
+                         double grad_scale, double* d_u, double* d_v, double* d_s, double* d_d) {
+  return with_gradient ? CrossPairLoops<true>(m, o, grad_scale, d_u, d_v, d_s, d_d)
+                       : CrossPairLoops<false>(m, o, grad_scale, d_u, d_v, d_s, d_d);
+}
+
+double CrossCollisionOverlaps(int n, const double* x, const double* y, const double* z,
+                              const double* var, int n_other, const double* o_x, const double* o_y,
+                              const double* o_z, const double* o_var, bool with_gradient,
+                              double grad_scale, double* g_x, double* g_y, double* g_z) {
+  return with_gradient ? CrossCollisionLoops<true>(n, x, y, z, var, n_other, o_x, o_y, o_z, o_var,
+                                                   grad_scale, g_x, g_y, g_z)
+                       : CrossCollisionLoops<false>(n, x, y, z, var, n_other, o_x, o_y, o_z, o_var,
+                                                    grad_scale, g_x, g_y, g_z);
+}
+
+double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_scale, double* d_u,
+                         double* d_v, double* d_s, double* d_d) {
   return with_gradient ? ModelPairLoops<true>(m, grad_scale, d_u, d_v, d_s, d_d)
                        : ModelPairLoops<false>(m, grad_scale, d_u, d_v, d_s, d_d);
 }
@@ -174,13 +266,12 @@ double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_
 double CollisionOverlaps(int n, const double* x, const double* y, const double* z,
                          const double* var, const double* finger, bool with_gradient,
                          double grad_scale, double* g_x, double* g_y, double* g_z) {
-  return with_gradient
-             ? CollisionLoops<true>(n, x, y, z, var, finger, grad_scale, g_x, g_y, g_z)
-             : CollisionLoops<false>(n, x, y, z, var, finger, grad_scale, g_x, g_y, g_z);
+  return with_gradient ? CollisionLoops<true>(n, x, y, z, var, finger, grad_scale, g_x, g_y, g_z)
+                       : CollisionLoops<false>(n, x, y, z, var, finger, grad_scale, g_x, g_y, g_z);
 }
 
-double GaussSumOverRun(const double* __restrict u_i, const double* __restrict v_i,
-                       Eigen::Index lo, Eigen::Index hi, double u, double v, double k) {
+double GaussSumOverRun(const double* __restrict u_i, const double* __restrict v_i, Eigen::Index lo,
+                       Eigen::Index hi, double u, double v, double k) {
   double sum = 0;
   for (Eigen::Index i = lo; i < hi; ++i) {
     const double du = u_i[i] - u, dv = v_i[i] - v;

@@ -20,8 +20,8 @@ struct ProjectedGaussian {
 struct PairSums {
   double sim = 0, d_u = 0, d_v = 0, d_s = 0, d_d = 0;
 };
-PairSums SumOverRun(const ImageMixture& image, const double* keep, Eigen::Index lo,
-                    Eigen::Index hi, const ProjectedGaussian& g, bool with_gradient);
+PairSums SumOverRun(const ImageMixture& image, const double* keep, Eigen::Index lo, Eigen::Index hi,
+                    const ProjectedGaussian& g, bool with_gradient);
 
 // Smallest squared 3D distance from c to an image Gaussian centre in [lo, hi); a huge
 // finite number when the run is empty.
@@ -42,8 +42,8 @@ struct ModelColumns {
 // projections times (1 - |d_j - d_k| / (sigma_j + sigma_k))+. With gradient, adds
 // grad_scale x its derivatives with respect to each Gaussian's u, v, sigma_px and depth
 // to d_u, d_v, d_s and d_d.
-double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_scale,
-                         double* d_u, double* d_v, double* d_s, double* d_d);
+double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_scale, double* d_u,
+                         double* d_v, double* d_s, double* d_d);
 
 // E_col's pairs: the sum over j < k on different fingers (finger >= 0; as doubles) of the
 // 3D overlap of Gaussians at (x, y, z) with variances var. With gradient, adds grad_scale
@@ -51,6 +51,21 @@ double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_
 double CollisionOverlaps(int n, const double* x, const double* y, const double* z,
                          const double* var, const double* finger, bool with_gradient,
                          double grad_scale, double* g_x, double* g_y, double* g_z);
+
+// Two hands: the pairs of this hand's projected Gaussians m with the other hand's o (held
+// fixed), each pair once, with the overlap and depth window of ModelPairOverlaps. With
+// gradient, adds grad_scale x its derivatives with respect to m's u, v, sigma_px and depth.
+double CrossPairOverlaps(const ModelColumns& m, const ModelColumns& o, bool with_gradient,
+                         double grad_scale, double* d_u, double* d_v, double* d_s, double* d_d);
+
+// Two hands: E_col's pairs of this hand's Gaussians (x, y, z, var; n of them) with every
+// one of the other hand's (o_x, o_y, o_z, o_var; n_other), each pair once, whatever their
+// fingers. With gradient, adds grad_scale x its derivatives with respect to this hand's
+// centres to g_x, g_y and g_z.
+double CrossCollisionOverlaps(int n, const double* x, const double* y, const double* z,
+                              const double* var, int n_other, const double* o_x, const double* o_y,
+                              const double* o_z, const double* o_var, bool with_gradient,
+                              double grad_scale, double* g_x, double* g_y, double* g_z);
 
 // Sum over i in [lo, hi) of exp(-((u_i - u)^2 + (v_i - v)^2) k): the 2D overlaps of one
 // Gaussian with a run of Gaussians that all have the same sigma.
