@@ -48,6 +48,49 @@ TEST(Preprocess, DepthStepSplitsTheCellAndRangeCutDropsFarPixels) {
   EXPECT_DOUBLE_EQ(m.gaussians[0].depth_mm, 300);
 }
 
+TEST(Preprocess, MixtureInBoxKeepsTheGaussiansInsideWithTheirOwnNormaliser) {
+  DepthImage depth(64, 32);
+  std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 400.f);
+  for (int v = 0; v < 32; ++v)
+    for (int u = 32; u < 64; ++u) depth.at(u, v) = 450.f;  // the right half further away
+  const PreprocessOptions options;
+  const ImageMixture all =
+      BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
+  ASSERT_EQ(all.gaussians.size(), 8u);  // 16 px root cells centred at u = 7.5, 23.5, ...
+  const ImageMixture left = MixtureInBox(all, PixelBox{0, 0, 30, 31});
+  ASSERT_EQ(left.gaussians.size(), 4u);
+  std::vector<ImageGaussian> expected;
+  for (const ImageGaussian& g : all.gaussians)
+    if (g.u_px < 31) expected.push_back(g);
+  const ImageMixture built = MakeImageMixture(expected);
+  EXPECT_EQ(left.self_overlap, built.self_overlap);
+  EXPECT_LT(left.self_overlap, all.self_overlap);
+  for (Eigen::Index i = 0; i < left.depth_mm.size(); ++i) {
+    EXPECT_EQ(left.depth_mm[i], 400);
+    EXPECT_EQ(left.u_px[i], built.u_px[i]);
+  }
+  // A box over the whole image keeps everything, bit for bit.
+  const ImageMixture whole = MixtureInBox(all, PixelBox{0, 0, 63, 31});
+  EXPECT_EQ(whole.self_overlap, all.self_overlap);
+  EXPECT_TRUE((whole.u_px == all.u_px).all() && (whole.depth_mm == all.depth_mm).all());
+  EXPECT_TRUE(MixtureInBox(all, PixelBox{}).gaussians.empty());
+}
+
+TEST(PixelBox, MaskBoxAndGrownClipToTheImage) {
+  std::vector<uint8_t> mask(10 * 8, 0);
+  EXPECT_TRUE(MaskBox(mask, 10).empty());
+  EXPECT_TRUE(MaskBox(mask, 10).Grown(1.0, 10, 8).empty());
+  mask[3 * 10 + 4] = mask[5 * 10 + 7] = 1;  // (u, v) = (4, 3) and (7, 5)
+  const PixelBox box = MaskBox(mask, 10);
+  EXPECT_EQ(std::vector<int>({box.u0, box.v0, box.u1, box.v1}), std::vector<int>({4, 3, 7, 5}));
+  const PixelBox grown = box.Grown(1.0, 10, 8);  // by 3 px across, 2 px down, clipped
+  EXPECT_EQ(std::vector<int>({grown.u0, grown.v0, grown.u1, grown.v1}),
+            std::vector<int>({1, 1, 9, 7}));
+  const PixelBox half = box.Grown(0.5, 10, 8);  // floor(1.5) = 1, floor(1) = 1
+  EXPECT_EQ(std::vector<int>({half.u0, half.v0, half.u1, half.v1}), std::vector<int>({3, 2, 8, 6}));
+  EXPECT_TRUE(box.Contains(4, 3) && box.Contains(7, 5) && !box.Contains(3.9, 4));
+}
+
 TEST(Preprocess, MedianRemovesAnIsolatedFlyingPixel) {
   DepthImage depth(9, 9);
   std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 300.f);
@@ -138,6 +181,18 @@ TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
       << message(c);
   c = {}, c.hands.side_frames = 0;
   EXPECT_NE(message(c).find("hands.side_frames"), std::string::npos) << message(c);
+  c = {}, c.hands.near_part_growth = -0.5;
+  EXPECT_NE(message(c).find("hands.near_part_growth"), std::string::npos) << message(c);
+  c = {}, c.hands.near_part_growth = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(c).find("hands.near_part_growth"), std::string::npos) << message(c);
+  // Keeping the largest surface keeps one of two hands.
+  c = {}, c.preprocess.component_step_mm = 10;
+  EXPECT_EQ(message(c), "(passes)");
+  c.hands.count = 2;
+  EXPECT_NE(
+      message(c).find("preprocess.component_step_mm = 10: must be 0 (off) with hands.count = 2"),
+      std::string::npos)
+      << message(c);
 }
 
 class TrackerTest : public testing::Test {
@@ -348,11 +403,10 @@ TEST_F(TrackerTest, ModelSilhouetteMatchesItsOwnPainting) {
             0.6);
 }
 
-
 TEST(LargestComponent, KeepsTheLargestSurfaceAndSplitsAtDepthSteps) {
   DepthImage depth(20, 10);
   for (int v = 0; v < 10; ++v) {
-    for (int u = 0; u < 8; ++u) depth.at(u, v) = 400.f + u;  // 80 px, a gentle slope
+    for (int u = 0; u < 8; ++u) depth.at(u, v) = 400.f + u;                // 80 px, a gentle slope
     for (int u = 12; u < 20; ++u) depth.at(u, v) = v < 5 ? 300.f : 350.f;  // 2 x 40 px
   }
   DepthImage kept = depth;

@@ -31,19 +31,10 @@ double MsSince(std::chrono::steady_clock::time_point start) {
 std::vector<uint8_t> NearSilhouette(const std::vector<uint8_t>& data,
                                     const std::vector<uint8_t>& model, int width) {
   const int height = static_cast<int>(model.size()) / width;
-  int u0 = width, u1 = -1, v0 = height, v1 = -1;
-  for (size_t i = 0; i < model.size(); ++i) {
-    if (!model[i]) continue;
-    const int u = static_cast<int>(i % width), v = static_cast<int>(i / width);
-    u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
-  }
+  const PixelBox box = MaskBox(model, width).Grown(0.5, width, height);
   std::vector<uint8_t> near(data.size(), 0);
-  if (u1 < 0) return near;
-  const int gu = (u1 - u0) / 2, gv = (v1 - v0) / 2;
-  u0 = std::max(0, u0 - gu), u1 = std::min(width - 1, u1 + gu);
-  v0 = std::max(0, v0 - gv), v1 = std::min(height - 1, v1 + gv);
-  for (int v = v0; v <= v1; ++v)
-    for (int u = u0; u <= u1; ++u) near[v * width + u] = data[v * width + u];
+  for (int v = box.v0; v <= box.v1; ++v)
+    for (int u = box.u0; u <= box.u1; ++u) near[v * width + u] = data[v * width + u];
   return near;
 }
 
@@ -158,6 +149,16 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   const HandPose predicted = initialised_ ? Predict() : hypotheses.front();
   CutAtWrist(filtered_, predicted, hand_, data.cut_radius_mm);
   data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
+  if (other && initialised_ && !data.image.gaussians.empty()) {
+    // Two hands: this hand is fitted to the data near its predicted model, normalised by
+    // their own E(C_I, C_I). With both hands' data in the normaliser E_sim would weigh
+    // about half as much against the priors as with one hand, whose weights these are.
+    // When nothing is near the prediction, the whole frame.
+    const PixelBox near = MaskBox(ModelSilhouette(model_, predicted, camera_), camera_.width)
+                              .Grown(config_.hands.near_part_growth, camera_.width, camera_.height);
+    ImageMixture part = MixtureInBox(data.image, near);
+    if (!part.gaussians.empty()) data.image = std::move(part);
+  }
   if (data.image.gaussians.empty()) {
     // A predicted wrist far off the hand can cut all of it away: then the prediction is
     // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.

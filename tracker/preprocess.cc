@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "tracker/pair_sums.h"
+#include "tracker/pixel_box.h"
 
 namespace handtrack {
 
@@ -18,12 +19,6 @@ double Overlap2d(double du, double dv, double sigma1, double sigma2) {
 }
 
 namespace {
-
-// Inclusive pixel rectangle; empty when u1 < u0.
-struct PixelBox {
-  int u0 = 0, v0 = 0, u1 = -1, v1 = -1;
-  bool empty() const { return u1 < u0 || v1 < v0; }
-};
 
 // Range cut into `out` (same size as `depth`); returns the box of the pixels kept.
 PixelBox RangeCut(const DepthImage& depth, const PreprocessOptions& o, DepthImage& out) {
@@ -278,6 +273,13 @@ ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
     for (Eigen::Index b = 1; b <= bins; ++b) m.depth_bin_start[b] += m.depth_bin_start[b - 1];
   }
   return m;
+}
+
+ImageMixture MixtureInBox(const ImageMixture& image, const PixelBox& box) {
+  std::vector<ImageGaussian> inside;
+  for (const ImageGaussian& g : image.gaussians)
+    if (box.Contains(g.u_px, g.v_px)) inside.push_back(g);
+  return MakeImageMixture(std::move(inside));
 }
 
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,

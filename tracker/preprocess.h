@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tracker/depth_image.h"
+#include "tracker/pixel_box.h"
 #include "tracker/tracker_config.h"
 
 namespace handtrack {
@@ -57,6 +58,10 @@ Eigen::Index CountDepthBelow(const ImageMixture& m, double x_mm) {
 
 // Sorts the Gaussians by depth (stable), fills the columns and E(C_I, C_I).
 ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians);
+
+// The Gaussians of `image` whose centres lie in `box`, as a mixture of their own (its
+// normaliser E(C_I, C_I) is theirs alone).
+ImageMixture MixtureInBox(const ImageMixture& image, const PixelBox& box);
 
 // Range cut and median filter; invalid pixels are 0. The median of a window is taken over
 // its valid pixels, and a pixel stays valid only when most of its window is valid.

@@ -15,6 +15,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("hands.count", &c.hands.count);
   fn("hands.side", &c.hands.side);
   fn("hands.side_frames", &c.hands.side_frames);
+  fn("hands.near_part_growth", &c.hands.near_part_growth);
   fn("preprocess.near_mm", &c.preprocess.near_mm);
   fn("preprocess.far_mm", &c.preprocess.far_mm);
   fn("preprocess.median_size", &c.preprocess.median_size);
@@ -112,12 +113,13 @@ std::optional<std::string> TrackerConfig::Check() const {
   auto bad = [](std::string_view key, auto value, std::string_view why) {
     return std::optional<std::string>(fmt::format("config key {} = {}: {}", key, value, why));
   };
-  if (hands.count < 1 || hands.count > 2)
-    return bad("hands.count", hands.count, "must be 1 or 2");
+  if (hands.count < 1 || hands.count > 2) return bad("hands.count", hands.count, "must be 1 or 2");
   if (!ParseHandSide(hands.side) && hands.side != "auto")
     return bad("hands.side", hands.side, "must be right, left or auto");
   if (hands.side_frames < 1 || hands.side_frames > 1000)
     return bad("hands.side_frames", hands.side_frames, "must be in 1..1000");
+  if (!(hands.near_part_growth >= 0 && hands.near_part_growth <= 100))
+    return bad("hands.near_part_growth", hands.near_part_growth, "must be in [0, 100]");
   const PreprocessOptions& p = preprocess;
   if (!(p.near_mm >= 0 && p.far_mm > p.near_mm && std::isfinite(p.far_mm)))
     return bad("preprocess.far_mm", p.far_mm, "the range must satisfy 0 <= near_mm < far_mm < inf");
@@ -128,6 +130,10 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (!(p.component_step_mm >= 0 && std::isfinite(p.component_step_mm)))
     return bad("preprocess.component_step_mm", p.component_step_mm,
                "must be a finite value >= 0 (0 = off)");
+  // The largest connected surface is one of the two hands.
+  if (hands.count == 2 && p.component_step_mm > 0)
+    return bad("preprocess.component_step_mm", p.component_step_mm,
+               "must be 0 (off) with hands.count = 2: it keeps only one of the hands");
   auto power_of_two = [](int v) { return v > 0 && (v & (v - 1)) == 0; };
   if (!power_of_two(p.max_leaf_px) || p.max_leaf_px > 256)
     return bad("quadtree.max_leaf_px", p.max_leaf_px, "must be a power of two up to 256");
@@ -188,7 +194,8 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (!(recovery.min_iou >= 0 && recovery.min_iou <= 1))
     return bad("recovery.min_iou", recovery.min_iou, "must be in [0, 1]");
   if (recovery.turns < 1 || recovery.turns > kMaxHypothesisTurns)
-    return bad("recovery.turns", recovery.turns, fmt::format("must be in 1..{}", kMaxHypothesisTurns));
+    return bad("recovery.turns", recovery.turns,
+               fmt::format("must be in 1..{}", kMaxHypothesisTurns));
   if (recovery.shifts < 1 || recovery.shifts > kMaxHypothesisShifts)
     return bad("recovery.shifts", recovery.shifts,
                fmt::format("must be in 1..{}", kMaxHypothesisShifts));

@@ -147,6 +147,10 @@ struct HandsOptions {
   // auto: frames with a hand over which both sides are compared. On synthdev and its
   // mirror image the smallest margin of E_sim was 5% over 10 frames, 13% over 30.
   int side_frames = 30;
+  // Two hands: each hand is fitted to the image Gaussians inside its predicted model
+  // silhouette's bounding box grown by this many times the box's size on each side (the
+  // rest is the other hand's), with their own E_sim normaliser (hand_tracker.cc).
+  double near_part_growth = 1.0;
 };
 
 struct TrackerConfig {
