@@ -3,11 +3,13 @@
 #include <benchmark/benchmark.h>
 
 #include "datasets/depth_png.h"
+#include "datasets/synth/scene_mirror.h"
 #include "datasets/synth/surface_renderer.h"
 #include "datasets/synth/tof_noise.h"
 #include "tracker/hand_blob.h"
 #include "tracker/silhouette.h"
 #include "tracker/tracker.h"
+#include "tracker/two_hand_tracker.h"
 
 namespace handtrack {
 namespace {
@@ -196,6 +198,83 @@ void BM_WholeFrame(benchmark::State& state) {
   state.counters["reinitialised"] = reinit;
 }
 BENCHMARK(BM_WholeFrame)->Unit(benchmark::kMillisecond);
+
+// ---- Two hands (hands.count = 2) against one hand alone on the same frames: the
+// benchmark subject's right hand on the image's left and its mirror image, a left hand,
+// on the image's right, palms 150 mm apart at 330 mm; the same slow motion as
+// BM_WholeFrame. The ratio of the two is what the two-hand target (<= 2.2x) is about.
+DepthImage TwoHandFrame(double phase, uint64_t seed, bool with_left) {
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  const datasets::SubjectHand subject = datasets::MakeSubject(datasets::SubjectMeasurementsOf(0));
+  datasets::SubjectPose pose = BenchPose(phase);
+  pose.wrist_in_camera_mm.x() -= 85;  // the right hand, on the image's left
+  datasets::SurfaceScene scene = datasets::SubjectScene(
+      subject, datasets::PoseSubjectHand(subject, pose), {0.08, -0.05, 1.0}, 850);
+  if (with_left) {
+    pose.wrist_in_camera_mm.x() += 20;  // its mirror image lands at +65 mm: not symmetric
+    // Its capsules and boxes only: the wall is the right hand's scene's.
+    const datasets::SurfaceScene left = datasets::MirrorX(datasets::SubjectScene(
+        subject, datasets::PoseSubjectHand(subject, pose), {0.08, -0.05, 1.0}, 850));
+    scene.capsules.insert(scene.capsules.end(), left.capsules.begin(), left.capsules.end());
+    scene.boxes.insert(scene.boxes.end(), left.boxes.begin(), left.boxes.end());
+  }
+  const std::vector<uint16_t> raw = datasets::ApplyTofNoise(datasets::RenderDepth(scene, camera),
+                                                            datasets::TofNoiseOptions{}, seed);
+  DepthImage depth(camera.width, camera.height);
+  for (size_t i = 0; i < raw.size(); ++i)
+    depth.depth_mm[i] = raw[i] < datasets::kNoDepth ? raw[i] : 0.f;
+  return depth;
+}
+
+std::vector<DepthImage> TwoHandFrames(bool with_left) {
+  std::vector<DepthImage> frames;
+  for (int i = 0; i < 16; ++i)
+    frames.push_back(TwoHandFrame(0.05 * (i < 8 ? i : 16 - i), 30 + i, with_left));
+  return frames;
+}
+
+void BM_TwoHandFrame(benchmark::State& state) {
+  const std::vector<DepthImage> frames = TwoHandFrames(true);
+  TrackerConfig config;
+  config.hands.count = 2;
+  TwoHandTracker tracker(Senz3dIntrinsics(), config);
+  tracker.Step(frames[0]);
+  size_t i = 0;
+  double pre = 0, opt = 0, tried = 0;
+  for (auto _ : state) {
+    const std::array<FrameOutput, 2> out = tracker.Step(frames[i++ % frames.size()]);
+    for (const FrameOutput& hand : out) {
+      pre += hand.diagnostics.preprocess_ms, opt += hand.diagnostics.optimize_ms;
+      tried += hand.diagnostics.recovery_tried;
+    }
+    benchmark::DoNotOptimize(out[0].theta.data());
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["preprocess_ms"] = pre / n, state.counters["optimize_ms"] = opt / n;
+  state.counters["recovery_tried_per_hand"] = tried / (2 * n);
+}
+BENCHMARK(BM_TwoHandFrame)->Unit(benchmark::kMillisecond);
+
+// Its baseline: the right hand alone, the left one not rendered.
+void BM_OneHandOfTwoFrame(benchmark::State& state) {
+  const std::vector<DepthImage> frames = TwoHandFrames(false);
+  TrackerConfig config;
+  config.hands.side = "right";
+  Tracker tracker(Senz3dIntrinsics(), config);
+  tracker.Step(frames[0]);
+  size_t i = 0;
+  double pre = 0, opt = 0, tried = 0;
+  for (auto _ : state) {
+    const FrameOutput out = tracker.Step(frames[i++ % frames.size()]);
+    pre += out.diagnostics.preprocess_ms, opt += out.diagnostics.optimize_ms;
+    tried += out.diagnostics.recovery_tried;
+    benchmark::DoNotOptimize(out.theta.data());
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["preprocess_ms"] = pre / n, state.counters["optimize_ms"] = opt / n;
+  state.counters["recovery_tried_per_hand"] = tried / n;
+}
+BENCHMARK(BM_OneHandOfTwoFrame)->Unit(benchmark::kMillisecond);
 
 // The stages of preprocessing, one by one, on the same frame as BM_Preprocess.
 void BM_FilterDepth(benchmark::State& state) {
