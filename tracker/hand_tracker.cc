@@ -145,7 +145,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
   // wrist of the first start hypothesis (on the blob, below its tip end).
   const std::vector<HandPose> hypotheses =
-      initialised_ ? std::vector<HandPose>{} : StartHypotheses(*data.blob_source);
+      initialised_ ? std::vector<HandPose>{} : StartHypotheses(BlobSource(data));
   const HandPose predicted = initialised_ ? Predict() : hypotheses.front();
   CutAtWrist(filtered_, predicted, hand_, data.cut_radius_mm);
   data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
@@ -162,7 +162,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   if (data.image.gaussians.empty()) {
     // A predicted wrist far off the hand can cut all of it away: then the prediction is
     // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
-    CutAtWrist(filtered_, InitialPoses(*data.blob_source, 1, 1).front(), hand_, data.cut_radius_mm);
+    CutAtWrist(filtered_, InitialPoses(BlobSource(data), 1, 1).front(), hand_, data.cut_radius_mm);
     data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
   }
   data.silhouette = DataSilhouette(hand_);
@@ -227,16 +227,19 @@ HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
     for (size_t i = 0; i < first_frame_mask_.size(); ++i)
       if (!first_frame_mask_[i]) filtered_.depth_mm[i] = 0.f;
   }
-  // Where this hand's blob is searched (rest-pose hypotheses): not in the other hand's
-  // silhouette.
+  return data;
+}
+
+const DepthImage& HandTracker::BlobSource(FrameData& data) {
+  if (data.blob_source) return *data.blob_source;
   data.blob_source = &filtered_;
-  if (other && other->silhouette.size() == filtered_.depth_mm.size()) {
+  if (data.other && data.other->silhouette.size() == filtered_.depth_mm.size()) {
     blob_source_ = filtered_;
-    for (size_t i = 0; i < other->silhouette.size(); ++i)
-      if (other->silhouette[i]) blob_source_.depth_mm[i] = 0.f;
+    for (size_t i = 0; i < data.other->silhouette.size(); ++i)
+      if (data.other->silhouette[i]) blob_source_.depth_mm[i] = 0.f;
     data.blob_source = &blob_source_;
   }
-  return data;
+  return *data.blob_source;
 }
 
 std::vector<HandPose> HandTracker::StartHypotheses(const DepthImage& blob_source) const {
@@ -286,14 +289,14 @@ AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<Ha
   return result;
 }
 
-void HandTracker::Recover(const ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
+void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentResult& result,
                           FrameDiagnostics& diag) {
   // Re-initialise: the rest-pose hypotheses on this frame's blob compete with the tracked
   // pose without the smoothness prior (the motion history is what failed), on a coarse
   // mixture of the frame cut at the blob's wrist (recovery.min_leaf_px).
   diag.recovery_tried = true;
   const std::vector<HandPose> restarts =
-      InitialPoses(*data.blob_source, config_.recovery.turns, config_.recovery.shifts);
+      InitialPoses(BlobSource(data), config_.recovery.turns, config_.recovery.shifts);
   CutAtWrist(filtered_, restarts.front(), fresh_hand_, data.cut_radius_mm);
   PreprocessOptions coarse_options = config_.preprocess;
   coarse_options.min_leaf_px = config_.recovery.min_leaf_px;

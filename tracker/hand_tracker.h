@@ -98,7 +98,7 @@ class HandTracker {
     const OtherHandInFrame* other = nullptr;
     double cut_radius_mm = 0;                 // of the forearm cuts (two hands: finite)
     bool first_frame_masked = false;          // two hands, first frame: only this hand's region
-    const DepthImage* blob_source = nullptr;  // where the blob is searched
+    const DepthImage* blob_source = nullptr;  // where the blob is searched: BlobSource
     ImageMixture image;                       // cut at the predicted wrist
     std::vector<uint8_t> silhouette;          // of the image's data (two hands: not the other's)
   };
@@ -107,12 +107,15 @@ class HandTracker {
   // initialisation with the user-model fit, recovery when the frame looks lost, the
   // multi-frame refit, and what the next frame remembers of this one.
   FrameData PrepareData(const DepthImage& depth, const OtherHandInFrame* other);
+  // Where this hand's blob is searched (rest-pose hypotheses): the filtered frame, with
+  // two hands without the other hand's silhouette; made when first needed.
+  const DepthImage& BlobSource(FrameData& data);
   std::vector<HandPose> StartHypotheses(const DepthImage& blob_source) const;
   HandPose Predict() const;
   double IoU(const HandPose& theta, const FrameData& data) const;  // model against data
   AscentResult Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
                           const FrameData& data);
-  void Recover(const ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
+  void Recover(const ObjectiveContext& ctx, FrameData& data, AscentResult& result,
                FrameDiagnostics& diag);
   void RefitWhenDue(ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
                     FrameDiagnostics& diag);

@@ -135,14 +135,23 @@ void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eige
   // The point at (u, v, d) lies d (a_u + b_v) along towards_elbow.
   const double limit = wrist.dot(towards_elbow) + margin_mm;
   if (std::isfinite(max_radius_mm)) {
-    const double r2 = max_radius_mm * max_radius_mm;
+    // p = d (x_u, y_v, 1) - wrist: along = p . t, and the squared distance from the axis
+    // |p|^2 - along^2, from per-column and per-row terms, with no branch, so that rows
+    // vectorise.
+    const double r2 = max_radius_mm * max_radius_mm, wrist_t = wrist.dot(towards_elbow);
+    const double wrist2 = wrist.squaredNorm();
+    std::vector<double> x(filtered.width);
+    for (int u = 0; u < filtered.width; ++u) x[u] = (u - camera.cx) / camera.fx;
     for (int v = 0; v < filtered.height; ++v) {
+      const double y = (v - camera.cy) / camera.fy;
+      const double b = towards_elbow.y() * y + towards_elbow.z(), c = wrist.y() * y + wrist.z();
       float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
       for (int u = 0; u < filtered.width; ++u) {
-        if (!(row[u] > 0)) continue;
-        const Eigen::Vector3d p = camera.Unproject(u, v, row[u]) - wrist;
-        const double along = p.dot(towards_elbow);
-        if (along > margin_mm && (p - along * towards_elbow).squaredNorm() < r2) row[u] = 0.f;
+        const double d = row[u];
+        const double along = d * (towards_elbow.x() * x[u] + b) - wrist_t;
+        const double p2 =
+            d * d * (x[u] * x[u] + y * y + 1) - 2 * d * (wrist.x() * x[u] + c) + wrist2;
+        row[u] = d > 0 && along > margin_mm && p2 - along * along < r2 ? 0.f : row[u];
       }
     }
     return;
