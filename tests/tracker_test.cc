@@ -57,7 +57,7 @@ TEST(Preprocess, MixtureInBoxKeepsTheGaussiansInsideWithTheirOwnNormaliser) {
   const ImageMixture all =
       BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
   ASSERT_EQ(all.gaussians.size(), 8u);  // 16 px root cells centred at u = 7.5, 23.5, ...
-  const ImageMixture left = MixtureInBox(all, PixelBox{0, 0, 30, 31});
+  const ImageMixture left = MixtureInBox(all.gaussians, PixelBox{0, 0, 30, 31});
   ASSERT_EQ(left.gaussians.size(), 4u);
   std::vector<ImageGaussian> expected;
   for (const ImageGaussian& g : all.gaussians)
@@ -70,10 +70,10 @@ TEST(Preprocess, MixtureInBoxKeepsTheGaussiansInsideWithTheirOwnNormaliser) {
     EXPECT_EQ(left.u_px[i], built.u_px[i]);
   }
   // A box over the whole image keeps everything, bit for bit.
-  const ImageMixture whole = MixtureInBox(all, PixelBox{0, 0, 63, 31});
+  const ImageMixture whole = MixtureInBox(all.gaussians, PixelBox{0, 0, 63, 31});
   EXPECT_EQ(whole.self_overlap, all.self_overlap);
   EXPECT_TRUE((whole.u_px == all.u_px).all() && (whole.depth_mm == all.depth_mm).all());
-  EXPECT_TRUE(MixtureInBox(all, PixelBox{}).gaussians.empty());
+  EXPECT_TRUE(MixtureInBox(all.gaussians, PixelBox{}).gaussians.empty());
 }
 
 TEST(PixelBox, MaskBoxAndGrownClipToTheImage) {
@@ -401,6 +401,29 @@ TEST_F(TrackerTest, ModelSilhouetteMatchesItsOwnPainting) {
   shifted[0] += 30;
   EXPECT_LT(SilhouetteIoU(ModelSilhouette(model, shifted, camera_), DataSilhouette(frames_[0])),
             0.6);
+}
+
+// The box of the model's disks holds its silhouette and is at most two pixels larger on
+// each side (a disk's box is rounded outwards, and its widest row may fall between pixel
+// rows); a model behind the camera has none.
+TEST_F(TrackerTest, ModelSilhouetteBoxBoundsTheSilhouette) {
+  const HandModel model = MakeHandModel();
+  for (const HandPose& theta : truth_) {
+    const PixelBox box = ModelSilhouetteBox(model, theta, camera_);
+    const PixelBox tight = MaskBox(ModelSilhouette(model, theta, camera_), camera_.width);
+    ASSERT_FALSE(tight.empty());
+    EXPECT_LE(box.u0, tight.u0);
+    EXPECT_GE(box.u0, tight.u0 - 2);
+    EXPECT_LE(box.v0, tight.v0);
+    EXPECT_GE(box.v0, tight.v0 - 2);
+    EXPECT_GE(box.u1, tight.u1);
+    EXPECT_LE(box.u1, tight.u1 + 2);
+    EXPECT_GE(box.v1, tight.v1);
+    EXPECT_LE(box.v1, tight.v1 + 2);
+  }
+  HandPose behind = truth_[0];
+  behind[2] = -400;
+  EXPECT_TRUE(ModelSilhouetteBox(model, behind, camera_).empty());
 }
 
 TEST(LargestComponent, KeepsTheLargestSurfaceAndSplitsAtDepthSteps) {

@@ -109,15 +109,18 @@ FrameOutput HandTracker::Output(const HandPose& theta, FrameDiagnostics diagnost
   return out;
 }
 
+void CutForearmOf(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
+                  double margin_mm, double max_radius_mm, DepthImage& filtered) {
+  const Eigen::Isometry3d palm = ForwardKinematics(model.shape, theta).camera_from_bone[kPalmBone];
+  CutForearm(filtered, camera, palm.translation(), palm.linear().col(1), margin_mm, max_radius_mm);
+}
+
 void HandTracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose,
                              DepthImage& cut, double cut_radius_mm) const {
   cut = filtered;
-  if (config_.preprocess.forearm_cut_mm > 0) {
-    const Eigen::Isometry3d palm =
-        ForwardKinematics(model_.shape, wrist_pose).camera_from_bone[kPalmBone];
-    CutForearm(cut, camera_, palm.translation(), palm.linear().col(1),
-               config_.preprocess.forearm_cut_mm, cut_radius_mm);
-  }
+  if (config_.preprocess.forearm_cut_mm > 0)
+    CutForearmOf(model_, wrist_pose, camera_, config_.preprocess.forearm_cut_mm, cut_radius_mm,
+                 cut);
 }
 
 HandTracker::Winner HandTracker::BestHypothesis(const ObjectiveContext& ctx,
@@ -132,7 +135,8 @@ HandTracker::Winner HandTracker::BestHypothesis(const ObjectiveContext& ctx,
   return best;
 }
 
-FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* other) {
+FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* other,
+                              const SharedFrame* shared) {
   if (depth.width != camera_.width || depth.height != camera_.height ||
       depth.depth_mm.size() != static_cast<size_t>(depth.width) * depth.height) {
     throw std::invalid_argument(fmt::format("depth frame is {}x{} but the camera is {}x{}",
@@ -147,25 +151,27 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   const std::vector<HandPose> hypotheses =
       initialised_ ? std::vector<HandPose>{} : StartHypotheses(BlobSource(data));
   const HandPose predicted = initialised_ ? Predict() : hypotheses.front();
-  CutAtWrist(filtered_, predicted, hand_, data.cut_radius_mm);
-  data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
-  if (other && initialised_ && !data.image.gaussians.empty()) {
-    // Two hands: this hand is fitted to the data near its predicted model, normalised by
-    // their own E(C_I, C_I). With both hands' data in the normaliser E_sim would weigh
-    // about half as much against the priors as with one hand, whose weights these are.
-    // When nothing is near the prediction, the whole frame.
-    const PixelBox near = MaskBox(ModelSilhouette(model_, predicted, camera_), camera_.width)
-                              .Grown(config_.hands.near_part_growth, camera_.width, camera_.height);
-    ImageMixture part = MixtureInBox(data.image, near);
-    if (!part.gaussians.empty()) data.image = std::move(part);
+  const bool two_tracked = other && initialised_;
+  if (two_tracked && shared) {
+    data.image = NearPart(shared->gaussians, predicted);
+    data.silhouette = shared->silhouette;
   }
   if (data.image.gaussians.empty()) {
-    // A predicted wrist far off the hand can cut all of it away: then the prediction is
-    // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
-    CutAtWrist(filtered_, InitialPoses(BlobSource(data), 1, 1).front(), hand_, data.cut_radius_mm);
+    CutAtWrist(Filtered(data), predicted, hand_, data.cut_radius_mm);
     data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
+    if (two_tracked && !data.image.gaussians.empty()) {
+      ImageMixture part = NearPart(data.image.gaussians, predicted);
+      if (!part.gaussians.empty()) data.image = std::move(part);
+    }
+    if (data.image.gaussians.empty()) {
+      // A predicted wrist far off the hand can cut all of it away: then the prediction is
+      // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
+      CutAtWrist(Filtered(data), InitialPoses(BlobSource(data), 1, 1).front(), hand_,
+                 data.cut_radius_mm);
+      data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
+    }
+    data.silhouette = DataSilhouette(hand_);
   }
-  data.silhouette = DataSilhouette(hand_);
   if (other && other->silhouette.size() == data.silhouette.size()) {
     for (size_t i = 0; i < data.silhouette.size(); ++i) data.silhouette[i] &= !other->silhouette[i];
   }
@@ -211,28 +217,44 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
 HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
                                                 const OtherHandInFrame* other) {
   FrameData data;
+  data.depth = &depth;
   data.other = other;
-  FilterDepth(depth, config_.preprocess, filtered_);
+  data.cut_radius_mm = other ? kTwoHandCutRadiusMm : std::numeric_limits<double>::infinity();
+  data.first_frame_masked = !initialised_ && first_frame_mask_.size() == depth.depth_mm.size();
+  return data;
+}
+
+const DepthImage& HandTracker::Filtered(FrameData& data) {
+  if (data.filtered) return filtered_;
+  data.filtered = true;
+  FilterDepth(*data.depth, config_.preprocess, filtered_);
   if (config_.preprocess.component_step_mm > 0) {
     KeepLargestComponent(filtered_, config_.preprocess.component_step_mm);
   }
-  data.cut_radius_mm = other ? kTwoHandCutRadiusMm : std::numeric_limits<double>::infinity();
-  if (other && config_.preprocess.forearm_cut_mm > 0) {
-    CutForearm(filtered_, camera_, other->camera_from_palm.translation(),
-               other->camera_from_palm.linear().col(1), config_.preprocess.forearm_cut_mm,
+  if (data.other && config_.preprocess.forearm_cut_mm > 0) {
+    CutForearm(filtered_, camera_, data.other->camera_from_palm.translation(),
+               data.other->camera_from_palm.linear().col(1), config_.preprocess.forearm_cut_mm,
                data.cut_radius_mm);
   }
-  data.first_frame_masked = !initialised_ && first_frame_mask_.size() == filtered_.depth_mm.size();
   if (data.first_frame_masked) {
     for (size_t i = 0; i < first_frame_mask_.size(); ++i)
       if (!first_frame_mask_[i]) filtered_.depth_mm[i] = 0.f;
   }
-  return data;
+  return filtered_;
+}
+
+ImageMixture HandTracker::NearPart(const std::vector<ImageGaussian>& gaussians,
+                                   const HandPose& predicted) const {
+  // With both hands' data in the normaliser E(C_I, C_I), E_sim would weigh about half as
+  // much against the priors as with one hand, whose weights these are.
+  const PixelBox near = ModelSilhouetteBox(model_, predicted, camera_)
+                            .Grown(config_.hands.near_part_growth, camera_.width, camera_.height);
+  return MixtureInBox(gaussians, near);
 }
 
 const DepthImage& HandTracker::BlobSource(FrameData& data) {
   if (data.blob_source) return *data.blob_source;
-  data.blob_source = &filtered_;
+  data.blob_source = &Filtered(data);
   if (data.other && data.other->silhouette.size() == filtered_.depth_mm.size()) {
     blob_source_ = filtered_;
     for (size_t i = 0; i < data.other->silhouette.size(); ++i)
@@ -297,7 +319,7 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
   diag.recovery_tried = true;
   const std::vector<HandPose> restarts =
       InitialPoses(BlobSource(data), config_.recovery.turns, config_.recovery.shifts);
-  CutAtWrist(filtered_, restarts.front(), fresh_hand_, data.cut_radius_mm);
+  CutAtWrist(Filtered(data), restarts.front(), fresh_hand_, data.cut_radius_mm);
   PreprocessOptions coarse_options = config_.preprocess;
   coarse_options.min_leaf_px = config_.recovery.min_leaf_px;
   const ImageMixture coarse = BuildImageMixture(fresh_hand_, camera_, coarse_options);

@@ -61,6 +61,20 @@ struct OtherHandInFrame {
 // axis (preprocess.h), so that it leaves the other hand alone.
 inline constexpr double kTwoHandCutRadiusMm = 60;
 
+// With two hands, once both track: the frame prepared once for both (two_hand_tracker.cc):
+// filtered, both forearms cut at their predicted wrists (within kTwoHandCutRadiusMm of
+// their axes), its mixture and its data silhouette. Each hand takes the part of the
+// mixture near its own predicted model.
+struct SharedFrame {
+  std::vector<ImageGaussian> gaussians;  // BuildImageGaussians
+  std::vector<uint8_t> silhouette;
+};
+
+// Cuts the forearm of `model` posed at theta off `filtered` (preprocess.h's CutForearm at
+// its wrist, along its palm's axis).
+void CutForearmOf(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
+                  double margin_mm, double max_radius_mm, DepthImage& filtered);
+
 // One frame at a time.
 class HandTracker {
  public:
@@ -71,7 +85,14 @@ class HandTracker {
   // Throws std::invalid_argument when the frame's size is not the camera's. With `other`,
   // the other hand of two takes part in the objective, its forearm is cut, and its
   // silhouette's data are neither searched for this hand's blob nor counted in its IoU.
-  FrameOutput Step(const DepthImage& depth, const OtherHandInFrame* other = nullptr);
+  // With `shared` (and `other`), a tracked frame's data are the part of the shared frame
+  // near this hand's prediction; the hand filters the frame itself only when it needs it
+  // (recovery, nothing near the prediction).
+  FrameOutput Step(const DepthImage& depth, const OtherHandInFrame* other = nullptr,
+                   const SharedFrame* shared = nullptr);
+
+  // The pose predicted for the next frame from the last two (once initialised).
+  HandPose Predict() const;
 
   // Two hands: on the first frame with a hand only the data inside this mask (row-major,
   // 1 = this hand's) are seen.
@@ -95,7 +116,9 @@ class HandTracker {
 
   // A frame's data as this hand sees them.
   struct FrameData {
+    const DepthImage* depth = nullptr;  // the frame as given
     const OtherHandInFrame* other = nullptr;
+    bool filtered = false;                    // filtered_ holds this frame: Filtered
     double cut_radius_mm = 0;                 // of the forearm cuts (two hands: finite)
     bool first_frame_masked = false;          // two hands, first frame: only this hand's region
     const DepthImage* blob_source = nullptr;  // where the blob is searched: BlobSource
@@ -111,7 +134,14 @@ class HandTracker {
   // two hands without the other hand's silhouette; made when first needed.
   const DepthImage& BlobSource(FrameData& data);
   std::vector<HandPose> StartHypotheses(const DepthImage& blob_source) const;
-  HandPose Predict() const;
+  // The frame filtered as this hand sees it (range, median, the other hand's forearm cut;
+  // on the first frame of two hands only this hand's region), in filtered_; made once per
+  // frame, when first needed.
+  const DepthImage& Filtered(FrameData& data);
+  // Two hands: the part of a frame's image Gaussians near this hand's model at
+  // `predicted`, as a mixture with its own normaliser; empty when nothing is near.
+  ImageMixture NearPart(const std::vector<ImageGaussian>& gaussians,
+                        const HandPose& predicted) const;
   double IoU(const HandPose& theta, const FrameData& data) const;  // model against data
   AscentResult Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
                           const FrameData& data);

@@ -284,15 +284,21 @@ ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
   return m;
 }
 
-ImageMixture MixtureInBox(const ImageMixture& image, const PixelBox& box) {
+ImageMixture MixtureInBox(const std::vector<ImageGaussian>& gaussians, const PixelBox& box) {
   std::vector<ImageGaussian> inside;
-  for (const ImageGaussian& g : image.gaussians)
+  for (const ImageGaussian& g : gaussians)
     if (box.Contains(g.u_px, g.v_px)) inside.push_back(g);
   return MakeImageMixture(std::move(inside));
 }
 
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
                                const PreprocessOptions& options) {
+  return MakeImageMixture(BuildImageGaussians(filtered, camera, options));
+}
+
+std::vector<ImageGaussian> BuildImageGaussians(const DepthImage& filtered,
+                                               const CameraIntrinsics& camera,
+                                               const PreprocessOptions& options) {
   // The root cells (max_leaf_px wide, from the image origin) that hold valid pixels.
   const int root = options.max_leaf_px;
   // (Pixels are 0 or positive, so a pixel is valid exactly when its bits are not all 0:
@@ -310,7 +316,7 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
   }
   for (int u = 0; u < filtered.width; ++u)
     if (column_bits[u]) cu0 = std::min(cu0, u / root), cu1 = u / root;
-  if (cu1 < 0) return MakeImageMixture({});
+  if (cu1 < 0) return {};
   // Levels from the smallest cells that can be leaves up to the root cells, each over
   // the same window of pixels; the smallest is built from the pixels themselves.
   std::vector<Level> levels;
@@ -379,7 +385,7 @@ ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsic
   const int top = static_cast<int>(levels.size()) - 1;
   for (int cv = cv0; cv <= cv1; ++cv)
     for (int cu = cu0; cu <= cu1; ++cu) Subdivide(levels, top, cu, cv, camera, options, gaussians);
-  return MakeImageMixture(std::move(gaussians));
+  return gaussians;
 }
 
 }  // namespace handtrack

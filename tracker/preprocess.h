@@ -59,9 +59,9 @@ Eigen::Index CountDepthBelow(const ImageMixture& m, double x_mm) {
 // Sorts the Gaussians by depth (stable), fills the columns and E(C_I, C_I).
 ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians);
 
-// The Gaussians of `image` whose centres lie in `box`, as a mixture of their own (its
-// normaliser E(C_I, C_I) is theirs alone).
-ImageMixture MixtureInBox(const ImageMixture& image, const PixelBox& box);
+// The Gaussians whose centres lie in `box`, as a mixture of their own (its normaliser
+// E(C_I, C_I) is theirs alone).
+ImageMixture MixtureInBox(const std::vector<ImageGaussian>& gaussians, const PixelBox& box);
 
 // Range cut and median filter; invalid pixels are 0. The median of a window is taken over
 // its valid pixels, and a pixel stays valid only when most of its window is valid.
@@ -85,6 +85,10 @@ void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera,
 // pixels inside it. Only the root cells that hold valid pixels are visited.
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
                                const PreprocessOptions& options);
+// The same leaves as a list, in quadtree order, without the mixture's columns and normaliser.
+std::vector<ImageGaussian> BuildImageGaussians(const DepthImage& filtered,
+                                               const CameraIntrinsics& camera,
+                                               const PreprocessOptions& options);
 
 // Overlap integral of two unnormalised isotropic 2D Gaussians (peak 1):
 // 2 pi s1^2 s2^2 / (s1^2 + s2^2) exp(-r^2 / (2 (s1^2 + s2^2))).

@@ -8,10 +8,13 @@ namespace handtrack {
 // (The loops go through raw pointers: a uint8_t store may alias anything, so through a
 // std::vector the compiler reloads its data pointer and size after every store.)
 
-std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta,
-                                     const CameraIntrinsics& camera) {
-  std::vector<uint8_t> mask(static_cast<size_t>(camera.width) * camera.height, 0);
-  uint8_t* const out = mask.data();
+namespace {
+
+// Calls fn(centre_u, centre_v, radius, box) for each of the model's projected 1-sigma
+// disks, with its pixel box clipped to the image (maybe empty).
+template <typename Fn>
+void ForEachModelDisk(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
+                      Fn fn) {
   const std::vector<Eigen::Vector3d> centres =
       GaussianCentres(model, ForwardKinematics(model.shape, theta));
   for (size_t j = 0; j < centres.size(); ++j) {
@@ -19,20 +22,42 @@ std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& the
     if (!uv) continue;
     const double uc = uv->x(), vc = uv->y();
     const double r = model.gaussians[j].sigma_mm * camera.MeanFocal() / centres[j].z();
-    const int v0 = std::max(0, static_cast<int>(std::floor(vc - r)));
-    const int v1 = std::min(camera.height - 1, static_cast<int>(std::ceil(vc + r)));
-    const int u0 = std::max(0, static_cast<int>(std::floor(uc - r)));
-    const int u1 = std::min(camera.width - 1, static_cast<int>(std::ceil(uc + r)));
-    for (int v = v0; v <= v1; ++v) {
+    const PixelBox box{std::max(0, static_cast<int>(std::floor(uc - r))),
+                       std::max(0, static_cast<int>(std::floor(vc - r))),
+                       std::min(camera.width - 1, static_cast<int>(std::ceil(uc + r))),
+                       std::min(camera.height - 1, static_cast<int>(std::ceil(vc + r)))};
+    fn(uc, vc, r, box);
+  }
+}
+
+}  // namespace
+
+std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta,
+                                     const CameraIntrinsics& camera) {
+  std::vector<uint8_t> mask(static_cast<size_t>(camera.width) * camera.height, 0);
+  uint8_t* const out = mask.data();
+  ForEachModelDisk(model, theta, camera, [&](double uc, double vc, double r, const PixelBox& box) {
+    for (int v = box.v0; v <= box.v1; ++v) {
       const double dv = v - vc;
       uint8_t* row = out + static_cast<size_t>(v) * camera.width;
-      for (int u = u0; u <= u1; ++u) {
+      for (int u = box.u0; u <= box.u1; ++u) {
         const double du = u - uc;
         row[u] |= static_cast<uint8_t>(du * du + dv * dv <= r * r);
       }
     }
-  }
+  });
   return mask;
+}
+
+PixelBox ModelSilhouetteBox(const HandModel& model, const HandPose& theta,
+                            const CameraIntrinsics& camera) {
+  PixelBox all{camera.width, camera.height, -1, -1};
+  ForEachModelDisk(model, theta, camera, [&](double, double, double, const PixelBox& box) {
+    if (box.empty()) return;
+    all = {std::min(all.u0, box.u0), std::min(all.v0, box.v0), std::max(all.u1, box.u1),
+           std::max(all.v1, box.v1)};
+  });
+  return all.empty() ? PixelBox{} : all;
 }
 
 std::vector<uint8_t> DataSilhouette(const DepthImage& filtered) {

@@ -15,6 +15,11 @@ std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& the
                                      const CameraIntrinsics& camera);
 std::vector<uint8_t> DataSilhouette(const DepthImage& filtered);
 
+// The bounding box of ModelSilhouette's disks (each disk's box, clipped to the image),
+// without drawing them; empty when none is in front of the camera or all lie outside.
+PixelBox ModelSilhouetteBox(const HandModel& model, const HandPose& theta,
+                            const CameraIntrinsics& camera);
+
 // Intersection over union of two masks of the same size; 0 when both are empty.
 double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
 

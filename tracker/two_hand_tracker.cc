@@ -1,5 +1,7 @@
 #include "tracker/two_hand_tracker.h"
 
+#include <chrono>
+
 #include "tracker/preprocess.h"
 #include "tracker/silhouette.h"
 
@@ -75,14 +77,36 @@ std::array<FrameOutput, 2> TwoHandTracker::Step(const DepthImage& depth) {
       depth.height == camera_.height &&
       depth.depth_mm.size() == static_cast<size_t>(depth.width) * depth.height)
     SplitFirstFrame(depth);
+  // Once both track, the frame is prepared once for both (hand_tracker.h's SharedFrame);
+  // its time is split between the hands' preprocessing times.
+  std::optional<SharedFrame> shared;
+  double shared_ms = 0;
+  if (hands_[0].initialised() && hands_[1].initialised()) {
+    const auto start = std::chrono::steady_clock::now();
+    shared = Share(depth);
+    shared_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  const SharedFrame* frame = shared ? &*shared : nullptr;
   std::optional<OtherHandInFrame> left_view;
   if (left_pose_) left_view = View(1, *left_pose_);
   std::array<FrameOutput, 2> out;
-  out[0] = hands_[0].Step(depth, left_view ? &*left_view : nullptr);
+  out[0] = hands_[0].Step(depth, left_view ? &*left_view : nullptr, frame);
   const OtherHandInFrame right_view = View(0, out[0].theta);
-  out[1] = hands_[1].Step(depth, hands_[0].initialised() ? &right_view : nullptr);
+  out[1] = hands_[1].Step(depth, hands_[0].initialised() ? &right_view : nullptr, frame);
   if (hands_[1].initialised()) left_pose_ = out[1].theta;
+  for (FrameOutput& hand : out) hand.diagnostics.preprocess_ms += shared_ms / 2;
   return out;
+}
+
+SharedFrame TwoHandTracker::Share(const DepthImage& depth) const {
+  DepthImage filtered = FilterDepth(depth, config_.preprocess);
+  if (config_.preprocess.forearm_cut_mm > 0) {
+    for (const HandTracker& hand : hands_)
+      CutForearmOf(hand.model(), hand.Predict(), camera_, config_.preprocess.forearm_cut_mm,
+                   kTwoHandCutRadiusMm, filtered);
+  }
+  return {BuildImageGaussians(filtered, camera_, config_.preprocess), DataSilhouette(filtered)};
 }
 
 }  // namespace handtrack

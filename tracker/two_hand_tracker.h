@@ -10,7 +10,9 @@
 // The first frame with data must show the hands apart, side by side: its valid pixels are
 // split in two by 2-means on their 3D points, the right hand the cluster on the image's
 // left (as a person facing the camera holds them); on that frame each hand sees only its
-// cluster.
+// cluster. Once both hands track, the frame is preprocessed once for both (SharedFrame):
+// each hand takes the part of its mixture near its own predicted model; a hand filters
+// the frame again on its own only to search its blob (recovery) or when nothing is near.
 #pragma once
 
 #include <array>
@@ -32,6 +34,9 @@ class TwoHandTracker {
 
  private:
   OtherHandInFrame View(size_t hand, const HandPose& theta) const;
+  // Once both hands track: the frame filtered, both forearms cut at the hands' predicted
+  // wrists, its mixture and data silhouette.
+  SharedFrame Share(const DepthImage& depth) const;
   // On the first frame: each hand's region.
   void SplitFirstFrame(const DepthImage& depth);
 
