@@ -62,7 +62,8 @@ int main(int argc, char** argv) {
   CLI::App* synth = app.add_subcommand(
       "synth",
       "Write the synthetic test set (synthdexter), with --dev the development set, with "
-      "--two-hands the two-hand set (synthtwohands)");
+      "--two-hands the two-hand set (synthtwohands; with --dev synthtwohands_dev; with --alone "
+      "each hand alone)");
   synth->add_option("--out", synth_o.out_dir, "Output folder")->required();
   synth->add_option("--seed", synth_o.seed, "Noise seed")->capture_default_str();
   synth
@@ -76,16 +77,19 @@ int main(int argc, char** argv) {
                    "Folder of Dexter 1 label files <seq>.txt")
       ->capture_default_str()
       ->check(CLI::ExistingDirectory);
-  CLI::Option* dev_flag =
-      synth->add_flag("--dev", synth_o.dev,
-                      "Write the development set (synthdev: subjects 1-6, procedural motion) "
-                      "instead of synthdexter");
+  synth->add_flag("--dev", synth_o.dev,
+                  "Write the development set (synthdev: subjects 1-6, procedural motion) "
+                  "instead of synthdexter; with --two-hands the two-hand development set "
+                  "(synthtwohands_dev: subjects 2 and 5, procedural motion)");
   CLI::Option* two_hands_flag =
-      synth
-          ->add_flag("--two-hands", synth_o.two_hands,
-                     "Write the two-hand set (synthtwohands: subjects 7 and 8, a left and a right "
-                     "hand, Dexter 1 motion) instead of synthdexter")
-          ->excludes(dev_flag);
+      synth->add_flag("--two-hands", synth_o.two_hands,
+                      "Write the two-hand set (synthtwohands: subjects 7 and 8, a left and a "
+                      "right hand, Dexter 1 motion) instead of synthdexter");
+  synth
+      ->add_flag("--alone", synth_o.alone,
+                 "With --two-hands: each two-hand sequence S as S_right and S_left, the other "
+                 "hand removed (the same scene, motion, frames and noise)")
+      ->needs(two_hands_flag);
   synth
       ->add_flag("--mirror", synth_o.mirror,
                  "Write the same set as a left hand: every scene mirrored in the camera's x, "

@@ -25,6 +25,7 @@
 #include "datasets/synth/synth_two_hands.h"
 #include "datasets/synth/synth_writer.h"
 #include "datasets/synth/tof_noise.h"
+#include "datasets/synth/two_hand_scenes.h"
 
 namespace handtrack::datasets {
 namespace {
@@ -555,6 +556,168 @@ TEST(SynthTwoHands, FourSequencesOfTwoSubjectsWithBothHandsAndOverlapCounts) {
   }
   EXPECT_GE(dexter_sequences.size(), 6u);
   EXPECT_EQ(info["sequences"]["ball"]["ball"]["diameter_mm"], 68);
+  std::filesystem::remove_all(tmp);
+}
+
+TEST(SynthTwoHandsDev, FourSequencesOfDevelopmentSubjectsInProceduralMotion) {
+  const auto tmp = std::filesystem::temp_directory_path() / "ht_synth_two_hands_dev";
+  std::filesystem::remove_all(tmp);
+  SynthTwoHandsOptions options;
+  options.dev = true;
+  options.out_dir = tmp;
+  options.max_frames = 12;  // the scripted paths still run their whole course
+  const auto reports = GenerateSynthTwoHands(options);
+  ASSERT_EQ(reports.size(), 4u);
+  const auto info = nlohmann::json::parse(ReadBytes(tmp / "synth_info.json"));
+  EXPECT_EQ(info["dataset"], "synthtwohands_dev");
+  EXPECT_EQ(info["role"], "development");
+  // synthdev's subjects (1-6), neither the two-hand test set's nor synthdexter's.
+  EXPECT_EQ(info["sides"]["left"], kTwoHandsDevLeftSubject);
+  EXPECT_EQ(info["sides"]["right"], kTwoHandsDevRightSubject);
+  for (int k : {kTwoHandsDevLeftSubject, kTwoHandsDevRightSubject}) {
+    EXPECT_GE(k, 1);
+    EXPECT_LE(k, 6);
+  }
+  EXPECT_EQ(info["subjects"][std::to_string(kTwoHandsDevRightSubject)],
+            SubjectMeasurementsOf(kTwoHandsDevRightSubject).ToJson());
+  // The test set's scenes, not its bytes: other paths, motion, walls and noise.
+  const auto test_tmp = tmp / "test";
+  SynthTwoHandsOptions test_options;
+  test_options.annotations_dir =
+      std::filesystem::path(HT_SOURCE_DIR) / "datasets/dexter1_annotations";
+  test_options.out_dir = test_tmp;
+  test_options.max_frames = 2;
+  const auto test_reports = GenerateSynthTwoHands(test_options);
+  ASSERT_EQ(test_reports.size(), reports.size());
+  for (size_t s = 0; s < reports.size(); ++s) {
+    SCOPED_TRACE(reports[s].name);
+    EXPECT_EQ(reports[s].name, test_reports[s].name);
+    const Sequence seq = ReadSequence(tmp, reports[s].name);
+    EXPECT_TRUE(seq.warnings.empty());
+    ASSERT_EQ(seq.hands.size(), 2u);
+    EXPECT_EQ(seq.hands[0].side, HandSide::kRight);
+    EXPECT_EQ(seq.hands[1].side, HandSide::kLeft);
+    ASSERT_EQ(seq.hands_overlap_px.size(), 12u);
+    EXPECT_TRUE(seq.axis_check.agrees);
+    EXPECT_LT(seq.hands[0].frames[0].point_mm[kPalmPoint].x(), -50);
+    EXPECT_GT(seq.hands[1].frames[0].point_mm[kPalmPoint].x(), 50);
+    EXPECT_EQ(reports[s].frames_with_label_outside_image, 0);
+    if (reports[s].name == "sidebyside") {
+      EXPECT_EQ(reports[s].frames_overlapping, 0);
+    } else {
+      EXPECT_GT(reports[s].frames_overlapping, 0);
+    }
+    const auto& hands = info["sequences"][reports[s].name]["hands"];
+    EXPECT_FALSE(hands["left"].contains("dexter1_sequence"));
+    EXPECT_TRUE(hands["right"].contains("theme"));
+    const std::string depth = reports[s].name + "/tof/depth/depth_00000.png";
+    EXPECT_NE(ReadBytes(tmp / depth), ReadBytes(test_tmp / depth));
+  }
+  EXPECT_EQ(info["sequences"]["ball"]["ball"]["held_by"], "right");
+  std::filesystem::remove_all(tmp);
+}
+
+// Grown by `margin` px (Chebyshev): the pixels a removed primitive can reach, itself and
+// through the noise's flying pixels (4-neighbours).
+std::vector<uint8_t> GrownSilhouette(const DepthImage& d, int margin) {
+  std::vector<uint8_t> out(d.depth_mm.size(), 0);
+  for (int v = 0; v < d.height; ++v) {
+    for (int u = 0; u < d.width; ++u) {
+      if (d.at(u, v) <= 0) continue;
+      for (int y = std::max(0, v - margin); y <= std::min(d.height - 1, v + margin); ++y)
+        for (int x = std::max(0, u - margin); x <= std::min(d.width - 1, u + margin); ++x)
+          out[static_cast<size_t>(y) * d.width + x] = 1;
+    }
+  }
+  return out;
+}
+
+// Each hand alone is its two-hand scene with the other hand removed: outside the removed
+// hand's silhouette (forearm and, for the right hand, the ball included) grown by 3 px an
+// alone frame is the two-hand frame exactly (the same noise stream; next to the silhouette,
+// 1 px, the noise's flying pixels see the removed hand's edge), and its labels are
+// that hand's of the two-hand sequence, byte for byte (a left hand's in annotations/left/,
+// a right hand's in Dexter 1's annotations/).
+TEST(SynthTwoHandsAlone, AwayFromTheRemovedHandTheFrameIsTheTwoHandFrame) {
+  const auto tmp = std::filesystem::temp_directory_path() / "ht_synth_two_hands_alone";
+  const CameraIntrinsics camera = Senz3dIntrinsics();
+  for (const bool dev : {true, false}) {
+    SCOPED_TRACE(dev ? "synthtwohands_dev" : "synthtwohands");
+    std::filesystem::remove_all(tmp);
+    SynthTwoHandsOptions options;
+    options.annotations_dir = std::filesystem::path(HT_SOURCE_DIR) / "datasets/dexter1_annotations";
+    options.dev = dev;
+    options.max_frames = dev ? 5 : 3;
+    options.out_dir = tmp / "two";
+    GenerateSynthTwoHands(options);
+    options.alone = true;
+    options.out_dir = tmp / "alone";
+    const auto reports = GenerateSynthTwoHands(options);
+    ASSERT_EQ(reports.size(), 8u);
+    const auto info = nlohmann::json::parse(ReadBytes(tmp / "alone/synth_info.json"));
+    EXPECT_EQ(info["dataset"], dev ? "synthtwohands_dev_alone" : "synthtwohands_alone");
+    EXPECT_EQ(info["role"], dev ? "development" : "test");
+    EXPECT_EQ(info["sequences"].size(), 8u);
+
+    const TwoHandSet set = SynthTwoHandsSet(options);  // the scenes again, for the silhouettes
+    for (size_t s = 0; s < set.scenes.size(); ++s) {
+      const SyntheticSequence two = TwoHandSequence(set, s);
+      for (const SyntheticSequence& alone : AloneSequences(two)) {
+        SCOPED_TRACE(alone.name);
+        ASSERT_EQ(alone.hands.size(), 1u);
+        const HandSide side = alone.hands[0].side;
+        EXPECT_EQ(alone.name, two.name + "_" + std::string(HandSideName(side)));
+        const std::string side_name(HandSideName(side));
+        EXPECT_EQ(info["sequences"][alone.name]["side"], side_name);
+        EXPECT_EQ(info["sequences"][alone.name]["two_hand_sequence"], two.name);
+        const auto two_labels = tmp / "two" / two.name / "annotations" / side_name;
+        const auto alone_labels = side == HandSide::kRight
+                                      ? tmp / "alone" / alone.name / "annotations"
+                                      : tmp / "alone" / alone.name / "annotations/left";
+        for (const char* file : {"Pos3D.txt", "Pos2D.txt"}) {
+          EXPECT_EQ(ReadBytes(alone_labels / file), ReadBytes(two_labels / file)) << file;
+        }
+        const Sequence read = ReadSequence(tmp / "alone", alone.name);
+        ASSERT_EQ(read.hands.size(), 1u);
+        EXPECT_EQ(read.hands[0].side, side);
+        EXPECT_TRUE(read.warnings.empty());
+        EXPECT_TRUE(read.hands_overlap_px.empty());
+
+        const SyntheticHand& removed = two.hands[side == HandSide::kRight ? 0 : 1];
+        ASSERT_NE(removed.side, side);
+        const size_t frames = two.hands[0].poses.size();
+        ASSERT_EQ(read.depth_files.size(), frames);
+        for (size_t f = 0; f < frames; ++f) {
+          SurfaceScene scene =
+              SubjectScene(removed.subject, PoseSubjectHand(removed.subject, removed.poses[f]),
+                           two.wall_normal.normalized(), 0);
+          if (removed.side == HandSide::kLeft) scene = MirrorX(scene);
+          if (removed.side == HandSide::kRight && !two.objects.empty()) {
+            for (const TaperedCapsule& c : two.objects[f]) scene.capsules.push_back(c);
+          }
+          const std::vector<uint8_t> near_removed =
+              GrownSilhouette(RenderPrimitives(scene, camera), 3);
+          char png[48];
+          std::snprintf(png, sizeof png, "tof/depth/depth_%05zu.png", f);
+          const DepthImage with_both = ReadDepthPng(tmp / "two" / two.name / png, camera);
+          const DepthImage with_one = ReadDepthPng(tmp / "alone" / alone.name / png, camera);
+          int compared = 0, differing = 0, differing_near = 0;
+          for (size_t i = 0; i < with_both.depth_mm.size(); ++i) {
+            const bool same = with_both.depth_mm[i] == with_one.depth_mm[i];
+            if (near_removed[i]) {
+              differing_near += !same;
+              continue;
+            }
+            ++compared;
+            differing += !same;
+          }
+          EXPECT_EQ(differing, 0) << "frame " << f;
+          EXPECT_GT(compared, camera.width * camera.height / 2) << "frame " << f;
+          EXPECT_GT(differing_near, 100) << "frame " << f;  // the other hand is gone
+        }
+      }
+    }
+  }
   std::filesystem::remove_all(tmp);
 }
 

@@ -1,7 +1,7 @@
 # The synthetic benchmark generators: the test set synthdexter (a subject fitted to the
-# vendored Dexter 1 labels) and the development set synthdev (other subjects, procedural
-# motion), rendered with time-of-flight noise and written in the Dexter 1 layout
-# (datasets/). The subjects have their own kinematics: nothing here links the tracker.
+# vendored Dexter 1 labels), the development set synthdev (other subjects, procedural
+# motion) and the two-hand sets synthtwohands and synthtwohands_dev (and each hand alone),
+# rendered with time-of-flight noise and written in the Dexter 1 layout (datasets/). The subjects have their own kinematics: nothing here links the tracker.
 add_library(handtrack_synth
   dexter_fit.cc
   ground_truth_points.cc
@@ -16,8 +16,10 @@ add_library(handtrack_synth
   synth_dev.cc
   synth_dexter.cc
   synth_two_hands.cc
+  synth_two_hands_dev.cc
   synth_writer.cc
   tof_noise.cc
+  two_hand_scenes.cc
 )
 add_library(handtrack::synth ALIAS handtrack_synth)
 target_include_directories(handtrack_synth PUBLIC ${HT_SOURCE_ROOT})

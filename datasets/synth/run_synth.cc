@@ -50,12 +50,15 @@ int RunSynthTwoHands(const SynthCommandOptions& o) {
   options.out_dir = o.out_dir;
   options.seed = o.seed;
   options.max_frames = o.max_frames;
+  options.dev = o.dev;
+  options.alone = o.alone;
   const auto start = std::chrono::steady_clock::now();
   const auto reports = GenerateSynthTwoHands(options, PrintProgress);
   int frames = 0;
   for (const auto& r : reports) frames += r.frames;
-  fmt::print("synth: wrote the two-hand set, {} frames of {} sequences, to {} in {:.1f} s\n",
-             frames, reports.size(), o.out_dir,
+  fmt::print("synth: wrote the two-hand {} set{}, {} frames of {} sequences, to {} in {:.1f} s\n",
+             o.dev ? "development" : "test", o.alone ? " with each hand alone" : "", frames,
+             reports.size(), o.out_dir,
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return 0;
 }

@@ -1,5 +1,5 @@
-// `handtrack synth`: writes synthdexter, with dev synthdev, with two_hands synthtwohands, and
-// prints what it wrote.
+// `handtrack synth`: writes synthdexter, with dev synthdev, with two_hands synthtwohands
+// (and dev synthtwohands_dev; alone each hand of either alone), and prints what it wrote.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +11,8 @@ struct SynthCommandOptions {
   std::string out_dir;
   uint64_t seed = 1;
   bool dev = false;             // the development set (synthdev) instead of the test set
-  bool two_hands = false;       // the two-hand set (synthtwohands) instead of the test set
+  bool two_hands = false;       // the two-hand set (synthtwohands; with dev synthtwohands_dev)
+  bool alone = false;           // two_hands only: each hand alone (<seq>_right, <seq>_left)
   bool mirror = false;          // synthdexter or synthdev as a left hand (scene_mirror.h)
   std::string annotations_dir;  // the Dexter 1 label files (synthdexter, synthtwohands)
   // synthdexter only: the subject (0 = its default), a subset.
