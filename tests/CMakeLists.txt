@@ -49,6 +49,15 @@ ht_add_test(resume_test handtrack::eval GTest::gmock)
 target_compile_definitions(resume_test PRIVATE HT_HANDTRACK_BINARY="$<TARGET_FILE:handtrack>")
 add_dependencies(resume_test handtrack)
 
+# scripts/two_hands_vs_alone.py (two hands against each hand alone) on tiny CSVs it writes
+# to a temp folder: a known case's figures and the error messages on bad input.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME two_hands_vs_alone_script
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/two_hands_vs_alone_test.py
+                   ${HT_SOURCE_ROOT}/scripts/two_hands_vs_alone.py)
+endif()
+
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed
 # reference figures (scripts/regression_run.sh).
 add_test(NAME accuracy_regression
