@@ -6,6 +6,9 @@ SEED      ?= 1
 SYNTH_DIR ?= data/synthdexter
 DEV_DIR   ?= data/synthdev
 SYNTH2_DIR ?= data/synthtwohands
+SYNTH2_ALONE_DIR ?= data/synthtwohands_alone
+SYNTH2_DEV_DIR ?= data/synthtwohands_dev
+SYNTH2_DEV_ALONE_DIR ?= data/synthtwohands_dev_alone
 DATA      ?= $(SYNTH_DIR)
 OUT       ?= results/latest
 HANDTRACK := $(BUILD_DIR)/eval/handtrack
@@ -19,7 +22,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval eval-two-hands ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data two-hands-data clean
+.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
 
 all: build
 
@@ -42,10 +45,22 @@ data: build
 two-hands-data: build
 	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH2_DIR) $(SEED) -1 --two-hands
 
-# The development set (synthdev: its own subjects and procedural motion): tune here, never
-# on synthdexter.
-dev-data: build
+# Each hand of synthtwohands alone (synthtwohands_alone: <seq>_right, <seq>_left, the other
+# hand removed from the same scene), the single-hand reference of the two-hand tracker.
+two-hands-alone-data: build
+	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH2_ALONE_DIR) $(SEED) -1 --two-hands --alone
+
+# The development set (synthdev: its own subjects and procedural motion) and the two-hand
+# development set (synthtwohands_dev): tune here, never on synthdexter or synthtwohands.
+dev-data: build two-hands-dev-data
 	@bash scripts/make_synthetic.sh $(HANDTRACK) $(DEV_DIR) $(SEED) -1 --dev
+
+# The two-hand development set (synthtwohands_dev: subjects 2 and 5, procedural motion, the
+# four kinds of scene of synthtwohands on paths of their own) and each of its hands alone.
+two-hands-dev-data: build
+	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH2_DEV_DIR) $(SEED) -1 --two-hands --dev
+two-hands-dev-alone-data: build
+	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH2_DEV_ALONE_DIR) $(SEED) -1 --two-hands --dev --alone
 
 # The rows (eval/configs/README.md): the project's default tracker (the primary, "tracker"),
 # the paper's method as published ("paper"), the default without recovery and from a wrong
@@ -63,13 +78,30 @@ eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 
 # The two-hand set (synthtwohands) into $(OUT)/synthtwohands: the two-hand tracker
 # (two_hands.json, the primary) and the single-hand default beside it, for accuracy and
-# frame time in one run. `make eval` runs it after the eval of the default DATA
-# (TWO_HANDS_EVAL empty: not).
+# frame time in one run; then the default on each hand alone (synthtwohands_alone) into
+# $(OUT)/synthtwohands_alone, and the two against each other on the same frames
+# (scripts/two_hands_vs_alone.py: $(OUT)/synthtwohands/vs_alone.md and .json). `make eval`
+# runs it after the eval of the default DATA (TWO_HANDS_EVAL empty: not).
 TWO_HANDS_EVAL ?= $(if $(filter $(SYNTH_DIR),$(DATA)),yes)
-eval-two-hands: build two-hands-data
+eval-two-hands: build two-hands-data two-hands-alone-data
 	@$(HANDTRACK) eval --data $(SYNTH2_DIR) --out $(OUT)/synthtwohands \
 	  --config eval/configs/two_hands.json --config eval/configs/default.json $(EVAL_FLAGS)
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands
+	@$(HANDTRACK) eval --data $(SYNTH2_ALONE_DIR) --out $(OUT)/synthtwohands_alone \
+	  --config eval/configs/default.json $(EVAL_FLAGS)
+	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands_alone
+	@/usr/bin/python3 scripts/two_hands_vs_alone.py $(OUT)/synthtwohands $(OUT)/synthtwohands_alone
+
+# The same on the two-hand development set: synthtwohands_dev into $(OUT)/synthtwohands_dev,
+# each hand alone into $(OUT)/synthtwohands_dev_alone, vs_alone.md in the former.
+eval-two-hands-dev: build two-hands-dev-data two-hands-dev-alone-data
+	@$(HANDTRACK) eval --data $(SYNTH2_DEV_DIR) --out $(OUT)/synthtwohands_dev \
+	  --config eval/configs/two_hands.json --config eval/configs/default.json $(EVAL_FLAGS)
+	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands_dev
+	@$(HANDTRACK) eval --data $(SYNTH2_DEV_ALONE_DIR) --out $(OUT)/synthtwohands_dev_alone \
+	  --config eval/configs/default.json $(EVAL_FLAGS)
+	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands_dev_alone
+	@/usr/bin/python3 scripts/two_hands_vs_alone.py $(OUT)/synthtwohands_dev $(OUT)/synthtwohands_dev_alone
 
 # The paper's term ablation (Fig. 6) and leave-one-out, all sequences: of the project's
 # default tracker into $(OUT)/ablation, of the paper's method as published into
