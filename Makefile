@@ -78,19 +78,27 @@ eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 
 # The two-hand set (synthtwohands) into $(OUT)/synthtwohands: the two-hand tracker
 # (two_hands.json, the primary) and the single-hand default beside it, for accuracy and
-# frame time in one run; then the default on each hand alone (synthtwohands_alone) into
-# $(OUT)/synthtwohands_alone, and the two against each other on the same frames
+# frame time in one run; then each hand alone (synthtwohands_alone), the default tracker told
+# its side (eval/configs/right_hand.json, left_hand.json), into $(OUT)/synthtwohands_alone/right
+# and .../left, and the two against each other on the same frames
 # (scripts/two_hands_vs_alone.py: $(OUT)/synthtwohands/vs_alone.md and .json). `make eval`
 # runs it after the eval of the default DATA (TWO_HANDS_EVAL empty: not).
 TWO_HANDS_EVAL ?= $(if $(filter $(SYNTH_DIR),$(DATA)),yes)
+# $(call eval-alone,DATA,OUT): the hands alone of a two-hand set, the <seq>_right sequences
+# with hands.side = right into OUT/right, the <seq>_left ones with left into OUT/left.
+eval-alone = for side in right left; do \
+	  seqs=$$(ls $(1) | grep "_$$side$$" | paste -sd, -); \
+	  $(HANDTRACK) eval --data $(1) --out $(2)/$$side --sequences $$seqs \
+	    --config eval/configs/$${side}_hand.json $(EVAL_FLAGS) && \
+	  /usr/bin/python3 scripts/plot_results.py $(2)/$$side || exit 1; \
+	done
 eval-two-hands: build two-hands-data two-hands-alone-data
 	@$(HANDTRACK) eval --data $(SYNTH2_DIR) --out $(OUT)/synthtwohands \
 	  --config eval/configs/two_hands.json --config eval/configs/default.json $(EVAL_FLAGS)
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands
-	@$(HANDTRACK) eval --data $(SYNTH2_ALONE_DIR) --out $(OUT)/synthtwohands_alone \
-	  --config eval/configs/default.json $(EVAL_FLAGS)
-	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands_alone
-	@/usr/bin/python3 scripts/two_hands_vs_alone.py $(OUT)/synthtwohands $(OUT)/synthtwohands_alone
+	@$(call eval-alone,$(SYNTH2_ALONE_DIR),$(OUT)/synthtwohands_alone)
+	@/usr/bin/python3 scripts/two_hands_vs_alone.py $(OUT)/synthtwohands \
+	  $(OUT)/synthtwohands_alone/right $(OUT)/synthtwohands_alone/left
 
 # The same on the two-hand development set: synthtwohands_dev into $(OUT)/synthtwohands_dev,
 # each hand alone into $(OUT)/synthtwohands_dev_alone, vs_alone.md in the former.
@@ -98,10 +106,9 @@ eval-two-hands-dev: build two-hands-dev-data two-hands-dev-alone-data
 	@$(HANDTRACK) eval --data $(SYNTH2_DEV_DIR) --out $(OUT)/synthtwohands_dev \
 	  --config eval/configs/two_hands.json --config eval/configs/default.json $(EVAL_FLAGS)
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands_dev
-	@$(HANDTRACK) eval --data $(SYNTH2_DEV_ALONE_DIR) --out $(OUT)/synthtwohands_dev_alone \
-	  --config eval/configs/default.json $(EVAL_FLAGS)
-	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands_dev_alone
-	@/usr/bin/python3 scripts/two_hands_vs_alone.py $(OUT)/synthtwohands_dev $(OUT)/synthtwohands_dev_alone
+	@$(call eval-alone,$(SYNTH2_DEV_ALONE_DIR),$(OUT)/synthtwohands_dev_alone)
+	@/usr/bin/python3 scripts/two_hands_vs_alone.py $(OUT)/synthtwohands_dev \
+	  $(OUT)/synthtwohands_dev_alone/right $(OUT)/synthtwohands_dev_alone/left
 
 # The paper's term ablation (Fig. 6) and leave-one-out, all sequences: of the project's
 # default tracker into $(OUT)/ablation, of the paper's method as published into

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Two hands against each hand alone, on the same motion and the same frames.
 
-Usage: two_hands_vs_alone.py TWO_HAND_OUT ALONE_OUT [--two-hand-method NAME] [--alone-method NAME]
+Usage: two_hands_vs_alone.py TWO_HAND_OUT ALONE_OUT [ALONE_OUT ...] [--two-hand-method NAME]
+                             [--alone-method NAME]
 
 TWO_HAND_OUT: a `handtrack eval` output of a two-hand set (synthtwohands or
 synthtwohands_dev), whose per_frame.csv has the two-hand columns (right_error_mm,
@@ -9,8 +10,10 @@ left_error_mm, hands_overlap_px; eval/report.cc); the rows of the two-hand track
 (method `tracker` in `make eval-two-hands`, eval/configs/two_hands.json).
 ALONE_OUT: a `handtrack eval` output of the same set with each hand alone
 (synthtwohands_alone, `handtrack synth --two-hands --alone`): sequence S of the two-hand set
-is S_right and S_left there; the rows of the single-hand tracker (method `tracker`,
-eval/configs/default.json).
+is S_right and S_left there; the rows of the single-hand tracker (method `tracker`). Several
+ALONE_OUTs are read as one (a sequence in two of them is an error): `make eval-two-hands`
+tracks the right hands alone with hands.side = right and the left ones with left, as the
+two-hand tracker knows its sides.
 
 Per two-hand sequence S and hand h, frame k of S (the two-hand tracker's error of hand h)
 against frame k of S_h (the single-hand tracker's error), over the frames both scored,
@@ -145,16 +148,23 @@ def alone_sides(alone_dir, method):
     return {name: s.get("tracked_side") for name, s in sequences.items() if isinstance(s, dict)}
 
 
-def compare(two_dir, alone_dir, two_method, alone_method):
+def compare(two_dir, alone_dirs, two_method, alone_method):
     two_csv = os.path.join(two_dir, "per_frame.csv")
-    alone_csv = os.path.join(alone_dir, "per_frame.csv")
     two = read_rows(two_csv, two_method, ("preprocess_ms", "optimize_ms", "right_error_mm",
                                           "left_error_mm", "hands_overlap_px"))
-    alone = read_rows(alone_csv, alone_method, ("error_mm", "preprocess_ms", "optimize_ms"))
-    tracked = alone_sides(alone_dir, alone_method)
+    alone, tracked, alone_csv_of = {}, {}, {}
+    for alone_dir in alone_dirs:
+        csv_path = os.path.join(alone_dir, "per_frame.csv")
+        for name, frames in read_rows(csv_path, alone_method,
+                                      ("error_mm", "preprocess_ms", "optimize_ms")).items():
+            if name in alone:
+                raise InputError(f"sequence {name} is in both {alone_csv_of[name]} and {csv_path}")
+            alone[name], alone_csv_of[name] = frames, csv_path
+        tracked.update(alone_sides(alone_dir, alone_method))
+    alone_csv = " and ".join(os.path.join(d, "per_frame.csv") for d in alone_dirs)
 
     result = {"two_hands": {"out": two_dir, "method": two_method},
-              "alone": {"out": alone_dir, "method": alone_method},
+              "alone": {"out": ", ".join(alone_dirs), "method": alone_method},
               "sequences": {}}
     alone_used = []
     for seq, frames in two.items():
@@ -175,21 +185,22 @@ def compare(two_dir, alone_dir, two_method, alone_method):
                     f"of the two-hand sequence {seq} alone; sequences there: "
                     f"{', '.join(sorted(alone))})")
             alone_frames = alone[name]
+            seq_csv = alone_csv_of[name]
             for k in sorted(frames):
                 if k not in alone_frames:
-                    raise InputError(f"{alone_csv}: sequence {name} has no frame {k} "
+                    raise InputError(f"{seq_csv}: sequence {name} has no frame {k} "
                                      f"(sequence {seq} of {two_csv} has it)")
             for k in sorted(alone_frames):
                 if k not in frames:
                     raise InputError(f"{two_csv}: sequence {seq} has no frame {k} "
-                                     f"(sequence {name} of {alone_csv} has it)")
+                                     f"(sequence {name} of {seq_csv} has it)")
             alone_used.append(name)
             pairs = {p: ([], []) for p in PARTS}
             unpaired = 0
             for k in sorted(frames):
                 e2 = number(frames[k][f"{side}_error_mm"], f"{side}_error_mm", two_csv,
                             frames[k]["_line"])
-                e1 = number(alone_frames[k]["error_mm"], "error_mm", alone_csv,
+                e1 = number(alone_frames[k]["error_mm"], "error_mm", seq_csv,
                             alone_frames[k]["_line"])
                 if e2 is None or e1 is None:
                     unpaired += (e2 is None) != (e1 is None)
@@ -218,7 +229,8 @@ def compare(two_dir, alone_dir, two_method, alone_method):
             result["sequences"], lambda s, h: (s, h) not in wrong)
 
     two_ms = [frame_ms(r, two_csv) for frames in two.values() for r in frames.values()]
-    alone_ms = [frame_ms(r, alone_csv) for name in alone_used for r in alone[name].values()]
+    alone_ms = [frame_ms(r, alone_csv_of[name]) for name in alone_used
+                for r in alone[name].values()]
     t, a = statistics.median(two_ms), statistics.median(alone_ms)
     result["frame_ms"] = {"two_hands_median": t, "alone_median": a, "ratio": ratio(t, a),
                           "two_hands_frames": len(two_ms), "alone_frames": len(alone_ms)}
@@ -303,7 +315,7 @@ def markdown(r):
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("two_hand_out")
-    p.add_argument("alone_out")
+    p.add_argument("alone_out", nargs="+")
     p.add_argument("--two-hand-method", default="tracker")
     p.add_argument("--alone-method", default="tracker")
     args = p.parse_args(argv)

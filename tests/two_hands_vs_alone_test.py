@@ -136,5 +136,26 @@ with tempfile.TemporaryDirectory() as tmp:
                  [ALONE_HEADER] + ALONE_ROWS, "sequence s1, frame 0: no hands_overlap_px")
     expect_error([TWO_HEADER] + TWO_ROWS, None, os.path.join("alone", "per_frame.csv") + ": no such file")
 
+    # The hands alone from two runs (each side told, as make eval-two-hands does): read as
+    # one, the same figures; a sequence in both is an error naming both files.
+    right_dir, left_dir = os.path.join(tmp, "alone_right"), os.path.join(tmp, "alone_left")
+    for d, keep in ((right_dir, ",s1_right,"), (left_dir, ",s1_left,")):
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, "per_frame.csv"), "w") as f:
+            f.write("\n".join([ALONE_HEADER] + [x for x in ALONE_ROWS if keep in x]) + "\n")
+    p, two_dir, _ = run(tmp, [TWO_HEADER] + TWO_ROWS, [ALONE_HEADER] + ALONE_ROWS)
+    one = json.load(open(os.path.join(two_dir, "vs_alone.json")))
+    p = subprocess.run([sys.executable, SCRIPT, two_dir, right_dir, left_dir],
+                       capture_output=True, text=True)
+    check(p.returncode == 0, f"two alone folders run (exit {p.returncode}: {p.stderr})")
+    two = json.load(open(os.path.join(two_dir, "vs_alone.json")))
+    check(two["overall"] == one["overall"] and two["frame_ms"] == one["frame_ms"],
+          "two alone folders give the figures of one holding both")
+    check(two["alone"]["out"] == f"{right_dir}, {left_dir}", "both alone folders are named")
+    p = subprocess.run([sys.executable, SCRIPT, two_dir, right_dir, right_dir],
+                       capture_output=True, text=True)
+    check(p.returncode == 1 and "sequence s1_right is in both" in p.stderr,
+          f"a sequence in two alone folders is an error: {p.stderr.strip()}")
+
 print(f"two_hands_vs_alone_test: {len(failures)} failure(s)")
 sys.exit(1 if failures else 0)
