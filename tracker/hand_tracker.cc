@@ -153,13 +153,14 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   const HandPose predicted = initialised_ ? Predict() : hypotheses.front();
   const bool two_tracked = other && initialised_;
   if (two_tracked && shared) {
-    data.image = NearPart(shared->gaussians, predicted);
+    data.image =
+        config_.hands.near_part ? NearPart(shared->image.gaussians, predicted) : shared->image;
     data.silhouette = shared->silhouette;
   }
   if (data.image.gaussians.empty()) {
     CutAtWrist(Filtered(data), predicted, hand_, data.cut_radius_mm);
     data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
-    if (two_tracked && !data.image.gaussians.empty()) {
+    if (two_tracked && config_.hands.near_part && !data.image.gaussians.empty()) {
       ImageMixture part = NearPart(data.image.gaussians, predicted);
       if (!part.gaussians.empty()) data.image = std::move(part);
     }

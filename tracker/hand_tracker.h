@@ -63,10 +63,10 @@ inline constexpr double kTwoHandCutRadiusMm = 60;
 
 // With two hands, once both track: the frame prepared once for both (two_hand_tracker.cc):
 // filtered, both forearms cut at their predicted wrists (within kTwoHandCutRadiusMm of
-// their axes), its mixture and its data silhouette. Each hand takes the part of the
-// mixture near its own predicted model.
+// their axes), its mixture and its data silhouette. With hands.near_part each hand takes
+// the part of the mixture near its own predicted model.
 struct SharedFrame {
-  std::vector<ImageGaussian> gaussians;  // BuildImageGaussians
+  ImageMixture image;
   std::vector<uint8_t> silhouette;
 };
 
@@ -85,9 +85,9 @@ class HandTracker {
   // Throws std::invalid_argument when the frame's size is not the camera's. With `other`,
   // the other hand of two takes part in the objective, its forearm is cut, and its
   // silhouette's data are neither searched for this hand's blob nor counted in its IoU.
-  // With `shared` (and `other`), a tracked frame's data are the part of the shared frame
-  // near this hand's prediction; the hand filters the frame itself only when it needs it
-  // (recovery, nothing near the prediction).
+  // With `shared` (and `other`), a tracked frame's data are the shared frame's (with
+  // hands.near_part its part near this hand's prediction); the hand filters the frame
+  // itself only when it needs it (a blob search: recovery; nothing near the prediction).
   FrameOutput Step(const DepthImage& depth, const OtherHandInFrame* other = nullptr,
                    const SharedFrame* shared = nullptr);
 

@@ -293,12 +293,6 @@ ImageMixture MixtureInBox(const std::vector<ImageGaussian>& gaussians, const Pix
 
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
                                const PreprocessOptions& options) {
-  return MakeImageMixture(BuildImageGaussians(filtered, camera, options));
-}
-
-std::vector<ImageGaussian> BuildImageGaussians(const DepthImage& filtered,
-                                               const CameraIntrinsics& camera,
-                                               const PreprocessOptions& options) {
   // The root cells (max_leaf_px wide, from the image origin) that hold valid pixels.
   const int root = options.max_leaf_px;
   // (Pixels are 0 or positive, so a pixel is valid exactly when its bits are not all 0:
@@ -316,7 +310,7 @@ std::vector<ImageGaussian> BuildImageGaussians(const DepthImage& filtered,
   }
   for (int u = 0; u < filtered.width; ++u)
     if (column_bits[u]) cu0 = std::min(cu0, u / root), cu1 = u / root;
-  if (cu1 < 0) return {};
+  if (cu1 < 0) return MakeImageMixture({});
   // Levels from the smallest cells that can be leaves up to the root cells, each over
   // the same window of pixels; the smallest is built from the pixels themselves.
   std::vector<Level> levels;
@@ -385,7 +379,7 @@ std::vector<ImageGaussian> BuildImageGaussians(const DepthImage& filtered,
   const int top = static_cast<int>(levels.size()) - 1;
   for (int cv = cv0; cv <= cv1; ++cv)
     for (int cu = cu0; cu <= cu1; ++cu) Subdivide(levels, top, cu, cv, camera, options, gaussians);
-  return gaussians;
+  return MakeImageMixture(std::move(gaussians));
 }
 
 }  // namespace handtrack

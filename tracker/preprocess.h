@@ -85,10 +85,6 @@ void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera,
 // pixels inside it. Only the root cells that hold valid pixels are visited.
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
                                const PreprocessOptions& options);
-// The same leaves as a list, in quadtree order, without the mixture's columns and normaliser.
-std::vector<ImageGaussian> BuildImageGaussians(const DepthImage& filtered,
-                                               const CameraIntrinsics& camera,
-                                               const PreprocessOptions& options);
 
 // Overlap integral of two unnormalised isotropic 2D Gaussians (peak 1):
 // 2 pi s1^2 s2^2 / (s1^2 + s2^2) exp(-r^2 / (2 (s1^2 + s2^2))).

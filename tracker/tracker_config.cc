@@ -15,6 +15,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("hands.count", &c.hands.count);
   fn("hands.side", &c.hands.side);
   fn("hands.side_frames", &c.hands.side_frames);
+  fn("hands.near_part", &c.hands.near_part);
   fn("hands.near_part_growth", &c.hands.near_part_growth);
   fn("preprocess.near_mm", &c.preprocess.near_mm);
   fn("preprocess.far_mm", &c.preprocess.far_mm);

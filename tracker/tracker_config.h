@@ -148,8 +148,11 @@ struct HandsOptions {
   // mirror image the smallest margin of E_sim was 5% over 10 frames, 13% over 30.
   int side_frames = 30;
   // Two hands: each hand is fitted to the image Gaussians inside its predicted model
-  // silhouette's bounding box grown by this many times the box's size on each side (the
-  // rest is the other hand's), with their own E_sim normaliser (hand_tracker.cc).
+  // silhouette's bounding box grown by near_part_growth times the box's size on each side
+  // (the rest is the other hand's), with their own E_sim normaliser, so that E_sim weighs
+  // against the priors as with one hand (hand_tracker.cc). Off: both hands are fitted to
+  // the whole frame. Measured on synthtwohands_dev (README): no better, so off.
+  bool near_part = false;
   double near_part_growth = 1.0;
 };
 

@@ -106,7 +106,7 @@ SharedFrame TwoHandTracker::Share(const DepthImage& depth) const {
       CutForearmOf(hand.model(), hand.Predict(), camera_, config_.preprocess.forearm_cut_mm,
                    kTwoHandCutRadiusMm, filtered);
   }
-  return {BuildImageGaussians(filtered, camera_, config_.preprocess), DataSilhouette(filtered)};
+  return {BuildImageMixture(filtered, camera_, config_.preprocess), DataSilhouette(filtered)};
 }
 
 }  // namespace handtrack
