@@ -165,11 +165,30 @@ double CollisionLoops(int n, const double* __restrict x, const double* __restric
 }
 
 // The cross loops of two hands: for each of this hand's Gaussians j, the sum over the
-// other hand's k, so that the inner loop is a plain reduction.
+// other hand's k, so that the inner loop is a plain reduction. A Gaussian j whose every
+// pair lies beyond exp(-kFarExponent) of its peak skips the other hand (the hands are
+// apart on most frames): kFarExponent = 40 leaves out less than 4e-18 of a pair's peak.
+constexpr double kFarExponent = 40;
+
+// The squared distance from x to [lo, hi].
+inline double SqDistanceToRange(double x, double lo, double hi) {
+  const double d = std::max({0.0, lo - x, x - hi});
+  return d * d;
+}
+
 template <bool kGradient>
 double CrossPairLoops(const ModelColumns& m, const ModelColumns& o, double grad_scale,
                       double* __restrict d_u, double* __restrict d_v, double* __restrict d_s,
                       double* __restrict d_d) {
+  // The other hand's visible centres' box and largest sigma.
+  double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300, s_max = 0;
+  for (int k = 0; k < o.n; ++k) {
+    if (!o.vis[k]) continue;
+    u_lo = std::min(u_lo, o.u_px[k]), u_hi = std::max(u_hi, o.u_px[k]);
+    v_lo = std::min(v_lo, o.v_px[k]), v_hi = std::max(v_hi, o.v_px[k]);
+    s_max = std::max(s_max, o.sigma_px[k]);
+  }
+  if (u_hi < u_lo) return 0;
   const double* __restrict u = o.u_px;
   const double* __restrict v = o.v_px;
   const double* __restrict s = o.sigma_px;
@@ -182,6 +201,10 @@ double CrossPairLoops(const ModelColumns& m, const ModelColumns& o, double grad_
     if (!m.vis[j]) continue;
     const double uj = m.u_px[j], vj = m.v_px[j], sj = m.sigma_px[j], sj2 = sj * sj;
     const double dj = m.depth_mm[j], sigj = m.sigma_mm[j];
+    // Every pair's exponent is at least 0.5 r^2 / (s_j^2 + s_max^2).
+    if (0.5 * (SqDistanceToRange(uj, u_lo, u_hi) + SqDistanceToRange(vj, v_lo, v_hi)) >
+        kFarExponent * (sj2 + s_max * s_max))
+      continue;
     double sum = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;
     for (int k = 0; k < o.n; ++k) {
       const double du = u[k] - uj, dv = v[k] - vj, dd = dj - d[k];
@@ -214,10 +237,23 @@ double CrossCollisionLoops(int n, const double* __restrict x, const double* __re
                            const double* __restrict o_z, const double* __restrict o_var,
                            double grad_scale, double* __restrict g_x, double* __restrict g_y,
                            double* __restrict g_z) {
+  // The other hand's centres' box and largest variance.
+  double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300, z_lo = 1e300, z_hi = -1e300;
+  double var_max = 0;
+  for (int k = 0; k < n_other; ++k) {
+    x_lo = std::min(x_lo, o_x[k]), x_hi = std::max(x_hi, o_x[k]);
+    y_lo = std::min(y_lo, o_y[k]), y_hi = std::max(y_hi, o_y[k]);
+    z_lo = std::min(z_lo, o_z[k]), z_hi = std::max(z_hi, o_z[k]);
+    var_max = std::max(var_max, o_var[k]);
+  }
   constexpr double kTwoPi = 2 * std::numbers::pi;
   double total = 0;
   for (int j = 0; j < n; ++j) {
     const double xj = x[j], yj = y[j], zj = z[j], vj = var[j];
+    if (0.5 * (SqDistanceToRange(xj, x_lo, x_hi) + SqDistanceToRange(yj, y_lo, y_hi) +
+               SqDistanceToRange(zj, z_lo, z_hi)) >
+        kFarExponent * (vj + var_max))
+      continue;
     double sum = 0, gx = 0, gy = 0, gz = 0;
     for (int k = 0; k < n_other; ++k) {
       const double dx = xj - o_x[k], dy = yj - o_y[k], dz = zj - o_z[k];
