@@ -37,17 +37,23 @@ CameraIntrinsics ScaledCamera(int scale) {
   return c;
 }
 
-DepthImage NoisyFrame(double phase, uint64_t seed,
-                      const CameraIntrinsics& camera = Senz3dIntrinsics()) {
-  const datasets::SubjectHand subject = datasets::MakeSubject(datasets::SubjectMeasurementsOf(0));
-  const datasets::SurfaceScene scene = datasets::SubjectScene(
-      subject, datasets::PoseSubjectHand(subject, BenchPose(phase)), {0.08, -0.05, 1.0}, 850);
+// A scene rendered with time-of-flight noise (seeded), no depth = 0.
+DepthImage NoisyDepth(const datasets::SurfaceScene& scene, const CameraIntrinsics& camera,
+                      uint64_t seed) {
   const std::vector<uint16_t> raw = datasets::ApplyTofNoise(datasets::RenderDepth(scene, camera),
                                                             datasets::TofNoiseOptions{}, seed);
   DepthImage depth(camera.width, camera.height);
   for (size_t i = 0; i < raw.size(); ++i)
     depth.depth_mm[i] = raw[i] < datasets::kNoDepth ? raw[i] : 0.f;
   return depth;
+}
+
+DepthImage NoisyFrame(double phase, uint64_t seed,
+                      const CameraIntrinsics& camera = Senz3dIntrinsics()) {
+  const datasets::SubjectHand subject = datasets::MakeSubject(datasets::SubjectMeasurementsOf(0));
+  const datasets::SurfaceScene scene = datasets::SubjectScene(
+      subject, datasets::PoseSubjectHand(subject, BenchPose(phase)), {0.08, -0.05, 1.0}, 850);
+  return NoisyDepth(scene, camera, seed);
 }
 
 // One frame's objective, as the tracker sees it after the first frame.
@@ -218,12 +224,7 @@ DepthImage TwoHandFrame(double phase, uint64_t seed, bool with_left) {
     scene.capsules.insert(scene.capsules.end(), left.capsules.begin(), left.capsules.end());
     scene.boxes.insert(scene.boxes.end(), left.boxes.begin(), left.boxes.end());
   }
-  const std::vector<uint16_t> raw = datasets::ApplyTofNoise(datasets::RenderDepth(scene, camera),
-                                                            datasets::TofNoiseOptions{}, seed);
-  DepthImage depth(camera.width, camera.height);
-  for (size_t i = 0; i < raw.size(); ++i)
-    depth.depth_mm[i] = raw[i] < datasets::kNoDepth ? raw[i] : 0.f;
-  return depth;
+  return NoisyDepth(scene, camera, seed);
 }
 
 std::vector<DepthImage> TwoHandFrames(bool with_left) {
