@@ -3,6 +3,9 @@
 // between the hands by the objective.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "gradient_check.h"
 #include "test_scenes.h"
 #include "tracker/objective.h"
@@ -66,6 +69,44 @@ TEST_F(TwoHandsObjective, GradientWithTheOtherHandMatchesFiniteDifferences) {
   EXPECT_NEAR(reference.sim, with.sim, 1e-9);
   EXPECT_NEAR(reference.col, with.col, 1e-12);
   EXPECT_NEAR(reference.total, with.total, 1e-9);
+}
+
+// hands.occlusion: the left hand 120 mm in front of the right one and over part of it.
+// The right hand's Gaussians behind it weigh less (some nearly nothing, those in the open
+// nearly fully); E_sim and E_dan with those weights have the gradient of finite differences and
+// equal the reference; weights of 1 are no weights, bit for bit.
+TEST_F(TwoHandsObjective, OcclusionWeightsHideTheHandBehindAndKeepTheGradient) {
+  HandPose front = left_pose_;
+  front[0] = right_pose_[0] + 10, front[1] = right_pose_[1] - 90, front[2] = right_pose_[2] - 120;
+  const OtherHand in_front = PosedOtherHand(left_, ForwardKinematics(left_.shape, front));
+  const std::vector<double> in_view = OcclusionWeights(right_, right_pose_, in_front, camera_);
+  ASSERT_EQ(in_view.size(), right_.gaussians.size());
+  EXPECT_LT(*std::min_element(in_view.begin(), in_view.end()), 0.2);
+  EXPECT_GT(*std::max_element(in_view.begin(), in_view.end()), 0.99);
+  for (double w : in_view) EXPECT_TRUE(w >= 0 && w <= 1) << w;
+  // Behind it, nothing hides the left hand.
+  const OtherHand behind = PosedOtherHand(right_, ForwardKinematics(right_.shape, right_pose_));
+  for (double w : OcclusionWeights(left_, front, behind, camera_)) EXPECT_EQ(w, 1.0);
+
+  ObjectiveContext ctx = RightContext(&in_front);
+  const ObjectiveTerms plain = EvaluateObjective(ctx, right_pose_);
+  const std::vector<double> ones(right_.gaussians.size(), 1.0);
+  ctx.visibility = &ones;
+  const ObjectiveTerms with_ones = EvaluateObjective(ctx, right_pose_);
+  EXPECT_EQ(plain.total, with_ones.total);
+  EXPECT_EQ(plain.sim, with_ones.sim);
+  ctx.visibility = &in_view;
+  HandPose theta = right_pose_;
+  theta[1] += 6, theta[FingerParam(kIndex, 1)] = 0.3;
+  testing_gradient::ExpectGradientMatches(ctx, theta);
+  const ObjectiveTerms fast = EvaluateObjective(ctx, theta),
+                       reference = EvaluateObjectiveReference(ctx, theta);
+  EXPECT_NEAR(reference.sim, fast.sim, 1e-9);
+  EXPECT_NEAR(reference.dan, fast.dan, 1e-12);
+  EXPECT_NEAR(reference.total, fast.total, 1e-9);
+  const std::vector<double> too_few(3, 1.0);
+  ctx.visibility = &too_few;
+  EXPECT_THROW(EvaluateObjective(ctx, theta), std::invalid_argument);
 }
 
 // The data are shared by the objective: without the other hand, the right model placed on

@@ -187,7 +187,14 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   }
   ObjectiveContext ctx{&data.image,         &camera_, &model_, &config_.objective,
                        model_self_overlap_, {},       {}};
-  if (other) ctx.other_hand = &other->gaussians;
+  std::vector<double> in_view;
+  if (other) {
+    ctx.other_hand = &other->gaussians;
+    if (config_.hands.occlusion && initialised_) {
+      in_view = OcclusionWeights(model_, predicted, other->gaussians, camera_);
+      ctx.visibility = &in_view;
+    }
+  }
   AscentResult result;
   if (!initialised_) {
     result = Initialise(ctx, hypotheses, data);
@@ -327,6 +334,7 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
   ObjectiveContext coarse_ctx = ctx;
   coarse_ctx.image = &coarse;
   coarse_ctx.previous.reset(), coarse_ctx.previous2.reset();
+  coarse_ctx.visibility = nullptr;  // of the predicted pose, not of the candidates
   std::vector<HandPose> candidates = restarts;
   candidates.push_back(result.theta);  // last
   const Winner best = BestHypothesis(coarse_ctx, candidates);

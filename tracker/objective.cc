@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "tracker/pair_sums.h"
@@ -102,6 +104,10 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
   const double w_col = opt.use_col ? opt.weights.col : 0.0;
   constexpr double kTwoPi = 2 * std::numbers::pi;
 
+  if (ctx.visibility && ctx.visibility->size() != centres.size())
+    throw std::invalid_argument("objective: visibility has " +
+                                std::to_string(ctx.visibility->size()) + " weights for " +
+                                std::to_string(centres.size()) + " model Gaussians");
   ObjectiveTerms t;
   std::vector<Eigen::Vector3d> d_centre(n_model, Eigen::Vector3d::Zero());  // dE/dc_j
 
@@ -111,7 +117,7 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     const Eigen::Vector3d& c = centres[j];
     const double sigma = model.gaussians[j].sigma_mm;
     const bool visible = c.z() >= kMinDepthMm;
-    vis[j] = visible, sig[j] = sigma;
+    vis[j] = visible ? (ctx.visibility ? (*ctx.visibility)[j] : 1.0) : 0.0, sig[j] = sigma;
     pu[j] = visible ? cam.fx * c.x() / c.z() + cam.cx : 0.0;
     pv[j] = visible ? cam.fy * c.y() / c.z() + cam.cy : 0.0;
     ps[j] = visible ? sigma * focal / c.z() : 1.0;
@@ -133,8 +139,8 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const auto r2 = (image.u_px.segment(lo, n) - pu[j]).square() +
                       (image.v_px.segment(lo, n) - pv[j]).square();
       explained.segment(lo, n) +=
-          (1 - (image.depth_mm.segment(lo, n) - pd[j]).abs() / window).max(0.0) * (kTwoPi * s2) *
-          s_i / (s_i + s2) * (-0.5 * r2 / (s_i + s2)).exp();
+          vis[j] * (1 - (image.depth_mm.segment(lo, n) - pd[j]).abs() / window).max(0.0) *
+          (kTwoPi * s2) * s_i / (s_i + s2) * (-0.5 * r2 / (s_i + s2)).exp();
     }
     const ArrayXd self = std::numbers::pi * image.sigma2_px2;
     keep = (explained > self).select(ArrayXd::Zero(n_image), 1.0);
@@ -153,8 +159,8 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     double self = 0;  // the diagonal, pi s_j^2 each; E carries -E(C_h, C_h)
     for (int j = 0; j < n_model; ++j) {
       if (!vis[j]) continue;
-      self += std::numbers::pi * ps[j] * ps[j];
-      self_s[j] -= sim_scale * kTwoPi * ps[j];
+      self += vis[j] * vis[j] * (std::numbers::pi * ps[j] * ps[j]);
+      self_s[j] -= vis[j] * vis[j] * (sim_scale * kTwoPi * ps[j]);
     }
     const ModelColumns columns{n_model,   pu.data(),  pv.data(), ps.data(),
                                pd.data(), sig.data(), vis.data()};
@@ -196,9 +202,9 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     const auto [lo, hi] = DepthRun(image, d - window, d + window);
     const PairSums sums = SumOverRun(image, keep.data(), lo, hi, {u, v, s, d, window}, want_grad);
     const double sim = sums.sim, g_u = sums.d_u, g_v = sums.d_v, g_s = sums.d_s, g_d = sums.d_d;
-    if (!opt.sim_clamp) t.sim += cross_factor * sim * sim_scale;
+    if (!opt.sim_clamp) t.sim += cross_factor * (vis[j] * sim) * sim_scale;
     // dE/d(u, v, s, d) of this Gaussian, then through the projection to dE/dc.
-    const double k = w_sim * sim_scale * cross_factor;
+    const double k = w_sim * sim_scale * cross_factor * vis[j];
     const double e_u = k * g_u + w_sim * self_u[j], e_v = k * g_v + w_sim * self_v[j];
     const double e_s = k * g_s + w_sim * self_s[j], e_d = k * g_d + w_sim * self_d[j];
     Eigen::Vector3d g_dan = Eigen::Vector3d::Zero();
@@ -206,10 +212,11 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const double nearest_sq = NearestDataSq(image, c, lo, hi);
       const double dist = std::sqrt(nearest_sq);
       double rho_x;
-      t.dan += dan_scale * DanglingRamp(dist - sigma, opt.dan_near_mm, opt.dan_far_mm, &rho_x);
+      t.dan += (dan_scale * vis[j]) *
+               DanglingRamp(dist - sigma, opt.dan_near_mm, opt.dan_far_mm, &rho_x);
       if (rho_x > 0 && want_grad) {  // E = ... - w_d E_dan
         const Index i = NearestDataPoint(image, c);
-        g_dan = (-w_dan * dan_scale * rho_x / dist) *
+        g_dan = (-w_dan * (dan_scale * vis[j]) * rho_x / dist) *
                 (c - Eigen::Vector3d(image.x_mm[i], image.y_mm[i], image.depth_mm[i]));
       }
     }

@@ -55,8 +55,14 @@ struct ObjectiveContext {
   const ObjectiveOptions* options = nullptr;
   double model_self_overlap = 1;     // E(C_h, C_h) at the rest pose: ModelSelfOverlap(model, kappa)
   std::optional<HandPose> previous;  // theta_{t-1}
-  std::optional<HandPose> previous2;  // theta_{t-2}
+  std::optional<HandPose> previous2;      // theta_{t-2}
   const OtherHand* other_hand = nullptr;  // two hands: the other one, held fixed
+  // Two hands, hands.occlusion: per model Gaussian the share of it not hidden behind the
+  // other hand (1 = in view; OcclusionWeights in other_hand.h), held fixed over the
+  // frame's iterations. E_sim's model mixture is C_h = sum_j w_j G_j, and E_dan weighs each
+  // Gaussian by w_j: a part hidden behind the other hand is neither owed data nor dangling.
+  // Null: every w_j = 1.
+  const std::vector<double>* visibility = nullptr;
 };
 
 // 3D overlap integral of two unnormalised isotropic Gaussians (peak 1).

@@ -21,6 +21,11 @@ Projection Project(const CameraIntrinsics& cam, const Eigen::Vector3d& c, double
           sigma * cam.MeanFocal() / c.z(), c.z() - sigma};
 }
 
+// Model Gaussian j's weight w_j (objective.h's visibility; 1 without).
+double Weight(const ObjectiveContext& ctx, size_t j) {
+  return ctx.visibility ? (*ctx.visibility)[j] : 1.0;
+}
+
 double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
   double sum = 0;
   for (const ImageGaussian& i : ctx.image->gaussians) {
@@ -30,7 +35,8 @@ double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vect
       const Projection p = Project(*ctx.camera, centres[j], sigma);
       if (!p.visible) continue;
       const double delta = std::max(0.0, 1 - std::abs(i.depth_mm - p.depth_mm) / (2 * sigma));
-      explained += delta * Overlap2d(i.u_px - p.u, i.v_px - p.v, i.sigma_px, p.sigma_px);
+      explained +=
+          Weight(ctx, j) * delta * Overlap2d(i.u_px - p.u, i.v_px - p.v, i.sigma_px, p.sigma_px);
     }
     sum += ctx.options->sim_clamp ? std::min(explained, std::numbers::pi * i.sigma_px * i.sigma_px)
                                   : explained;
@@ -44,7 +50,8 @@ double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vect
                          b = Project(*ctx.camera, centres[k], sk);
         if (!a.visible || !b.visible) continue;
         const double delta = std::max(0.0, 1 - std::abs(a.depth_mm - b.depth_mm) / (sj + sk));
-        self += delta * Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);
+        self += Weight(ctx, j) * Weight(ctx, k) * delta *
+                Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);
       }
     }
     if (ctx.other_hand) {  // E(C_h, C_o) twice (other_hand.h)
@@ -56,7 +63,8 @@ double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vect
                            b = Project(*ctx.camera, o.centre_in_camera[k], sk);
           if (!a.visible || !b.visible) continue;
           const double delta = std::max(0.0, 1 - std::abs(a.depth_mm - b.depth_mm) / (sj + sk));
-          self += 2 * delta * Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);
+          self +=
+              2 * Weight(ctx, j) * delta * Overlap2d(a.u - b.u, a.v - b.v, a.sigma_px, b.sigma_px);
         }
       }
     }
@@ -97,7 +105,8 @@ double DanglingTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector
       nearest = std::min(nearest, (i.point_in_camera - centres[j]).norm());
     const double gap = nearest - ctx.model->gaussians[j].sigma_mm;
     const double t = (gap - o.dan_near_mm) / (o.dan_far_mm - o.dan_near_mm);
-    sum += gap <= o.dan_near_mm ? 0.0 : (gap <= o.dan_far_mm ? t * t : 2 * t - 1);
+    sum +=
+        Weight(ctx, j) * (gap <= o.dan_near_mm ? 0.0 : (gap <= o.dan_far_mm ? t * t : 2 * t - 1));
   }
   return sum / static_cast<double>(centres.size());
 }

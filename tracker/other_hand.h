@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "tracker/depth_image.h"
 #include "tracker/hand_model.h"
 
 namespace handtrack {
@@ -25,5 +26,13 @@ struct OtherHand {
 };
 
 OtherHand PosedOtherHand(const HandModel& model, const SkeletonPose& pose);
+
+// hands.occlusion: per Gaussian of `model` posed at theta, the share of it in view: 1 minus
+// the summed 2D overlap, each relative to the Gaussian's own (exp(-r^2 / (2 (s_j^2 +
+// s_k^2))) 2 s_k^2 / (s_j^2 + s_k^2), at most 1 in all), of the other hand's Gaussians that
+// lie wholly in front of it (depth d_k + sigma_k + sigma_j < d_j - sigma_j: out of the pair's
+// depth window), clamped to [0, 1].
+std::vector<double> OcclusionWeights(const HandModel& model, const HandPose& theta,
+                                     const OtherHand& other, const CameraIntrinsics& camera);
 
 }  // namespace handtrack

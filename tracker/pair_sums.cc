@@ -100,6 +100,8 @@ double ModelPairLoops(const ModelColumns& m, double grad_scale, double* __restri
   double total = 0;
   for (int j = 0; j < m.n; ++j) {
     if (!vis[j]) continue;
+    // A pair weighs vis[j] vis[k] (1 but for occlusion weights: objective.h).
+    const double gs = grad_scale * vis[j];
     const double uj = u[j], vj = v[j], sj = s[j], sj2 = sj * sj, dj = d[j], sigj = sigma[j];
     double sum = 0, g_u = 0, g_v = 0, g_s = 0, g_d = 0;
     for (int k = j + 1; k < m.n; ++k) {
@@ -112,20 +114,19 @@ double ModelPairLoops(const ModelColumns& m, double grad_scale, double* __restri
       sum += w;
       if constexpr (kGradient) {
         // dw/du_j = w du inv (du = u_k - u_j), dw/du_k the opposite; the same for v.
-        const double wu = grad_scale * w * du * inv, wv = grad_scale * w * dv * inv;
+        const double wu = gs * w * du * inv, wv = gs * w * dv * inv;
         g_u += wu, d_u[k] -= wu;
         g_v += wv, d_v[k] -= wv;
         g_s += w * (2 / sj - 2 * sj * inv + r2 * sj * inv * inv);
-        d_s[k] += grad_scale * w * (2 / sk - 2 * sk * inv + r2 * sk * inv * inv);
+        d_s[k] += gs * w * (2 / sk - 2 * sk * inv + r2 * sk * inv * inv);
         // d Delta / d d_j = -sign(d_j - d_k) / window inside the window, 0 outside.
         const double sign = dd > 0 ? 1.0 : (dd < 0 ? -1.0 : 0.0);
-        const double wd = delta > 0 ? -grad_scale * overlap * sign * inv_window : 0.0;
+        const double wd = delta > 0 ? -gs * vis[k] * overlap * sign * inv_window : 0.0;
         g_d += wd, d_d[k] -= wd;
       }
     }
-    total += sum;
-    if constexpr (kGradient)
-      d_u[j] += g_u, d_v[j] += g_v, d_s[j] += grad_scale * g_s, d_d[j] += g_d;
+    total += vis[j] * sum;
+    if constexpr (kGradient) d_u[j] += g_u, d_v[j] += g_v, d_s[j] += gs * g_s, d_d[j] += g_d;
   }
   return total;
 }
@@ -221,10 +222,12 @@ double CrossPairLoops(const ModelColumns& m, const ModelColumns& o, double grad_
         g_d += delta > 0 ? -overlap * sign * inv_window : 0.0;
       }
     }
-    total += sum;
+    // This hand's Gaussian weighs m.vis[j] (1 but for occlusion weights: objective.h).
+    total += m.vis[j] * sum;
     if constexpr (kGradient) {
-      d_u[j] += grad_scale * g_u, d_v[j] += grad_scale * g_v;
-      d_s[j] += grad_scale * g_s, d_d[j] += grad_scale * g_d;
+      const double gs = grad_scale * m.vis[j];
+      d_u[j] += gs * g_u, d_v[j] += gs * g_v;
+      d_s[j] += gs * g_s, d_d[j] += gs * g_d;
     }
   }
   return total;

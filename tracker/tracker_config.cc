@@ -17,6 +17,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("hands.side_frames", &c.hands.side_frames);
   fn("hands.near_part", &c.hands.near_part);
   fn("hands.near_part_growth", &c.hands.near_part_growth);
+  fn("hands.occlusion", &c.hands.occlusion);
   fn("preprocess.near_mm", &c.preprocess.near_mm);
   fn("preprocess.far_mm", &c.preprocess.far_mm);
   fn("preprocess.median_size", &c.preprocess.median_size);

@@ -154,6 +154,11 @@ struct HandsOptions {
   // the whole frame. Measured on synthtwohands_dev (README): no better, so off.
   bool near_part = false;
   double near_part_growth = 1.0;
+  // Two hands: each tracked frame, a hand's Gaussians hidden behind the other hand (at the
+  // predicted poses) weigh less in E_sim and E_dan (OcclusionWeights, other_hand.h). On
+  // synthtwohands_dev: mean of both hands 20.78 mm against 21.76 without, the left hand
+  // behind the right on crossing's overlap frames 45.4 against 60.3 mm.
+  bool occlusion = true;
 };
 
 struct TrackerConfig {
