@@ -156,8 +156,8 @@ struct HandsOptions {
   double near_part_growth = 1.0;
   // Two hands: each tracked frame, a hand's Gaussians hidden behind the other hand (at the
   // predicted poses) weigh less in E_sim and E_dan (OcclusionWeights, other_hand.h). On
-  // synthtwohands_dev: mean of both hands 20.78 mm against 21.76 without, the left hand
-  // behind the right on crossing's overlap frames 45.4 against 60.3 mm.
+  // synthtwohands_dev: right / left 20.78 / 18.60 mm against 21.76 / 21.56 without, the left
+  // hand behind the right on crossing's overlap frames 45.4 against 60.3 mm.
   bool occlusion = true;
 };
 
