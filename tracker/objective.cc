@@ -13,8 +13,6 @@
 namespace handtrack {
 namespace {
 
-constexpr double kMinDepthMm = 1.0;  // model Gaussians closer than this contribute nothing
-
 // rho of E_dan and its derivative.
 double DanglingRamp(double x, double near_mm, double far_mm, double* derivative) {
   const double width = far_mm - near_mm;
@@ -114,14 +112,10 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
   // Projected model Gaussians, as columns. An invisible one has vis = 0 and harmless values.
   ArrayXd pu(n_model), pv(n_model), ps(n_model), pd(n_model), sig(n_model), vis(n_model);
   for (int j = 0; j < n_model; ++j) {
-    const Eigen::Vector3d& c = centres[j];
-    const double sigma = model.gaussians[j].sigma_mm;
-    const bool visible = c.z() >= kMinDepthMm;
-    vis[j] = visible ? (ctx.visibility ? (*ctx.visibility)[j] : 1.0) : 0.0, sig[j] = sigma;
-    pu[j] = visible ? cam.fx * c.x() / c.z() + cam.cx : 0.0;
-    pv[j] = visible ? cam.fy * c.y() / c.z() + cam.cy : 0.0;
-    ps[j] = visible ? sigma * focal / c.z() : 1.0;
-    pd[j] = visible ? c.z() - sigma : 0.0;
+    sig[j] = model.gaussians[j].sigma_mm;
+    const ModelProjection p = ProjectModelGaussian(cam, centres[j], sig[j]);
+    vis[j] = p.visible ? (ctx.visibility ? (*ctx.visibility)[j] : 1.0) : 0.0;
+    pu[j] = p.u_px, pv[j] = p.v_px, ps[j] = p.sigma_px, pd[j] = p.depth_mm;
   }
 
   // With the clamp, image Gaussian i contributes min(sum_j Delta D_ij, D_ii): it can be
@@ -174,14 +168,10 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       const int n_other = static_cast<int>(other.centre_in_camera.size());
       ArrayXd ou(n_other), ov(n_other), os(n_other), od(n_other), vis_o(n_other);
       for (int k = 0; k < n_other; ++k) {
-        const Eigen::Vector3d& ck = other.centre_in_camera[k];
-        const double sigma_k = other.sigma_mm[k];
-        const bool visible = ck.z() >= kMinDepthMm;
-        vis_o[k] = visible;
-        ou[k] = visible ? cam.fx * ck.x() / ck.z() + cam.cx : 0.0;
-        ov[k] = visible ? cam.fy * ck.y() / ck.z() + cam.cy : 0.0;
-        os[k] = visible ? sigma_k * focal / ck.z() : 1.0;
-        od[k] = visible ? ck.z() - sigma_k : 0.0;
+        const ModelProjection p =
+            ProjectModelGaussian(cam, other.centre_in_camera[k], other.sigma_mm[k]);
+        vis_o[k] = p.visible;
+        ou[k] = p.u_px, ov[k] = p.v_px, os[k] = p.sigma_px, od[k] = p.depth_mm;
       }
       const ModelColumns other_columns{
           n_other, ou.data(), ov.data(), os.data(), od.data(), other.sigma_mm.data(), vis_o.data()};

@@ -65,6 +65,20 @@ struct ObjectiveContext {
   const std::vector<double>* visibility = nullptr;
 };
 
+// A 3D model Gaussian (centre c, sigma) projected as E_sim defines it: mu = K c,
+// sigma_px = sigma f / c_z (f = sqrt(fx fy)), depth c_z - sigma. One closer to the camera
+// than 1 mm is not visible and contributes nothing (its other fields are harmless values).
+struct ModelProjection {
+  bool visible = false;
+  double u_px = 0, v_px = 0, sigma_px = 1, depth_mm = 0;
+};
+inline ModelProjection ProjectModelGaussian(const CameraIntrinsics& camera,
+                                            const Eigen::Vector3d& c, double sigma_mm) {
+  if (!(c.z() >= 1.0)) return {};
+  return {true, camera.fx * c.x() / c.z() + camera.cx, camera.fy * c.y() / c.z() + camera.cy,
+          sigma_mm * camera.MeanFocal() / c.z(), c.z() - sigma_mm};
+}
+
 // 3D overlap integral of two unnormalised isotropic Gaussians (peak 1).
 double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2);
 

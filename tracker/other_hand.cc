@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tracker/objective.h"
+
 namespace handtrack {
 
 OtherHand PosedOtherHand(const HandModel& model, const SkeletonPose& pose) {
@@ -16,24 +18,23 @@ std::vector<double> OcclusionWeights(const HandModel& model, const HandPose& the
                                      const OtherHand& other, const CameraIntrinsics& camera) {
   const std::vector<Eigen::Vector3d> centres =
       GaussianCentres(model, ForwardKinematics(model.shape, theta));
-  const double focal = camera.MeanFocal();
+  std::vector<ModelProjection> others;
+  for (size_t k = 0; k < other.centre_in_camera.size(); ++k)
+    others.push_back(ProjectModelGaussian(camera, other.centre_in_camera[k], other.sigma_mm[k]));
   std::vector<double> in_view(centres.size(), 1.0);
   for (size_t j = 0; j < centres.size(); ++j) {
-    const Eigen::Vector3d& cj = centres[j];
     const double sigma_j = model.gaussians[j].sigma_mm;
-    if (!(cj.z() >= 1.0)) continue;
-    const double uj = camera.fx * cj.x() / cj.z() + camera.cx,
-                 vj = camera.fy * cj.y() / cj.z() + camera.cy, sj = sigma_j * focal / cj.z();
+    const ModelProjection pj = ProjectModelGaussian(camera, centres[j], sigma_j);
+    if (!pj.visible) continue;
     double hidden = 0;
-    for (size_t k = 0; k < other.centre_in_camera.size(); ++k) {
-      const Eigen::Vector3d& ck = other.centre_in_camera[k];
-      const double sigma_k = other.sigma_mm[k];
-      // Its near surface (z - sigma) in front of this one's by more than the pair's window.
-      if (!(ck.z() >= 1.0) || ck.z() - sigma_k >= cj.z() - sigma_j - (sigma_j + sigma_k)) continue;
-      const double uk = camera.fx * ck.x() / ck.z() + camera.cx,
-                   vk = camera.fy * ck.y() / ck.z() + camera.cy, sk = sigma_k * focal / ck.z();
-      const double s2 = sj * sj + sk * sk, r2 = (uj - uk) * (uj - uk) + (vj - vk) * (vj - vk);
-      hidden += 2 * sk * sk / s2 * std::exp(-0.5 * r2 / s2);
+    for (size_t k = 0; k < others.size(); ++k) {
+      const ModelProjection& pk = others[k];
+      // Its near surface (projected depth) in front of this one's by more than the pair's
+      // depth window.
+      if (!pk.visible || pk.depth_mm >= pj.depth_mm - (sigma_j + other.sigma_mm[k])) continue;
+      const double s2 = pj.sigma_px * pj.sigma_px + pk.sigma_px * pk.sigma_px;
+      const double du = pj.u_px - pk.u_px, dv = pj.v_px - pk.v_px;
+      hidden += 2 * pk.sigma_px * pk.sigma_px / s2 * std::exp(-0.5 * (du * du + dv * dv) / s2);
     }
     in_view[j] = std::clamp(1.0 - hidden, 0.0, 1.0);
   }
