@@ -30,16 +30,18 @@ double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen
 
 inline constexpr double kNoDistanceSq = 1e300;
 
-// The projected model Gaussians as columns (n of each; an invisible one has vis = 0).
+// The projected model Gaussians as columns (n of each).
 struct ModelColumns {
   int n;
   const double *u_px, *v_px, *sigma_px, *depth_mm;
   const double* sigma_mm;  // of the 3D Gaussian: the depth window of a pair is the sum
+  // Each Gaussian's weight: 0 when not visible, else 1 or its occlusion weight (objective.h's
+  // visibility).
   const double* vis;
 };
 
-// The pairs of E(C_h, C_h): the sum over visible j < k of the 2D overlap of their
-// projections times (1 - |d_j - d_k| / (sigma_j + sigma_k))+. With gradient, adds
+// The pairs of E(C_h, C_h): the sum over visible j < k of vis_j vis_k times the 2D overlap
+// of their projections times (1 - |d_j - d_k| / (sigma_j + sigma_k))+. With gradient, adds
 // grad_scale x its derivatives with respect to each Gaussian's u, v, sigma_px and depth
 // to d_u, d_v, d_s and d_d.
 double ModelPairOverlaps(const ModelColumns& m, bool with_gradient, double grad_scale, double* d_u,
@@ -53,7 +55,7 @@ double CollisionOverlaps(int n, const double* x, const double* y, const double* 
                          double grad_scale, double* g_x, double* g_y, double* g_z);
 
 // Two hands: the pairs of this hand's projected Gaussians m with the other hand's o (held
-// fixed), each pair once, with the overlap and depth window of ModelPairOverlaps. With
+// fixed), each pair once, with the weights, overlap and depth window of ModelPairOverlaps. With
 // gradient, adds grad_scale x its derivatives with respect to m's u, v, sigma_px and depth.
 double CrossPairOverlaps(const ModelColumns& m, const ModelColumns& o, bool with_gradient,
                          double grad_scale, double* d_u, double* d_v, double* d_s, double* d_d);
