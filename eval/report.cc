@@ -93,6 +93,15 @@ std::optional<PaperTiming> PaperTimingOf(const nlohmann::json& paper) {
 
 std::string Cell(const std::optional<double>& v) { return v ? fmt::format("{:.3f}", *v) : ""; }
 
+// A name as a CSV field: quoted (RFC 4180) when it holds a comma, a quote or a line break,
+// as a sweep's configuration names do ("key=v1,key2=v2").
+std::string NameCell(const std::string& name) {
+  if (name.find_first_of(",\"\r\n") == std::string::npos) return name;
+  std::string quoted = "\"";
+  for (const char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
 void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   // Columns: method; sequence; frame (0-based index in the sequence); error_mm (mean over
   // the valid fingertips, empty when the frame has no valid label); thumb_mm .. little_mm
@@ -116,11 +125,12 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
       const SequenceRun& s = m.sequences[i];
       for (size_t f = 0; f < s.frames.size(); ++f) {
         const auto& t = s.tip_errors_mm[f];
-        out += fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}", m.name, s.name,
-                           f, Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]), Cell(t[3]),
-                           Cell(t[4]), s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
-                           s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0,
-                           s.frames[f].recovery_tried ? 1 : 0, Cell(s.frames[f].silhouette_iou));
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}", NameCell(m.name),
+                           NameCell(s.name), f, Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]),
+                           Cell(t[2]), Cell(t[3]), Cell(t[4]), s.frames[f].preprocess_ms,
+                           s.frames[f].optimize_ms, s.frames[f].lost ? 1 : 0,
+                           s.frames[f].reinitialised ? 1 : 0, s.frames[f].recovery_tried ? 1 : 0,
+                           Cell(s.frames[f].silhouette_iou));
         if (two_hands) {
           std::array<std::optional<double>, 2> hand_mm;  // right, left
           for (const HandRun& h : s.hands) hand_mm[h.side == HandSide::kLeft] = h.errors_mm[f];

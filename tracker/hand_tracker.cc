@@ -206,7 +206,8 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
         ctx, predicted, config_.optimizer, config_.optimizer.iterations,
         config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr);
     diag.silhouette_iou = IoU(result.theta, data);
-    if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou))
+    if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou) &&
+        !SecondLook(ctx, data, result, diag))
       Recover(ctx, data, result, diag);
     // The next frame starts from this frame's steps; after a re-initialisation, or on
     // the first frame, from the initial steps.
@@ -317,6 +318,19 @@ AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<Ha
   frames_since_fit_frame_ = 0;
   if (refit_pending_) fit_frames_.push_back({data.image, data.silhouette, result.theta});
   return result;
+}
+
+bool HandTracker::SecondLook(const ObjectiveContext& ctx, const FrameData& data,
+                             AscentResult& result, FrameDiagnostics& diag) const {
+  const int more = config_.recovery.second_look_iterations;
+  if (more == 0) return false;
+  AscentResult longer =
+      MaximiseObjective(ctx, result.theta, config_.optimizer, more, &result.steps);
+  longer.iterations += result.iterations;
+  longer.accepted += result.accepted;
+  result = std::move(longer);
+  diag.silhouette_iou = IoU(result.theta, data);
+  return !LooksLost(result.terms.sim, diag.silhouette_iou);
 }
 
 void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentResult& result,

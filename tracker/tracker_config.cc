@@ -71,6 +71,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("recovery.turns", &c.recovery.turns);
   fn("recovery.shifts", &c.recovery.shifts);
   fn("recovery.min_leaf_px", &c.recovery.min_leaf_px);
+  fn("recovery.second_look_iterations", &c.recovery.second_look_iterations);
 }
 
 bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view text) {
@@ -201,6 +202,9 @@ std::optional<std::string> TrackerConfig::Check() const {
   if (recovery.shifts < 1 || recovery.shifts > kMaxHypothesisShifts)
     return bad("recovery.shifts", recovery.shifts,
                fmt::format("must be in 1..{}", kMaxHypothesisShifts));
+  if (recovery.second_look_iterations < 0 || recovery.second_look_iterations > 1000)
+    return bad("recovery.second_look_iterations", recovery.second_look_iterations,
+               "must be in 0..1000");
   if (!power_of_two(recovery.min_leaf_px) || recovery.min_leaf_px < p.min_leaf_px ||
       recovery.min_leaf_px > p.max_leaf_px)
     return bad("recovery.min_leaf_px", recovery.min_leaf_px,

@@ -137,6 +137,9 @@ struct RecoveryOptions {
   // big (pixels; quadtree.min_leaf_px = as fine as the tracking mixture). 8 gives about
   // a third of the Gaussians, and an E and gradient about 60% as costly.
   int min_leaf_px = 8;
+  // A frame that looks lost first gets this many more iterations from its tracked pose
+  // (its steps carried on); only if it still looks lost are the hypotheses tried. 0 = none.
+  int second_look_iterations = 0;
 };
 
 // Which hands are tracked (tracker.h, two_hand_tracker.h).
