@@ -351,7 +351,7 @@ nlohmann::json WithoutTimes(nlohmann::json j) {
 }
 
 // per_frame.csv without its columns preprocess_ms and optimize_ms, the 5th and 6th from
-// the end (a sweep's method names hold commas, unquoted).
+// the end (a sweep's method names hold commas: quoted, they still split here).
 std::string WithoutTimeColumns(const std::string& csv) {
   std::stringstream in(csv);
   std::string line, out;
@@ -390,6 +390,9 @@ TEST(ResumeCli, AKilledSweepRunAgainEndsWithTheTablesOfAnUninterruptedOne) {
   ASSERT_EQ(Wait(Start(sweep(reference), logs, "reference")), 0);
   const auto reference_time = std::chrono::steady_clock::now() - start;
   ASSERT_EQ(SavedResults(reference), results);
+  // The configuration's name, which holds a comma, is one quoted CSV field.
+  EXPECT_THAT(ReadText(reference / configs[0] / "per_frame.csv"),
+              HasSubstr("\n\"iterations=4,weights.col=0.5\",s0,0,"));
 
   const fs::path out_delay = folder.path() / "delay", out_chain = folder.path() / "chain";
   // After a short delay: a third of the uninterrupted run's time, usually in the middle

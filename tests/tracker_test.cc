@@ -260,6 +260,37 @@ TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   EXPECT_GT(without.back(), 100.0);
 }
 
+// A jump of the hand that 10 iterations do not catch up with makes the frame look lost;
+// with recovery.second_look_iterations the same frame is iterated further and tracked,
+// without trying the hypotheses.
+TEST_F(TrackerTest, ASecondLookCatchesUpWithAJumpWithoutRecovery) {
+  const HandModel model = MakeHandModel();
+  std::vector<DepthImage> frames(frames_.begin(), frames_.begin() + 6);
+  std::vector<std::array<Eigen::Vector3d, kNumFingers>> tips(tips_.begin(), tips_.begin() + 6);
+  HandPose jumped = truth_[5];
+  jumped[0] += 50, jumped[1] -= 25;  // 56 mm in a frame (40 mm are caught in 10 iterations)
+  frames.push_back(PaintModel(model, jumped, camera_));
+  tips.push_back(ModelFingertips(model, ForwardKinematics(model.shape, jumped)));
+  auto last_frame = [&](int second_look) {
+    TrackerConfig config = config_;
+    config.recovery.second_look_iterations = second_look;
+    Tracker tracker(camera_, config);
+    FrameOutput out;
+    for (const DepthImage& frame : frames) out = tracker.Step(frame);
+    double e = 0;
+    for (int i = 0; i < kNumFingers; ++i)
+      e += (out.fingertips_in_camera[i] - tips.back()[i]).norm() / kNumFingers;
+    return std::pair(out.diagnostics, e);
+  };
+  const auto [without, without_mm] = last_frame(0);
+  const auto [with, with_mm] = last_frame(20);
+  EXPECT_TRUE(without.recovery_tried);  // the jump looks like a failure
+  EXPECT_EQ(without.iterations, config_.optimizer.iterations);
+  EXPECT_FALSE(with.recovery_tried);
+  EXPECT_EQ(with.iterations, config_.optimizer.iterations + 20);
+  EXPECT_LT(with_mm, 15.0) << "without the second look: " << without_mm << " mm";
+}
+
 // user_fit.frames > 1: the model is refitted once, over frames kept every frame_spacing
 // tracked frames, and the track holds through the change of model.
 TEST_F(TrackerTest, RefitsTheUserModelOverSeveralFramesOnce) {
@@ -511,6 +542,14 @@ TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
     EXPECT_NE(c.Check()->find("recovery.shifts"), std::string::npos);
   }
   c.recovery.shifts = 3;
+  EXPECT_EQ(c.recovery.second_look_iterations, 20);
+  EXPECT_TRUE(SetConfigField(c, "recovery.second_look_iterations", "0"));
+  EXPECT_FALSE(c.Check().has_value());
+  c.recovery.second_look_iterations = -1;
+  ASSERT_TRUE(c.Check().has_value());
+  EXPECT_NE(c.Check()->find("recovery.second_look_iterations = -1"), std::string::npos)
+      << *c.Check();
+  c.recovery.second_look_iterations = 20;
   EXPECT_EQ(c.recovery.min_leaf_px, 8);
   EXPECT_TRUE(SetConfigField(c, "recovery.min_leaf_px", "2"));
   EXPECT_FALSE(c.Check().has_value());

@@ -326,11 +326,15 @@ bool HandTracker::SecondLook(const ObjectiveContext& ctx, const FrameData& data,
   if (more == 0) return false;
   AscentResult longer =
       MaximiseObjective(ctx, result.theta, config_.optimizer, more, &result.steps);
+  const double iou = IoU(longer.theta, data);
+  // Still lost: recovery starts from the frame as it was (the longer run can end further
+  // off, at a higher E but a lower IoU).
+  if (LooksLost(longer.terms.sim, iou)) return false;
   longer.iterations += result.iterations;
   longer.accepted += result.accepted;
   result = std::move(longer);
-  diag.silhouette_iou = IoU(result.theta, data);
-  return !LooksLost(result.terms.sim, diag.silhouette_iou);
+  diag.silhouette_iou = iou;
+  return true;
 }
 
 void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentResult& result,

@@ -146,7 +146,7 @@ class HandTracker {
   AscentResult Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
                           const FrameData& data);
   // A frame that looks lost, iterated recovery.second_look_iterations more from its
-  // tracked pose (into result): true when it no longer looks lost.
+  // tracked pose: true, and the longer run in result, when it no longer looks lost.
   bool SecondLook(const ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
                   FrameDiagnostics& diag) const;
   void Recover(const ObjectiveContext& ctx, FrameData& data, AscentResult& result,

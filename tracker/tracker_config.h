@@ -138,8 +138,14 @@ struct RecoveryOptions {
   // a third of the Gaussians, and an E and gradient about 60% as costly.
   int min_leaf_px = 8;
   // A frame that looks lost first gets this many more iterations from its tracked pose
-  // (its steps carried on); only if it still looks lost are the hypotheses tried. 0 = none.
-  int second_look_iterations = 0;
+  // (its steps carried on), taken when it then no longer looks lost; otherwise the
+  // hypotheses are tried from the frame as it was. 0 = none (before). Most alarms are of
+  // frames that 10 iterations leave short of the data. On synthdev (seed 1 / seed 2):
+  // 0: 12.41 / 15.15 mm, recovery tried on 27.1 / 29.2% of frames; 10: 12.36 / 14.38 mm,
+  // 19.9 / 21.8%; 20: 11.47 / 14.32 mm, 18.5 / 20.0%. (Always keeping the longer run was
+  // as good on synthdev, but a wrong pose it reaches then competes in the recovery, and
+  // TrackerTest.FollowsAKnownMotion ends 18.7 mm off on a frame it now tracks in 13.5.)
+  int second_look_iterations = 20;
 };
 
 // Which hands are tracked (tracker.h, two_hand_tracker.h).
