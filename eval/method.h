@@ -50,6 +50,9 @@ struct MethodFrame {
   bool recovery_tried = false;           // the method suspected a failure and tried to restart
   bool reinitialised = false;            // ... and did restart
   std::optional<double> silhouette_iou;  // the method's own fit to the data, when it has one
+  // Iterations of the method's optimiser on this frame, when it has one (the tracker: of
+  // the run whose pose it gave; 10, 30 after a second look, 60 on the first frame).
+  std::optional<int> iterations;
   // Which hand the fields above are of, when the method says (the tracker does). A method
   // that does not say is scored against a sequence's single-hand labels (Sequence::labels:
   // the only hand's, or of two hands the right one's), as before hands had sides.

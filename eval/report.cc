@@ -30,14 +30,18 @@ struct StageTimes {
   // recovery attempts are what sets the tail.
   int frames = 0, recovery_frames = 0;
   double recovery_median = 0, other_median = 0, other_p95 = 0;
+  // The optimiser's iterations per frame, over the frames that give them (none: 0 frames).
+  int iteration_frames = 0;
+  double iterations_median = 0, iterations_mean = 0, iterations_p95 = 0;
 };
 
 StageTimes Stages(const MethodRun& m) {
-  std::vector<double> pre, opt, total, recovery, other;
+  std::vector<double> pre, opt, total, recovery, other, iterations;
   for (const SequenceRun& s : m.sequences) {
     for (const MethodFrame& f : s.frames) {
       pre.push_back(f.preprocess_ms), opt.push_back(f.optimize_ms), total.push_back(f.frame_ms());
       (f.recovery_tried ? recovery : other).push_back(f.frame_ms());
+      if (f.iterations) iterations.push_back(*f.iterations);
     }
   }
   StageTimes t{Median(pre), Percentile(pre, 0.95), Median(opt), Percentile(opt, 0.95),
@@ -45,6 +49,11 @@ StageTimes Stages(const MethodRun& m) {
   t.frames = static_cast<int>(total.size()), t.recovery_frames = static_cast<int>(recovery.size());
   if (!recovery.empty()) t.recovery_median = Median(recovery);
   if (!other.empty()) t.other_median = Median(other), t.other_p95 = Percentile(other, 0.95);
+  t.iteration_frames = static_cast<int>(iterations.size());
+  if (!iterations.empty()) {
+    t.iterations_median = Median(iterations), t.iterations_p95 = Percentile(iterations, 0.95);
+    for (const double n : iterations) t.iterations_mean += n / iterations.size();
+  }
   return t;
 }
 
@@ -73,6 +82,11 @@ nlohmann::json MethodJson(const MethodRun& m) {
          {{"frames", t.frames - t.recovery_frames},
           {"median", t.other_median},
           {"p95", t.other_p95}}}}}};
+  if (t.iteration_frames > 0)
+    j["overall"]["iterations"] = {{"frames", t.iteration_frames},
+                                  {"median", t.iterations_median},
+                                  {"mean", t.iterations_mean},
+                                  {"p95", t.iterations_p95}};
   if (const nlohmann::json hands = OverallHandsJson(m); !hands.is_null())
     j["overall"]["hands"] = hands;
   return j;
@@ -109,7 +123,8 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   // optimize_ms (wall time of the method's two stages); lost (1 when the method reported
   // no hand in the frame); reinitialised (1 when it detected a failure and restarted);
   // recovery_tried (1 when it suspected a failure and tried to restart); silhouette_iou
-  // (the method's own model-data silhouette IoU, empty when it has none). A dataset with
+  // (the method's own model-data silhouette IoU, empty when it has none); iterations (of
+  // its optimiser on the frame, empty when it has none). A dataset with
   // two-hand sequences has four more: side (of the method's own hand, which the columns
   // above are of; empty when the method does not say); right_error_mm and left_error_mm
   // (each labelled hand against the method's hand of its side, empty when unscored: no
@@ -118,7 +133,7 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   const bool two_hands = HasTwoHandSequences(run);
   std::string out =
       "method,sequence,frame,error_mm,thumb_mm,index_mm,middle_mm,ring_mm,little_mm,"
-      "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried,silhouette_iou";
+      "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried,silhouette_iou,iterations";
   out += two_hands ? ",side,right_error_mm,left_error_mm,hands_overlap_px\n" : "\n";
   for (const MethodRun& m : run.methods) {
     for (size_t i = 0; i < m.sequences.size(); ++i) {
@@ -130,7 +145,8 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
                            Cell(t[2]), Cell(t[3]), Cell(t[4]), s.frames[f].preprocess_ms,
                            s.frames[f].optimize_ms, s.frames[f].lost ? 1 : 0,
                            s.frames[f].reinitialised ? 1 : 0, s.frames[f].recovery_tried ? 1 : 0,
-                           Cell(s.frames[f].silhouette_iou));
+                           Cell(s.frames[f].silhouette_iou),
+                           s.frames[f].iterations ? std::to_string(*s.frames[f].iterations) : "");
         if (two_hands) {
           std::array<std::optional<double>, 2> hand_mm;  // right, left
           for (const HandRun& h : s.hands) hand_mm[h.side == HandSide::kLeft] = h.errors_mm[f];
@@ -277,6 +293,12 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
           "median {:.2f} ms, p95 {:.2f} ms.\n\n",
           t.recovery_frames, t.frames, 100.0 * t.recovery_frames / t.frames, t.recovery_median,
           t.other_median, t.other_p95);
+    if (t.iteration_frames > 0)
+      out << fmt::format(
+          "Optimiser iterations per frame (of the run whose pose the frame gave; "
+          "`iterations` in per_frame.csv): median {:.0f}, mean {:.1f}, p95 {:.0f}, over {} "
+          "frames.\n\n",
+          t.iterations_median, t.iterations_mean, t.iterations_p95, t.iteration_frames);
     bool has_info = false;
     for (const SequenceRun& s : m.sequences) has_info |= !s.info.empty();
     if (has_info) {

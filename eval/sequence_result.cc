@@ -107,6 +107,7 @@ json FrameJson(const SequenceRun& run, size_t f) {
             {"recovery_tried", m.recovery_tried},
             {"reinitialised", m.reinitialised},
             {"silhouette_iou", Optional(m.silhouette_iou)}};
+  if (m.iterations) j["iterations"] = *m.iterations;
   if (m.model) j["model"] = ModelJson(*m.model);
   if (m.side) j["side"] = HandSideName(*m.side);
   if (m.second_hand) {
@@ -139,6 +140,7 @@ void AddFrame(const json& j, SequenceRun& run) {
   m.recovery_tried = j.at("recovery_tried").get<bool>();
   m.reinitialised = j.at("reinitialised").get<bool>();
   m.silhouette_iou = OptionalOf(j.at("silhouette_iou"));
+  if (j.contains("iterations")) m.iterations = j["iterations"].get<int>();
   if (j.contains("model")) m.model = ModelOf(j["model"]);
   if (j.contains("side")) m.side = SideOf(j["side"]);
   if (j.contains("second_hand")) {

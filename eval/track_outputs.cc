@@ -54,8 +54,9 @@ void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
   // recovery_tried (1: the method suspected a failure and tried to restart);
   // reinitialised (1: ... and did); silhouette_iou (the method's model against its data,
   // empty when lost); mask_iou (the model against the hand mask, empty without masks);
-  // preprocess_ms, optimize_ms, frame_ms (wall time).
-  out << "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,mask_iou,"
+  // iterations (of the method's optimiser, empty when lost or it has none); preprocess_ms,
+  // optimize_ms, frame_ms (wall time).
+  out << "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,mask_iou,iterations,"
          "preprocess_ms,optimize_ms,frame_ms\n";
   const auto cell = [](const std::optional<double>& v) {
     return v ? fmt::format("{:.4f}", *v) : std::string();
@@ -63,10 +64,12 @@ void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
   for (const SequenceRun& s : m.sequences) {
     for (size_t f = 0; f < s.frames.size(); ++f) {
       const MethodFrame& x = s.frames[f];
-      out << fmt::format("{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", s.name, f, x.lost ? 1 : 0,
-                         x.recovery_tried ? 1 : 0, x.reinitialised ? 1 : 0, cell(x.silhouette_iou),
+      out << fmt::format("{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", s.name, f,
+                         x.lost ? 1 : 0, x.recovery_tried ? 1 : 0, x.reinitialised ? 1 : 0,
+                         cell(x.silhouette_iou),
                          cell(f < s.mask_iou.size() ? s.mask_iou[f] : std::nullopt),
-                         x.preprocess_ms, x.optimize_ms, x.frame_ms());
+                         x.iterations ? std::to_string(*x.iterations) : "", x.preprocess_ms,
+                         x.optimize_ms, x.frame_ms());
     }
   }
   WriteInNewFolder(file, out.str());

@@ -20,6 +20,7 @@ void CopyHand(const FrameOutput& out, const UserScales& scales, MethodFrame& f) 
   f.model = ModelPose{out.theta, scales};
   f.lost = out.diagnostics.lost;
   if (!f.lost) f.silhouette_iou = out.diagnostics.silhouette_iou;
+  if (!f.lost) f.iterations = out.diagnostics.iterations;
   f.side = out.side;
 }
 

@@ -194,10 +194,11 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
       EXPECT_FALSE(std::regex_search(line, non_finite)) << file << " line " << n << ": " << line;
     }
   }
-  // The lost frames are marked in per_frame.csv (column "lost", the 12th).
+  // The lost frames are marked in per_frame.csv (column "lost", the 12th); the others give
+  // the tracker's iterations (the 16th: 60 on the first frame, at least 10 after).
   std::stringstream csv(ReadText(out / "per_frame.csv"));
   std::string row;
-  int lost_rows = 0;
+  int lost_rows = 0, rows_with_iterations = 0;
   while (std::getline(csv, row)) {
     if (row.rfind("tracker,", 0) != 0) continue;
     std::vector<std::string> cells;
@@ -205,8 +206,14 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
     for (std::string cell; std::getline(cell_stream, cell, ',');) cells.push_back(cell);
     ASSERT_GE(cells.size(), 12u) << row;  // getline drops a trailing empty cell
     lost_rows += cells[11] == "1";
+    if (cells[11] == "0") {
+      ASSERT_EQ(cells.size(), 16u) << row;
+      EXPECT_GE(std::stoi(cells[15]), 10) << row;
+      ++rows_with_iterations;
+    }
   }
   EXPECT_EQ(lost_rows, 4 + 3);
+  EXPECT_GT(rows_with_iterations, 0);
 }
 
 // The results do not depend on the threads: at 1, 2 and 3 threads (3 threads on 2

@@ -218,8 +218,9 @@ TEST_F(TwoHandEvalTest, ResultFilesReportEachHand) {
       summary["methods"]["tracker"]["overall"]["hands"]["right"]["mean_error_mm"].get<double>(),
       10);
   const std::string csv = ReadText(out.path() / "per_frame.csv");
-  EXPECT_THAT(csv,
-              HasSubstr("silhouette_iou,side,right_error_mm,left_error_mm,hands_overlap_px\n"));
+  EXPECT_THAT(
+      csv,
+      HasSubstr("silhouette_iou,iterations,side,right_error_mm,left_error_mm,hands_overlap_px\n"));
   EXPECT_THAT(csv, HasSubstr(",right,10.000,40.000,30\n"));  // tracker, both, frame 2
 }
 
