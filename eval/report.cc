@@ -140,12 +140,12 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
       const SequenceRun& s = m.sequences[i];
       for (size_t f = 0; f < s.frames.size(); ++f) {
         const auto& t = s.tip_errors_mm[f];
-        out += fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{}", NameCell(m.name),
-                           NameCell(s.name), f, Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]),
-                           Cell(t[2]), Cell(t[3]), Cell(t[4]), s.frames[f].preprocess_ms,
-                           s.frames[f].optimize_ms, s.frames[f].lost ? 1 : 0,
-                           s.frames[f].reinitialised ? 1 : 0, s.frames[f].recovery_tried ? 1 : 0,
-                           Cell(s.frames[f].silhouette_iou),
+        out += fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{},{}",
+                           NameCell(m.name), NameCell(s.name), f, Cell(s.errors_mm[f]), Cell(t[0]),
+                           Cell(t[1]), Cell(t[2]), Cell(t[3]), Cell(t[4]),
+                           s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
+                           s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0,
+                           s.frames[f].recovery_tried ? 1 : 0, Cell(s.frames[f].silhouette_iou),
                            s.frames[f].iterations ? std::to_string(*s.frames[f].iterations) : "");
         if (two_hands) {
           std::array<std::optional<double>, 2> hand_mm;  // right, left
