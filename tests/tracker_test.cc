@@ -524,7 +524,7 @@ TEST(Tracker, PalmAwayHypothesesFindTheBackOfTheHand) {
 TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
   TrackerConfig c;
   EXPECT_EQ(c.recovery.turns, 1);
-  EXPECT_EQ(c.recovery.shifts, 3);
+  EXPECT_EQ(c.recovery.shifts, 2);
   EXPECT_TRUE(c.optimizer.carry_steps);
   EXPECT_TRUE(SetConfigField(c, "recovery.turns", "5"));
   EXPECT_TRUE(SetConfigField(c, "step.carry", "false"));
@@ -541,7 +541,7 @@ TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
     ASSERT_TRUE(c.Check().has_value());
     EXPECT_NE(c.Check()->find("recovery.shifts"), std::string::npos);
   }
-  c.recovery.shifts = 3;
+  c.recovery.shifts = 2;
   EXPECT_EQ(c.recovery.second_look_iterations, 20);
   EXPECT_TRUE(SetConfigField(c, "recovery.second_look_iterations", "0"));
   EXPECT_FALSE(c.Check().has_value());

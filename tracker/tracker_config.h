@@ -128,11 +128,13 @@ struct RecoveryOptions {
   double min_iou = 0.5;
   // The re-initialisation's rest-pose hypotheses (the first frame always uses them all):
   // in-plane turns about the blob's principal axis, 1 = along the axis only (0 deg), up
-  // to kMaxHypothesisTurns (0, -20, 20, -40, 40 deg); and shifts of each, 3 = none, 25 mm
-  // towards the fingers and 15 mm across, up to kMaxHypothesisShifts (also 25 mm back and
-  // 15 mm across the other way).
+  // to kMaxHypothesisTurns (0, -20, 20, -40, 40 deg); and shifts of each, 2 = none and
+  // 25 mm towards the fingers, 3 also 15 mm across, up to kMaxHypothesisShifts (also 25 mm
+  // back and 15 mm across the other way). 2, not 3, with the second look: on synthdev
+  // (seed 1 / 2) 11.72 / 13.34 mm against 11.47 / 14.32, a recovery frame 11% faster (one
+  // candidate fewer of four).
   int turns = 1;
-  int shifts = 3;
+  int shifts = 2;
   // The candidates compete on a mixture of the frame whose quadtree stops at leaves this
   // big (pixels; quadtree.min_leaf_px = as fine as the tracking mixture). 8 gives about
   // a third of the Gaussians, and an E and gradient about 60% as costly.
