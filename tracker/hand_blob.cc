@@ -35,9 +35,8 @@ HandBlob FindHandBlob(const DepthImage& depth, const CameraIntrinsics& camera, d
   }
   const auto first = std::find(column_any.begin(), column_any.end(), 1);
   const int u0 = static_cast<int>(first - column_any.begin());
-  const int u1 =
-      w - 1 -
-      static_cast<int>(std::find(column_any.rbegin(), column_any.rend(), 1) - column_any.rbegin());
+  const int u1 = w - 1 - static_cast<int>(std::find(column_any.rbegin(), column_any.rend(), 1) -
+                                          column_any.rbegin());
   std::vector<int> valid(v1 >= v0 ? static_cast<size_t>(v1 - v0 + 1) * (u1 - u0 + 1) : 0);
   int n = 0;
   for (int v = v0; v <= v1; ++v) {
