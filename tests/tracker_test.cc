@@ -268,7 +268,9 @@ TEST_F(TrackerTest, ASecondLookCatchesUpWithAJumpWithoutRecovery) {
   std::vector<DepthImage> frames(frames_.begin(), frames_.begin() + 6);
   std::vector<std::array<Eigen::Vector3d, kNumFingers>> tips(tips_.begin(), tips_.begin() + 6);
   HandPose jumped = truth_[5];
-  jumped[0] += 50, jumped[1] -= 25;  // 56 mm in a frame (40 mm are caught in 10 iterations)
+  // 78 mm in a frame: 45 mm are caught in 10 iterations, and 56 mm are in some builds (the
+  // sanitizer build rounds differently); 67-89 mm are not in any, but in 30.
+  jumped[0] += 70, jumped[1] -= 35;
   frames.push_back(PaintModel(model, jumped, camera_));
   tips.push_back(ModelFingertips(model, ForwardKinematics(model.shape, jumped)));
   auto last_frame = [&](int second_look) {
