@@ -142,7 +142,7 @@ struct RecoveryOptions {
   // A frame that looks lost first gets this many more iterations from its tracked pose
   // (its steps carried on), taken when it then no longer looks lost; otherwise the
   // hypotheses are tried from the frame as it was. 0 = none (before). Most alarms are of
-  // frames that 10 iterations leave short of the data. On synthdev (seed 1 / seed 2):
+  // frames that 10 iterations leave short of the data. On synthdev (seed 1 / seed 2; 3 shifts):
   // 0: 12.41 / 15.15 mm, recovery tried on 27.1 / 29.2% of frames; 10: 12.36 / 14.38 mm,
   // 19.9 / 21.8%; 20: 11.47 / 14.32 mm, 18.5 / 20.0%. (Always keeping the longer run was
   // as good on synthdev, but a wrong pose it reaches then competes in the recovery, and
