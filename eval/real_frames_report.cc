@@ -122,8 +122,9 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
     md += "\n\n";
   }
   md +=
-      "The tracker never sees the masks or labels. *mask IoU*: the model's projected 1-sigma "
-      "disks (silhouette.h) against `mask.png`; *control*: the same for the default model's "
+      "The tracker never sees the masks or labels. *mask IoU*: the model hand's projected "
+      "1-sigma disks (silhouette.h; without the model's forearm Gaussians, since the masks end "
+      "at the wrist) against `mask.png`; *control*: the same for the default model's "
       "rest pose with its palm centre at the hand blob's centroid (what doing nothing "
       "scores); *base config only*: the tracker without the sensor's tracker.json; *data IoU*: "
       "the tracker's own, against its range- and forearm-cut data. "

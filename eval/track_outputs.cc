@@ -87,9 +87,10 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
       "tried rest-pose hypotheses; re-initialised: one of them won. Silhouette IoU: the "
       "model's projected silhouette against the data's (its range- and forearm-cut depth, "
       "which includes whatever the hand holds), median over the frames not lost; IoU >= {} "
-      "is the share of all frames. Mask IoU: the model's silhouette against the sequence's "
-      "hand mask (`tof/mask/`, the hand alone, without the object; - without masks), the same "
-      "way. Tip motion: fingertip jitter, the median over frames and fingers of a tip's motion "
+      "is the share of all frames. Mask IoU: the silhouette of the model's hand (without its "
+      "forearm Gaussians, hand_model.h's HandOnly) against the sequence's hand mask "
+      "(`tof/mask/`, the hand alone, without the object or the forearm; - without masks), the "
+      "same way. Tip motion: fingertip jitter, the median over frames and fingers of a tip's motion "
       "from the frame before. Frame time: preprocessing and optimisation, one core per "
       "sequence ({} thread(s)).\n\n",
       kGoodIoU, run.threads);
@@ -217,7 +218,8 @@ void ScoreHandMasks(const EvalOptions& options, EvalRun& run) {
       const std::optional<ModelPose>& pose = s.frames[f].model;
       s.mask_iou.push_back(
           pose ? std::optional<double>(SilhouetteIoU(
-                     ModelSilhouette(MakeHandModel(pose->scales), pose->theta, seq.camera),
+                     ModelSilhouette(HandOnly(MakeHandModel(pose->scales)), pose->theta,
+                                     seq.camera),
                      datasets::ReadSequenceMask(seq, f)))
                : std::nullopt);
     }

@@ -26,10 +26,10 @@ TEST(RealSequencesTest, MaskIoUFloors) {
   EvalRun run = RunEvaluation(options, {TrackerMethod(TrackerConfig{})});
   ScoreHandMasks(options, run);
   // Floors of the median mask IoU and of the share of frames with mask IoU >= 0.3, 0.05
-  // below what was reached when set: bar_red 0.346 and 80.4%, cube_white 0.235 and 29.3%.
+  // below what was reached when set: bar_red 0.424 and 97.1%, cube_white 0.290 and 43.4%.
   // (No frame reaches 0.6 yet, so a floor on that share would guard nothing.)
-  const std::map<std::string, std::pair<double, double>> floors = {{"bar_red", {0.30, 0.75}},
-                                                                   {"cube_white", {0.19, 0.24}}};
+  const std::map<std::string, std::pair<double, double>> floors = {{"bar_red", {0.37, 0.92}},
+                                                                   {"cube_white", {0.24, 0.38}}};
   ASSERT_EQ(run.methods.front().sequences.size(), floors.size());
   for (const SequenceRun& s : run.methods.front().sequences) {
     const TrackSummary t = SummariseTrack(s);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -434,6 +435,30 @@ TEST_F(TrackerTest, ModelSilhouetteMatchesItsOwnPainting) {
   shifted[0] += 30;
   EXPECT_LT(SilhouetteIoU(ModelSilhouette(model, shifted, camera_), DataSilhouette(frames_[0])),
             0.6);
+}
+
+// HandOnly drops the wrist and forearm Gaussians and nothing else: the fingertips stay
+// where they were, and its silhouette is the full model's less the forearm's.
+TEST_F(TrackerTest, HandOnlyDropsTheForearmGaussians) {
+  const HandModel model = MakeHandModel(1.1, 0.9, 1, 1.2, HandSide::kLeft);
+  const HandModel hand = HandOnly(model);
+  const auto forearm = std::count_if(model.gaussians.begin(), model.gaussians.end(),
+                                     [](const ModelGaussian& g) { return g.forearm; });
+  EXPECT_EQ(forearm, 4);
+  EXPECT_EQ(hand.gaussians.size(), model.gaussians.size() - forearm);
+  EXPECT_TRUE(std::none_of(hand.gaussians.begin(), hand.gaussians.end(),
+                           [](const ModelGaussian& g) { return g.forearm; }));
+  const SkeletonPose pose = ForwardKinematics(model.shape, truth_[0]);
+  const auto tips = ModelFingertips(model, pose), hand_tips = ModelFingertips(hand, pose);
+  for (int f = 0; f < kNumFingers; ++f) EXPECT_EQ(tips[f], hand_tips[f]) << f;
+  const std::vector<uint8_t> full = ModelSilhouette(model, truth_[0], camera_);
+  const std::vector<uint8_t> part = ModelSilhouette(hand, truth_[0], camera_);
+  int fewer = 0;
+  for (size_t i = 0; i < full.size(); ++i) {
+    ASSERT_LE(part[i], full[i]) << i;
+    fewer += part[i] < full[i];
+  }
+  EXPECT_GT(fewer, 100);  // the wrist's disks, about 13 mm at 300-400 mm: hundreds of pixels
 }
 
 // The box of the model's disks holds its silhouette and is at most two pixels larger on

@@ -6,8 +6,9 @@ HandModel MakeHandModel(double length_scale, double width_scale, double depth_sc
                         double sigma_scale, HandSide side) {
   HandModel m;
   m.shape = DefaultHandShape(side).Scaled(length_scale, width_scale, depth_scale);
-  auto add = [&](int bone, Eigen::Vector3d offset, double sigma, int finger) {
-    m.gaussians.push_back({bone, offset, sigma * sigma_scale, finger});
+  auto add = [&](int bone, Eigen::Vector3d offset, double sigma, int finger,
+                 bool forearm = false) {
+    m.gaussians.push_back({bone, offset, sigma * sigma_scale, finger, forearm});
   };
   // Palm: three rows under the four finger bases, from the wrist to the knuckles.
   for (int row = 0; row < 3; ++row) {
@@ -20,7 +21,7 @@ HandModel MakeHandModel(double length_scale, double width_scale, double depth_sc
   // desktop recordings, and without these the palm slides down onto it.
   for (double y : {12.0, 38.0}) {
     for (double x : {-13.0, 11.0}) {
-      add(kPalmBone, {MirrorSign(side) * x * width_scale, y * length_scale, 0}, 13.0, -1);
+      add(kPalmBone, {MirrorSign(side) * x * width_scale, y * length_scale, 0}, 13.0, -1, true);
     }
   }
   // Fingers: two Gaussians per phalanx; the last one sits at the end of the distal bone.
@@ -56,6 +57,18 @@ std::array<Eigen::Vector3d, kNumFingers> ModelFingertips(const HandModel& model,
     tips[f] = c - g.sigma_mm * c.normalized();
   }
   return tips;
+}
+
+HandModel HandOnly(const HandModel& model) {
+  HandModel hand{model.shape, {}, {}};
+  std::vector<int> index_in_hand(model.gaussians.size(), -1);
+  for (size_t j = 0; j < model.gaussians.size(); ++j) {
+    if (model.gaussians[j].forearm) continue;
+    index_in_hand[j] = static_cast<int>(hand.gaussians.size());
+    hand.gaussians.push_back(model.gaussians[j]);
+  }
+  for (int f = 0; f < kNumFingers; ++f) hand.tip_gaussian[f] = index_in_hand[model.tip_gaussian[f]];
+  return hand;
 }
 
 Eigen::Vector3d PalmCentreInHand(const HandModel& model) {

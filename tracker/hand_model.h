@@ -19,6 +19,7 @@ struct ModelGaussian {
   Eigen::Vector3d offset_in_bone;  // mm, in the bone's frame
   double sigma_mm;
   int finger;  // -1 for the palm, else 0..4: E_col only pairs Gaussians of different fingers
+  bool forearm = false;  // the wrist and forearm start: in the objective, not in HandOnly
 };
 
 struct HandModel {
@@ -40,6 +41,10 @@ std::vector<Eigen::Vector3d> GaussianCentres(const HandModel& model, const Skele
 // The five fingertips (thumb..little) on the model surface, camera frame.
 std::array<Eigen::Vector3d, kNumFingers> ModelFingertips(const HandModel& model,
                                                          const SkeletonPose& pose);
+
+// The model without its forearm Gaussians: the hand alone, for scoring against a hand mask
+// (which ends at the wrist).
+HandModel HandOnly(const HandModel& model);
 
 // Mean of the palm bone's Gaussian centres (palm and wrist), hand frame.
 Eigen::Vector3d PalmCentreInHand(const HandModel& model);
