@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -193,6 +194,41 @@ std::string DatasetRoleLine(const nlohmann::json& info) {
   return line;
 }
 
+// The methods' own per-sequence facts (SequenceRun::info: recovery counts, user scales,
+// side decision...), one row per fact (its JSON path) and a column per sequence; empty
+// when no sequence has any.
+std::string DetailsTable(const std::vector<SequenceRun>& sequences) {
+  std::vector<std::string> keys;
+  std::vector<nlohmann::json> flat;
+  for (const SequenceRun& s : sequences) {
+    flat.push_back(s.info.empty() ? nlohmann::json::object() : s.info.flatten());
+    for (const auto& [key, value] : flat.back().items())
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  }
+  if (keys.empty()) return "";
+  std::string md = "Details (each method's own facts of a sequence):\n\n| |";
+  std::string rule = "|---|";
+  for (const SequenceRun& s : sequences) md += " " + s.name + " |", rule += "---:|";
+  md += "\n" + rule + "\n";
+  for (const std::string& key : keys) {
+    std::string path = key.substr(1);  // a JSON pointer, "/hands/left/..."
+    std::replace(path.begin(), path.end(), '/', '.');
+    md += "| `" + path + "` |";
+    for (const nlohmann::json& f : flat) {
+      if (!f.contains(key))
+        md += " - |";
+      else if (f[key].is_number_float())
+        md += fmt::format(" {:.4g} |", f[key].get<double>());
+      else if (f[key].is_string())
+        md += " " + f[key].get<std::string>() + " |";
+      else
+        md += " " + f[key].dump() + " |";
+    }
+    md += "\n";
+  }
+  return md + "\n";
+}
+
 void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
   std::ostringstream out;
   out << "# Fingertip accuracy\n\n";
@@ -299,14 +335,7 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
           "`iterations` in per_frame.csv): median {:.0f}, mean {:.1f}, p95 {:.0f}, over {} "
           "frames.\n\n",
           t.iterations_median, t.iterations_mean, t.iterations_p95, t.iteration_frames);
-    bool has_info = false;
-    for (const SequenceRun& s : m.sequences) has_info |= !s.info.empty();
-    if (has_info) {
-      out << "| sequence | details |\n|---|---|\n";
-      for (const SequenceRun& s : m.sequences)
-        out << fmt::format("| {} | `{}` |\n", s.name, s.info.dump());
-      out << "\n";
-    }
+    out << DetailsTable(m.sequences);
     out << fmt::format("Config:\n\n```json\n{}\n```\n\n", m.config.dump(2));
   }
   if (!run.methods.empty() && run.paper.contains("sequences")) {

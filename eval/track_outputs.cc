@@ -90,8 +90,8 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
       "is the share of all frames. Mask IoU: the silhouette of the model's hand (without its "
       "forearm Gaussians, hand_model.h's HandOnly) against the sequence's hand mask "
       "(`tof/mask/`, the hand alone, without the object or the forearm; - without masks), the "
-      "same way. Tip motion: fingertip jitter, the median over frames and fingers of a tip's motion "
-      "from the frame before. Frame time: preprocessing and optimisation, one core per "
+      "same way. Tip motion: fingertip jitter, the median over frames and fingers of a tip's "
+      "motion from the frame before. Frame time: preprocessing and optimisation, one core per "
       "sequence ({} thread(s)).\n\n",
       kGoodIoU, run.threads);
   out << "| sequence | frames | lost | recovery tried | re-initialised | IoU median | IoU >= "
@@ -216,12 +216,11 @@ void ScoreHandMasks(const EvalOptions& options, EvalRun& run) {
     if (seq.mask_files.empty()) continue;
     for (size_t f = 0; f < s.frames.size() && f < seq.mask_files.size(); ++f) {
       const std::optional<ModelPose>& pose = s.frames[f].model;
-      s.mask_iou.push_back(
-          pose ? std::optional<double>(SilhouetteIoU(
-                     ModelSilhouette(HandOnly(MakeHandModel(pose->scales)), pose->theta,
-                                     seq.camera),
-                     datasets::ReadSequenceMask(seq, f)))
-               : std::nullopt);
+      s.mask_iou.push_back(pose ? std::optional<double>(SilhouetteIoU(
+                                      ModelSilhouette(HandOnly(MakeHandModel(pose->scales)),
+                                                      pose->theta, seq.camera),
+                                      datasets::ReadSequenceMask(seq, f)))
+                                : std::nullopt);
     }
   }
 }

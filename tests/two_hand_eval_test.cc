@@ -201,8 +201,15 @@ TEST_F(TwoHandEvalTest, ASideThatDiffersFromTheLabelsIsWarnedAbout) {
 
 TEST_F(TwoHandEvalTest, ResultFilesReportEachHand) {
   TempFolder out("two_hand_eval_out");
+  ASSERT_EQ(run_.methods[0].sequences[0].name, "both");
+  run_.methods[0].sequences[0].info = {{"hands", {{"left", {{"recovery_tried_frames", 3}}}}},
+                                       {"scale", 1.23456}};
   WriteEvalOutputs(run_, out.path());
   const std::string md = ReadText(out.path() / "report.md");
+  // The methods' own facts: a row per fact, a column per sequence (lefty has none).
+  EXPECT_THAT(md, HasSubstr("| | both | lefty |\n|---|---:|---:|\n"
+                            "| `hands.left.recovery_tried_frames` | 3 | - |\n"
+                            "| `scale` | 1.235 | - |\n"));
   EXPECT_THAT(md, HasSubstr("## Two hands"));
   EXPECT_THAT(md, HasSubstr("| both | left | 4 | 30.00 | 0.0% | 0.0% | 50.0% | 50.0% | 2 | 40.00 | "
                             "20.00 | 2.00 |"));

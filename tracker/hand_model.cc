@@ -6,8 +6,7 @@ HandModel MakeHandModel(double length_scale, double width_scale, double depth_sc
                         double sigma_scale, HandSide side) {
   HandModel m;
   m.shape = DefaultHandShape(side).Scaled(length_scale, width_scale, depth_scale);
-  auto add = [&](int bone, Eigen::Vector3d offset, double sigma, int finger,
-                 bool forearm = false) {
+  auto add = [&](int bone, Eigen::Vector3d offset, double sigma, int finger, bool forearm = false) {
     m.gaussians.push_back({bone, offset, sigma * sigma_scale, finger, forearm});
   };
   // Palm: three rows under the four finger bases, from the wrist to the knuckles.
