@@ -4,6 +4,7 @@ add_library(handtrack_eval
   batch.cc
   config_io.cc
   evaluation.cc
+  failure_detection.cc
   frame_drawing.cc
   frame_stream.cc
   gif_writer.cc

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "datasets/file_io.h"
+#include "eval/failure_detection.h"
 #include "eval/hand_report.h"
 #include "eval/hand_scores.h"
 #include "eval/pictures.h"
@@ -83,6 +84,7 @@ nlohmann::json MethodJson(const MethodRun& m) {
          {{"frames", t.frames - t.recovery_frames},
           {"median", t.other_median},
           {"p95", t.other_p95}}}}}};
+  j["overall"]["failure_detection"] = FailureDetectionJson(ScoreFailureDetection(m.sequences));
   if (t.iteration_frames > 0)
     j["overall"]["iterations"] = {{"frames", t.iteration_frames},
                                   {"median", t.iterations_median},
@@ -253,8 +255,9 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
   // Every method side by side: mean error per sequence, and how often it restarted.
   out << "## Summary (mean error, mm)\n\n| method |";
   for (const SequenceInfo& s : run.sequences) out << " " << s.name << " |";
-  out << " overall | frames tried recovery | re-initialised |\n|---|";
-  for (size_t i = 0; i < run.sequences.size() + 3; ++i) out << "---:|";
+  out << " overall | frames tried recovery | re-initialised | frames > 25 mm | of them not "
+         "tried |\n|---|";
+  for (size_t i = 0; i < run.sequences.size() + 5; ++i) out << "---:|";
   out << "\n";
   for (const MethodRun& m : run.methods) {
     out << "| " << m.name << " |";
@@ -264,9 +267,13 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
       for (const MethodFrame& f : s.frames)
         tried += f.recovery_tried, reinitialised += f.reinitialised;
     }
-    out << fmt::format(" **{:.2f}** | {} | {} |\n", m.overall.mean_error_mm, tried, reinitialised);
+    const FailureDetection d = ScoreFailureDetection(m.sequences);
+    out << fmt::format(" **{:.2f}** | {} | {} | {} | {} |\n", m.overall.mean_error_mm, tried,
+                       reinitialised, d.failed, d.failed_missed);
   }
-  out << "\n";
+  out << "\nFrames > 25 mm: the frames that failed (the labels say so, the method does not "
+         "see them); of them not tried: where the method did not even try to recover, its "
+         "failure detector silent (`failure_detection.h`).\n\n";
   if (HasTwoHandSequences(run))
     out << "Two-hand sequences: each frame's error here is of the method's own hand (a "
            "two-hand method's right hand) against the labels of its side; every hand is in "

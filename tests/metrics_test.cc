@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/failure_detection.h"
+
 namespace handtrack::eval {
 namespace {
 
@@ -23,6 +25,25 @@ TEST(Metrics, FrameErrorIsMeanOverValidFingertipsOnly) {
   EXPECT_DOUBLE_EQ(*FrameFingertipError(est, truth), 5.0 / 4);
   for (int i = 0; i < 5; ++i) truth.valid[i] = false;
   EXPECT_FALSE(FrameFingertipError(est, truth).has_value());
+}
+
+// A failed frame is over 25 mm (25 itself is not); it was missed when recovery was not
+// tried there; frames without labels are not scored.
+TEST(Metrics, FailureDetectionCountsMissedFailures) {
+  SequenceRun a, b;
+  a.errors_mm = {10.0, 30.0, 25.0, std::nullopt, 60.0};
+  a.frames.resize(5);
+  a.frames[1].recovery_tried = true;
+  a.frames[3].recovery_tried = true;  // unlabelled: not counted
+  b.errors_mm = {40.0, 5.0};
+  b.frames.resize(2);
+  b.frames[1].recovery_tried = true;  // a false alarm, or a recovery that worked
+  const FailureDetection d = ScoreFailureDetection({a, b});
+  EXPECT_EQ(d.scored_frames, 6);
+  EXPECT_EQ(d.failed, 3);
+  EXPECT_EQ(d.failed_tried, 1);
+  EXPECT_EQ(d.failed_missed, 2);
+  EXPECT_EQ(FailureDetectionJson(d)["failed_recovery_not_tried"], 2);
 }
 
 TEST(Metrics, SequenceScoreHandComputed) {
