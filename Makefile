@@ -22,7 +22,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
+.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
 
 all: build
 
@@ -61,6 +61,27 @@ two-hands-dev-data: build
 	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH2_DEV_DIR) $(SEED) -1 --two-hands --dev
 two-hands-dev-alone-data: build
 	@bash scripts/make_synthetic.sh $(HANDTRACK) $(SYNTH2_DEV_ALONE_DIR) $(SEED) -1 --two-hands --dev --alone
+
+# synthdev drawn again with other seeds (data/synthdev_seed<N>): the same subjects and
+# kinds of motion, other random motion and sensor noise, to judge a setting on more than
+# one draw of the development set.
+DEV_SEEDS ?= 2 3 4
+DEV_SEED_DIRS := $(DEV_DIR) $(foreach s,$(DEV_SEEDS),data/synthdev_seed$(s))
+dev-seeds: dev-data
+	@for s in $(DEV_SEEDS); do \
+	  bash scripts/make_synthetic.sh $(HANDTRACK) data/synthdev_seed$$s $$s -1 --dev || exit 1; done
+
+# One sweep on synthdev and its other seeds, side by side in $(SWEEP_OUT)/across.md
+# (scripts/sweep_across.py). PARAMS: handtrack sweep's --param values, the current setting
+# first, e.g. make sweep-dev PARAMS="iterations=10,15 alpha=0.5,0.8".
+SWEEP_OUT ?= results/latest/sweep_dev
+sweep-dev: dev-seeds
+	@test -n "$(PARAMS)" || { echo 'sweep-dev: set PARAMS, e.g. make sweep-dev PARAMS="iterations=10,15"'; exit 2; }
+	@for d in $(DEV_SEED_DIRS); do \
+	  $(HANDTRACK) sweep --data $$d --out $(SWEEP_OUT)/$$(basename $$d) $(foreach p,$(PARAMS),--param $(p)) || exit 1; done
+	@/usr/bin/python3 scripts/sweep_across.py $(foreach d,$(DEV_SEED_DIRS),$(SWEEP_OUT)/$(notdir $(d))) \
+	  --out $(SWEEP_OUT)/across.md
+	@cat $(SWEEP_OUT)/across.md
 
 # The rows (eval/configs/README.md): the project's default tracker (the primary, "tracker"),
 # the paper's method as published ("paper"), the default without recovery and from a wrong

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -193,6 +194,22 @@ std::vector<std::filesystem::path> FindConfigDirs(const std::vector<std::filesys
   return out;
 }
 
+namespace {
+
+// The share of all frames with a recovery attempt, from a summary's "overall"; nullopt
+// when it does not give the frame counts.
+std::optional<double> RecoveryTriedPercent(const nlohmann::json& overall) {
+  if (!overall.contains("frame_ms_recovery_tried") ||
+      !overall.contains("frame_ms_no_recovery_attempt"))
+    return std::nullopt;
+  const double tried = overall["frame_ms_recovery_tried"].value("frames", 0.0);
+  const double others = overall["frame_ms_no_recovery_attempt"].value("frames", 0.0);
+  if (!(tried + others > 0)) return std::nullopt;
+  return 100 * tried / (tried + others);
+}
+
+}  // namespace
+
 void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
                         const std::filesystem::path& out_dir, const std::string& stem,
                         const std::string& title) {
@@ -206,14 +223,16 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
   std::filesystem::create_directories(out_dir);
   std::ostringstream md, csv;
   // CSV columns: config; mean_error_mm (mean over sequences); pct_below_25mm (over all
-  // frames of all sequences); then per sequence <seq>_mean_error_mm and <seq>_pct_below_25mm.
+  // frames of all sequences); pct_recovery_tried (of all frames, empty when the summary
+  // does not say); then per sequence <seq>_mean_error_mm and <seq>_pct_below_25mm.
   md << "# " << title
-     << "\n\nPer cell: mean fingertip error (mm) / % of frames under 25 mm.\n\n| config | mean | "
-        "<25 mm |";
-  csv << "config,mean_error_mm,pct_below_25mm";
+     << "\n\nPer cell: mean fingertip error (mm) / % of frames under 25 mm. Recovery tried: "
+        "the share of all frames where the tracker tried to recover.\n\n| config | mean | "
+        "<25 mm | recovery tried |";
+  csv << "config,mean_error_mm,pct_below_25mm,pct_recovery_tried";
   for (const std::string& s : sequences)
     md << " " << s << " |", csv << "," << s << "_mean_error_mm," << s << "_pct_below_25mm";
-  md << "\n|---|---:|---:|";
+  md << "\n|---|---:|---:|---:|";
   for (size_t i = 0; i < sequences.size(); ++i) md << "---:|";
   md << "\n";
   csv << "\n";
@@ -225,8 +244,11 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
     }
     const double pct = frames > 0 ? below / frames : 0;
     const double mean = s.at("overall").at("mean_error_mm").get<double>();
-    md << fmt::format("| {} | {:.2f} | {:.1f}% |", name, mean, pct);
-    csv << fmt::format("\"{}\",{:.4f},{:.2f}", name, mean, pct);
+    const std::optional<double> tried = RecoveryTriedPercent(s.at("overall"));
+    md << fmt::format("| {} | {:.2f} | {:.1f}% | {} |", name, mean, pct,
+                      tried ? fmt::format("{:.1f}%", *tried) : "-");
+    csv << fmt::format("\"{}\",{:.4f},{:.2f},{}", name, mean, pct,
+                       tried ? fmt::format("{:.2f}", *tried) : "");
     for (const std::string& seq_name : sequences) {
       if (!s.at("sequences").contains(seq_name)) {
         md << " |", csv << ",,";

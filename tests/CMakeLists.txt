@@ -56,6 +56,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME two_hands_vs_alone_script
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/two_hands_vs_alone_test.py
                    ${HT_SOURCE_ROOT}/scripts/two_hands_vs_alone.py)
+  # scripts/sweep_across.py (one sweep on several datasets) on tiny sweep.csv files.
+  add_test(NAME sweep_across_script
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_across_test.py
+                   ${HT_SOURCE_ROOT}/scripts/sweep_across.py)
 endif()
 
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed

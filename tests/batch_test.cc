@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 
 #include "eval/config_io.h"
 
@@ -116,7 +117,8 @@ TEST(ConfigFile, OutOfRangeValuesNameFileKeyAndValue) {
   EXPECT_THAT(ConfigErrorOf(R"({"iterations": -4294967286})"),
               HasSubstr("config key iterations = -4294967286: out of range"));
   // A number too large for a double is a JSON error naming the file.
-  EXPECT_THAT(ConfigErrorOf(R"({"weights": {"col": 1e400}})"), HasSubstr(file + ": not valid JSON"));
+  EXPECT_THAT(ConfigErrorOf(R"({"weights": {"col": 1e400}})"),
+              HasSubstr(file + ": not valid JSON"));
   EXPECT_THAT(ConfigErrorOf(R"({"terms": {"dan": 1}})"),
               HasSubstr(file + ": config key terms.dan has the wrong type: 1"));
   EXPECT_THAT(ConfigErrorOf("[1, 2]"), HasSubstr(file + ": a config must be a JSON object"));
@@ -135,6 +137,31 @@ TEST(ConfigFile, NonFiniteValueFromCodeIsRejected) {
 
 // merge lists the shards' points in the grid's order (sweep's grid.txt), not by name:
 // "iterations=10" sorts before "iterations=5" by name.
+// The combined table from two configurations' summaries: the mean over sequences, the
+// share of frames under 25 mm over all frames, and the share of frames that tried recovery
+// ("-" when a summary does not give it).
+TEST(CombinedTable, MeanShareUnder25AndRecoveryTried) {
+  const auto root = std::filesystem::temp_directory_path() / "handtrack_combined_table";
+  std::filesystem::remove_all(root);
+  const std::string seqs =
+      R"("sequences": {"a": {"mean_error_mm": 10, "pct_below_mm": {"25": 100}, "valid_frames": 30},)"
+      R"( "b": {"mean_error_mm": 20, "pct_below_mm": {"25": 50}, "valid_frames": 10}})";
+  std::filesystem::create_directories(root / "with");
+  std::ofstream(root / "with" / "summary.json")
+      << "{" << seqs
+      << R"(, "overall": {"mean_error_mm": 15, "frame_ms_recovery_tried": {"frames": 10},)"
+      << R"( "frame_ms_no_recovery_attempt": {"frames": 30}}})";
+  std::filesystem::create_directories(root / "without");
+  std::ofstream(root / "without" / "summary.json")
+      << "{" << seqs << R"(, "overall": {"mean_error_mm": 15}})";
+  WriteCombinedTable({root / "with", root / "without"}, root, "table", "T");
+  std::ifstream in(root / "table.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(md, HasSubstr("| with | 15.00 | 87.5% | 25.0% | 10.0 / 100% | 20.0 / 50% |\n"));
+  EXPECT_THAT(md, HasSubstr("| without | 15.00 | 87.5% | - |"));
+  std::filesystem::remove_all(root);
+}
+
 TEST(Merge, ShardsInTheGridsOrder) {
   const auto root = std::filesystem::temp_directory_path() / "handtrack_merge_order";
   std::filesystem::remove_all(root);
@@ -145,13 +172,15 @@ TEST(Merge, ShardsInTheGridsOrder) {
     std::filesystem::create_directories(dir);
     std::ofstream(dir / "summary.json") << "{}";
   }
-  for (const auto& s : shards) std::ofstream(s / "grid.txt") << "iterations=5\niterations=10\niterations=20\n";
+  for (const auto& s : shards)
+    std::ofstream(s / "grid.txt") << "iterations=5\niterations=10\niterations=20\n";
   std::filesystem::create_directories(shards[1] / "extra");
   std::ofstream(shards[1] / "extra" / "summary.json") << "{}";
   std::vector<std::string> names;
   for (const auto& d : InGridOrder(FindConfigDirs(shards), shards))
     names.push_back(d.filename().string());
-  EXPECT_EQ(names, (std::vector<std::string>{"iterations=5", "iterations=10", "iterations=20", "extra"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"iterations=5", "iterations=10", "iterations=20", "extra"}));
   std::filesystem::remove(shards[0] / "grid.txt"), std::filesystem::remove(shards[1] / "grid.txt");
   names.clear();
   for (const auto& d : InGridOrder(FindConfigDirs(shards), shards))

@@ -1,0 +1,75 @@
+#!/usr/bin/env python3
+"""One sweep on several datasets (e.g. synthdev and its other seeds, `make dev-seeds`),
+side by side: a difference of 1-2 mm on one development set is often noise (a sequence
+that fails or not), so a setting is worth taking when it wins on most of them.
+
+Usage: sweep_across.py SWEEP_DIR [SWEEP_DIR ...] [--out FILE]
+  each SWEEP_DIR the output of `handtrack sweep` (its sweep.csv) on one dataset, all with
+  the same grid. Writes a markdown table (to FILE, else stdout): per configuration its
+  mean fingertip error on each dataset, the mean over them, the mean share of frames that
+  tried recovery, and on how many datasets it beats the first configuration (the grid's
+  first point: put the current setting first)."""
+
+import argparse
+import csv
+import os
+import sys
+
+
+def read_sweep(folder):
+    path = os.path.join(folder, "sweep.csv")
+    if not os.path.isfile(path):
+        sys.exit(f"sweep_across.py: {path} does not exist (not a `handtrack sweep` output?)")
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows or "mean_error_mm" not in rows[0]:
+        sys.exit(f"sweep_across.py: {path} has no rows or no mean_error_mm column")
+    table = {}
+    for r in rows:
+        try:
+            mean = float(r["mean_error_mm"])
+        except ValueError:
+            sys.exit(f"sweep_across.py: {path}: config {r['config']!r}: mean_error_mm "
+                     f"{r['mean_error_mm']!r} is not a number")
+        tried = r.get("pct_recovery_tried", "")
+        table[r["config"]] = (mean, float(tried) if tried else None)
+    return [r["config"] for r in rows], table
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("dirs", nargs="+")
+    parser.add_argument("--out")
+    args = parser.parse_args()
+    order, tables = None, []
+    for d in args.dirs:
+        names, table = read_sweep(d)
+        if order is None:
+            order = names
+        elif set(names) != set(order):
+            sys.exit(f"sweep_across.py: {d} has other configurations than {args.dirs[0]} "
+                     f"(only in one of them: {sorted(set(names) ^ set(order))})")
+        tables.append(table)
+    labels = [os.path.basename(os.path.normpath(d)) for d in args.dirs]
+    first = order[0]
+    lines = ["| config | " + " | ".join(labels) + " | mean | recovery tried | beats "
+             f"`{first}` |", "|---|" + "---:|" * (len(labels) + 3)]
+    for name in order:
+        means = [t[name][0] for t in tables]
+        tried = [t[name][1] for t in tables if t[name][1] is not None]
+        wins = sum(t[name][0] < t[first][0] for t in tables)
+        lines.append(f"| {name} | " + " | ".join(f"{m:.2f}" for m in means) +
+                     f" | **{sum(means) / len(means):.2f}** | " +
+                     (f"{sum(tried) / len(tried):.1f}%" if tried else "-") +
+                     (" | - |" if name == first else f" | {wins} of {len(tables)} |"))
+    text = ("Mean fingertip error (mm) per dataset; recovery tried: the mean over the "
+            "datasets of the share of frames that tried recovery.\n\n" + "\n".join(lines) + "\n")
+    if args.out:
+        with open(args.out, "w") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+
+
+if __name__ == "__main__":
+    main()
