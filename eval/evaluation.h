@@ -24,6 +24,9 @@ struct HandRun {
   // Per frame the method's hand of this side against this side's labels; nullopt where
   // the frame has no valid label of it or the method gave no hand of this side.
   std::vector<std::optional<double>> errors_mm;
+  // The same hand against the other labelled hand's labels (two labelled hands; else
+  // empty): a hand nearer the other's labels than its own has swapped places with it.
+  std::vector<std::optional<double>> other_side_errors_mm;
   int reported_frames = 0;  // frames in which the method gave a hand of this side
   SequenceScore score;      // every frame
   SequenceScore overlap;    // the frames where the hands overlap (hands_overlap_px > 0)

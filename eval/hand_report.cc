@@ -1,6 +1,7 @@
 #include "eval/hand_report.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <sstream>
 
@@ -154,6 +155,20 @@ std::string TwoHandsMarkdown(const EvalRun& run) {
     }
     out << "\nOverall: the mean error is the mean of the sequences' means; overlap and apart "
            "are over all their frames.\n\n";
+    if (TracksTwoHands(m)) {
+      std::vector<std::string> cells;
+      int swapped = 0, frames = 0;
+      for (const SequenceRun& s : m.sequences) {
+        if (s.hands.size() != 2) continue;
+        const int n = SwappedFrames(s);
+        cells.push_back(fmt::format("{} {}", s.name, n));
+        swapped += n, frames += static_cast<int>(s.frames.size());
+      }
+      out << fmt::format(
+          "Swapped hands (frames where each hand is nearer the other hand's labels than its "
+          "own): {}; {} of {} frames.\n\n",
+          fmt::join(cells, ", "), swapped, frames);
+    }
   }
   return out.str();
 }

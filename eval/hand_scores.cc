@@ -36,12 +36,18 @@ void ScoreHands(const std::vector<datasets::HandLabels>& hands, const std::vecto
                                               run.name, run.frames.size(), labels.frames.size(),
                                               HandSideName(labels.side)));
     }
+    const datasets::HandLabels* other = nullptr;
+    for (const datasets::HandLabels& h : hands)
+      if (h.side != labels.side && h.frames.size() >= run.frames.size()) other = &h;
     HandRun hand;
     hand.side = labels.side;
     for (size_t f = 0; f < run.frames.size(); ++f) {
       const Fingertips* tips = HandTips(run.frames[f], labels.side);
       hand.reported_frames += tips != nullptr;
       hand.errors_mm.push_back(tips ? FrameFingertipError(*tips, labels.frames[f]) : std::nullopt);
+      if (other)
+        hand.other_side_errors_mm.push_back(tips ? FrameFingertipError(*tips, other->frames[f])
+                                                 : std::nullopt);
     }
     run.hands.push_back(std::move(hand));
   }
@@ -56,6 +62,22 @@ void ScoreHandsFromErrors(const std::vector<int>& overlap_px, SequenceRun& run) 
     hand.overlap = ScoreSequence(Selected(hand.errors_mm, overlap_px, true), frame_ms);
     hand.apart = ScoreSequence(Selected(hand.errors_mm, overlap_px, false), frame_ms);
   }
+}
+
+int SwappedFrames(const SequenceRun& run) {
+  if (run.hands.size() != 2) return 0;
+  const HandRun &a = run.hands[0], &b = run.hands[1];
+  int swapped = 0;
+  for (size_t f = 0; f < a.other_side_errors_mm.size() && f < b.other_side_errors_mm.size() &&
+                     f < a.errors_mm.size() && f < b.errors_mm.size();
+       ++f) {
+    const auto nearer_other = [f](const HandRun& h) {
+      return h.errors_mm[f] && h.other_side_errors_mm[f] &&
+             *h.other_side_errors_mm[f] < *h.errors_mm[f];
+    };
+    swapped += nearer_other(a) && nearer_other(b);
+  }
+  return swapped;
 }
 
 std::vector<HandOverall> HandOveralls(const MethodRun& method) {

@@ -27,6 +27,10 @@ void ScoreHands(const std::vector<datasets::HandLabels>& hands, const std::vecto
 // of it for a run read back with its errors.
 void ScoreHandsFromErrors(const std::vector<int>& overlap_px, SequenceRun& run);
 
+// Frames where the two hands swapped places: each is nearer the other hand's labels than
+// its own (both errors known). 0 without two scored hands.
+int SwappedFrames(const SequenceRun& run);
+
 // One hand of a method over the two-hand sequences of a run.
 struct HandOverall {
   HandSide side = HandSide::kRight;

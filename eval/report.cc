@@ -65,7 +65,10 @@ nlohmann::json MethodJson(const MethodRun& m) {
     seqs[s.name] = SequenceJson(s.score);
     if (!s.info.empty()) seqs[s.name]["info"] = s.info;
     if (const auto side = TrackedSide(s)) seqs[s.name]["tracked_side"] = HandSideName(*side);
-    if (!s.hands.empty()) seqs[s.name]["hands"] = SequenceHandsJson(s);
+    if (!s.hands.empty()) {
+      seqs[s.name]["hands"] = SequenceHandsJson(s);
+      seqs[s.name]["hands_swapped_frames"] = SwappedFrames(s);
+    }
   }
   const StageTimes t = Stages(m);
   nlohmann::json j = {

@@ -121,6 +121,10 @@ json FrameJson(const SequenceRun& run, size_t f) {
     json hands = json::array();
     for (const HandRun& h : run.hands) hands.push_back(Optional(h.errors_mm[f]));
     j["hand_errors_mm"] = hands;  // per run.hands, right before left
+    json others = json::array();
+    for (const HandRun& h : run.hands)
+      if (f < h.other_side_errors_mm.size()) others.push_back(Optional(h.other_side_errors_mm[f]));
+    if (others.size() == run.hands.size()) j["hand_other_side_errors_mm"] = others;
   }
   if (!run.errors_mm.empty()) {
     j["error_mm"] = Optional(run.errors_mm[f]);
@@ -156,6 +160,11 @@ void AddFrame(const json& j, SequenceRun& run) {
     for (size_t h = 0; h < run.hands.size() && h < errors.size(); ++h) {
       run.hands[h].errors_mm.push_back(OptionalOf(errors[h]));
       run.hands[h].reported_frames += HandTips(m, run.hands[h].side) != nullptr;
+    }
+    if (j.contains("hand_other_side_errors_mm")) {
+      const json& others = j["hand_other_side_errors_mm"];
+      for (size_t h = 0; h < run.hands.size() && h < others.size(); ++h)
+        run.hands[h].other_side_errors_mm.push_back(OptionalOf(others[h]));
     }
   }
   if (!j.contains("error_mm")) return;

@@ -126,9 +126,11 @@ class TwoHandEvalTest : public ::testing::Test {
     options_.progress = false;
     options_.threads = 1;
     // "tracker": two hands, right 10 mm off, left 20 mm off apart and 40 mm on overlap.
+    // "swapper": two hands, each 10 mm from the other's place (100 mm apart).
     methods_ = {Fake("tracker", HandSide::kRight, true, 10, 20, 40),
                 Fake("left_only", HandSide::kLeft, false, 5),
-                Fake("no_side", std::nullopt, false, 3)};
+                Fake("no_side", std::nullopt, false, 3),
+                Fake("swapper", HandSide::kRight, true, 90, -90, -90)};
     run_ = RunEvaluation(options_, methods_);
   }
   const SequenceRun& Run(size_t method, const std::string& seq) const {
@@ -177,6 +179,21 @@ TEST_F(TwoHandEvalTest, OverlapFramesAreScoredApart) {
   EXPECT_NEAR(*overall[0].overlap_ratio(), 1.0, 1e-9);
 }
 
+TEST_F(TwoHandEvalTest, SwappedHandsAreCounted) {
+  const SequenceRun& swapper = Run(3, "both");
+  ASSERT_EQ(swapper.hands[0].other_side_errors_mm.size(), size_t{kFrames});
+  EXPECT_NEAR(*swapper.hands[0].other_side_errors_mm[0], 10, 1e-9);
+  EXPECT_NEAR(*swapper.hands[0].errors_mm[0], 90, 1e-9);
+  EXPECT_EQ(SwappedFrames(swapper), kFrames);
+  // 10 and 20-40 mm off their own hands, 90-140 mm from the other's: not swapped.
+  EXPECT_NEAR(*Run(0, "both").hands[1].other_side_errors_mm[0], 120, 1e-9);
+  EXPECT_EQ(SwappedFrames(Run(0, "both")), 0);
+  // One labelled hand: nothing to swap with.
+  EXPECT_TRUE(Run(3, "lefty").hands.empty() ||
+              Run(3, "lefty").hands[0].other_side_errors_mm.empty());
+  EXPECT_EQ(SwappedFrames(Run(3, "lefty")), 0);
+}
+
 TEST_F(TwoHandEvalTest, ASingleHandMethodLeavesTheOtherHandUnscored) {
   const SequenceRun& left_only = Run(1, "both");
   EXPECT_EQ(left_only.hands[0].reported_frames, 0);
@@ -195,7 +212,8 @@ TEST_F(TwoHandEvalTest, ASideThatDiffersFromTheLabelsIsWarnedAbout) {
   EXPECT_NEAR(Run(0, "lefty").score.mean_error_mm, 90, 1e-9);
   EXPECT_THAT(
       run_.warnings,
-      testing::ElementsAre("sequence lefty is labelled left; the tracker tracked it as right"));
+      testing::ElementsAre("sequence lefty is labelled left; the tracker tracked it as right",
+                           "sequence lefty is labelled left; swapper tracked it as right"));
   EXPECT_NEAR(Run(1, "lefty").score.mean_error_mm, 5, 1e-9);
 }
 
@@ -214,6 +232,8 @@ TEST_F(TwoHandEvalTest, ResultFilesReportEachHand) {
   EXPECT_THAT(md, HasSubstr("| both | left | 4 | 30.00 | 0.0% | 0.0% | 50.0% | 50.0% | 2 | 40.00 | "
                             "20.00 | 2.00 |"));
   EXPECT_THAT(md, HasSubstr("| both | right | 0 | unscored (not tracked) |"));
+  EXPECT_THAT(md, HasSubstr("own): both 0; 0 of 4 frames.\n"));  // the tracker
+  EXPECT_THAT(md, HasSubstr("own): both 4; 4 of 4 frames.\n"));  // the swapper
   EXPECT_THAT(md, HasSubstr("## Hand side"));
   EXPECT_THAT(md, HasSubstr("| tracker | lefty | left | right **(differs)** |"));
   EXPECT_THAT(md, HasSubstr("sequence lefty is labelled left; the tracker tracked it as right"));
@@ -240,6 +260,8 @@ TEST_F(TwoHandEvalTest, ASavedTwoHandResultReadsBackWithItsHands) {
   ASSERT_TRUE(saved.run) << saved.mismatch;
   ASSERT_EQ(saved.run->run.hands.size(), 2u);
   EXPECT_NEAR(saved.run->run.hands[1].overlap.mean_error_mm, 40, 1e-9);
+  EXPECT_EQ(saved.run->run.hands[1].other_side_errors_mm,
+            run_.methods[0].sequences[0].hands[1].other_side_errors_mm);
   EXPECT_EQ(saved.run->run.hands[0].reported_frames, kFrames);
   ASSERT_TRUE(saved.run->run.frames[0].second_hand);
   EXPECT_EQ(saved.run->run.frames[0].side, HandSide::kRight);
