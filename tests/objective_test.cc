@@ -317,6 +317,7 @@ TEST_F(ObjectiveTest, FastEqualsReference) {
       const ObjectiveTerms ref = EvaluateObjectiveReference(ctx, theta);
       for (auto [a, b] : {std::pair{fast.sim, ref.sim},
                           {fast.col, ref.col},
+                          {fast.col_self, ref.col_self},
                           {fast.dan, ref.dan},
                           {fast.lim, ref.lim},
                           {fast.smo, ref.smo},

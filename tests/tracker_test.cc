@@ -294,6 +294,26 @@ TEST_F(TrackerTest, ASecondLookCatchesUpWithAJumpWithoutRecovery) {
   EXPECT_LT(with_mm, 15.0) << "without the second look: " << without_mm << " mm";
 }
 
+// recovery.max_col: a frame whose E_col is above it looks lost, whatever the other
+// triggers say (all off here). A threshold below every tracked frame's E_col makes each
+// try recovery; 0 turns the trigger off.
+TEST_F(TrackerTest, SelfCollisionAboveMaxColLooksLost) {
+  auto tried = [&](double max_col) {
+    TrackerConfig config = config_;
+    config.recovery.sim_ratio = 0, config.recovery.iou_drop = 1, config.recovery.min_iou = 0;
+    config.recovery.second_look_iterations = 0;
+    config.recovery.max_col = max_col;
+    int n = 0;
+    for (const FrameOutput& f : Track(frames_, camera_, config).frames) {
+      n += f.diagnostics.recovery_tried;
+      if (max_col > 0) EXPECT_GT(f.diagnostics.terms.col_self, max_col);  // fingers do touch
+    }
+    return n;
+  };
+  EXPECT_EQ(tried(0), 0);
+  EXPECT_EQ(tried(1e-9), static_cast<int>(frames_.size()) - 1);  // all but the first
+}
+
 // user_fit.frames > 1: the model is refitted once, over frames kept every frame_spacing
 // tracked frames, and the track holds through the change of model.
 TEST_F(TrackerTest, RefitsTheUserModelOverSeveralFramesOnce) {
@@ -577,6 +597,14 @@ TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
   EXPECT_NE(c.Check()->find("recovery.second_look_iterations = -1"), std::string::npos)
       << *c.Check();
   c.recovery.second_look_iterations = 20;
+  EXPECT_TRUE(SetConfigField(c, "recovery.max_col", "0"));
+  EXPECT_FALSE(c.Check().has_value());
+  for (const double bad : {-0.001, std::numeric_limits<double>::quiet_NaN()}) {
+    c.recovery.max_col = bad;
+    ASSERT_TRUE(c.Check().has_value());
+    EXPECT_NE(c.Check()->find("recovery.max_col"), std::string::npos);
+  }
+  c.recovery.max_col = 0.005;
   EXPECT_EQ(c.recovery.min_leaf_px, 8);
   EXPECT_TRUE(SetConfigField(c, "recovery.min_leaf_px", "2"));
   EXPECT_FALSE(c.Check().has_value());

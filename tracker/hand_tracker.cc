@@ -208,7 +208,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
         ctx, predicted, config_.optimizer, config_.optimizer.iterations,
         config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr);
     diag.silhouette_iou = IoU(result.theta, data);
-    if (config_.recovery.enabled && LooksLost(result.terms.sim, diag.silhouette_iou) &&
+    if (config_.recovery.enabled && LooksLost(result.terms, diag.silhouette_iou) &&
         !SecondLook(ctx, data, result, diag))
       Recover(ctx, data, result, diag);
     // The next frame starts from this frame's steps; after a re-initialisation, or on
@@ -330,7 +330,7 @@ bool HandTracker::SecondLook(const ObjectiveContext& ctx, const FrameData& data,
   const double iou = IoU(longer.theta, data);
   // Still lost: recovery starts from the frame as it was (the longer run can end further
   // off, at a higher E but a lower IoU).
-  if (LooksLost(longer.terms.sim, iou)) return false;
+  if (LooksLost(longer.terms, iou)) return false;
   longer.iterations += result.iterations;
   longer.accepted += result.accepted;
   result = std::move(longer);
@@ -434,9 +434,12 @@ bool HandTracker::KeepForRefit(const FrameDiagnostics& diag) {
   return true;
 }
 
-bool HandTracker::LooksLost(double sim, double iou) const {
+bool HandTracker::LooksLost(const ObjectiveTerms& terms, double iou) const {
   if (iou < config_.recovery.min_iou) return true;
+  // Of this hand's own fingers only: the hands touching is no sign of a failure.
+  if (config_.recovery.max_col > 0 && terms.col_self > config_.recovery.max_col) return true;
   if (recent_sim_.size() < 3) return false;
+  const double sim = terms.sim;
   auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];

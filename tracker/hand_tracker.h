@@ -166,8 +166,9 @@ class HandTracker {
   Winner BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
   // times its median over the last frames, or the silhouette IoU fell by more than
-  // recovery.iou_drop below its median, or below recovery.min_iou whatever the history.
-  bool LooksLost(double sim, double iou) const;
+  // recovery.iou_drop below its median, or below recovery.min_iou whatever the history,
+  // or E_col is above recovery.max_col.
+  bool LooksLost(const ObjectiveTerms& terms, double iou) const;
   // The model of `scales`, also in ctx.
   void SetUserModel(const UserScales& scales, ObjectiveContext& ctx);
   // Whether this tracked frame joins the frames of the refit (user_fit.frames > 1); a

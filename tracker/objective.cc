@@ -232,6 +232,7 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
   t.col = col_scale * CollisionOverlaps(n_model, cx.data(), cy.data(), cz.data(), sc2.data(),
                                         finger.data(), want_grad, -w_col * col_scale, col_x.data(),
                                         col_y.data(), col_z.data());
+  t.col_self = t.col;
   if (ctx.other_hand) {
     // Every pair of this hand's and the other hand's Gaussians (other_hand.h).
     const OtherHand& other = *ctx.other_hand;

@@ -44,6 +44,7 @@ namespace handtrack {
 
 struct ObjectiveTerms {
   double sim = 0, col = 0, dan = 0, lim = 0, smo = 0;
+  double col_self = 0;  // E_col without the pairs with the other hand: fingers in each other
   double total = 0;  // with the weights and switches applied
 };
 

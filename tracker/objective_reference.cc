@@ -137,6 +137,9 @@ ObjectiveTerms EvaluateObjectiveReference(const ObjectiveContext& ctx, const Han
   ObjectiveTerms t;
   t.sim = SimilarityTerm(ctx, centres);
   t.col = CollisionTerm(ctx, centres);
+  ObjectiveContext own = ctx;
+  own.other_hand = nullptr;
+  t.col_self = ctx.other_hand ? CollisionTerm(own, centres) : t.col;
   t.dan = DanglingTerm(ctx, centres);
   t.lim = LimitTerm(theta);
   t.smo = SmoothnessTerm(ctx, theta);

@@ -67,6 +67,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("recovery.sim_ratio", &c.recovery.sim_ratio);
   fn("recovery.iou_drop", &c.recovery.iou_drop);
   fn("recovery.window", &c.recovery.window);
+  fn("recovery.max_col", &c.recovery.max_col);
   fn("recovery.min_iou", &c.recovery.min_iou);
   fn("recovery.turns", &c.recovery.turns);
   fn("recovery.shifts", &c.recovery.shifts);
@@ -194,6 +195,8 @@ std::optional<std::string> TrackerConfig::Check() const {
     return bad("recovery.iou_drop", recovery.iou_drop, "must be in [0, 1]");
   if (recovery.window < 3 || recovery.window > 1000)
     return bad("recovery.window", recovery.window, "must be in 3..1000");
+  if (!(recovery.max_col >= 0 && recovery.max_col <= 1))
+    return bad("recovery.max_col", recovery.max_col, "must be in [0, 1]");
   if (!(recovery.min_iou >= 0 && recovery.min_iou <= 1))
     return bad("recovery.min_iou", recovery.min_iou, "must be in [0, 1]");
   if (recovery.turns < 1 || recovery.turns > kMaxHypothesisTurns)

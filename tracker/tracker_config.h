@@ -121,11 +121,20 @@ inline constexpr int kMaxHypothesisShifts = 5;
 struct RecoveryOptions {
   bool enabled = true;
   double sim_ratio = 0.6;  // lost when E_sim < this x its median over the last frames,
-  double iou_drop = 0.03;  // or the silhouette IoU falls this much below its median
+  double iou_drop = 0.04;  // or the silhouette IoU falls this much below its median
   int window = 15;         // frames in that median
   // or, whatever the history, the silhouette IoU is below this: a track that went wrong
   // from the start has no good past to fall from.
   double min_iou = 0.5;
+  // or E_col (self-collision, relative to the model's self-overlap) is above this: fingers
+  // in each other, what a model whose fingers sit one place over from the data's leaves
+  // (a failure with a good silhouette, which the IoU and E_sim triggers miss). 0 = off.
+  // On synthdev, of the frames over 25 mm that tried no recovery 79% had E_col > 0.004,
+  // of the frames under 25 mm 2.9%. Chosen with iou_drop on the four draws of synthdev
+  // (make sweep-dev): mean 13.31 mm, recovery tried on 18.3% of frames (0.03, off);
+  // 12.94, 13.5% (0.04, off); 12.55, 15.2% (0.04, 0.005), better on each of the four;
+  // max_col 0.004 / 0.006 / 0.008 with 0.04: 12.76 / 12.77 / 12.99.
+  double max_col = 0.005;
   // The re-initialisation's rest-pose hypotheses (the first frame always uses them all):
   // in-plane turns about the blob's principal axis, 1 = along the axis only (0 deg), up
   // to kMaxHypothesisTurns (0, -20, 20, -40, 40 deg); and shifts of each, 2 = none and
