@@ -26,7 +26,8 @@ TEST(RealSequencesTest, MaskIoUFloors) {
   EvalRun run = RunEvaluation(options, {TrackerMethod(TrackerConfig{})});
   ScoreHandMasks(options, run);
   // Floors of the median mask IoU and of the share of frames with mask IoU >= 0.3, 0.05
-  // below what was reached when set: bar_red 0.424 and 97.1%, cube_white 0.290 and 43.4%.
+  // below what was reached when set: bar_red 0.424 and 97.1%, cube_white 0.290 and 43.4%
+  // (with recovery.max_col: 0.418 and 97.1%, 0.295 and 47.2%).
   // (No frame reaches 0.6 yet, so a floor on that share would guard nothing.)
   const std::map<std::string, std::pair<double, double>> floors = {{"bar_red", {0.37, 0.92}},
                                                                    {"cube_white", {0.24, 0.38}}};
