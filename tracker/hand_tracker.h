@@ -167,7 +167,7 @@ class HandTracker {
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
   // times its median over the last frames, or the silhouette IoU fell by more than
   // recovery.iou_drop below its median, or below recovery.min_iou whatever the history,
-  // or E_col is above recovery.max_col.
+  // or E_col of its own fingers (ObjectiveTerms::col_self) is above recovery.max_col.
   bool LooksLost(const ObjectiveTerms& terms, double iou) const;
   // The model of `scales`, also in ctx.
   void SetUserModel(const UserScales& scales, ObjectiveContext& ctx);
