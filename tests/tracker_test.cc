@@ -306,7 +306,9 @@ TEST_F(TrackerTest, SelfCollisionAboveMaxColLooksLost) {
     int n = 0;
     for (const FrameOutput& f : Track(frames_, camera_, config).frames) {
       n += f.diagnostics.recovery_tried;
-      if (max_col > 0) EXPECT_GT(f.diagnostics.terms.col_self, max_col);  // fingers do touch
+      if (max_col > 0) {
+        EXPECT_GT(f.diagnostics.terms.col_self, max_col);  // the fingers do touch
+      }
     }
     return n;
   };
