@@ -259,6 +259,10 @@ TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   EXPECT_GT(with[0], 100.0);  // the start really is wrong
   for (size_t f = 3; f < with.size(); ++f) EXPECT_LT(with[f], 25.0) << "frame " << f;
   EXPECT_GT(without.back(), 100.0);
+  // The same with recovery.finger_shift_mm's two more candidates.
+  config_.recovery.finger_shift_mm = 18;
+  const std::vector<double> shifted = errors(true);
+  for (size_t f = 3; f < shifted.size(); ++f) EXPECT_LT(shifted[f], 25.0) << "frame " << f;
 }
 
 // A jump of the hand that 10 iterations do not catch up with makes the frame look lost;
@@ -607,6 +611,12 @@ TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
     EXPECT_NE(c.Check()->find("recovery.max_col"), std::string::npos);
   }
   c.recovery.max_col = 0.005;
+  EXPECT_TRUE(SetConfigField(c, "recovery.finger_shift_mm", "18"));
+  EXPECT_FALSE(c.Check().has_value());
+  c.recovery.finger_shift_mm = -1;
+  ASSERT_TRUE(c.Check().has_value());
+  EXPECT_NE(c.Check()->find("recovery.finger_shift_mm"), std::string::npos);
+  c.recovery.finger_shift_mm = 0;
   EXPECT_EQ(c.recovery.min_leaf_px, 8);
   EXPECT_TRUE(SetConfigField(c, "recovery.min_leaf_px", "2"));
   EXPECT_FALSE(c.Check().has_value());

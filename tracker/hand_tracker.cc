@@ -355,6 +355,9 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
   coarse_ctx.previous.reset(), coarse_ctx.previous2.reset();
   coarse_ctx.visibility = nullptr;  // of the predicted pose, not of the candidates
   std::vector<HandPose> candidates = restarts;
+  if (config_.recovery.finger_shift_mm > 0) {
+    for (const HandPose& shifted : FingerShifted(result.theta)) candidates.push_back(shifted);
+  }
   candidates.push_back(result.theta);  // last
   const Winner best = BestHypothesis(coarse_ctx, candidates);
   // Taken when it explains the coarse data better than the tracked pose and does not fit
@@ -432,6 +435,23 @@ bool HandTracker::KeepForRefit(const FrameDiagnostics& diag) {
   if (++frames_since_fit_frame_ < config_.user_fit.frame_spacing) return false;
   frames_since_fit_frame_ = 0;
   return true;
+}
+
+std::array<HandPose, 2> HandTracker::FingerShifted(const HandPose& theta) const {
+  const Eigen::Vector3d across = GlobalRotation(theta).col(0) * MirrorSign(scales_.side);
+  std::array<HandPose, 2> out;
+  for (int k = 0; k < 2; ++k) {
+    const int dir = k == 0 ? -1 : 1;
+    HandPose& c = out[k];
+    c = theta;
+    c.head<3>() += dir * config_.recovery.finger_shift_mm * across;
+    for (int f = kIndex; f <= kLittle; ++f) {
+      const int from = f + dir;  // the neighbour whose articulation this finger takes
+      if (from < kIndex || from > kLittle) continue;
+      for (int j = 0; j < 4; ++j) c[FingerParam(f, j)] = theta[FingerParam(from, j)];
+    }
+  }
+  return out;
 }
 
 bool HandTracker::LooksLost(const ObjectiveTerms& terms, double iou) const {

@@ -13,6 +13,7 @@
 // first reduced to its largest connected surface (largest_component.h).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -164,6 +165,9 @@ class HandTracker {
     size_t index = 0;  // in the hypotheses
   };
   Winner BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
+  // recovery.finger_shift_mm's two candidates: theta moved across the hand one way and
+  // the other, each finger (index..little) with its neighbour's articulation on that side.
+  std::array<HandPose, 2> FingerShifted(const HandPose& theta) const;
   // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
   // times its median over the last frames, or the silhouette IoU fell by more than
   // recovery.iou_drop below its median, or below recovery.min_iou whatever the history,

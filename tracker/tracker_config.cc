@@ -68,6 +68,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("recovery.iou_drop", &c.recovery.iou_drop);
   fn("recovery.window", &c.recovery.window);
   fn("recovery.max_col", &c.recovery.max_col);
+  fn("recovery.finger_shift_mm", &c.recovery.finger_shift_mm);
   fn("recovery.min_iou", &c.recovery.min_iou);
   fn("recovery.turns", &c.recovery.turns);
   fn("recovery.shifts", &c.recovery.shifts);
@@ -197,6 +198,8 @@ std::optional<std::string> TrackerConfig::Check() const {
     return bad("recovery.window", recovery.window, "must be in 3..1000");
   if (!(recovery.max_col >= 0 && recovery.max_col <= 1))
     return bad("recovery.max_col", recovery.max_col, "must be in [0, 1]");
+  if (!(recovery.finger_shift_mm >= 0 && recovery.finger_shift_mm <= 100))
+    return bad("recovery.finger_shift_mm", recovery.finger_shift_mm, "must be in [0, 100]");
   if (!(recovery.min_iou >= 0 && recovery.min_iou <= 1))
     return bad("recovery.min_iou", recovery.min_iou, "must be in [0, 1]");
   if (recovery.turns < 1 || recovery.turns > kMaxHypothesisTurns)
