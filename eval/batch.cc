@@ -38,6 +38,18 @@ nlohmann::json ReadJson(const std::filesystem::path& file) {
   }
 }
 
+// The share of all frames with a recovery attempt, from a summary's "overall"; nullopt
+// when it does not give the frame counts.
+std::optional<double> RecoveryTriedPercent(const nlohmann::json& overall) {
+  if (!overall.contains("frame_ms_recovery_tried") ||
+      !overall.contains("frame_ms_no_recovery_attempt"))
+    return std::nullopt;
+  const double tried = overall["frame_ms_recovery_tried"].value("frames", 0.0);
+  const double others = overall["frame_ms_no_recovery_attempt"].value("frames", 0.0);
+  if (!(tried + others > 0)) return std::nullopt;
+  return 100 * tried / (tried + others);
+}
+
 }  // namespace
 
 std::vector<NamedConfig> AblationConfigs(const TrackerConfig& base) {
@@ -193,22 +205,6 @@ std::vector<std::filesystem::path> FindConfigDirs(const std::vector<std::filesys
   for (const auto& [name, path] : found) out.push_back(path);
   return out;
 }
-
-namespace {
-
-// The share of all frames with a recovery attempt, from a summary's "overall"; nullopt
-// when it does not give the frame counts.
-std::optional<double> RecoveryTriedPercent(const nlohmann::json& overall) {
-  if (!overall.contains("frame_ms_recovery_tried") ||
-      !overall.contains("frame_ms_no_recovery_attempt"))
-    return std::nullopt;
-  const double tried = overall["frame_ms_recovery_tried"].value("frames", 0.0);
-  const double others = overall["frame_ms_no_recovery_attempt"].value("frames", 0.0);
-  if (!(tried + others > 0)) return std::nullopt;
-  return 100 * tried / (tried + others);
-}
-
-}  // namespace
 
 void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
                         const std::filesystem::path& out_dir, const std::string& stem,

@@ -36,9 +36,11 @@ void ScoreHands(const std::vector<datasets::HandLabels>& hands, const std::vecto
                                               run.name, run.frames.size(), labels.frames.size(),
                                               HandSideName(labels.side)));
     }
+  }
+  for (const datasets::HandLabels& labels : hands) {
     const datasets::HandLabels* other = nullptr;
     for (const datasets::HandLabels& h : hands)
-      if (h.side != labels.side && h.frames.size() >= run.frames.size()) other = &h;
+      if (h.side != labels.side) other = &h;
     HandRun hand;
     hand.side = labels.side;
     for (size_t f = 0; f < run.frames.size(); ++f) {

@@ -96,12 +96,9 @@ RealFrameScore TrackRealFrame(const datasets::RealSensor& sensor,
   }
 
   if (!frame.mask.empty()) {
-    // The hand alone: the masks end at the wrist.
-    score.mask_iou =
-        SilhouetteIoU(ModelSilhouette(HandOnly(tracker.model()), out.theta, camera), frame.mask);
+    score.mask_iou = HandMaskIoU(tracker.model(), out.theta, camera, frame.mask);
     const HandPose control = RestPoseOnBlob(frame.depth, camera, score.near_mm, score.far_mm);
-    score.control_mask_iou =
-        SilhouetteIoU(ModelSilhouette(HandOnly(MakeHandModel()), control, camera), frame.mask);
+    score.control_mask_iou = HandMaskIoU(MakeHandModel(), control, camera, frame.mask);
   }
   if (frame.nyu_joints) {
     const auto joints = datasets::NyuJointsInCamera(*frame.nyu_joints, camera);

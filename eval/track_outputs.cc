@@ -216,11 +216,10 @@ void ScoreHandMasks(const EvalOptions& options, EvalRun& run) {
     if (seq.mask_files.empty()) continue;
     for (size_t f = 0; f < s.frames.size() && f < seq.mask_files.size(); ++f) {
       const std::optional<ModelPose>& pose = s.frames[f].model;
-      s.mask_iou.push_back(pose ? std::optional<double>(SilhouetteIoU(
-                                      ModelSilhouette(HandOnly(MakeHandModel(pose->scales)),
-                                                      pose->theta, seq.camera),
-                                      datasets::ReadSequenceMask(seq, f)))
-                                : std::nullopt);
+      s.mask_iou.push_back(
+          pose ? std::optional<double>(HandMaskIoU(MakeHandModel(pose->scales), pose->theta,
+                                                   seq.camera, datasets::ReadSequenceMask(seq, f)))
+               : std::nullopt);
     }
   }
 }

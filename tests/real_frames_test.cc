@@ -129,9 +129,7 @@ TEST_F(RealFramesTest, Sr300RestPoseAtTheImageCentreScoresBelowTheMeanFloor) {
   for (const auto& frame : sr300.frames) {
     HandPose theta = HandPose::Zero();
     theta.head<3>() = Eigen::Vector3d(0, 0, 450) - PalmCentreInHand(model);
-    mean +=
-        SilhouetteIoU(ModelSilhouette(HandOnly(model), theta, sr300.camera.camera), frame.mask) /
-        sr300.frames.size();
+    mean += HandMaskIoU(model, theta, sr300.camera.camera, frame.mask) / sr300.frames.size();
   }
   EXPECT_LT(mean, kSr300MeanIouFloor);
 }

@@ -86,4 +86,9 @@ double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& 
   return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
 }
 
+double HandMaskIoU(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
+                   const std::vector<uint8_t>& hand_mask) {
+  return SilhouetteIoU(ModelSilhouette(HandOnly(model), theta, camera), hand_mask);
+}
+
 }  // namespace handtrack

@@ -23,4 +23,9 @@ PixelBox ModelSilhouetteBox(const HandModel& model, const HandPose& theta,
 // Intersection over union of two masks of the same size; 0 when both are empty.
 double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
 
+// The silhouette of the model's hand (HandOnly: without its forearm Gaussians) against a
+// hand mask, which ends at the wrist: how the real frames and sequences are scored.
+double HandMaskIoU(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
+                   const std::vector<uint8_t>& hand_mask);
+
 }  // namespace handtrack
