@@ -49,7 +49,7 @@ TEST(Preprocess, DepthStepSplitsTheCellAndRangeCutDropsFarPixels) {
   EXPECT_DOUBLE_EQ(m.gaussians[0].depth_mm, 300);
 }
 
-TEST(Preprocess, MixtureInBoxKeepsTheGaussiansInsideWithTheirOwnNormaliser) {
+TEST(Preprocess, PartInBoxKeepsTheGaussiansInsideWithTheWholesNormaliser) {
   DepthImage depth(64, 32);
   std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 400.f);
   for (int v = 0; v < 32; ++v)
@@ -58,23 +58,48 @@ TEST(Preprocess, MixtureInBoxKeepsTheGaussiansInsideWithTheirOwnNormaliser) {
   const ImageMixture all =
       BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
   ASSERT_EQ(all.gaussians.size(), 8u);  // 16 px root cells centred at u = 7.5, 23.5, ...
-  const ImageMixture left = MixtureInBox(all.gaussians, PixelBox{0, 0, 30, 31});
-  ASSERT_EQ(left.gaussians.size(), 4u);
-  std::vector<ImageGaussian> expected;
-  for (const ImageGaussian& g : all.gaussians)
-    if (g.u_px < 31) expected.push_back(g);
-  const ImageMixture built = MakeImageMixture(expected);
-  EXPECT_EQ(left.self_overlap, built.self_overlap);
-  EXPECT_LT(left.self_overlap, all.self_overlap);
-  for (Eigen::Index i = 0; i < left.depth_mm.size(); ++i) {
-    EXPECT_EQ(left.depth_mm[i], 400);
-    EXPECT_EQ(left.u_px[i], built.u_px[i]);
+  const ImageMixture right = PartInBox(all, PixelBox{33, 0, 63, 31});
+  ASSERT_EQ(right.gaussians.size(), 4u);
+  EXPECT_EQ(right.self_overlap, all.self_overlap);
+  for (Eigen::Index i = 0; i < right.depth_mm.size(); ++i) {
+    EXPECT_EQ(right.depth_mm[i], 450);
+    EXPECT_GT(right.u_px[i], 33);
+    EXPECT_EQ(right.u_px[i], right.gaussians[i].u_px);
   }
+  // Its depth index finds its own Gaussians: none below 450 mm, all up to it.
+  EXPECT_EQ(CountDepthBelow<true>(right, 450), 0);
+  EXPECT_EQ(CountDepthBelow<false>(right, 450), 4);
   // A box over the whole image keeps everything, bit for bit.
-  const ImageMixture whole = MixtureInBox(all.gaussians, PixelBox{0, 0, 63, 31});
+  const ImageMixture whole = PartInBox(all, PixelBox{0, 0, 63, 31});
   EXPECT_EQ(whole.self_overlap, all.self_overlap);
   EXPECT_TRUE((whole.u_px == all.u_px).all() && (whole.depth_mm == all.depth_mm).all());
-  EXPECT_TRUE(MixtureInBox(all.gaussians, PixelBox{}).gaussians.empty());
+  EXPECT_EQ(whole.depth_bin_start, all.depth_bin_start);
+  EXPECT_TRUE(PartInBox(all, PixelBox{}).gaussians.empty());
+}
+
+TEST(Preprocess, ValidPixelBoxBoundsTheValidPixels) {
+  DepthImage depth(40, 30);
+  EXPECT_TRUE(ValidPixelBox(depth).empty());
+  depth.at(7, 20) = 300.f, depth.at(31, 4) = 1e-30f;  // the tiniest positive value counts
+  const PixelBox box = ValidPixelBox(depth);
+  EXPECT_EQ(box.u0, 7);
+  EXPECT_EQ(box.v0, 4);
+  EXPECT_EQ(box.u1, 31);
+  EXPECT_EQ(box.v1, 20);
+}
+
+TEST(PixelBox, UnitedHoldsBothAndIgnoresAnEmptyOne) {
+  const PixelBox a{2, 3, 10, 12}, b{8, 1, 20, 5};
+  const PixelBox both = a.United(b);
+  EXPECT_EQ(both.u0, 2);
+  EXPECT_EQ(both.v0, 1);
+  EXPECT_EQ(both.u1, 20);
+  EXPECT_EQ(both.v1, 12);
+  const PixelBox same = PixelBox{}.United(a);
+  EXPECT_EQ(same.u0, 2);
+  EXPECT_EQ(same.v1, 12);
+  EXPECT_EQ(a.United(PixelBox{}).u1, 10);
+  EXPECT_TRUE(PixelBox{}.United(PixelBox{}).empty());
 }
 
 TEST(PixelBox, MaskBoxAndGrownClipToTheImage) {
@@ -182,10 +207,6 @@ TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
       << message(c);
   c = {}, c.hands.side_frames = 0;
   EXPECT_NE(message(c).find("hands.side_frames"), std::string::npos) << message(c);
-  c = {}, c.hands.near_part_growth = -0.5;
-  EXPECT_NE(message(c).find("hands.near_part_growth"), std::string::npos) << message(c);
-  c = {}, c.hands.near_part_growth = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(message(c).find("hands.near_part_growth"), std::string::npos) << message(c);
   // Keeping the largest surface keeps one of two hands.
   c = {}, c.preprocess.component_step_mm = 10;
   EXPECT_EQ(message(c), "(passes)");

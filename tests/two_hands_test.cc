@@ -10,6 +10,7 @@
 #include "test_scenes.h"
 #include "tracker/objective.h"
 #include "tracker/preprocess.h"
+#include "tracker/silhouette.h"
 #include "tracker/two_hand_tracker.h"
 
 namespace handtrack {
@@ -120,6 +121,31 @@ TEST_F(TwoHandsObjective, DataTheOtherHandExplainsDoNotPayTwice) {
     return EvaluateObjective(ctx, right_pose_).total - EvaluateObjective(ctx, on_left).total;
   };
   EXPECT_GT(margin(&other_), margin(nullptr) + 0.1);
+}
+
+// Each hand is fitted to the part of the frame, and of the other hand, near its prediction
+// (kNearPartGrowth): E and its gradient are those of the whole frame but for the far pairs.
+TEST_F(TwoHandsObjective, TheNearPartHasTheObjectiveOfTheWholeFrame) {
+  HandPose theta = right_pose_;
+  theta[0] += 4, theta[FingerParam(kIndex, 1)] = 0.3;  // off the data a little, as tracking starts
+  const PixelBox near = ModelSilhouetteBox(right_, right_pose_, camera_)
+                            .Grown(kNearPartGrowth, camera_.width, camera_.height);
+  const ImageMixture part = PartInBox(image_, near);
+  const OtherHand other_part = OtherHandInBox(other_, camera_, near);
+  ASSERT_LT(part.gaussians.size(), image_.gaussians.size());
+  ASSERT_LT(other_part.sigma_mm.size(), other_.sigma_mm.size());
+  ASSERT_GT(other_part.sigma_mm.size(), 0u);  // the hands are close: some of the left is near
+  ObjectiveContext whole_ctx = RightContext(&other_), part_ctx = RightContext(&other_part);
+  part_ctx.image = &part;
+  HandPose whole_grad, part_grad;
+  const ObjectiveTerms whole = EvaluateObjective(whole_ctx, theta, &whole_grad);
+  const ObjectiveTerms in_part = EvaluateObjective(part_ctx, theta, &part_grad);
+  EXPECT_NEAR(in_part.sim, whole.sim, 1e-3 * std::abs(whole.sim));
+  EXPECT_NEAR(in_part.col, whole.col, 1e-3 * std::abs(whole.col) + 1e-12);
+  EXPECT_NEAR(in_part.total, whole.total, 1e-3 * std::abs(whole.total));
+  EXPECT_LT((part_grad - whole_grad).norm(), 1e-2 * whole_grad.norm());
+  // A box that holds nothing of the other hand leaves none of it.
+  EXPECT_TRUE(OtherHandInBox(other_, camera_, PixelBox{0, 0, 2, 2}).sigma_mm.empty());
 }
 
 // Painted right and left hands (the right on the image's left, wrists 180 mm apart),

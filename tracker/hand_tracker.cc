@@ -40,6 +40,13 @@ double NearIoU(const std::vector<uint8_t>& model, const std::vector<uint8_t>& da
   return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
 }
 
+// Two hands: the part of a frame's mixture in `near` (PartInBox), or all of it when none
+// of it lies there.
+ImageMixture NearPartOf(ImageMixture whole, const PixelBox& near) {
+  ImageMixture part = PartInBox(whole, near);
+  return part.gaussians.empty() ? whole : part;
+}
+
 }  // namespace
 
 HandTracker::HandTracker(const CameraIntrinsics& camera, const TrackerConfig& config, HandSide side)
@@ -147,25 +154,25 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   }
   FrameDiagnostics diag;
   const auto t0 = std::chrono::steady_clock::now();
-  FrameData data = PrepareData(depth, other);
+  FrameData data = PrepareData(depth, other, other && initialised_ ? shared : nullptr);
   // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
   // wrist of the first start hypothesis (on the blob, below its tip end).
   const std::vector<HandPose> hypotheses =
       initialised_ ? std::vector<HandPose>{} : StartHypotheses(BlobSource(data));
   const HandPose predicted = initialised_ ? Predict() : hypotheses.front();
   const bool two_tracked = other && initialised_;
-  if (two_tracked && shared) {
-    data.image =
-        config_.hands.near_part ? NearPart(shared->image.gaussians, predicted) : shared->image;
-    data.silhouette = shared->silhouette;
+  // Two hands, once both track: the part of the image, and of the other hand, near this
+  // hand's prediction (kNearPartGrowth).
+  const PixelBox near = two_tracked ? ModelSilhouetteBox(model_, predicted, camera_)
+                                          .Grown(kNearPartGrowth, camera_.width, camera_.height)
+                                    : PixelBox{};
+  if (data.shared) {
+    data.image = NearPartOf(data.shared->image, near);
+    data.silhouette = data.shared->silhouette;
   }
   if (data.image.gaussians.empty()) {
     CutAtWrist(Filtered(data), predicted, hand_, data.cut_radius_mm);
     data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
-    if (two_tracked && config_.hands.near_part && !data.image.gaussians.empty()) {
-      ImageMixture part = NearPart(data.image.gaussians, predicted);
-      if (!part.gaussians.empty()) data.image = std::move(part);
-    }
     if (data.image.gaussians.empty()) {
       // A predicted wrist far off the hand can cut all of it away: then the prediction is
       // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
@@ -190,8 +197,13 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   ObjectiveContext ctx{&data.image,         &camera_, &model_, &config_.objective,
                        model_self_overlap_, {},       {}};
   std::vector<double> in_view;
+  OtherHand near_other;
   if (other) {
     ctx.other_hand = &other->gaussians;
+    if (two_tracked) {
+      near_other = OtherHandInBox(other->gaussians, camera_, near);
+      ctx.other_hand = &near_other;
+    }
     if (config_.hands.occlusion && initialised_) {
       in_view = OcclusionWeights(model_, predicted, other->gaussians, camera_);
       ctx.visibility = &in_view;
@@ -226,10 +238,12 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
 }
 
 HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
-                                                const OtherHandInFrame* other) {
+                                                const OtherHandInFrame* other,
+                                                const SharedFrame* shared) {
   FrameData data;
   data.depth = &depth;
   data.other = other;
+  data.shared = shared;
   data.cut_radius_mm = other ? kTwoHandCutRadiusMm : std::numeric_limits<double>::infinity();
   data.first_frame_masked = !initialised_ && first_frame_mask_.size() == depth.depth_mm.size();
   return data;
@@ -238,7 +252,11 @@ HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
 const DepthImage& HandTracker::Filtered(FrameData& data) {
   if (data.filtered) return filtered_;
   data.filtered = true;
-  FilterDepth(*data.depth, config_.preprocess, filtered_);
+  if (data.shared) {
+    filtered_ = data.shared->filtered;
+  } else {
+    FilterDepth(*data.depth, config_.preprocess, filtered_);
+  }
   if (config_.preprocess.component_step_mm > 0) {
     KeepLargestComponent(filtered_, config_.preprocess.component_step_mm);
   }
@@ -252,15 +270,6 @@ const DepthImage& HandTracker::Filtered(FrameData& data) {
       if (!first_frame_mask_[i]) filtered_.depth_mm[i] = 0.f;
   }
   return filtered_;
-}
-
-ImageMixture HandTracker::NearPart(const std::vector<ImageGaussian>& gaussians,
-                                   const HandPose& predicted) const {
-  // With both hands' data in the normaliser E(C_I, C_I), E_sim would weigh about half as
-  // much against the priors as with one hand, whose weights these are.
-  const PixelBox near = ModelSilhouetteBox(model_, predicted, camera_)
-                            .Grown(config_.hands.near_part_growth, camera_.width, camera_.height);
-  return MixtureInBox(gaussians, near);
 }
 
 const DepthImage& HandTracker::BlobSource(FrameData& data) {
@@ -349,16 +358,27 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
   CutAtWrist(Filtered(data), restarts.front(), fresh_hand_, data.cut_radius_mm);
   PreprocessOptions coarse_options = config_.preprocess;
   coarse_options.min_leaf_px = config_.recovery.min_leaf_px;
-  const ImageMixture coarse = BuildImageMixture(fresh_hand_, camera_, coarse_options);
-  ObjectiveContext coarse_ctx = ctx;
-  coarse_ctx.image = &coarse;
-  coarse_ctx.previous.reset(), coarse_ctx.previous2.reset();
-  coarse_ctx.visibility = nullptr;  // of the predicted pose, not of the candidates
+  ImageMixture coarse = BuildImageMixture(fresh_hand_, camera_, coarse_options);
   std::vector<HandPose> candidates = restarts;
   if (config_.recovery.finger_shift_mm > 0) {
     for (const HandPose& shifted : FingerShifted(result.theta)) candidates.push_back(shifted);
   }
   candidates.push_back(result.theta);  // last
+  ObjectiveContext coarse_ctx = ctx;
+  coarse_ctx.previous.reset(), coarse_ctx.previous2.reset();
+  coarse_ctx.visibility = nullptr;  // of the predicted pose, not of the candidates
+  // Two hands: the part of the frame and of the other hand near the candidates, as near
+  // the prediction when tracking (kNearPartGrowth).
+  PixelBox near;
+  OtherHand near_other;
+  if (data.other) {
+    for (const HandPose& c : candidates) near = near.United(ModelSilhouetteBox(model_, c, camera_));
+    near = near.Grown(kNearPartGrowth, camera_.width, camera_.height);
+    coarse = NearPartOf(coarse, near);
+    near_other = OtherHandInBox(data.other->gaussians, camera_, near);
+    coarse_ctx.other_hand = &near_other;
+  }
+  coarse_ctx.image = &coarse;
   const Winner best = BestHypothesis(coarse_ctx, candidates);
   // Taken when it explains the coarse data better than the tracked pose and does not fit
   // the data's silhouette worse. (Without E_dan, as in the ablation, a candidate whose
@@ -374,6 +394,7 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
   refine_ctx.image = &data.image;
   if (best.index + 1 < candidates.size()) {
     fresh = BuildImageMixture(fresh_hand_, camera_, config_.preprocess);
+    if (data.other) fresh = NearPartOf(fresh, near);
     refine_ctx.image = &fresh;
   }
   result = MaximiseObjective(refine_ctx, best.result.theta, config_.optimizer,

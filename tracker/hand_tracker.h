@@ -62,11 +62,21 @@ struct OtherHandInFrame {
 // axis (preprocess.h), so that it leaves the other hand alone.
 inline constexpr double kTwoHandCutRadiusMm = 60;
 
+// The part of the shared frame a hand is fitted to: the image Gaussians (PartInBox) and
+// the other hand's Gaussians (OtherHandInBox) in the bounding box of its predicted model's
+// silhouette grown by this times the box's size on each side (for a hand some 80 px
+// wide, 40 px: 2.5 times the sigma of a pair of a model and a root-leaf Gaussian, whose
+// overlap is 3% of its peak there and falls fast beyond). The rest adds little to E but
+// time. Recovery, whose candidates lie anywhere on the blob, sees the whole other hand.
+inline constexpr double kNearPartGrowth = 0.5;
+
 // With two hands, once both track: the frame prepared once for both (two_hand_tracker.cc):
 // filtered, both forearms cut at their predicted wrists (within kTwoHandCutRadiusMm of
-// their axes), its mixture and its data silhouette. With hands.near_part each hand takes
-// the part of the mixture near its own predicted model.
+// their axes), its mixture and its data silhouette. Each hand takes the part of the
+// mixture near its own predicted model (kNearPartGrowth), with the whole's E_sim
+// normaliser.
 struct SharedFrame {
+  DepthImage filtered;  // range cut and median filter only: where a hand's recovery starts
   ImageMixture image;
   std::vector<uint8_t> silhouette;
 };
@@ -86,9 +96,9 @@ class HandTracker {
   // Throws std::invalid_argument when the frame's size is not the camera's. With `other`,
   // the other hand of two takes part in the objective, its forearm is cut, and its
   // silhouette's data are neither searched for this hand's blob nor counted in its IoU.
-  // With `shared` (and `other`), a tracked frame's data are the shared frame's (with
-  // hands.near_part its part near this hand's prediction); the hand filters the frame
-  // itself only when it needs it (a blob search: recovery; nothing near the prediction).
+  // With `shared` (and `other`), a tracked frame's data are the shared frame's part near
+  // this hand's prediction (kNearPartGrowth); the hand filters the frame itself only when it
+  // needs it (a blob search: recovery).
   FrameOutput Step(const DepthImage& depth, const OtherHandInFrame* other = nullptr,
                    const SharedFrame* shared = nullptr);
 
@@ -119,6 +129,7 @@ class HandTracker {
   struct FrameData {
     const DepthImage* depth = nullptr;  // the frame as given
     const OtherHandInFrame* other = nullptr;
+    const SharedFrame* shared = nullptr;      // two hands, both tracking: the frame filtered once
     bool filtered = false;                    // filtered_ holds this frame: Filtered
     double cut_radius_mm = 0;                 // of the forearm cuts (two hands: finite)
     bool first_frame_masked = false;          // two hands, first frame: only this hand's region
@@ -130,19 +141,16 @@ class HandTracker {
   // frame's start hypotheses or the prediction from the last two poses, the first frame's
   // initialisation with the user-model fit, recovery when the frame looks lost, the
   // multi-frame refit, and what the next frame remembers of this one.
-  FrameData PrepareData(const DepthImage& depth, const OtherHandInFrame* other);
+  FrameData PrepareData(const DepthImage& depth, const OtherHandInFrame* other,
+                        const SharedFrame* shared);
   // Where this hand's blob is searched (rest-pose hypotheses): the filtered frame, with
   // two hands without the other hand's silhouette; made when first needed.
   const DepthImage& BlobSource(FrameData& data);
   std::vector<HandPose> StartHypotheses(const DepthImage& blob_source) const;
   // The frame filtered as this hand sees it (range, median, the other hand's forearm cut;
   // on the first frame of two hands only this hand's region), in filtered_; made once per
-  // frame, when first needed.
+  // frame, when first needed, from the shared frame's filtering when there is one.
   const DepthImage& Filtered(FrameData& data);
-  // Two hands: the part of a frame's image Gaussians near this hand's model at
-  // `predicted`, as a mixture with its own normaliser; empty when nothing is near.
-  ImageMixture NearPart(const std::vector<ImageGaussian>& gaussians,
-                        const HandPose& predicted) const;
   double IoU(const HandPose& theta, const FrameData& data) const;  // model against data
   AscentResult Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
                           const FrameData& data);

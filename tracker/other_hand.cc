@@ -14,6 +14,19 @@ OtherHand PosedOtherHand(const HandModel& model, const SkeletonPose& pose) {
   return other;
 }
 
+OtherHand OtherHandInBox(const OtherHand& other, const CameraIntrinsics& camera,
+                         const PixelBox& near) {
+  OtherHand in;
+  for (size_t k = 0; k < other.centre_in_camera.size(); ++k) {
+    const ModelProjection p =
+        ProjectModelGaussian(camera, other.centre_in_camera[k], other.sigma_mm[k]);
+    if (!p.visible || !near.Contains(p.u_px, p.v_px)) continue;
+    in.centre_in_camera.push_back(other.centre_in_camera[k]);
+    in.sigma_mm.push_back(other.sigma_mm[k]);
+  }
+  return in;
+}
+
 std::vector<double> OcclusionWeights(const HandModel& model, const HandPose& theta,
                                      const OtherHand& other, const CameraIntrinsics& camera) {
   const std::vector<Eigen::Vector3d> centres =

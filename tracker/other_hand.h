@@ -17,6 +17,7 @@
 
 #include "tracker/depth_image.h"
 #include "tracker/hand_model.h"
+#include "tracker/pixel_box.h"
 
 namespace handtrack {
 
@@ -26,6 +27,12 @@ struct OtherHand {
 };
 
 OtherHand PosedOtherHand(const HandModel& model, const SkeletonPose& pose);
+
+// The other hand's Gaussians whose projected centres lie in `near`. With `near` a hand's
+// NearPart box (hand_tracker.h), the ones left out are too far from that hand, in the
+// image and so in 3D, for either cross term to see them: they would only cost time.
+OtherHand OtherHandInBox(const OtherHand& other, const CameraIntrinsics& camera,
+                         const PixelBox& near);
 
 // hands.occlusion: per Gaussian of `model` posed at theta, the share of it in view: 1 minus
 // the summed 2D overlap, each relative to the Gaussian's own (exp(-r^2 / (2 (s_j^2 +

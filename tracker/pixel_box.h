@@ -17,6 +17,12 @@ struct PixelBox {
   bool Contains(double u_px, double v_px) const {
     return u_px >= u0 && u_px <= u1 && v_px >= v0 && v_px <= v1;
   }
+  // The box of both; an empty one adds nothing.
+  PixelBox United(const PixelBox& b) const {
+    if (empty()) return b;
+    if (b.empty()) return *this;
+    return {std::min(u0, b.u0), std::min(v0, b.v0), std::max(u1, b.u1), std::max(v1, b.v1)};
+  }
   // Grown by `factor` times its width (height) on the left and right (top and bottom),
   // clipped to a width x height image. Empty stays empty.
   PixelBox Grown(double factor, int width, int height) const {

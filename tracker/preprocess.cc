@@ -130,8 +130,31 @@ DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options
   return out;
 }
 
+PixelBox ValidPixelBox(const DepthImage& filtered) {
+  // (Pixels are 0 or positive, so a pixel is valid exactly when its bits are not all 0:
+  // ORs of the bits, which vectorise, find the box.)
+  std::vector<uint32_t> column_bits(filtered.width, 0);
+  PixelBox box{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), -1, -1};
+  for (int v = 0; v < filtered.height; ++v) {
+    const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
+    uint32_t row_bits = 0;
+    for (int u = 0; u < filtered.width; ++u) {
+      const uint32_t bits = std::bit_cast<uint32_t>(row[u]);
+      column_bits[u] |= bits, row_bits |= bits;
+    }
+    if (row_bits) box.v0 = std::min(box.v0, v), box.v1 = v;
+  }
+  for (int u = 0; u < filtered.width; ++u)
+    if (column_bits[u]) box.u0 = std::min(box.u0, u), box.u1 = u;
+  return box.u1 < 0 ? PixelBox{} : box;
+}
+
 void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eigen::Vector3d& wrist,
                 const Eigen::Vector3d& towards_elbow, double margin_mm, double max_radius_mm) {
+  // Only the valid pixels can be cut: the rest of the image is not visited.
+  const PixelBox valid = ValidPixelBox(filtered);
+  if (valid.empty()) return;
+  const int n = valid.u1 - valid.u0 + 1;
   // The point at (u, v, d) lies d (a_u + b_v) along towards_elbow.
   const double limit = wrist.dot(towards_elbow) + margin_mm;
   if (std::isfinite(max_radius_mm)) {
@@ -140,13 +163,13 @@ void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eige
     // vectorise.
     const double r2 = max_radius_mm * max_radius_mm, wrist_t = wrist.dot(towards_elbow);
     const double wrist2 = wrist.squaredNorm();
-    std::vector<double> x(filtered.width);
-    for (int u = 0; u < filtered.width; ++u) x[u] = (u - camera.cx) / camera.fx;
-    for (int v = 0; v < filtered.height; ++v) {
+    std::vector<double> x(n);
+    for (int u = 0; u < n; ++u) x[u] = (u + valid.u0 - camera.cx) / camera.fx;
+    for (int v = valid.v0; v <= valid.v1; ++v) {
       const double y = (v - camera.cy) / camera.fy;
       const double b = towards_elbow.y() * y + towards_elbow.z(), c = wrist.y() * y + wrist.z();
-      float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
-      for (int u = 0; u < filtered.width; ++u) {
+      float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width + valid.u0];
+      for (int u = 0; u < n; ++u) {
         const double d = row[u];
         const double along = d * (towards_elbow.x() * x[u] + b) - wrist_t;
         const double p2 =
@@ -156,12 +179,12 @@ void CutForearm(DepthImage& filtered, const CameraIntrinsics& camera, const Eige
     }
     return;
   }
-  std::vector<double> a(filtered.width);
-  for (int u = 0; u < filtered.width; ++u) a[u] = towards_elbow.x() * (u - camera.cx) / camera.fx;
-  for (int v = 0; v < filtered.height; ++v) {
+  std::vector<double> a(n);
+  for (int u = 0; u < n; ++u) a[u] = towards_elbow.x() * (u + valid.u0 - camera.cx) / camera.fx;
+  for (int v = valid.v0; v <= valid.v1; ++v) {
     const double b = towards_elbow.y() * (v - camera.cy) / camera.fy + towards_elbow.z();
-    float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
-    for (int u = 0; u < filtered.width; ++u) row[u] = row[u] * (a[u] + b) > limit ? 0.f : row[u];
+    float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width + valid.u0];
+    for (int u = 0; u < n; ++u) row[u] = row[u] * (a[u] + b) > limit ? 0.f : row[u];
   }
 }
 
@@ -254,12 +277,12 @@ double MixtureSelfOverlap(const ImageMixture& m) {
 
 }  // namespace
 
-ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
+namespace {
+
+// The columns and the depth index of Gaussians already sorted by depth; no normaliser.
+ImageMixture SortedMixture(std::vector<ImageGaussian> sorted) {
   ImageMixture m;
-  std::stable_sort(
-      gaussians.begin(), gaussians.end(),
-      [](const ImageGaussian& a, const ImageGaussian& b) { return a.depth_mm < b.depth_mm; });
-  m.gaussians = std::move(gaussians);
+  m.gaussians = std::move(sorted);
   const Eigen::Index n = static_cast<Eigen::Index>(m.gaussians.size());
   m.u_px.resize(n), m.v_px.resize(n), m.sigma2_px2.resize(n), m.depth_mm.resize(n);
   m.x_mm.resize(n), m.y_mm.resize(n);
@@ -269,7 +292,6 @@ ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
     m.depth_mm[i] = g.depth_mm;
     m.x_mm[i] = g.point_in_camera.x(), m.y_mm[i] = g.point_in_camera.y();
   }
-  m.self_overlap = MixtureSelfOverlap(m);
   if (n > 0) {
     m.depth_origin_mm = m.depth_mm[0];
     auto bin = [&](double depth) {
@@ -284,33 +306,34 @@ ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
   return m;
 }
 
-ImageMixture MixtureInBox(const std::vector<ImageGaussian>& gaussians, const PixelBox& box) {
+}  // namespace
+
+ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
+  std::stable_sort(
+      gaussians.begin(), gaussians.end(),
+      [](const ImageGaussian& a, const ImageGaussian& b) { return a.depth_mm < b.depth_mm; });
+  ImageMixture m = SortedMixture(std::move(gaussians));
+  m.self_overlap = MixtureSelfOverlap(m);
+  return m;
+}
+
+ImageMixture PartInBox(const ImageMixture& whole, const PixelBox& box) {
   std::vector<ImageGaussian> inside;
-  for (const ImageGaussian& g : gaussians)
+  for (const ImageGaussian& g : whole.gaussians)
     if (box.Contains(g.u_px, g.v_px)) inside.push_back(g);
-  return MakeImageMixture(std::move(inside));
+  ImageMixture part = SortedMixture(std::move(inside));
+  part.self_overlap = whole.self_overlap;
+  return part;
 }
 
 ImageMixture BuildImageMixture(const DepthImage& filtered, const CameraIntrinsics& camera,
                                const PreprocessOptions& options) {
   // The root cells (max_leaf_px wide, from the image origin) that hold valid pixels.
   const int root = options.max_leaf_px;
-  // (Pixels are 0 or positive, so a pixel is valid exactly when its bits are not all 0:
-  // ORs of the bits, which vectorise, find the box.)
-  std::vector<uint32_t> column_bits(filtered.width, 0);
-  int cu0 = std::numeric_limits<int>::max(), cv0 = cu0, cu1 = -1, cv1 = -1;
-  for (int v = 0; v < filtered.height; ++v) {
-    const float* row = &filtered.depth_mm[static_cast<size_t>(v) * filtered.width];
-    uint32_t row_bits = 0;
-    for (int u = 0; u < filtered.width; ++u) {
-      const uint32_t bits = std::bit_cast<uint32_t>(row[u]);
-      column_bits[u] |= bits, row_bits |= bits;
-    }
-    if (row_bits) cv0 = std::min(cv0, v / root), cv1 = v / root;
-  }
-  for (int u = 0; u < filtered.width; ++u)
-    if (column_bits[u]) cu0 = std::min(cu0, u / root), cu1 = u / root;
-  if (cu1 < 0) return MakeImageMixture({});
+  const PixelBox valid = ValidPixelBox(filtered);
+  if (valid.empty()) return MakeImageMixture({});
+  const int cu0 = valid.u0 / root, cv0 = valid.v0 / root, cu1 = valid.u1 / root,
+            cv1 = valid.v1 / root;
   // Levels from the smallest cells that can be leaves up to the root cells, each over
   // the same window of pixels; the smallest is built from the pixels themselves.
   std::vector<Level> levels;

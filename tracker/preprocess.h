@@ -59,9 +59,11 @@ Eigen::Index CountDepthBelow(const ImageMixture& m, double x_mm) {
 // Sorts the Gaussians by depth (stable), fills the columns and E(C_I, C_I).
 ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians);
 
-// The Gaussians whose centres lie in `box`, as a mixture of their own (its normaliser
-// E(C_I, C_I) is theirs alone).
-ImageMixture MixtureInBox(const std::vector<ImageGaussian>& gaussians, const PixelBox& box);
+// The Gaussians of `whole` whose centres lie in `box`, in the same order, with the
+// normaliser E(C_I, C_I) of the whole: the same E_sim as on the whole, but for the pairs
+// with the Gaussians left out (two hands: each hand's part of the shared frame, whose
+// far pairs contribute nothing but time).
+ImageMixture PartInBox(const ImageMixture& whole, const PixelBox& box);
 
 // Range cut and median filter; invalid pixels are 0. The median of a window is taken over
 // its valid pixels, and a pixel stays valid only when most of its window is valid.
@@ -69,6 +71,9 @@ ImageMixture MixtureInBox(const std::vector<ImageGaussian>& gaussians, const Pix
 DepthImage FilterDepth(const DepthImage& depth, const PreprocessOptions& options);
 // The same into `out`, whose storage is reused from frame to frame.
 void FilterDepth(const DepthImage& depth, const PreprocessOptions& options, DepthImage& out);
+
+// The bounding box of the valid (non-zero) pixels of a filtered image; empty when none is.
+PixelBox ValidPixelBox(const DepthImage& filtered);
 
 // Removes the forearm: invalidates pixels whose 3D point lies more than margin_mm past
 // the wrist along towards_elbow (unit, camera frame). A model of the hand alone cannot

@@ -51,13 +51,10 @@ std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& the
 
 PixelBox ModelSilhouetteBox(const HandModel& model, const HandPose& theta,
                             const CameraIntrinsics& camera) {
-  PixelBox all{camera.width, camera.height, -1, -1};
-  ForEachModelDisk(model, theta, camera, [&](double, double, double, const PixelBox& box) {
-    if (box.empty()) return;
-    all = {std::min(all.u0, box.u0), std::min(all.v0, box.v0), std::max(all.u1, box.u1),
-           std::max(all.v1, box.v1)};
-  });
-  return all.empty() ? PixelBox{} : all;
+  PixelBox all;
+  ForEachModelDisk(model, theta, camera,
+                   [&](double, double, double, const PixelBox& box) { all = all.United(box); });
+  return all;
 }
 
 std::vector<uint8_t> DataSilhouette(const DepthImage& filtered) {

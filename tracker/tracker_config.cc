@@ -15,8 +15,6 @@ void ForEachConfigField(TrackerConfig& c,
   fn("hands.count", &c.hands.count);
   fn("hands.side", &c.hands.side);
   fn("hands.side_frames", &c.hands.side_frames);
-  fn("hands.near_part", &c.hands.near_part);
-  fn("hands.near_part_growth", &c.hands.near_part_growth);
   fn("hands.occlusion", &c.hands.occlusion);
   fn("preprocess.near_mm", &c.preprocess.near_mm);
   fn("preprocess.far_mm", &c.preprocess.far_mm);
@@ -123,8 +121,6 @@ std::optional<std::string> TrackerConfig::Check() const {
     return bad("hands.side", hands.side, "must be right, left or auto");
   if (hands.side_frames < 1 || hands.side_frames > 1000)
     return bad("hands.side_frames", hands.side_frames, "must be in 1..1000");
-  if (!(hands.near_part_growth >= 0 && hands.near_part_growth <= 100))
-    return bad("hands.near_part_growth", hands.near_part_growth, "must be in [0, 100]");
   const PreprocessOptions& p = preprocess;
   if (!(p.near_mm >= 0 && p.far_mm > p.near_mm && std::isfinite(p.far_mm)))
     return bad("preprocess.far_mm", p.far_mm, "the range must satisfy 0 <= near_mm < far_mm < inf");

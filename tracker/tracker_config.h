@@ -175,13 +175,6 @@ struct HandsOptions {
   // auto: frames with a hand over which both sides are compared. On synthdev and its
   // mirror image the smallest margin of E_sim was 5% over 10 frames, 13% over 30.
   int side_frames = 30;
-  // Two hands: each hand is fitted to the image Gaussians inside its predicted model
-  // silhouette's bounding box grown by near_part_growth times the box's size on each side
-  // (the rest is the other hand's), with their own E_sim normaliser, so that E_sim weighs
-  // against the priors as with one hand (hand_tracker.cc). Off: both hands are fitted to
-  // the whole frame. Measured on synthtwohands_dev (README): no better, so off.
-  bool near_part = false;
-  double near_part_growth = 1.0;
   // Two hands: each tracked frame, a hand's Gaussians hidden behind the other hand (at the
   // predicted poses) weigh less in E_sim and E_dan (OcclusionWeights, other_hand.h). On
   // synthtwohands_dev: right / left 20.78 / 18.60 mm against 21.76 / 21.56 without, the left

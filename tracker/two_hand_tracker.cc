@@ -100,13 +100,17 @@ std::array<FrameOutput, 2> TwoHandTracker::Step(const DepthImage& depth) {
 }
 
 SharedFrame TwoHandTracker::Share(const DepthImage& depth) const {
-  DepthImage filtered = FilterDepth(depth, config_.preprocess);
+  SharedFrame shared;
+  shared.filtered = FilterDepth(depth, config_.preprocess);
+  DepthImage cut = shared.filtered;
   if (config_.preprocess.forearm_cut_mm > 0) {
     for (const HandTracker& hand : hands_)
       CutForearmOf(hand.model(), hand.Predict(), camera_, config_.preprocess.forearm_cut_mm,
-                   kTwoHandCutRadiusMm, filtered);
+                   kTwoHandCutRadiusMm, cut);
   }
-  return {BuildImageMixture(filtered, camera_, config_.preprocess), DataSilhouette(filtered)};
+  shared.image = BuildImageMixture(cut, camera_, config_.preprocess);
+  shared.silhouette = DataSilhouette(cut);
+  return shared;
 }
 
 }  // namespace handtrack

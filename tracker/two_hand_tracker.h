@@ -10,9 +10,9 @@
 // The first frame with data must show the hands apart, side by side: its valid pixels are
 // split in two by 2-means on their 3D points, the right hand the cluster on the image's
 // left (as a person facing the camera holds them); on that frame each hand sees only its
-// cluster. Once both hands track, the frame is preprocessed once for both (SharedFrame);
-// a hand filters the frame again on its own only to search its blob (recovery) or, with
-// hands.near_part, when nothing is near its prediction.
+// cluster. Once both hands track, the frame is preprocessed once for both (SharedFrame),
+// each hand fitted to its part near its prediction; a hand filters the frame again on its
+// own only to search its blob (recovery).
 #pragma once
 
 #include <array>
