@@ -147,10 +147,12 @@ struct RecoveryOptions {
   // Two more candidates: the tracked pose moved this far across the hand (mm, along the
   // hand's x) one way and the other, each finger taking the articulation of its neighbour
   // on that side, for a model whose fingers sit one place over from the data's (what
-  // max_col catches). 0 = none. Not yet the default: on the four draws of synthdev at 18,
-  // 12.39 mm against 12.55, failed frames 1181 against 1294, better on 3 of 4 (make
-  // sweep-dev PARAMS="recovery.finger_shift_mm=0,18"); the other pairing (each finger
-  // taking the neighbour on the far side) was worse, 12.90.
+  // max_col catches). 0 = none. Not the default: on the four draws of synthdev at 18,
+  // 12.39 mm against 12.55, failed frames 1181 against 1294, better on 3 of 4, but its
+  // neighbours are worse than none: 12 / 15 / 21 / 24 mm give 13.28 / 13.00 / 13.20 /
+  // 12.84 (make sweep-dev PARAMS="recovery.finger_shift_mm=0,12,15,18,21,24"), so 18's
+  // gain is noise; the other pairing (each finger taking the neighbour on the far side)
+  // was worse, 12.90.
   double finger_shift_mm = 0;
   // The candidates compete on a mixture of the frame whose quadtree stops at leaves this
   // big (pixels; quadtree.min_leaf_px = as fine as the tracking mixture). 8 gives about
