@@ -67,7 +67,7 @@ inline constexpr double kTwoHandCutRadiusMm = 60;
 // silhouette grown by this times the box's size on each side (for a hand some 80 px
 // wide, 40 px: 2.5 times the sigma of a pair of a model and a root-leaf Gaussian, whose
 // overlap is 3% of its peak there and falls fast beyond). The rest adds little to E but
-// time. Recovery, whose candidates lie anywhere on the blob, sees the whole other hand.
+// time. Recovery, whose candidates lie anywhere on the blob, takes the box around them all.
 inline constexpr double kNearPartGrowth = 0.5;
 
 // With two hands, once both track: the frame prepared once for both (two_hand_tracker.cc):

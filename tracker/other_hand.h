@@ -28,9 +28,9 @@ struct OtherHand {
 
 OtherHand PosedOtherHand(const HandModel& model, const SkeletonPose& pose);
 
-// The other hand's Gaussians whose projected centres lie in `near`. With `near` a hand's
-// NearPart box (hand_tracker.h), the ones left out are too far from that hand, in the
-// image and so in 3D, for either cross term to see them: they would only cost time.
+// The other hand's Gaussians whose projected centres lie in `near`. With `near` the box
+// a hand is fitted in (kNearPartGrowth, hand_tracker.h), the ones left out are too far
+// from that hand, in the image and so in 3D, for either cross term to see much of them.
 OtherHand OtherHandInBox(const OtherHand& other, const CameraIntrinsics& camera,
                          const PixelBox& near);
 

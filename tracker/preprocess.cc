@@ -275,10 +275,6 @@ double MixtureSelfOverlap(const ImageMixture& m) {
   return std::numbers::pi * m.sigma2_px2.sum() + 2 * 2 * std::numbers::pi * pairs;
 }
 
-}  // namespace
-
-namespace {
-
 // The columns and the depth index of Gaussians already sorted by depth; no normaliser.
 ImageMixture SortedMixture(std::vector<ImageGaussian> sorted) {
   ImageMixture m;
