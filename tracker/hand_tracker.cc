@@ -42,9 +42,18 @@ double NearIoU(const std::vector<uint8_t>& model, const std::vector<uint8_t>& da
 
 // Two hands: the part of a frame's mixture in `near` (PartInBox), or all of it when none
 // of it lies there.
-ImageMixture NearPartOf(ImageMixture whole, const PixelBox& near) {
+ImageMixture NearPartOf(const ImageMixture& whole, const PixelBox& near) {
   ImageMixture part = PartInBox(whole, near);
   return part.gaussians.empty() ? whole : part;
+}
+
+// Two hands: where a hand posed at any of `poses` is fitted, the box of their silhouettes
+// grown by kNearPartGrowth.
+PixelBox NearBox(const HandModel& model, const std::vector<HandPose>& poses,
+                 const CameraIntrinsics& camera) {
+  PixelBox box;
+  for (const HandPose& theta : poses) box = box.United(ModelSilhouetteBox(model, theta, camera));
+  return box.Grown(kNearPartGrowth, camera.width, camera.height);
 }
 
 }  // namespace
@@ -163,9 +172,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   const bool two_tracked = other && initialised_;
   // Two hands, once both track: the part of the image, and of the other hand, near this
   // hand's prediction (kNearPartGrowth).
-  const PixelBox near = two_tracked ? ModelSilhouetteBox(model_, predicted, camera_)
-                                          .Grown(kNearPartGrowth, camera_.width, camera_.height)
-                                    : PixelBox{};
+  const PixelBox near = two_tracked ? NearBox(model_, {predicted}, camera_) : PixelBox{};
   if (data.shared) {
     data.image = NearPartOf(data.shared->image, near);
     data.silhouette = data.shared->silhouette;
@@ -372,8 +379,7 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
   PixelBox near;
   OtherHand near_other;
   if (data.other) {
-    for (const HandPose& c : candidates) near = near.United(ModelSilhouetteBox(model_, c, camera_));
-    near = near.Grown(kNearPartGrowth, camera_.width, camera_.height);
+    near = NearBox(model_, candidates, camera_);
     coarse = NearPartOf(coarse, near);
     near_other = OtherHandInBox(data.other->gaussians, camera_, near);
     coarse_ctx.other_hand = &near_other;
