@@ -20,6 +20,25 @@ std::string FolderName(const fs::path& dir) {
   return name.empty() ? p.parent_path().filename().string() : name;
 }
 
+// The masks of `kind` (MaskFileFor) of every depth frame when the folder <seq>/tof/<kind>
+// exists, else none; a missing one throws, naming it.
+std::vector<fs::path> ListMaskFiles(const Sequence& seq, const fs::path& depth_dir,
+                                    std::string_view kind) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  if (!fs::is_directory(depth_dir.parent_path() / kind, ec)) return files;
+  for (const fs::path& depth_file : seq.depth_files) {
+    fs::path file = MaskFileFor(depth_file, kind);
+    if (!fs::is_regular_file(file, ec)) {
+      throw DataError(fmt::format("sequence {}: {} has no {} mask: {} does not exist", seq.name,
+                                  depth_file.filename().string(),
+                                  kind == kHandMasks ? "hand" : kind, file.string()));
+    }
+    files.push_back(std::move(file));
+  }
+  return files;
+}
+
 }  // namespace
 
 Recording FindRecording(const fs::path& root) {
@@ -72,30 +91,33 @@ Sequence ReadDepthSequence(const Recording& recording, const std::string& name,
   if (options.max_frames >= 0 && seq.depth_files.size() > static_cast<size_t>(options.max_frames))
     seq.depth_files.resize(options.max_frames);
   if (!seq.depth_files.empty()) seq.first_depth.push_back(ReadSequenceFrame(seq, 0));
-  std::error_code ec;
-  if (fs::is_directory(depth_dir.parent_path() / "mask", ec) &&
-      recording.layout == RecordingLayout::kDexter) {
-    for (const fs::path& depth_file : seq.depth_files) {
-      fs::path mask_file = MaskFileFor(depth_file);
-      if (!fs::is_regular_file(mask_file, ec)) {
-        throw DataError(fmt::format("sequence {}: {} has no mask: {} does not exist", name,
-                                    depth_file.filename().string(), mask_file.string()));
-      }
-      seq.mask_files.push_back(std::move(mask_file));
-    }
+  if (recording.layout == RecordingLayout::kDexter) {
+    seq.mask_files = ListMaskFiles(seq, depth_dir, kHandMasks);
     if (!seq.mask_files.empty()) ReadSequenceMask(seq, 0);
+    seq.object_mask_files = ListMaskFiles(seq, depth_dir, kObjectMasks);
+    if (!seq.object_mask_files.empty()) {
+      if (seq.mask_files.empty()) {
+        throw DataError(fmt::format("sequence {}: {} has object masks but no hand masks ({})", name,
+                                    seq.dir.string(), (depth_dir.parent_path() / "mask").string()));
+      }
+      ReadSequenceObjectMask(seq, 0);
+    }
   }
   return seq;
 }
 
-fs::path MaskFileFor(const fs::path& depth_file) {
+fs::path MaskFileFor(const fs::path& depth_file, std::string_view kind) {
   std::string name = depth_file.filename().string();
-  if (name.starts_with("depth")) name.replace(0, 5, "mask");
-  return depth_file.parent_path().parent_path() / "mask" / name;
+  if (name.starts_with("depth")) name.replace(0, 5, kind);
+  return depth_file.parent_path().parent_path() / kind / name;
 }
 
 std::vector<uint8_t> ReadSequenceMask(const Sequence& seq, size_t f) {
   return ReadMaskPng(seq.mask_files.at(f), seq.camera);
+}
+
+std::vector<uint8_t> ReadSequenceObjectMask(const Sequence& seq, size_t f) {
+  return ReadMaskPng(seq.object_mask_files.at(f), seq.camera);
 }
 
 }  // namespace handtrack::datasets

@@ -6,6 +6,9 @@
 //                                   is mask_N.png (MaskFileFor); 8-bit grey, the camera's
 //                                   size, non-zero = hand. Never given to a method: only
 //                                   the scoring after the run reads them.
+//   <root>/<seq>/tof/object/*.png   optional object masks, likewise (object_N.png): the held
+//                                   object where it is in view, which may hide the hand;
+//                                   only with hand masks.
 //
 // or a plain folder of depth PNGs with its camera, one sequence named after the folder:
 //
@@ -20,6 +23,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "datasets/dexter_reader.h"
@@ -43,16 +47,23 @@ Recording FindRecording(const std::filesystem::path& root);
 // its default, first_depth the first frame only (decoded now, so that a broken recording
 // stops before the run). options.max_frames applies; options.label_axes is ignored.
 // With a tof/mask folder, mask_files holds the mask of every depth frame (a missing one
-// throws, naming the file) and the first is decoded now, so a wrong size stops the run.
+// throws, naming the file) and the first is decoded now, so a wrong size stops the run;
+// likewise object_mask_files with a tof/object folder (which needs a tof/mask one).
 Sequence ReadDepthSequence(const Recording& recording, const std::string& name,
                            const SequenceOptions& options = {});
 
-// The mask file of a depth frame: <seq>/tof/depth/depth_N.png -> <seq>/tof/mask/mask_N.png
-// (a name not starting with "depth" keeps its name).
-std::filesystem::path MaskFileFor(const std::filesystem::path& depth_file);
+// The mask file of a depth frame in the folder `kind` beside depth/:
+// <seq>/tof/depth/depth_N.png -> <seq>/tof/<kind>/<kind>_N.png (a name not starting with
+// "depth" keeps its name). kHandMasks or kObjectMasks.
+inline constexpr std::string_view kHandMasks = "mask";
+inline constexpr std::string_view kObjectMasks = "object";
+std::filesystem::path MaskFileFor(const std::filesystem::path& depth_file,
+                                  std::string_view kind = kHandMasks);
 
 // The hand mask of frame f (< mask_files.size()), row-major, 1 = hand. Throws DataError
 // naming the file when it is not an 8-bit grey PNG of the camera's size.
 std::vector<uint8_t> ReadSequenceMask(const Sequence& seq, size_t f);
+// The same of the object mask (f < object_mask_files.size()), 1 = object.
+std::vector<uint8_t> ReadSequenceObjectMask(const Sequence& seq, size_t f);
 
 }  // namespace handtrack::datasets

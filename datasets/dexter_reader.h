@@ -66,6 +66,8 @@ struct Sequence {
   std::vector<DepthImage> first_depth;
   // Hand masks, one per depth file, or none (depth_sequence.h; the Dexter 1 reader reads none).
   std::vector<std::filesystem::path> mask_files;
+  // Object masks likewise (the held object in view), or none; only with hand masks.
+  std::vector<std::filesystem::path> object_mask_files;
   // Every labelled hand, right before left (hand_labels.h), in the canonical axes.
   std::vector<HandLabels> hands;
   // The single-hand labels that eval and score use: the only hand's, or of a two-hand

@@ -11,6 +11,13 @@
 //                                              so here only weakly saturated pixels).
 // Blue (the wristband) and the forearm below the colour image's edge (black) are never
 // skin. A pixel without a depth measurement is never hand (HandMaskFromColour).
+//
+// The held object (ObjectMaskFromColour) is what may hide the hand: a pixel with depth
+// that is not hand and is either
+//   saturation < 0.2 and value >= 0.2        (the white foam, also in shade), or
+//   hue in [330, 360) or [0, 15], saturation > 0.6 and value >= 0.2   (the red bar).
+// The wristband (blue) and the forearm below the colour image (black) are neither; skin
+// highlights at the hand's edge can fall under the first clause.
 #pragma once
 
 #include <cstdint>
@@ -30,13 +37,29 @@ struct HandColourRule {
   double max_pink_saturation = 0.4;  // ... at most this saturated
 };
 
-// The rule on one 8-bit RGB pixel.
+struct ObjectColourRule {
+  double min_value = 0.2;
+  double max_white_saturation = 0.2;  // the foam: at most this saturated
+  double min_red_hue_deg = 330;       // the bar: hue in [min_red_hue_deg, 360) ...
+  double max_red_hue_deg = 15;        // ... or [0, max_red_hue_deg]
+  double min_red_saturation = 0.6;    // ... and more saturated than this
+};
+
+// The rules on one 8-bit RGB pixel.
 bool IsHandColour(uint8_t r, uint8_t g, uint8_t b, const HandColourRule& rule = {});
+bool IsObjectColour(uint8_t r, uint8_t g, uint8_t b, const ObjectColourRule& rule = {});
 
 // Row-major mask (1 = hand) of depth's size from rgb (R, G, B per pixel, the same size,
 // registered to depth): the colour rule where the depth is valid (> 0), 0 elsewhere.
 // Throws std::invalid_argument when rgb is not 3 * width * height samples.
 std::vector<uint8_t> HandMaskFromColour(std::span<const uint16_t> rgb, const DepthImage& depth,
                                         const HandColourRule& rule = {});
+
+// The same for the object: the object rule where the depth is valid and hand_mask (of
+// HandMaskFromColour) is 0. Throws like HandMaskFromColour, and when hand_mask is not
+// width * height.
+std::vector<uint8_t> ObjectMaskFromColour(std::span<const uint16_t> rgb, const DepthImage& depth,
+                                          const std::vector<uint8_t>& hand_mask,
+                                          const ObjectColourRule& rule = {});
 
 }  // namespace handtrack::datasets

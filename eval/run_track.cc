@@ -8,6 +8,15 @@
 #include "eval/tracker_method.h"
 
 namespace handtrack::eval {
+namespace {
+
+std::string IoUText(std::string_view name, const std::optional<IoUSummary>& iou) {
+  if (!iou) return "";
+  return fmt::format(", {} IoU median {:.3f} ({:.1f}% >= {})", name, iou->median,
+                     100 * iou->good_fraction, kGoodIoU);
+}
+
+}  // namespace
 
 int RunTrackCommand(const TrackCommandOptions& o) {
   EvalOptions options = MakeEvalOptions(o.run);
@@ -22,14 +31,12 @@ int RunTrackCommand(const TrackCommandOptions& o) {
     const auto t = SummariseTrack(s);
     fmt::print(
         "{}: {} frames, {} lost, {} re-initialised, silhouette IoU median {:.3f} ({:.1f}% of "
-        "frames >= {}){}, tip motion median {:.2f} mm, frame time median {:.2f} ms (p95 "
+        "frames >= {}){}{}, tip motion median {:.2f} mm, frame time median {:.2f} ms (p95 "
         "{:.2f})\n",
-        s.name, t.frames, t.lost_frames, t.reinitialised_frames, t.iou_median,
-        100 * t.good_iou_fraction, kGoodIoU,
-        t.has_masks ? fmt::format(", mask IoU median {:.3f} ({:.1f}% >= {})", t.mask_iou_median,
-                                  100 * t.good_mask_iou_fraction, kGoodIoU)
-                    : "",
-        t.tip_motion_mm_median, t.frame_ms_median, t.frame_ms_p95);
+        s.name, t.frames, t.lost_frames, t.reinitialised_frames, t.iou.median,
+        100 * t.iou.good_fraction, kGoodIoU, IoUText("mask", t.mask_iou),
+        IoUText("visible mask", t.visible_mask_iou), t.tip_motion_mm_median, t.frame_ms_median,
+        t.frame_ms_p95);
   }
   fmt::print("results written to {}\n", o.run.out_dir);
   return 0;

@@ -54,20 +54,24 @@ void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
   // recovery_tried (1: the method suspected a failure and tried to restart);
   // reinitialised (1: ... and did); silhouette_iou (the method's model against its data,
   // empty when lost); mask_iou (the model against the hand mask, empty without masks);
+  // visible_mask_iou (the same outside the held object, empty without object masks);
   // iterations (of the method's optimiser, empty when lost or it has none); preprocess_ms,
   // optimize_ms, frame_ms (wall time).
-  out << "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,mask_iou,iterations,"
-         "preprocess_ms,optimize_ms,frame_ms\n";
+  out << "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,mask_iou,"
+         "visible_mask_iou,iterations,preprocess_ms,optimize_ms,frame_ms\n";
   const auto cell = [](const std::optional<double>& v) {
     return v ? fmt::format("{:.4f}", *v) : std::string();
+  };
+  const auto at = [](const std::vector<std::optional<double>>& v, size_t f) {
+    return f < v.size() ? v[f] : std::nullopt;
   };
   for (const SequenceRun& s : m.sequences) {
     for (size_t f = 0; f < s.frames.size(); ++f) {
       const MethodFrame& x = s.frames[f];
-      out << fmt::format("{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", s.name, f,
+      out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", s.name, f,
                          x.lost ? 1 : 0, x.recovery_tried ? 1 : 0, x.reinitialised ? 1 : 0,
-                         cell(x.silhouette_iou),
-                         cell(f < s.mask_iou.size() ? s.mask_iou[f] : std::nullopt),
+                         cell(x.silhouette_iou), cell(at(s.mask_iou, f)),
+                         cell(at(s.visible_mask_iou, f)),
                          x.iterations ? std::to_string(*x.iterations) : "", x.preprocess_ms,
                          x.optimize_ms, x.frame_ms());
     }
@@ -90,23 +94,30 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
       "is the share of all frames. Mask IoU: the silhouette of the model's hand (without its "
       "forearm Gaussians, hand_model.h's HandOnly) against the sequence's hand mask "
       "(`tof/mask/`, the hand alone, without the object or the forearm; - without masks), the "
-      "same way. Tip motion: fingertip jitter, the median over frames and fingers of a tip's "
+      "same way. Visible mask IoU: the same over the pixels that do not show the held object "
+      "(`tof/object/`; - without object masks): the mask is the visible hand, and a model right "
+      "about the hand behind the object is not wrong there. Tip motion: fingertip jitter, the "
+      "median over frames and fingers of a tip's "
       "motion from the frame before. Frame time: preprocessing and optimisation, one core per "
       "sequence ({} thread(s)).\n\n",
       kGoodIoU, run.threads);
-  out << "| sequence | frames | lost | recovery tried | re-initialised | IoU median | IoU >= "
-      << kGoodIoU << " | mask IoU median | mask IoU >= " << kGoodIoU
-      << " | tip motion mm (median) | frame ms (median) | frame ms (p95) |\n";
-  out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  out << fmt::format(
+      "| sequence | frames | lost | recovery tried | re-initialised | IoU median | IoU >= {0} | "
+      "mask IoU median | mask IoU >= {0} | visible mask IoU median | visible mask IoU >= {0} | "
+      "tip motion mm (median) | frame ms (median) | frame ms (p95) |\n",
+      kGoodIoU);
+  out << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  const auto cells = [](const std::optional<IoUSummary>& iou) {
+    return iou ? fmt::format("{:.3f} | {:.1f}%", iou->median, 100 * iou->good_fraction)
+               : std::string("- | -");
+  };
   for (const SequenceRun& s : m.sequences) {
     const TrackSummary t = SummariseTrack(s);
-    const std::string mask = t.has_masks ? fmt::format("{:.3f} | {:.1f}%", t.mask_iou_median,
-                                                       100 * t.good_mask_iou_fraction)
-                                         : "- | -";
-    out << fmt::format(
-        "| {} | {} | {} | {} | {} | {:.3f} | {:.1f}% | {} | {:.2f} | {:.2f} | {:.2f} |\n", s.name,
-        t.frames, t.lost_frames, t.recovery_tried_frames, t.reinitialised_frames, t.iou_median,
-        100 * t.good_iou_fraction, mask, t.tip_motion_mm_median, t.frame_ms_median, t.frame_ms_p95);
+    out << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {:.2f} | {:.2f} | {:.2f} |\n",
+                       s.name, t.frames, t.lost_frames, t.recovery_tried_frames,
+                       t.reinitialised_frames, cells(t.iou), cells(t.mask_iou),
+                       cells(t.visible_mask_iou), t.tip_motion_mm_median, t.frame_ms_median,
+                       t.frame_ms_p95);
   }
   if (std::any_of(m.sequences.begin(), m.sequences.end(),
                   [](const SequenceRun& s) { return !s.mask_iou.empty(); }))
@@ -125,42 +136,54 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
 
 }  // namespace
 
+namespace {
+
+IoUSummary SummariseIoU(const std::vector<std::optional<double>>& per_frame, int frames) {
+  IoUSummary t;
+  std::vector<double> iou;
+  int good = 0;
+  for (const std::optional<double>& v : per_frame) {
+    if (!v) continue;
+    iou.push_back(*v);
+    good += *v >= kGoodIoU;
+  }
+  t.frames = static_cast<int>(iou.size());
+  if (!iou.empty()) t.median = Median(iou);
+  if (frames > 0) t.good_fraction = double(good) / frames;
+  return t;
+}
+
+nlohmann::json IoUJson(const IoUSummary& t) {
+  return {{"median", t.median},
+          {"frames", t.frames},
+          {"fraction_at_least_" + fmt::format("{}", kGoodIoU), t.good_fraction}};
+}
+
+}  // namespace
+
 TrackSummary SummariseTrack(const SequenceRun& run) {
   TrackSummary t;
   t.frames = static_cast<int>(run.frames.size());
-  std::vector<double> iou, ms;
-  int good = 0;
+  std::vector<std::optional<double>> iou;
+  std::vector<double> ms;
   for (const MethodFrame& f : run.frames) {
     t.lost_frames += f.lost;
     t.recovery_tried_frames += f.recovery_tried;
     t.reinitialised_frames += f.reinitialised;
-    if (f.silhouette_iou) {
-      iou.push_back(*f.silhouette_iou);
-      good += *f.silhouette_iou >= kGoodIoU;
-    }
+    iou.push_back(f.silhouette_iou);
     ms.push_back(f.frame_ms());
   }
-  t.iou_frames = static_cast<int>(iou.size());
-  if (!iou.empty()) t.iou_median = Median(iou);
+  t.iou = SummariseIoU(iou, t.frames);
   std::vector<double> motion;
   for (size_t f = 1; f < run.frames.size(); ++f)
     for (int k = 0; k < 5; ++k)
       motion.push_back(
           (run.frames[f].tips_in_camera[k] - run.frames[f - 1].tips_in_camera[k]).norm());
   if (!motion.empty()) t.tip_motion_mm_median = Median(motion);
-  t.has_masks = !run.mask_iou.empty();
-  std::vector<double> mask_iou;
-  int good_mask = 0;
-  for (const std::optional<double>& v : run.mask_iou) {
-    if (!v) continue;
-    mask_iou.push_back(*v);
-    good_mask += *v >= kGoodIoU;
-  }
-  t.mask_frames = static_cast<int>(mask_iou.size());
-  if (!mask_iou.empty()) t.mask_iou_median = Median(mask_iou);
-  if (t.frames > 0) t.good_mask_iou_fraction = double(good_mask) / t.frames;
+  if (!run.mask_iou.empty()) t.mask_iou = SummariseIoU(run.mask_iou, t.frames);
+  if (!run.visible_mask_iou.empty())
+    t.visible_mask_iou = SummariseIoU(run.visible_mask_iou, t.frames);
   if (t.frames > 0) {
-    t.good_iou_fraction = double(good) / t.frames;
     t.frame_ms_median = Median(ms);
     t.frame_ms_p95 = Percentile(ms, 0.95);
   }
@@ -181,23 +204,15 @@ nlohmann::json TrackSummaryJson(const EvalRun& run) {
   for (size_t i = 0; i < m.sequences.size(); ++i) {
     const SequenceRun& s = m.sequences[i];
     const TrackSummary t = SummariseTrack(s);
-    nlohmann::json js = {
-        {"frames", t.frames},
-        {"lost_frames", t.lost_frames},
-        {"recovery_tried_frames", t.recovery_tried_frames},
-        {"reinitialised_frames", t.reinitialised_frames},
-        {"silhouette_iou",
-         {{"median", t.iou_median},
-          {"frames", t.iou_frames},
-          {"fraction_at_least_" + fmt::format("{}", kGoodIoU), t.good_iou_fraction}}},
-        {"tip_motion_mm_median", t.tip_motion_mm_median},
-        {"frame_ms", {{"median", t.frame_ms_median}, {"p95", t.frame_ms_p95}}}};
-    if (t.has_masks) {
-      js["mask_iou"] = {
-          {"median", t.mask_iou_median},
-          {"frames", t.mask_frames},
-          {"fraction_at_least_" + fmt::format("{}", kGoodIoU), t.good_mask_iou_fraction}};
-    }
+    nlohmann::json js = {{"frames", t.frames},
+                         {"lost_frames", t.lost_frames},
+                         {"recovery_tried_frames", t.recovery_tried_frames},
+                         {"reinitialised_frames", t.reinitialised_frames},
+                         {"silhouette_iou", IoUJson(t.iou)},
+                         {"tip_motion_mm_median", t.tip_motion_mm_median},
+                         {"frame_ms", {{"median", t.frame_ms_median}, {"p95", t.frame_ms_p95}}}};
+    if (t.mask_iou) js["mask_iou"] = IoUJson(*t.mask_iou);
+    if (t.visible_mask_iou) js["visible_mask_iou"] = IoUJson(*t.visible_mask_iou);
     if (!s.info.empty()) js["info"] = s.info;
     if (i < run.sequences.size() && !run.sequences[i].warnings.empty())
       js["warnings"] = run.sequences[i].warnings;
@@ -212,14 +227,22 @@ void ScoreHandMasks(const EvalOptions& options, EvalRun& run) {
   const datasets::Recording recording = datasets::FindRecording(options.data_dir);
   for (SequenceRun& s : run.methods.front().sequences) {
     const datasets::Sequence seq = datasets::ReadDepthSequence(recording, s.name, options.read);
-    s.mask_iou.clear();
-    if (seq.mask_files.empty()) continue;
+    s.mask_iou.clear(), s.visible_mask_iou.clear();
+    const bool objects = !seq.object_mask_files.empty();
     for (size_t f = 0; f < s.frames.size() && f < seq.mask_files.size(); ++f) {
       const std::optional<ModelPose>& pose = s.frames[f].model;
-      s.mask_iou.push_back(
-          pose ? std::optional<double>(HandMaskIoU(MakeHandModel(pose->scales), pose->theta,
-                                                   seq.camera, datasets::ReadSequenceMask(seq, f)))
-               : std::nullopt);
+      if (!pose) {
+        s.mask_iou.push_back(std::nullopt);
+        if (objects) s.visible_mask_iou.push_back(std::nullopt);
+        continue;
+      }
+      const HandModel model = MakeHandModel(pose->scales);
+      const std::vector<uint8_t> hand_mask = datasets::ReadSequenceMask(seq, f);
+      s.mask_iou.push_back(HandMaskIoU(model, pose->theta, seq.camera, hand_mask));
+      if (objects) {
+        s.visible_mask_iou.push_back(VisibleHandMaskIoU(model, pose->theta, seq.camera, hand_mask,
+                                                        datasets::ReadSequenceObjectMask(seq, f)));
+      }
     }
   }
 }

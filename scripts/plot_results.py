@@ -5,7 +5,8 @@ Usage: scripts/plot_results.py RESULTS_DIR
 
 For the output folder of `handtrack track` (a diagnostics.csv and no per_frame.csv) it
 writes fig_mask_iou.png alone: per sequence with hand masks, the model silhouette's IoU
-against the mask over the frames (the diagnostics' mask_iou column).
+against the mask over the frames (the diagnostics' mask_iou column), and with object
+masks the same outside the held object (visible_mask_iou).
 
 Reads from RESULTS_DIR:
   summary.json        (required) per-method, per-sequence accuracy and timing
@@ -738,30 +739,40 @@ def make_ablation_figures(results_dir, paper):
 
 
 def plot_mask_iou(diagnostics_path, out_path):
-    """Per sequence, the mask IoU over the frames; None when no sequence has masks."""
+    """Per sequence, the mask IoU (and the visible mask IoU, when there is one) over the
+    frames; None when no sequence has masks."""
+    columns = {"mask_iou": ("mask IoU", "tab:blue"),
+               "visible_mask_iou": ("outside the object", "tab:green")}
     rows = {}
     try:
         with open(diagnostics_path, newline="", encoding="utf-8") as f:
             for row in csv.DictReader(f):
-                value = _float_or_nan(row.get("mask_iou"))
-                rows.setdefault(row["sequence"], []).append((int(row["frame"]), value))
+                values = tuple(_float_or_nan(row.get(c)) for c in columns)
+                rows.setdefault(row["sequence"], []).append((int(row["frame"]),) + values)
     except (OSError, KeyError, ValueError) as e:
         raise InputError(f"cannot read {diagnostics_path}: {e}") from e
-    rows = {k: sorted(v) for k, v in rows.items() if any(not math.isnan(x) for _, x in v)}
+    rows = {k: np.array(sorted(v)) for k, v in rows.items()
+            if any(not math.isnan(r[1]) for r in v)}
     if not rows:
         return None
     fig, axes = plt.subplots(len(rows), 1, figsize=(9, 2.4 * len(rows)), squeeze=False)
     for ax, (seq, values) in zip(axes[:, 0], sorted(rows.items())):
-        frames = np.array([f for f, _ in values])
-        iou = np.array([x for _, x in values])
-        good = np.nanmean(iou >= 0.6) * 100
-        ax.plot(frames, iou, lw=0.8, color="tab:blue")
+        frames = values[:, 0]
+        titles = []
+        for k, (label, colour) in enumerate(columns.values()):
+            iou = values[:, 1 + k]
+            if np.all(np.isnan(iou)):
+                continue
+            good = np.mean(iou >= 0.6) * 100
+            ax.plot(frames, iou, lw=0.8, color=colour, label=label)
+            titles.append(f"{label} median {np.nanmedian(iou):.3f}, {good:.1f}% >= 0.6")
         ax.axhline(0.6, color="tab:red", lw=0.8, ls="--")
         ax.set_ylim(0, 1)
         ax.set_xlim(frames[0], frames[-1])
-        ax.set_ylabel("mask IoU")
-        ax.set_title(f"{seq}: median {np.nanmedian(iou):.3f}, {good:.1f}% of frames >= 0.6",
-                     fontsize=9)
+        ax.set_ylabel("IoU")
+        ax.set_title(f"{seq}: " + "; ".join(titles), fontsize=9)
+        if len(titles) > 1:
+            ax.legend(loc="lower right", fontsize=8)
     axes[-1, 0].set_xlabel("frame")
     fig.tight_layout()
     return save_figure(fig, out_path)

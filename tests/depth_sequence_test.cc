@@ -37,14 +37,15 @@ class DepthSequenceTest : public testing::Test {
   const fs::path root_ = folder_.path();
 };
 
-// Masks named after the depth frames (mask_<first + i>.png), of width x height, hand = the
+// Masks named after the depth frames (<kind>_<first + i>.png), of width x height, 1 = the
 // left half.
-void WriteMasks(const fs::path& dir, int frames, int first, int width, int height) {
+void WriteMasks(const fs::path& dir, int frames, int first, int width, int height,
+                const std::string& kind = "mask") {
   fs::create_directories(dir);
   std::vector<uint16_t> mask(width * height, 0);
   for (int i = 0; i < width * height; ++i) mask[i] = (i % width < width / 2) ? 255 : 0;
   for (int i = 0; i < frames; ++i)
-    WritePng(dir / ("mask_" + std::to_string(first + i) + ".png"), width, height, 1, 8, mask);
+    WritePng(dir / (kind + "_" + std::to_string(first + i) + ".png"), width, height, 1, 8, mask);
 }
 
 TEST_F(DepthSequenceTest, ReadsHandMasks) {
@@ -58,6 +59,28 @@ TEST_F(DepthSequenceTest, ReadsHandMasks) {
   ASSERT_EQ(mask.size(), 32u * 24u);
   EXPECT_EQ(mask[0], 1);
   EXPECT_EQ(mask[31], 0);
+}
+
+TEST_F(DepthSequenceTest, ReadsObjectMasksBesideTheHandMasks) {
+  WriteCameraJson(root_ / "camera.json", TinyCamera());
+  WriteFrames(root_ / "s" / "tof" / "depth", 3, 27);
+  WriteMasks(root_ / "s" / "tof" / "object", 3, 27, 32, 24, "object");
+  const Recording recording = FindRecording(root_);
+  // Object masks say where the hand may be hidden: without hand masks they mean nothing.
+  EXPECT_THAT(DataErrorOf([&] { ReadDepthSequence(recording, "s"); }),
+              AllOf(HasSubstr("object masks but no hand masks")));
+  WriteMasks(root_ / "s" / "tof" / "mask", 3, 27, 32, 24);
+  const Sequence seq = ReadDepthSequence(recording, "s");
+  ASSERT_EQ(seq.object_mask_files.size(), 3u);
+  EXPECT_EQ(seq.object_mask_files[1], root_ / "s" / "tof" / "object" / "object_28.png");
+  const std::vector<uint8_t> object = ReadSequenceObjectMask(seq, 1);
+  ASSERT_EQ(object.size(), 32u * 24u);
+  EXPECT_EQ(object[0], 1);
+  EXPECT_EQ(object[31], 0);
+  fs::remove(root_ / "s" / "tof" / "object" / "object_29.png");
+  EXPECT_THAT(
+      DataErrorOf([&] { ReadDepthSequence(recording, "s"); }),
+      AllOf(HasSubstr("object_29.png"), HasSubstr("no object mask"), HasSubstr("does not exist")));
 }
 
 TEST_F(DepthSequenceTest, NoMaskFolderNoMasks) {
@@ -98,6 +121,26 @@ TEST(HandColourRuleTest, SkinAgainstTheObjectsAndTheWristband) {
   depth.depth_mm = {300, 0};
   const std::vector<uint16_t> rgb = {200, 150, 130, 200, 150, 130};
   EXPECT_THAT(HandMaskFromColour(rgb, depth), ElementsAre(1, 0));  // no depth: not hand
+}
+
+// The object rule on the same pixels: the bar and the foam, also in shade, are object;
+// skin, the wristband and the black outside the colour image are not.
+TEST(HandColourRuleTest, ObjectIsTheBarAndTheFoamWhereNotHand) {
+  EXPECT_TRUE(IsObjectColour(210, 30, 50));     // the red bar
+  EXPECT_TRUE(IsObjectColour(120, 20, 30));     // the red bar in shade
+  EXPECT_TRUE(IsObjectColour(235, 235, 230));   // the white foam
+  EXPECT_TRUE(IsObjectColour(110, 110, 105));   // the white foam in shade
+  EXPECT_FALSE(IsObjectColour(200, 150, 130));  // skin
+  EXPECT_FALSE(IsObjectColour(200, 160, 170));  // pinkish skin
+  EXPECT_FALSE(IsObjectColour(40, 90, 170));    // the blue wristband
+  EXPECT_FALSE(IsObjectColour(0, 0, 0));        // no colour
+  DepthImage depth;
+  depth.width = 3, depth.height = 1;
+  depth.depth_mm = {300, 300, 0};
+  const std::vector<uint16_t> rgb = {235, 235, 230, 235, 235, 230, 235, 235, 230};
+  // The second pixel is hand by the hand mask given: never both; the third has no depth.
+  EXPECT_THAT(ObjectMaskFromColour(rgb, depth, {0, 1, 0}), ElementsAre(1, 0, 0));
+  EXPECT_THROW(ObjectMaskFromColour(rgb, depth, {0, 1}), std::invalid_argument);
 }
 
 TEST_F(DepthSequenceTest, DexterLayoutWithoutLabels) {

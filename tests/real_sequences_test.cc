@@ -5,7 +5,8 @@
 // The floors are guards, not targets: a little below what the tracker reached when they
 // were set (results/real_sequences/report.md), so that a regression fails them. The
 // issue's target, mask IoU >= 0.6 on 90% of the frames, is far off: the model covers the
-// fingers behind the object, which the mask does not.
+// fingers behind the object, which the mask does not. Outside the object (the visible mask
+// IoU, against the object masks of the same colour rules) it is nearer.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,16 +32,24 @@ TEST(RealSequencesTest, MaskIoUFloors) {
   // (No frame reaches 0.6 yet, so a floor on that share would guard nothing.)
   const std::map<std::string, std::pair<double, double>> floors = {{"bar_red", {0.37, 0.92}},
                                                                    {"cube_white", {0.24, 0.38}}};
+  const std::map<std::string, std::pair<double, double>> visible_floors = {
+      {"bar_red", {0.54, 0.36}}, {"cube_white", {0.43, 0.03}}};
   ASSERT_EQ(run.methods.front().sequences.size(), floors.size());
   for (const SequenceRun& s : run.methods.front().sequences) {
     const TrackSummary t = SummariseTrack(s);
-    ASSERT_TRUE(t.has_masks) << s.name;
-    EXPECT_EQ(t.mask_frames, t.frames) << s.name;
-    EXPECT_GE(t.mask_iou_median, floors.at(s.name).first) << s.name;
+    ASSERT_TRUE(t.mask_iou) << s.name;
+    EXPECT_EQ(t.mask_iou->frames, t.frames) << s.name;
+    EXPECT_GE(t.mask_iou->median, floors.at(s.name).first) << s.name;
     const double fair =
         std::count_if(s.mask_iou.begin(), s.mask_iou.end(),
                       [](const std::optional<double>& v) { return v && *v >= 0.3; });
     EXPECT_GE(fair / t.frames, floors.at(s.name).second) << s.name;
+    // Outside the object: floors 0.05 below the medians reached when set (bar_red 0.589,
+    // cube_white 0.477), and of the share >= 0.6 (41.8% and 8.7%) 5 points below.
+    ASSERT_TRUE(t.visible_mask_iou) << s.name;
+    EXPECT_EQ(t.visible_mask_iou->frames, t.frames) << s.name;
+    EXPECT_GE(t.visible_mask_iou->median, visible_floors.at(s.name).first) << s.name;
+    EXPECT_GE(t.visible_mask_iou->good_fraction, visible_floors.at(s.name).second) << s.name;
   }
 }
 

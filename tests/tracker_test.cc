@@ -484,6 +484,16 @@ TEST_F(TrackerTest, ModelSilhouetteMatchesItsOwnPainting) {
             0.6);
 }
 
+// Outside the ignored pixels, the IoU of what is left; inside, neither side counts.
+TEST(SilhouetteTest, IoUOutsideLeavesTheIgnoredPixelsOut) {
+  const std::vector<uint8_t> a = {1, 1, 1, 0, 0, 1}, b = {1, 0, 0, 1, 0, 0};
+  EXPECT_DOUBLE_EQ(SilhouetteIoU(a, b), 1.0 / 5);
+  const std::vector<uint8_t> ignored = {0, 1, 0, 0, 1, 1};
+  EXPECT_DOUBLE_EQ(SilhouetteIoUOutside(a, b, ignored), 1.0 / 3);
+  EXPECT_DOUBLE_EQ(SilhouetteIoUOutside(a, b, std::vector<uint8_t>(6, 0)), 1.0 / 5);
+  EXPECT_DOUBLE_EQ(SilhouetteIoUOutside(a, b, std::vector<uint8_t>(6, 1)), 0.0);
+}
+
 // HandOnly drops the wrist and forearm Gaussians and nothing else: the fingertips stay
 // where they were, and its silhouette is the full model's less the forearm's.
 TEST_F(TrackerTest, HandOnlyDropsTheForearmGaussians) {

@@ -83,9 +83,28 @@ double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& 
   return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
 }
 
+double SilhouetteIoUOutside(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
+                            const std::vector<uint8_t>& ignored) {
+  const size_t n = std::min({a.size(), b.size(), ignored.size()});
+  size_t inter = 0, uni = 0;
+  for (size_t i = 0; i < n; ++i) {
+    if (ignored[i]) continue;
+    inter += a[i] && b[i];
+    uni += a[i] || b[i];
+  }
+  return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
+}
+
 double HandMaskIoU(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
                    const std::vector<uint8_t>& hand_mask) {
   return SilhouetteIoU(ModelSilhouette(HandOnly(model), theta, camera), hand_mask);
+}
+
+double VisibleHandMaskIoU(const HandModel& model, const HandPose& theta,
+                          const CameraIntrinsics& camera, const std::vector<uint8_t>& hand_mask,
+                          const std::vector<uint8_t>& object_mask) {
+  return SilhouetteIoUOutside(ModelSilhouette(HandOnly(model), theta, camera), hand_mask,
+                              object_mask);
 }
 
 }  // namespace handtrack

@@ -22,10 +22,19 @@ PixelBox ModelSilhouetteBox(const HandModel& model, const HandPose& theta,
 
 // Intersection over union of two masks of the same size; 0 when both are empty.
 double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
+// The same over the pixels where `ignored` (the same size) is 0.
+double SilhouetteIoUOutside(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
+                            const std::vector<uint8_t>& ignored);
 
 // The silhouette of the model's hand (HandOnly: without its forearm Gaussians) against a
 // hand mask, which ends at the wrist: how the real frames and sequences are scored.
 double HandMaskIoU(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
                    const std::vector<uint8_t>& hand_mask);
+// The same over the pixels that do not show the held object (object_mask, 1 = object): a
+// hand mask is the visible hand, and the hand behind the object is neither in the mask nor
+// wrong where the model has it.
+double VisibleHandMaskIoU(const HandModel& model, const HandPose& theta,
+                          const CameraIntrinsics& camera, const std::vector<uint8_t>& hand_mask,
+                          const std::vector<uint8_t>& object_mask);
 
 }  // namespace handtrack
