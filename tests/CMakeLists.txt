@@ -33,6 +33,9 @@ ht_add_test(objective_test handtrack::tracker)
 ht_add_test(hand_side_test handtrack::tracker)
 ht_add_test(two_hands_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)
+# The skeleton and its point Jacobian; the optimiser, the user-model fit and the hand blob.
+ht_add_test(skeleton_test handtrack::tracker)
+ht_add_test(optimizer_test handtrack::tracker)
 ht_add_test(real_frames_test handtrack::eval GTest::gmock)
 # The tracker on the vendored real sequences against their hand masks (floors).
 ht_add_test(real_sequences_test handtrack::eval)
