@@ -22,9 +22,26 @@
 namespace handtrack::eval {
 namespace {
 
-TrackerConfig WithTerms(TrackerConfig c, bool sim, bool col, bool dan, bool lim, bool smo) {
-  c.objective.use_sim = sim, c.objective.use_col = col, c.objective.use_dan = dan;
-  c.objective.use_lim = lim, c.objective.use_smo = smo;
+// base with the terms of an ablation's name on and the others off: "all", "all-<key>"
+// (all but that one) or keys joined by '+' ("sim+lim+smo"; tracker_config.h's
+// kObjectiveTermKeys).
+TrackerConfig WithTerms(TrackerConfig c, std::string_view name) {
+  std::set<std::string_view> on;
+  if (name == "all" || name.starts_with("all-")) {
+    on.insert(kObjectiveTermKeys.begin(), kObjectiveTermKeys.end());
+    if (name != "all") on.erase(name.substr(4));
+  } else {
+    for (size_t start = 0; start <= name.size();) {
+      const size_t plus = std::min(name.find('+', start), name.size());
+      on.insert(name.substr(start, plus - start));
+      start = plus + 1;
+    }
+  }
+  for (const std::string_view key : kObjectiveTermKeys) {
+    const bool known =
+        SetConfigField(c, fmt::format("terms.{}", key), on.count(key) ? "true" : "false");
+    if (!known) throw std::logic_error(fmt::format("no config key terms.{}", key));
+  }
   return c;
 }
 
@@ -53,16 +70,12 @@ std::optional<double> RecoveryTriedPercent(const nlohmann::json& overall) {
 }  // namespace
 
 std::vector<NamedConfig> AblationConfigs(const TrackerConfig& base) {
-  return {
-      {"sim", WithTerms(base, true, false, false, false, false)},
-      {"sim+lim+smo", WithTerms(base, true, false, false, true, true)},
-      {"sim+lim+smo+col", WithTerms(base, true, true, false, true, true)},
-      {"all", WithTerms(base, true, true, true, true, true)},
-      {"all-col", WithTerms(base, true, false, true, true, true)},
-      {"all-dan", WithTerms(base, true, true, false, true, true)},
-      {"all-lim", WithTerms(base, true, true, true, false, true)},
-      {"all-smo", WithTerms(base, true, true, true, true, false)},
-  };
+  std::vector<std::string> names = {"sim", "sim+lim+smo", "sim+lim+smo+col", "all"};
+  for (const std::string_view key : kObjectiveTermKeys)
+    if (key != "sim") names.push_back(fmt::format("all-{}", key));
+  std::vector<NamedConfig> configs;
+  for (const std::string& name : names) configs.push_back({name, WithTerms(base, name)});
+  return configs;
 }
 
 std::pair<std::string, std::vector<std::string>> ParseSweepParam(const std::string& text) {

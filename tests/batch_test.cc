@@ -26,6 +26,12 @@ TEST(Ablation, ProgressiveThenLeaveOneOut) {
   EXPECT_EQ(c[4].name, "all-col");
   EXPECT_FALSE(c[4].config.objective.use_col);
   EXPECT_TRUE(c[4].config.objective.use_dan);
+  EXPECT_EQ(c[1].name, "sim+lim+smo");
+  EXPECT_TRUE(c[1].config.objective.use_lim && c[1].config.objective.use_smo);
+  EXPECT_FALSE(c[1].config.objective.use_col || c[1].config.objective.use_dan);
+  EXPECT_EQ(c[7].name, "all-smo");
+  EXPECT_FALSE(c[7].config.objective.use_smo);
+  EXPECT_TRUE(c[7].config.objective.use_sim && c[7].config.objective.use_lim);
 }
 
 TEST(Sweep, CartesianGridLastKeyFastest) {

@@ -31,6 +31,12 @@ double DanglingRamp(double x, double near_mm, double far_mm, double* derivative)
 
 }  // namespace
 
+double WeightedTotal(const ObjectiveTerms& t, const ObjectiveOptions& o) {
+  return (o.use_sim ? 1.0 : 0.0) * t.sim - (o.use_col ? o.weights.col : 0.0) * t.col -
+         (o.use_dan ? o.weights.dan : 0.0) * t.dan - (o.use_lim ? o.weights.lim : 0.0) * t.lim -
+         (o.use_smo ? o.weights.smo : 0.0) * t.smo;
+}
+
 double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2) {
   const double s1 = sigma1 * sigma1, s2 = sigma2 * sigma2, s = s1 + s2;
   const double k = 2 * std::numbers::pi * s1 * s2 / s;
@@ -295,9 +301,7 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
     }
   }
 
-  t.total = w_sim * t.sim - w_col * t.col - w_dan * t.dan -
-            (opt.use_lim ? opt.weights.lim : 0.0) * t.lim -
-            (opt.use_smo ? opt.weights.smo : 0.0) * t.smo;
+  t.total = WeightedTotal(t, opt);
   return t;
 }
 

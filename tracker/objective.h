@@ -45,7 +45,7 @@ namespace handtrack {
 struct ObjectiveTerms {
   double sim = 0, col = 0, dan = 0, lim = 0, smo = 0;
   double col_self = 0;  // E_col without the pairs with the other hand: fingers in each other
-  double total = 0;  // with the weights and switches applied
+  double total = 0;     // with the weights and switches applied
 };
 
 // Everything that stays fixed while one frame is optimised.
@@ -85,6 +85,10 @@ double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2);
 
 // E(C_h, C_h) at the rest pose, every sigma times sigma_scale.
 double ModelSelfOverlap(const HandModel& model, double sigma_scale);
+
+// E from its terms: E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo, a term that is
+// switched off (ObjectiveOptions::use_*) weighing 0. The one place the total is written.
+double WeightedTotal(const ObjectiveTerms& terms, const ObjectiveOptions& options);
 
 // E and its terms at theta; the gradient dE/dtheta when `gradient` is not null.
 ObjectiveTerms EvaluateObjective(const ObjectiveContext& context, const HandPose& theta,

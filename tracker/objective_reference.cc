@@ -143,9 +143,7 @@ ObjectiveTerms EvaluateObjectiveReference(const ObjectiveContext& ctx, const Han
   t.dan = DanglingTerm(ctx, centres);
   t.lim = LimitTerm(theta);
   t.smo = SmoothnessTerm(ctx, theta);
-  t.total = (o.use_sim ? t.sim : 0) - (o.use_col ? o.weights.col * t.col : 0) -
-            (o.use_dan ? o.weights.dan * t.dan : 0) - (o.use_lim ? o.weights.lim * t.lim : 0) -
-            (o.use_smo ? o.weights.smo * t.smo : 0);
+  t.total = WeightedTotal(t, o);
   return t;
 }
 

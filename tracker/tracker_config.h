@@ -4,6 +4,7 @@
 // sweeps; Check() validates ranges.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -37,7 +38,12 @@ struct ObjectiveWeights {
   double smo = 1.0;  // temporal smoothness
 };
 
+// The objective's terms by their config keys (terms.<key>, weights.<key>), E_sim first.
+inline constexpr std::array<std::string_view, 5> kObjectiveTermKeys = {"sim", "col", "dan", "lim",
+                                                                       "smo"};
+
 struct ObjectiveOptions {
+  // Which terms are on, by their keys' order (terms.<key>).
   bool use_sim = true, use_col = true, use_dan = true, use_lim = true, use_smo = true;
   ObjectiveWeights weights;
   // Caps each image Gaussian's contribution to E_sim at its self-overlap (see objective.h).
