@@ -26,22 +26,25 @@ namespace {
 // (all but that one) or keys joined by '+' ("sim+lim+smo"; tracker_config.h's
 // kObjectiveTermKeys).
 TrackerConfig WithTerms(TrackerConfig c, std::string_view name) {
-  std::set<std::string_view> on;
-  if (name == "all" || name.starts_with("all-")) {
-    on.insert(kObjectiveTermKeys.begin(), kObjectiveTermKeys.end());
-    if (name != "all") on.erase(name.substr(4));
-  } else {
-    for (size_t start = 0; start <= name.size();) {
+  const bool all = name == "all" || name.starts_with("all-");
+  std::vector<std::string_view> named;  // the keys the name lists, or leaves out of "all"
+  if (name != "all") {
+    for (size_t start = all ? 4 : 0; start <= name.size();) {
       const size_t plus = std::min(name.find('+', start), name.size());
-      on.insert(name.substr(start, plus - start));
+      named.push_back(name.substr(start, plus - start));
       start = plus + 1;
     }
   }
-  for (const std::string_view key : kObjectiveTermKeys) {
-    const bool known =
-        SetConfigField(c, fmt::format("terms.{}", key), on.count(key) ? "true" : "false");
-    if (!known) throw std::logic_error(fmt::format("no config key terms.{}", key));
+  auto listed = [&](std::string_view key) {
+    return std::find(named.begin(), named.end(), key) != named.end();
+  };
+  for (const std::string_view key : named) {
+    if (std::find(kObjectiveTermKeys.begin(), kObjectiveTermKeys.end(), key) ==
+        kObjectiveTermKeys.end())
+      throw std::logic_error(fmt::format("ablation {}: no term {}", name, key));
   }
+  for (const std::string_view key : kObjectiveTermKeys)
+    SetConfigField(c, fmt::format("terms.{}", key), listed(key) != all ? "true" : "false");
   return c;
 }
 
