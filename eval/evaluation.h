@@ -46,8 +46,8 @@ struct SequenceRun {
   // Per frame the model silhouette's IoU against the sequence's hand mask (ScoreHandMasks,
   // track_outputs.h); empty without masks, nullopt for a frame without a model pose.
   std::vector<std::optional<double>> mask_iou;
-  // The same over the pixels that do not show the held object (VisibleHandMaskIoU), when
-  // the sequence also has object masks; else empty.
+  // The same over the pixels that do not show the held object (silhouette.h's
+  // SilhouetteIoUOutside), when the sequence also has object masks; else empty.
   std::vector<std::optional<double>> visible_mask_iou;
   SequenceScore score;
 };

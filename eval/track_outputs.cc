@@ -236,12 +236,13 @@ void ScoreHandMasks(const EvalOptions& options, EvalRun& run) {
         if (objects) s.visible_mask_iou.push_back(std::nullopt);
         continue;
       }
-      const HandModel model = MakeHandModel(pose->scales);
+      const std::vector<uint8_t> model =
+          HandSilhouette(MakeHandModel(pose->scales), pose->theta, seq.camera);
       const std::vector<uint8_t> hand_mask = datasets::ReadSequenceMask(seq, f);
-      s.mask_iou.push_back(HandMaskIoU(model, pose->theta, seq.camera, hand_mask));
+      s.mask_iou.push_back(SilhouetteIoU(model, hand_mask));
       if (objects) {
-        s.visible_mask_iou.push_back(VisibleHandMaskIoU(model, pose->theta, seq.camera, hand_mask,
-                                                        datasets::ReadSequenceObjectMask(seq, f)));
+        s.visible_mask_iou.push_back(
+            SilhouetteIoUOutside(model, hand_mask, datasets::ReadSequenceObjectMask(seq, f)));
       }
     }
   }

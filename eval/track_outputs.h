@@ -50,7 +50,7 @@ TrackSummary SummariseTrack(const SequenceRun& run);
 // After the run, for the primary method: each sequence with hand masks
 // (datasets/depth_sequence.h) gets per frame the IoU of its model's silhouette
 // (MakeHandModel(scales) posed by theta) against the mask, and with object masks too its
-// IoU outside the object (VisibleHandMaskIoU). The methods never see a mask.
+// IoU outside the object (SilhouetteIoUOutside). The methods never see a mask.
 // Throws datasets::DataError naming a mask file that is bad.
 void ScoreHandMasks(const EvalOptions& options, EvalRun& run);
 

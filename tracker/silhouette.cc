@@ -95,16 +95,14 @@ double SilhouetteIoUOutside(const std::vector<uint8_t>& a, const std::vector<uin
   return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
 }
 
-double HandMaskIoU(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
-                   const std::vector<uint8_t>& hand_mask) {
-  return SilhouetteIoU(ModelSilhouette(HandOnly(model), theta, camera), hand_mask);
+std::vector<uint8_t> HandSilhouette(const HandModel& model, const HandPose& theta,
+                                    const CameraIntrinsics& camera) {
+  return ModelSilhouette(HandOnly(model), theta, camera);
 }
 
-double VisibleHandMaskIoU(const HandModel& model, const HandPose& theta,
-                          const CameraIntrinsics& camera, const std::vector<uint8_t>& hand_mask,
-                          const std::vector<uint8_t>& object_mask) {
-  return SilhouetteIoUOutside(ModelSilhouette(HandOnly(model), theta, camera), hand_mask,
-                              object_mask);
+double HandMaskIoU(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
+                   const std::vector<uint8_t>& hand_mask) {
+  return SilhouetteIoU(HandSilhouette(model, theta, camera), hand_mask);
 }
 
 }  // namespace handtrack

@@ -26,15 +26,15 @@ double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& 
 double SilhouetteIoUOutside(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
                             const std::vector<uint8_t>& ignored);
 
-// The silhouette of the model's hand (HandOnly: without its forearm Gaussians) against a
-// hand mask, which ends at the wrist: how the real frames and sequences are scored.
+// The silhouette of the model's hand (HandOnly: without its forearm Gaussians), for
+// scoring against a hand mask, which ends at the wrist.
+std::vector<uint8_t> HandSilhouette(const HandModel& model, const HandPose& theta,
+                                    const CameraIntrinsics& camera);
+// HandSilhouette against a hand mask: how the real frames and sequences are scored. (Of a
+// sequence with object masks also outside the held object, SilhouetteIoUOutside: a hand
+// mask is the visible hand, and the hand behind the object is neither in the mask nor
+// wrong where the model has it.)
 double HandMaskIoU(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
                    const std::vector<uint8_t>& hand_mask);
-// The same over the pixels that do not show the held object (object_mask, 1 = object): a
-// hand mask is the visible hand, and the hand behind the object is neither in the mask nor
-// wrong where the model has it.
-double VisibleHandMaskIoU(const HandModel& model, const HandPose& theta,
-                          const CameraIntrinsics& camera, const std::vector<uint8_t>& hand_mask,
-                          const std::vector<uint8_t>& object_mask);
 
 }  // namespace handtrack
