@@ -48,6 +48,13 @@ void WriteMasks(const fs::path& dir, int frames, int first, int width, int heigh
     WritePng(dir / (kind + "_" + std::to_string(first + i) + ".png"), width, height, 1, 8, mask);
 }
 
+// A mask WriteMasks wrote at 32x24, read back: 1 on the left half.
+void ExpectLeftHalfMask(const std::vector<uint8_t>& mask) {
+  ASSERT_EQ(mask.size(), 32u * 24u);
+  EXPECT_EQ(mask[0], 1);
+  EXPECT_EQ(mask[31], 0);
+}
+
 TEST_F(DepthSequenceTest, ReadsHandMasks) {
   WriteCameraJson(root_ / "camera.json", TinyCamera());
   WriteFrames(root_ / "s" / "tof" / "depth", 3, 27);
@@ -55,10 +62,7 @@ TEST_F(DepthSequenceTest, ReadsHandMasks) {
   const Sequence seq = ReadDepthSequence(FindRecording(root_), "s");
   ASSERT_EQ(seq.mask_files.size(), 3u);
   EXPECT_EQ(seq.mask_files[2], root_ / "s" / "tof" / "mask" / "mask_29.png");
-  const std::vector<uint8_t> mask = ReadSequenceMask(seq, 2);
-  ASSERT_EQ(mask.size(), 32u * 24u);
-  EXPECT_EQ(mask[0], 1);
-  EXPECT_EQ(mask[31], 0);
+  ExpectLeftHalfMask(ReadSequenceMask(seq, 2));
 }
 
 TEST_F(DepthSequenceTest, ReadsObjectMasksBesideTheHandMasks) {
@@ -73,10 +77,7 @@ TEST_F(DepthSequenceTest, ReadsObjectMasksBesideTheHandMasks) {
   const Sequence seq = ReadDepthSequence(recording, "s");
   ASSERT_EQ(seq.object_mask_files.size(), 3u);
   EXPECT_EQ(seq.object_mask_files[1], root_ / "s" / "tof" / "object" / "object_28.png");
-  const std::vector<uint8_t> object = ReadSequenceObjectMask(seq, 1);
-  ASSERT_EQ(object.size(), 32u * 24u);
-  EXPECT_EQ(object[0], 1);
-  EXPECT_EQ(object[31], 0);
+  ExpectLeftHalfMask(ReadSequenceObjectMask(seq, 1));
   fs::remove(root_ / "s" / "tof" / "object" / "object_29.png");
   EXPECT_THAT(
       DataErrorOf([&] { ReadDepthSequence(recording, "s"); }),
