@@ -190,7 +190,11 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
     data.silhouette = DataSilhouette(hand_);
   }
   if (other && other->silhouette.size() == data.silhouette.size()) {
-    for (size_t i = 0; i < data.silhouette.size(); ++i) data.silhouette[i] &= !other->silhouette[i];
+    // Through pointers and a size held apart from the vectors, so that the loop vectorises.
+    uint8_t* own = data.silhouette.data();
+    const uint8_t* others = other->silhouette.data();
+    const size_t n = data.silhouette.size();
+    for (size_t i = 0; i < n; ++i) own[i] &= !others[i];
   }
   diag.image_gaussians = static_cast<int>(data.image.gaussians.size());
   diag.preprocess_ms = MsSince(t0);

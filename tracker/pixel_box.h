@@ -34,15 +34,23 @@ struct PixelBox {
   }
 };
 
-// The box of a row-major mask's set pixels; empty when none is set.
+// The box of a row-major mask's set pixels (whole rows of width); empty when none is set.
 inline PixelBox MaskBox(const std::vector<uint8_t>& mask, int width) {
   PixelBox box;
-  box.u0 = width, box.v0 = static_cast<int>(mask.size()) / std::max(width, 1);
-  for (size_t i = 0; i < mask.size(); ++i) {
-    if (!mask[i]) continue;
-    const int u = static_cast<int>(i % width), v = static_cast<int>(i / width);
-    box.u0 = std::min(box.u0, u), box.u1 = std::max(box.u1, u);
-    box.v0 = std::min(box.v0, v), box.v1 = std::max(box.v1, v);
+  if (width <= 0) return box;
+  const int height = static_cast<int>(mask.size() / static_cast<size_t>(width));
+  box.u0 = width, box.v0 = height;
+  for (int v = 0; v < height; ++v) {
+    const uint8_t* row = mask.data() + static_cast<size_t>(v) * width;
+    // A row with nothing set is passed over by an OR of its bytes, which vectorises.
+    uint8_t any = 0;
+    for (int u = 0; u < width; ++u) any |= row[u];
+    if (!any) continue;
+    int first = 0, last = width - 1;
+    while (!row[first]) ++first;
+    while (!row[last]) --last;
+    box.u0 = std::min(box.u0, first), box.u1 = std::max(box.u1, last);
+    box.v0 = std::min(box.v0, v), box.v1 = v;
   }
   return box.u1 < 0 ? PixelBox{} : box;
 }

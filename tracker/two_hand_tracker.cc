@@ -79,15 +79,15 @@ std::array<FrameOutput, 2> TwoHandTracker::Step(const DepthImage& depth) {
     SplitFirstFrame(depth);
   // Once both track, the frame is prepared once for both (hand_tracker.h's SharedFrame);
   // its time is split between the hands' preprocessing times.
-  std::optional<SharedFrame> shared;
+  const SharedFrame* frame = nullptr;
   double shared_ms = 0;
   if (hands_[0].initialised() && hands_[1].initialised()) {
     const auto start = std::chrono::steady_clock::now();
-    shared = Share(depth);
+    Share(depth);
+    frame = &shared_;
     shared_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
-  const SharedFrame* frame = shared ? &*shared : nullptr;
   std::optional<OtherHandInFrame> left_view;
   if (left_pose_) left_view = View(1, *left_pose_);
   std::array<FrameOutput, 2> out;
@@ -99,18 +99,17 @@ std::array<FrameOutput, 2> TwoHandTracker::Step(const DepthImage& depth) {
   return out;
 }
 
-SharedFrame TwoHandTracker::Share(const DepthImage& depth) const {
-  SharedFrame shared;
-  shared.filtered = FilterDepth(depth, config_.preprocess);
-  DepthImage cut = shared.filtered;
+void TwoHandTracker::Share(const DepthImage& depth) {
+  FilterDepth(depth, config_.preprocess, shared_.filtered);
+  DepthImage& cut = shared_cut_;
+  cut = shared_.filtered;
   if (config_.preprocess.forearm_cut_mm > 0) {
     for (const HandTracker& hand : hands_)
       CutForearmOf(hand.model(), hand.Predict(), camera_, config_.preprocess.forearm_cut_mm,
                    kTwoHandCutRadiusMm, cut);
   }
-  shared.image = BuildImageMixture(cut, camera_, config_.preprocess);
-  shared.silhouette = DataSilhouette(cut);
-  return shared;
+  shared_.image = BuildImageMixture(cut, camera_, config_.preprocess);
+  shared_.silhouette = DataSilhouette(cut);
 }
 
 }  // namespace handtrack

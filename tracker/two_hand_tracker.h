@@ -34,9 +34,9 @@ class TwoHandTracker {
 
  private:
   OtherHandInFrame View(size_t hand, const HandPose& theta) const;
-  // Once both hands track: the frame filtered, both forearms cut at the hands' predicted
-  // wrists, its mixture and data silhouette.
-  SharedFrame Share(const DepthImage& depth) const;
+  // Once both hands track: into shared_, the frame filtered, both forearms cut at the
+  // hands' predicted wrists, its mixture and data silhouette.
+  void Share(const DepthImage& depth);
   // On the first frame: each hand's region.
   void SplitFirstFrame(const DepthImage& depth);
 
@@ -44,6 +44,10 @@ class TwoHandTracker {
   TrackerConfig config_;
   std::array<HandTracker, 2> hands_;   // right, left
   std::optional<HandPose> left_pose_;  // the left hand's last pose, once it has one
+  // The frame as Share leaves it, and the image it cuts: kept from frame to frame so that
+  // their buffers are reused (a fresh image a frame cost more than copying it).
+  SharedFrame shared_;
+  DepthImage shared_cut_;
 };
 
 }  // namespace handtrack
