@@ -101,7 +101,8 @@ eval: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 # (two_hands.json, the primary) and the single-hand default beside it, for accuracy and
 # frame time in one run; then each hand alone (synthtwohands_alone), the default tracker told
 # its side (eval/configs/right_hand.json, left_hand.json), into $(OUT)/synthtwohands_alone/right
-# and .../left, and the two against each other on the same frames
+# and .../left; the frame time of both against each hand alone in one process
+# (handtrack time-two-hands); and the two against each other on the same frames
 # (scripts/two_hands_vs_alone.py: $(OUT)/synthtwohands/vs_alone.md and .json). `make eval`
 # runs it after the eval of the default DATA (TWO_HANDS_EVAL empty: not).
 TWO_HANDS_EVAL ?= $(if $(filter $(SYNTH_DIR),$(DATA)),yes)
@@ -113,13 +114,20 @@ eval-alone = for side in right left; do \
 	    --config eval/configs/$${side}_hand.json $(EVAL_FLAGS) && \
 	  /usr/bin/python3 scripts/plot_results.py $(2)/$$side || exit 1; \
 	done
+# $(call time-two-hands,DATA,ALONE_DATA,OUT): the frame time of both against each hand
+# alone, timed in one process (eval/run_time_two_hands.h), into OUT/frame_time_paired.json.
+time-two-hands = $(HANDTRACK) time-two-hands --data $(1) --alone $(2) \
+	  --config eval/configs/two_hands.json --right-config eval/configs/right_hand.json \
+	  --left-config eval/configs/left_hand.json --out $(3)/frame_time_paired.json
 eval-two-hands: build two-hands-data two-hands-alone-data
 	@$(HANDTRACK) eval --data $(SYNTH2_DIR) --out $(OUT)/synthtwohands \
 	  --config eval/configs/two_hands.json --config eval/configs/default.json $(EVAL_FLAGS)
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands
 	@$(call eval-alone,$(SYNTH2_ALONE_DIR),$(OUT)/synthtwohands_alone)
+	@$(call time-two-hands,$(SYNTH2_DIR),$(SYNTH2_ALONE_DIR),$(OUT)/synthtwohands)
 	@/usr/bin/python3 scripts/two_hands_vs_alone.py $(OUT)/synthtwohands \
-	  $(OUT)/synthtwohands_alone/right $(OUT)/synthtwohands_alone/left
+	  $(OUT)/synthtwohands_alone/right $(OUT)/synthtwohands_alone/left \
+	  --paired-time $(OUT)/synthtwohands/frame_time_paired.json
 
 # The same on the two-hand development set: synthtwohands_dev into $(OUT)/synthtwohands_dev,
 # each hand alone into $(OUT)/synthtwohands_dev_alone, vs_alone.md in the former.
@@ -128,8 +136,10 @@ eval-two-hands-dev: build two-hands-dev-data two-hands-dev-alone-data
 	  --config eval/configs/two_hands.json --config eval/configs/default.json $(EVAL_FLAGS)
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)/synthtwohands_dev
 	@$(call eval-alone,$(SYNTH2_DEV_ALONE_DIR),$(OUT)/synthtwohands_dev_alone)
+	@$(call time-two-hands,$(SYNTH2_DEV_DIR),$(SYNTH2_DEV_ALONE_DIR),$(OUT)/synthtwohands_dev)
 	@/usr/bin/python3 scripts/two_hands_vs_alone.py $(OUT)/synthtwohands_dev \
-	  $(OUT)/synthtwohands_dev_alone/right $(OUT)/synthtwohands_dev_alone/left
+	  $(OUT)/synthtwohands_dev_alone/right $(OUT)/synthtwohands_dev_alone/left \
+	  --paired-time $(OUT)/synthtwohands_dev/frame_time_paired.json
 
 # The paper's term ablation (Fig. 6) and leave-one-out, all sequences: of the project's
 # default tracker into $(OUT)/ablation, of the paper's method as published into

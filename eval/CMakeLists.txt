@@ -27,6 +27,7 @@ add_library(handtrack_eval
   run_eval.cc
   run_real_frames.cc
   run_regress.cc
+  run_time_two_hands.cc
   run_score.cc
   run_track.cc
   score.cc

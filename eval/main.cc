@@ -16,6 +16,7 @@
 #include "eval/run_real_frames.h"
 #include "eval/run_regress.h"
 #include "eval/run_score.h"
+#include "eval/run_time_two_hands.h"
 #include "eval/run_track.h"
 #include "eval/score.h"
 
@@ -227,9 +228,34 @@ int main(int argc, char** argv) {
                    "Base tracker config (JSON); each sensor's tracker.json is applied over it")
       ->check(CLI::ExistingFile);
 
+  ev::TimeTwoHandsOptions time2_o;
+  CLI::App* time2 = app.add_subcommand(
+      "time-two-hands",
+      "Frame time of the two-hand tracker against each hand alone, timed in one process");
+  time2->add_option("--data", time2_o.two_hands_dir, "Two-hand set (e.g. data/synthtwohands)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  time2->add_option("--alone", time2_o.alone_dir, "Its hands alone (<seq>_right, <seq>_left)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  time2->add_option("--config", time2_o.two_hands_config_file, "Two-hand tracker config (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  time2->add_option("--right-config", time2_o.right_config_file, "Right hand alone (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  time2->add_option("--left-config", time2_o.left_config_file, "Left hand alone (JSON)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  time2->add_option("--sequences", time2_o.sequences,
+                    "Comma-separated two-hand sequences (default: all)");
+  time2->add_option("--max-frames", time2_o.max_frames, "Only the first N frames of each");
+  time2->add_option("--out", time2_o.out_file, "JSON of the medians and the ratio");
+
   // The source tree: git revisions and the published results.
   eval_o.run.source_dir = track_o.run.source_dir = score_o.source_dir = regress_o.source_dir =
-      ablate_o.source_dir = sweep_o.batch.source_dir = real_o.source_dir = HT_SOURCE_DIR;
+      ablate_o.source_dir = sweep_o.batch.source_dir = real_o.source_dir = time2_o.source_dir =
+          HT_SOURCE_DIR;
 
   try {
     app.parse(argc, argv);
@@ -238,6 +264,7 @@ int main(int argc, char** argv) {
     if (*sweep) return ev::RunSweepCommand(sweep_o);
     if (*merge) return ev::RunMergeCommand(merge_o);
     if (*regress) return ev::RunRegressCommand(regress_o);
+    if (*time2) return ev::RunTimeTwoHandsCommand(time2_o);
     if (*synth) return handtrack::datasets::RunSynthCommand(synth_o);
     if (*eval) {
       eval_o.label_axes = LabelAxesOption("--label-axes", eval_label_axes);

@@ -2,7 +2,7 @@
 """Two hands against each hand alone, on the same motion and the same frames.
 
 Usage: two_hands_vs_alone.py TWO_HAND_OUT ALONE_OUT [ALONE_OUT ...] [--two-hand-method NAME]
-                             [--alone-method NAME]
+                             [--alone-method NAME] [--paired-time JSON]
 
 TWO_HAND_OUT: a `handtrack eval` output of a two-hand set (synthtwohands or
 synthtwohands_dev), whose per_frame.csv has the two-hand columns (right_error_mm,
@@ -21,7 +21,9 @@ split into apart frames (hands_overlap_px = 0: the hands do not meet in the imag
 overlap frames; each part's mean errors and their ratio two hands / alone. Overall, per
 hand and for both: the mean over sequences of each part's means, and their ratio. And the
 median frame time (preprocess_ms + optimize_ms, over every frame) of the two-hand tracker
-against that of the single-hand tracker on the alone sequences. Targets: apart ratio
+against that of the single-hand tracker on the alone sequences; with --paired-time, the
+frame time target is judged on the ratio that `handtrack time-two-hands` timed in one
+process instead (eval/run_time_two_hands.h), both reported. Targets: apart ratio
 <= 1.2, overlap ratio <= 2, frame time ratio <= 2.2 (each hand's overall ratio must meet
 its target). Writes TWO_HAND_OUT/vs_alone.md and TWO_HAND_OUT/vs_alone.json; any
 inconsistency of the input (a missing file, column, method, sequence or frame) is an error
@@ -289,6 +291,16 @@ def markdown(r):
                 f"{cell(fm['two_hands_median'])} ms ({fm['two_hands_frames']} frames), one hand "
                 f"alone {cell(fm['alone_median'])} ms ({fm['alone_frames']} frames): ratio "
                 f"{cell(fm['ratio'])}.", ""]
+    if "frame_ms_paired" in r:
+        pm = r["frame_ms_paired"]
+        out[-1:] = [f"These come from two runs made at different times. On a shared machine "
+                    f"their difference is more than the effect, so the target is judged on the "
+                    f"paired timing: `{pm['file']}` (`handtrack time-two-hands`: the same "
+                    f"frames, each tracker in one process, the order rotating frame by frame). "
+                    f"There the two hands take {cell(pm['two_hands_median'])} ms "
+                    f"({pm['two_hands_frames']} frames) and one hand alone "
+                    f"{cell(pm['alone_median'])} ms ({pm['alone_frames']} frames): ratio "
+                    f"{cell(pm['ratio'])}.", ""]
     out += [f"Note: {n}" for n in notes] + ([""] if notes else [])
     t = r["targets"]
     out += ["## Targets", "", "| target | right | left | both | met |", "|---|---:|---:|---:|---|"]
@@ -303,7 +315,9 @@ def markdown(r):
                        f"{cell(x['left'])} | {cell(x['both'])} | "
                        f"{'met' if x['met'] else 'not met'} |")
     x = t["frame_time_ratio"]
-    out.append(f"| frame time: two hands / one hand <= {x['target']:g} | | | {cell(x['value'])} | "
+    paired = " (paired)" if "frame_ms_paired" in r else ""
+    out.append(f"| frame time{paired}: two hands / one hand <= {x['target']:g} | | | "
+               f"{cell(x['value'])} | "
                f"{'met' if x['met'] else 'not met'} |")
     if r["alone_wrong_side"]:
         out += ["", f"The single-hand tracker tracked {', '.join(r['alone_wrong_side'])} as the "
@@ -312,15 +326,40 @@ def markdown(r):
     return "\n".join(out) + "\n"
 
 
+def use_paired_time(r, path):
+    """Puts the paired timing of `handtrack time-two-hands` (a JSON file) in r and judges
+    the frame time target on it."""
+    try:
+        with open(path) as f:
+            paired = json.load(f)
+        pm = {"file": path, "two_hands_median": float(paired["two_hands_median_ms"]),
+              "alone_median": float(paired["one_hand_median_ms"]),
+              "ratio": float(paired["ratio"]), "two_hands_frames": int(paired["two_hands_frames"]),
+              "alone_frames": int(paired["one_hand_frames"])}
+    except OSError as e:
+        raise InputError(f"{path}: cannot be read ({e.strerror})")
+    except (ValueError, KeyError, TypeError) as e:
+        raise InputError(f"{path}: not an output of handtrack time-two-hands ({e!r})")
+    r["frame_ms_paired"] = pm
+    r["targets"]["frame_time_ratio"] = {"target": TARGETS["frame_time"], "value": pm["ratio"],
+                                        "met": pm["ratio"] <= TARGETS["frame_time"],
+                                        "measure": "paired"}
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("two_hand_out")
     p.add_argument("alone_out", nargs="+")
     p.add_argument("--two-hand-method", default="tracker")
     p.add_argument("--alone-method", default="tracker")
+    p.add_argument("--paired-time", metavar="JSON",
+                   help="the output of `handtrack time-two-hands`: the frame time target is "
+                        "judged on its ratio")
     args = p.parse_args(argv)
     try:
         r = compare(args.two_hand_out, args.alone_out, args.two_hand_method, args.alone_method)
+        if args.paired_time:
+            use_paired_time(r, args.paired_time)
     except InputError as e:
         print(f"two_hands_vs_alone: {e}", file=sys.stderr)
         return 1

@@ -136,6 +136,51 @@ void ExpectReportedError(const RunResult& r, const std::vector<std::string>& par
   }
 }
 
+// time-two-hands: a two-hand set and its hands alone, three sequences of the same frames:
+// the medians and the ratio written, and a hand alone with a frame fewer an error naming it.
+TEST_F(CliTest, TimeTwoHandsTimesBothAgainstEachHandAlone) {
+  const CameraIntrinsics cam = TinyCamera();
+  std::vector<uint16_t> raw(cam.width * cam.height, 0);
+  for (int v = 4; v < 20; ++v)
+    for (int u = 4; u < 28; ++u) raw[v * cam.width + u] = 300;
+  const fs::path two = dir_ / "two", alone = dir_ / "alone";
+  auto write_sequence = [&](const fs::path& root, const std::string& name, int frames) {
+    fs::create_directories(root / name / "tof" / "depth");
+    datasets::WriteCameraJson(root / "camera.json", cam);
+    for (int i = 0; i < frames; ++i)
+      datasets::WriteDepthPng(
+          root / name / "tof" / "depth" / ("depth_" + std::to_string(i) + ".png"), cam.width,
+          cam.height, raw);
+  };
+  write_sequence(two, "s", 3);
+  write_sequence(alone, "s_right", 3);
+  write_sequence(alone, "s_left", 3);
+  const fs::path two_config = WriteFile("two.json", R"({"hands": {"count": 2}})");
+  const fs::path right = WriteFile("right.json", R"({"hands": {"side": "right"}})");
+  const fs::path left = WriteFile("left.json", R"({"hands": {"side": "left"}})");
+  const fs::path out = dir_ / "paired.json";
+  auto time = [&]() {
+    return Run({"time-two-hands", "--data", two.string(), "--alone", alone.string(), "--config",
+                two_config.string(), "--right-config", right.string(), "--left-config",
+                left.string(), "--out", out.string()});
+  };
+  const RunResult r = time();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("ratio"));
+  EXPECT_THAT(r.err, HasSubstr("[time-two-hands] s: 3 frames"));
+  const nlohmann::json j = nlohmann::json::parse(ReadText(out));
+  EXPECT_EQ(j["two_hands_frames"], 3);
+  EXPECT_EQ(j["one_hand_frames"], 6);  // each frame of s_right and of s_left
+  EXPECT_GT(j["two_hands_median_ms"].get<double>(), 0);
+  EXPECT_NEAR(j["ratio"].get<double>(),
+              j["two_hands_median_ms"].get<double>() / j["one_hand_median_ms"].get<double>(),
+              1e-12);
+  EXPECT_EQ(j["two_hands"]["config"]["hands"]["count"], 2);
+  EXPECT_EQ(j["alone"]["left_config"]["hands"]["side"], "left");
+  fs::remove(alone / "s_left" / "tof" / "depth" / "depth_2.png");
+  ExpectReportedError(time(), {"s_left", "2 frames", "has 3"});
+}
+
 // A command-line usage error (CLI11's own exit codes, 100 and up).
 void ExpectUsageError(const RunResult& r, const std::vector<std::string>& parts) {
   EXPECT_EQ(r.signal, 0) << r.err;
@@ -146,7 +191,8 @@ void ExpectUsageError(const RunResult& r, const std::vector<std::string>& parts)
 TEST_F(CliTest, HelpListsTheSubcommands) {
   const RunResult r = Run({"--help"});
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* sub : {"synth", "eval", "score", "track", "regress", "ablate", "sweep", "merge"})
+  for (const char* sub :
+       {"synth", "eval", "score", "track", "regress", "ablate", "sweep", "merge", "time-two-hands"})
     EXPECT_THAT(r.out, HasSubstr(sub));
   const RunResult e = Run({"eval", "--help"});
   EXPECT_EQ(e.exit_code, 0);

@@ -96,6 +96,30 @@ with tempfile.TemporaryDirectory() as tmp:
           "vs_alone.md has the right hand's row")
     check("not met" in md and "| met |" in md, "vs_alone.md says met and not met")
 
+    # A paired timing (handtrack time-two-hands): the frame time target is judged on its
+    # ratio, the two runs' figures kept beside it; a file that is not one is an error.
+    paired = os.path.join(tmp, "paired.json")
+    with open(paired, "w") as f:
+        json.dump({"two_hands_median_ms": 4.0, "one_hand_median_ms": 2.0, "ratio": 2.0,
+                   "two_hands_frames": 5, "one_hand_frames": 10}, f)
+    p, two_dir, _ = run(tmp, [TWO_HEADER] + TWO_ROWS, [ALONE_HEADER] + ALONE_ROWS,
+                        "--paired-time", paired)
+    check(p.returncode == 0, f"runs with --paired-time (exit {p.returncode}: {p.stderr})")
+    r = json.load(open(os.path.join(two_dir, "vs_alone.json")))
+    check(near(r["frame_ms"]["ratio"], 2.5), "the two runs' ratio is still reported")
+    x = r["targets"]["frame_time_ratio"]
+    check(near(x["value"], 2.0) and x["met"] is True and x.get("measure") == "paired",
+          "the frame time target is judged on the paired ratio 2.0")
+    md = open(os.path.join(two_dir, "vs_alone.md")).read()
+    check("| frame time (paired): two hands / one hand <= 2.2 | | | 2.00 | met |" in md,
+          "vs_alone.md judges the paired ratio")
+    with open(paired, "w") as f:
+        json.dump({"ratio": 2.0}, f)
+    p, two_dir, _ = run(tmp, [TWO_HEADER] + TWO_ROWS, [ALONE_HEADER] + ALONE_ROWS,
+                        "--paired-time", paired)
+    check(p.returncode == 1 and "not an output of handtrack time-two-hands" in p.stderr,
+          f"a file without the medians is an error: {p.stderr.strip()}")
+
     # An alone hand tracked as the other side (summary.json): named, and the overall figures
     # without it beside the others.
     with open(os.path.join(tmp, "alone", "summary.json"), "w") as f:
