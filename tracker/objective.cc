@@ -29,12 +29,22 @@ double DanglingRamp(double x, double near_mm, double far_mm, double* derivative)
   return 1 + 2 * (t - 1);
 }
 
+// Each term's weight in E with its switch applied (ObjectiveOptions::use_*: a term
+// switched off weighs 0): what both the total and the gradient are weighted by.
+struct TermWeights {
+  double sim, col, dan, lim, smo;
+};
+
+TermWeights SwitchedWeights(const ObjectiveOptions& o) {
+  return {o.use_sim ? 1.0 : 0.0, o.use_col ? o.weights.col : 0.0, o.use_dan ? o.weights.dan : 0.0,
+          o.use_lim ? o.weights.lim : 0.0, o.use_smo ? o.weights.smo : 0.0};
+}
+
 }  // namespace
 
 double WeightedTotal(const ObjectiveTerms& t, const ObjectiveOptions& o) {
-  return (o.use_sim ? 1.0 : 0.0) * t.sim - (o.use_col ? o.weights.col : 0.0) * t.col -
-         (o.use_dan ? o.weights.dan : 0.0) * t.dan - (o.use_lim ? o.weights.lim : 0.0) * t.lim -
-         (o.use_smo ? o.weights.smo : 0.0) * t.smo;
+  const TermWeights w = SwitchedWeights(o);
+  return w.sim * t.sim - w.col * t.col - w.dan * t.dan - w.lim * t.lim - w.smo * t.smo;
 }
 
 double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2) {
@@ -103,9 +113,8 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
   const bool want_grad = gradient != nullptr;
   const double sim_scale = image.self_overlap > 0 ? 1.0 / image.self_overlap : 0.0;
   const double dan_scale = 1.0 / n_model;
-  const double w_sim = opt.use_sim ? 1.0 : 0.0;
-  const double w_dan = opt.use_dan ? opt.weights.dan : 0.0;
-  const double w_col = opt.use_col ? opt.weights.col : 0.0;
+  const TermWeights weights = SwitchedWeights(opt);
+  const double w_sim = weights.sim, w_dan = weights.dan, w_col = weights.col;
   constexpr double kTwoPi = 2 * std::numbers::pi;
 
   if (ctx.visibility && ctx.visibility->size() != centres.size())
@@ -282,7 +291,7 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
                           : theta[p] < limits[p].lo_rad ? theta[p] - limits[p].lo_rad
                                                         : 0.0;
     t.lim += excess * excess;
-    if (want_grad && opt.use_lim) (*gradient)[p] -= opt.weights.lim * 2 * excess;
+    if (want_grad && opt.use_lim) (*gradient)[p] -= weights.lim * 2 * excess;
   }
 
   // E_smo: second difference of the pose over three frames, mean over the parameters; of
@@ -297,7 +306,7 @@ ObjectiveTerms EvaluateObjective(const ObjectiveContext& ctx, const HandPose& th
       HandPose d_acc = 2 * kMean * acc;  // dE_smo / d theta, through acc
       d_acc.head<3>() *= opt.smo_translation_per_mm;
       d_acc.segment<3>(3) = InverseLeftJacobian(velocity.segment<3>(3)) * d_acc.segment<3>(3);
-      *gradient -= opt.weights.smo * d_acc;
+      *gradient -= weights.smo * d_acc;
     }
   }
 
