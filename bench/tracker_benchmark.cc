@@ -104,38 +104,38 @@ void BM_Preprocess(benchmark::State& state) {
 }
 BENCHMARK(BM_Preprocess)->Unit(benchmark::kMicrosecond);
 
-ObjectiveOptions OnlyTerm(int term) {
+// Only term `index` of kEnergyTerms switched on.
+ObjectiveOptions OnlyTerm(size_t index) {
   ObjectiveOptions o;
-  o.use_sim = term == 0, o.use_col = term == 1, o.use_dan = term == 2, o.use_lim = term == 3,
-  o.use_smo = term == 4;
+  for (size_t i = 0; i < kNumEnergyTerms; ++i) o.terms[i].on = i == index;
   return o;
 }
 
 void BM_SimValue(benchmark::State& state) {
   const Scene& s = TheScene();
-  const ObjectiveOptions o = OnlyTerm(0);
+  const ObjectiveOptions o = OnlyTerm(kSimTerm);
   const ObjectiveContext ctx = s.Context(o);
   for (auto _ : state) benchmark::DoNotOptimize(EvaluateObjective(ctx, s.theta).total);
   Counters(state, s);
 }
 BENCHMARK(BM_SimValue)->Unit(benchmark::kMicrosecond);
 
-// One term switched on, value and gradient (the shared pair loop still computes every
-// term's value, for the diagnostics).
+// One term switched on (the others are not evaluated), value and gradient.
 void BM_TermValueAndGradient(benchmark::State& state) {
   const Scene& s = TheScene();
-  const ObjectiveOptions o = OnlyTerm(static_cast<int>(state.range(0)));
+  const ObjectiveOptions o = OnlyTerm(static_cast<size_t>(state.range(0)));
   const ObjectiveContext ctx = s.Context(o);
   HandPose grad;
   for (auto _ : state) {
     benchmark::DoNotOptimize(EvaluateObjective(ctx, s.theta, &grad).total);
     benchmark::DoNotOptimize(grad.data());
   }
-  static const char* kNames[] = {"sim", "col", "dan", "lim", "smo"};
-  state.SetLabel(kNames[state.range(0)]);
+  state.SetLabel(std::string(kEnergyTerms[state.range(0)].key));
   Counters(state, s);
 }
-BENCHMARK(BM_TermValueAndGradient)->DenseRange(0, 4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TermValueAndGradient)
+    ->DenseRange(0, kNumEnergyTerms - 1)
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_ObjectiveValueAndGradient(benchmark::State& state) {
   const Scene& s = TheScene();

@@ -23,8 +23,8 @@ namespace handtrack::eval {
 namespace {
 
 // base with the terms of an ablation's name on and the others off: "all", "all-<key>"
-// (all but that one) or keys joined by '+' ("sim+lim+smo"; tracker_config.h's
-// kObjectiveTermKeys).
+// (all but that one) or keys joined by '+' ("sim+lim+smo"; the keys of energy_terms.h's
+// kEnergyTerms).
 TrackerConfig WithTerms(TrackerConfig c, std::string_view name) {
   const bool all = name == "all" || name.starts_with("all-");
   std::vector<std::string_view> named;  // the keys the name lists, or leaves out of "all"
@@ -39,12 +39,11 @@ TrackerConfig WithTerms(TrackerConfig c, std::string_view name) {
     return std::find(named.begin(), named.end(), key) != named.end();
   };
   for (const std::string_view key : named) {
-    if (std::find(kObjectiveTermKeys.begin(), kObjectiveTermKeys.end(), key) ==
-        kObjectiveTermKeys.end())
+    if (TermIndex(key) == kNumEnergyTerms)
       throw std::logic_error(fmt::format("ablation {}: no term {}", name, key));
   }
-  for (const std::string_view key : kObjectiveTermKeys)
-    SetConfigField(c, fmt::format("terms.{}", key), listed(key) != all ? "true" : "false");
+  for (size_t i = 0; i < kNumEnergyTerms; ++i)
+    c.objective.terms[i].on = listed(kEnergyTerms[i].key) != all;
   return c;
 }
 
@@ -74,8 +73,8 @@ std::optional<double> RecoveryTriedPercent(const nlohmann::json& overall) {
 
 std::vector<NamedConfig> AblationConfigs(const TrackerConfig& base) {
   std::vector<std::string> names = {"sim", "sim+lim+smo", "sim+lim+smo+col", "all"};
-  for (const std::string_view key : kObjectiveTermKeys)
-    if (key != "sim") names.push_back(fmt::format("all-{}", key));
+  for (const EnergyTerm& term : kEnergyTerms)
+    if (term.key != "sim") names.push_back(fmt::format("all-{}", term.key));
   std::vector<NamedConfig> configs;
   for (const std::string& name : names) configs.push_back({name, WithTerms(base, name)});
   return configs;

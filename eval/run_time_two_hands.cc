@@ -27,7 +27,8 @@ struct SequenceTimes {
 SequenceTimes TimeSequence(const datasets::Recording& two_hands, const datasets::Recording& alone,
                            const std::string& name, const std::array<Method, 3>& methods,
                            int max_frames) {
-  const datasets::SequenceOptions read{.max_frames = max_frames};
+  datasets::SequenceOptions read;
+  read.max_frames = max_frames;
   // [0] both hands, [1] the right alone, [2] the left alone.
   const std::array<datasets::Sequence, 3> seqs = {
       datasets::ReadDepthSequence(two_hands, name, read),

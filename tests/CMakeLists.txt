@@ -30,6 +30,7 @@ ht_add_test(score_test handtrack::eval GTest::gmock)
 # htrack's outputs on the real Dexter 1 against its authors' own errors (vendored data).
 ht_add_test(htrack_dexter1_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
+ht_add_test(energy_terms_test handtrack::tracker GTest::gmock)
 ht_add_test(hand_side_test handtrack::tracker)
 ht_add_test(two_hands_test handtrack::tracker)
 ht_add_test(tracker_test handtrack::tracker)

@@ -19,19 +19,19 @@ TEST(Ablation, ProgressiveThenLeaveOneOut) {
   const std::vector<NamedConfig> c = AblationConfigs(TrackerConfig{});
   ASSERT_EQ(c.size(), 8u);
   EXPECT_EQ(c[0].name, "sim");
-  EXPECT_FALSE(c[0].config.objective.use_col || c[0].config.objective.use_dan ||
-               c[0].config.objective.use_lim || c[0].config.objective.use_smo);
+  EXPECT_FALSE(c[0].config.objective.term("col").on || c[0].config.objective.term("dan").on ||
+               c[0].config.objective.term("lim").on || c[0].config.objective.term("smo").on);
   EXPECT_EQ(c[3].name, "all");
-  EXPECT_TRUE(c[3].config.objective.use_dan && c[3].config.objective.use_col);
+  EXPECT_TRUE(c[3].config.objective.term("dan").on && c[3].config.objective.term("col").on);
   EXPECT_EQ(c[4].name, "all-col");
-  EXPECT_FALSE(c[4].config.objective.use_col);
-  EXPECT_TRUE(c[4].config.objective.use_dan);
+  EXPECT_FALSE(c[4].config.objective.term("col").on);
+  EXPECT_TRUE(c[4].config.objective.term("dan").on);
   EXPECT_EQ(c[1].name, "sim+lim+smo");
-  EXPECT_TRUE(c[1].config.objective.use_lim && c[1].config.objective.use_smo);
-  EXPECT_FALSE(c[1].config.objective.use_col || c[1].config.objective.use_dan);
+  EXPECT_TRUE(c[1].config.objective.term("lim").on && c[1].config.objective.term("smo").on);
+  EXPECT_FALSE(c[1].config.objective.term("col").on || c[1].config.objective.term("dan").on);
   EXPECT_EQ(c[7].name, "all-smo");
-  EXPECT_FALSE(c[7].config.objective.use_smo);
-  EXPECT_TRUE(c[7].config.objective.use_sim && c[7].config.objective.use_lim);
+  EXPECT_FALSE(c[7].config.objective.term("smo").on);
+  EXPECT_TRUE(c[7].config.objective.term("sim").on && c[7].config.objective.term("lim").on);
 }
 
 TEST(Sweep, CartesianGridLastKeyFastest) {
@@ -41,7 +41,7 @@ TEST(Sweep, CartesianGridLastKeyFastest) {
   EXPECT_EQ(grid[0].name, "weights.col=0.5,iterations=5");
   EXPECT_EQ(grid[1].name, "weights.col=0.5,iterations=10");
   EXPECT_EQ(grid[5].name, "weights.col=1,iterations=20");
-  EXPECT_DOUBLE_EQ(grid[5].config.objective.weights.col, 1.0);
+  EXPECT_DOUBLE_EQ(grid[5].config.objective.term("col").weight, 1.0);
   EXPECT_EQ(grid[5].config.optimizer.iterations, 20);
 }
 
@@ -72,11 +72,11 @@ TEST(Sweep, BadParamsThrowWithTheKey) {
 
 TEST(ConfigFile, RoundTripAndErrorsNameFileAndKey) {
   TrackerConfig c;
-  c.objective.weights.col = 0.25;
+  c.objective.term("col").weight = 0.25;
   c.optimizer.iterations = 7;
   TrackerConfig back;
   ApplyConfigJson(ConfigToJson(c), back, "test");
-  EXPECT_DOUBLE_EQ(back.objective.weights.col, 0.25);
+  EXPECT_DOUBLE_EQ(back.objective.term("col").weight, 0.25);
   EXPECT_EQ(back.optimizer.iterations, 7);
 
   const auto file = std::filesystem::temp_directory_path() / "ht_config_test.json";

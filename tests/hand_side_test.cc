@@ -105,9 +105,9 @@ TEST(LeftHand, GradientOfEveryTermMatchesFiniteDifferences) {
   theta[FingerParam(kMiddle, 0)] = 0.05, theta[FingerParam(kRing, 0)] = -0.05;  // touching: E_col
   theta[FingerParam(kLittle, 1)] = 1.2;
   const ObjectiveTerms terms = EvaluateObjective(ctx, theta);
-  EXPECT_GT(terms.col, 0);
-  EXPECT_GT(terms.lim, 0);
-  EXPECT_GT(terms.smo, 0);
+  EXPECT_GT(terms.of("col"), 0);
+  EXPECT_GT(terms.of("lim"), 0);
+  EXPECT_GT(terms.of("smo"), 0);
   testing_gradient::ExpectGradientMatches(ctx, theta);
   // And the reference objective agrees with the fast one on the left hand.
   EXPECT_NEAR(EvaluateObjectiveReference(ctx, theta).total, terms.total, 1e-9);

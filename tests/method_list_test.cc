@@ -88,8 +88,9 @@ TEST(CommittedConfigs, PaperIsTheMethodAsPublished) {
   const TrackerConfig c = ReadTrackerConfig(kConfigDir / "paper.json");
   EXPECT_FALSE(c.objective.sim_model_self_term);  // the literal E_sim
   EXPECT_FALSE(c.objective.sim_clamp);
-  EXPECT_TRUE(c.objective.use_sim && c.objective.use_col && c.objective.use_dan &&
-              c.objective.use_lim && c.objective.use_smo);
+  EXPECT_TRUE(c.objective.term("sim").on && c.objective.term("col").on &&
+              c.objective.term("dan").on && c.objective.term("lim").on &&
+              c.objective.term("smo").on);
   EXPECT_FALSE(c.optimizer.per_parameter_steps);  // one adaptive step length
   EXPECT_FALSE(c.optimizer.carry_steps);
   EXPECT_EQ(c.optimizer.iterations, 10);

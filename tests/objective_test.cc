@@ -7,8 +7,10 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <random>
+#include <string_view>
 
 #include "gradient_check.h"
 #include "test_scenes.h"
@@ -47,9 +49,11 @@ class ObjectiveTest : public testing::Test {
     testing_gradient::ExpectGradientMatches(ctx, theta, tolerance);
   }
 
-  static ObjectiveOptions Only(bool sim, bool col, bool dan, bool lim, bool smo) {
+  // Only the terms of these keys switched on.
+  static ObjectiveOptions Only(std::initializer_list<std::string_view> keys) {
     ObjectiveOptions o;
-    o.use_sim = sim, o.use_col = col, o.use_dan = dan, o.use_lim = lim, o.use_smo = smo;
+    for (TermSetting& t : o.terms) t.on = false;
+    for (std::string_view key : keys) o.term(key).on = true;
     return o;
   }
 
@@ -60,7 +64,7 @@ class ObjectiveTest : public testing::Test {
 };
 
 TEST_F(ObjectiveTest, SimilarityGradient) {
-  const ObjectiveOptions o = Only(true, false, false, false, false);
+  const ObjectiveOptions o = Only({"sim"});
   HandPose theta = truth_;
   theta.head<3>() += Eigen::Vector3d(4, -3, 6);
   theta[4] += 0.1, theta[FingerParam(kIndex, 1)] += 0.2, theta[FingerParam(kThumb, 2)] += 0.15;
@@ -68,7 +72,7 @@ TEST_F(ObjectiveTest, SimilarityGradient) {
 }
 
 TEST_F(ObjectiveTest, SimilarityWithClampAndModelSelfTermGradient) {
-  ObjectiveOptions o = Only(true, false, false, false, false);
+  ObjectiveOptions o = Only({"sim"});
   HandPose theta = truth_;
   theta.head<3>() += Eigen::Vector3d(3, -2, 4);
   theta[FingerParam(kMiddle, 1)] += 0.3, theta[FingerParam(kThumb, 1)] += 0.2;
@@ -79,26 +83,26 @@ TEST_F(ObjectiveTest, SimilarityWithClampAndModelSelfTermGradient) {
 }
 
 TEST_F(ObjectiveTest, CollisionGradient) {
-  const ObjectiveOptions o = Only(false, true, false, false, false);
+  const ObjectiveOptions o = Only({"col"});
   HandPose theta = truth_;
   // Index and middle turned into each other, the thumb flexed across the palm.
   theta[FingerParam(kIndex, 0)] = -0.35, theta[FingerParam(kMiddle, 0)] = 0.3;
   theta[FingerParam(kThumb, 1)] = 0.6, theta[FingerParam(kThumb, 2)] = 0.8;
-  ASSERT_GT(EvaluateObjective(Context(o), theta).col, 1e-4);
+  ASSERT_GT(EvaluateObjective(Context(o), theta).of("col"), 1e-4);
   ExpectGradientMatches(Context(o), theta);
 }
 
 TEST_F(ObjectiveTest, DanglingGradient) {
-  const ObjectiveOptions o = Only(false, false, true, false, false);
+  const ObjectiveOptions o = Only({"dan"});
   HandPose theta = truth_;
   theta[2] -= 25;  // the model floats in front of its data
   theta[FingerParam(kRing, 1)] = 1.0;
-  ASSERT_GT(EvaluateObjective(Context(o), theta).dan, 1e-3);
+  ASSERT_GT(EvaluateObjective(Context(o), theta).of("dan"), 1e-3);
   ExpectGradientMatches(Context(o), theta);
 }
 
 TEST_F(ObjectiveTest, DanglingRampBothRegimes) {
-  const ObjectiveOptions o = Only(false, false, true, false, false);
+  const ObjectiveOptions o = Only({"dan"});
   for (double dz : {-30.0, -60.0}) {  // gaps in the quadratic (10..30 mm) and the linear part
     HandPose theta = truth_;
     theta[2] += dz;
@@ -107,7 +111,7 @@ TEST_F(ObjectiveTest, DanglingRampBothRegimes) {
 }
 
 TEST_F(ObjectiveTest, LimitGradientBeyondAndExactlyAtTheLimits) {
-  const ObjectiveOptions o = Only(false, false, false, true, false);
+  const ObjectiveOptions o = Only({"lim"});
   const auto& limits = JointLimits();
   HandPose theta = truth_;
   theta[FingerParam(kIndex, 2)] = limits[FingerParam(kIndex, 2)].hi_rad + 0.3;
@@ -122,7 +126,7 @@ TEST_F(ObjectiveTest, LimitGradientBeyondAndExactlyAtTheLimits) {
 }
 
 TEST_F(ObjectiveTest, SmoothnessGradient) {
-  const ObjectiveOptions o = Only(false, false, false, false, true);
+  const ObjectiveOptions o = Only({"smo"});
   ObjectiveContext ctx = Context(o);
   ctx.previous = truth_;
   ctx.previous2 = truth_;
@@ -228,7 +232,7 @@ TEST(PoseManifold, InverseLeftJacobianMatchesFiniteDifferences) {
 // A hand-made image mixture: one image Gaussian exactly at a model Gaussian's projection
 // (coincident), and others at depth differences just inside and just outside 2 sigma.
 TEST_F(ObjectiveTest, CoincidentGaussiansAndDepthWindowEdge) {
-  const ObjectiveOptions o = Only(true, false, true, false, false);
+  const ObjectiveOptions o = Only({"sim", "dan"});
   const HandPose theta = truth_;
   const std::vector<Eigen::Vector3d> c =
       GaussianCentres(model_, ForwardKinematics(model_.shape, theta));
@@ -290,7 +294,7 @@ TEST(DepthIndex, CountsAsABinarySearchDoes) {
 }
 
 TEST_F(ObjectiveTest, CoincidentModelGaussiansInCollision) {
-  const ObjectiveOptions o = Only(false, true, false, false, false);
+  const ObjectiveOptions o = Only({"col"});
   // Thumb tip pushed onto the index tip: two Gaussians of different fingers nearly coincide.
   HandPose theta = truth_;
   theta[FingerParam(kIndex, 0)] = -0.4, theta[FingerParam(kMiddle, 0)] = 0.35;
@@ -315,12 +319,12 @@ TEST_F(ObjectiveTest, FastEqualsReference) {
       for (int p = 0; p < kNumPoseParams; ++p) theta[p] += (p < 3 ? 10.0 : 0.3) * n(rng);
       const ObjectiveTerms fast = EvaluateObjective(ctx, theta);
       const ObjectiveTerms ref = EvaluateObjectiveReference(ctx, theta);
-      for (auto [a, b] : {std::pair{fast.sim, ref.sim},
-                          {fast.col, ref.col},
+      for (auto [a, b] : {std::pair{fast.of("sim"), ref.of("sim")},
+                          {fast.of("col"), ref.of("col")},
                           {fast.col_self, ref.col_self},
-                          {fast.dan, ref.dan},
-                          {fast.lim, ref.lim},
-                          {fast.smo, ref.smo},
+                          {fast.of("dan"), ref.of("dan")},
+                          {fast.of("lim"), ref.of("lim")},
+                          {fast.of("smo"), ref.of("smo")},
                           {fast.total, ref.total}}) {
         EXPECT_NEAR(a, b, 1e-12 * std::max(1.0, std::abs(b)))
             << "trial " << trial << " variant " << variant;
@@ -334,7 +338,7 @@ TEST_F(ObjectiveTest, TruthScoresBetterThanAShiftedPose) {
   const ObjectiveContext ctx = Context(o);
   HandPose shifted = truth_;
   shifted[0] += 15;
-  EXPECT_GT(EvaluateObjective(ctx, truth_).sim, EvaluateObjective(ctx, shifted).sim);
+  EXPECT_GT(EvaluateObjective(ctx, truth_).of("sim"), EvaluateObjective(ctx, shifted).of("sim"));
 }
 
 }  // namespace

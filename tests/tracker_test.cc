@@ -164,11 +164,11 @@ TEST(Preprocess, MedianMatchesThePlainDefinition) {
 TEST(TrackerConfig, KeysParseAndChecksReject) {
   TrackerConfig c;
   EXPECT_TRUE(SetConfigField(c, "weights.col", "0.5"));
-  EXPECT_DOUBLE_EQ(c.objective.weights.col, 0.5);
+  EXPECT_DOUBLE_EQ(c.objective.term("col").weight, 0.5);
   EXPECT_TRUE(SetConfigField(c, "iterations", "12"));
   EXPECT_EQ(c.optimizer.iterations, 12);
   EXPECT_TRUE(SetConfigField(c, "terms.dan", "false"));
-  EXPECT_FALSE(c.objective.use_dan);
+  EXPECT_FALSE(c.objective.term("dan").on);
   EXPECT_FALSE(SetConfigField(c, "weights.nope", "1"));
   EXPECT_THROW(SetConfigField(c, "iterations", "ten"), std::invalid_argument);
   EXPECT_THROW(SetConfigField(c, "alpha", "0.5x"), std::invalid_argument);

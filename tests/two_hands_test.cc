@@ -63,12 +63,12 @@ TEST_F(TwoHandsObjective, GradientWithTheOtherHandMatchesFiniteDifferences) {
   theta[FingerParam(kThumb, 0)] = 0.4;
   const ObjectiveTerms with = EvaluateObjective(ctx, theta);
   const ObjectiveTerms without = EvaluateObjective(RightContext(nullptr), theta);
-  EXPECT_GT(with.col, without.col + 1e-3) << "the hands overlap: E_col must see it";
-  EXPECT_LT(with.sim, without.sim - 1e-3) << "data the left hand explains are paid for";
+  EXPECT_GT(with.of("col"), without.of("col") + 1e-3) << "the hands overlap: E_col must see it";
+  EXPECT_LT(with.of("sim"), without.of("sim") - 1e-3) << "data the left hand explains are paid for";
   testing_gradient::ExpectGradientMatches(ctx, theta);
   const ObjectiveTerms reference = EvaluateObjectiveReference(ctx, theta);
-  EXPECT_NEAR(reference.sim, with.sim, 1e-9);
-  EXPECT_NEAR(reference.col, with.col, 1e-12);
+  EXPECT_NEAR(reference.of("sim"), with.of("sim"), 1e-9);
+  EXPECT_NEAR(reference.of("col"), with.of("col"), 1e-12);
   EXPECT_NEAR(reference.total, with.total, 1e-9);
 }
 
@@ -95,15 +95,15 @@ TEST_F(TwoHandsObjective, OcclusionWeightsHideTheHandBehindAndKeepTheGradient) {
   ctx.visibility = &ones;
   const ObjectiveTerms with_ones = EvaluateObjective(ctx, right_pose_);
   EXPECT_EQ(plain.total, with_ones.total);
-  EXPECT_EQ(plain.sim, with_ones.sim);
+  EXPECT_EQ(plain.of("sim"), with_ones.of("sim"));
   ctx.visibility = &in_view;
   HandPose theta = right_pose_;
   theta[1] += 6, theta[FingerParam(kIndex, 1)] = 0.3;
   testing_gradient::ExpectGradientMatches(ctx, theta);
   const ObjectiveTerms fast = EvaluateObjective(ctx, theta),
                        reference = EvaluateObjectiveReference(ctx, theta);
-  EXPECT_NEAR(reference.sim, fast.sim, 1e-9);
-  EXPECT_NEAR(reference.dan, fast.dan, 1e-12);
+  EXPECT_NEAR(reference.of("sim"), fast.of("sim"), 1e-9);
+  EXPECT_NEAR(reference.of("dan"), fast.of("dan"), 1e-12);
   EXPECT_NEAR(reference.total, fast.total, 1e-9);
   const std::vector<double> too_few(3, 1.0);
   ctx.visibility = &too_few;
@@ -140,8 +140,8 @@ TEST_F(TwoHandsObjective, TheNearPartHasTheObjectiveOfTheWholeFrame) {
   HandPose whole_grad, part_grad;
   const ObjectiveTerms whole = EvaluateObjective(whole_ctx, theta, &whole_grad);
   const ObjectiveTerms in_part = EvaluateObjective(part_ctx, theta, &part_grad);
-  EXPECT_NEAR(in_part.sim, whole.sim, 1e-3 * std::abs(whole.sim));
-  EXPECT_NEAR(in_part.col, whole.col, 1e-3 * std::abs(whole.col) + 1e-12);
+  EXPECT_NEAR(in_part.of("sim"), whole.of("sim"), 1e-3 * std::abs(whole.of("sim")));
+  EXPECT_NEAR(in_part.of("col"), whole.of("col"), 1e-3 * std::abs(whole.of("col")) + 1e-12);
   EXPECT_NEAR(in_part.total, whole.total, 1e-3 * std::abs(whole.total));
   EXPECT_LT((part_grad - whole_grad).norm(), 1e-2 * whole_grad.norm());
   // A box that holds nothing of the other hand leaves none of it.

@@ -9,6 +9,8 @@ target_link_libraries(handtrack_image PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
 
 # The tracker core: Eigen and fmt only; no files, no OpenCV, no global state.
 add_library(handtrack_tracker
+  collision_term.cc
+  dangling_term.cc
   gradient_ascent.cc
   hand_blob.cc
   hand_model.cc
@@ -16,12 +18,15 @@ add_library(handtrack_tracker
   hand_skeleton.cc
   hand_tracker.cc
   largest_component.cc
+  limit_term.cc
   objective.cc
   objective_reference.cc
   other_hand.cc
   pair_sums.cc
   preprocess.cc
   silhouette.cc
+  similarity_term.cc
+  smoothness_term.cc
   tracker.cc
   tracker_config.cc
   two_hand_tracker.cc

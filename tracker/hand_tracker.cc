@@ -231,7 +231,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
         ctx, predicted, config_.optimizer, config_.optimizer.iterations,
         config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr);
     diag.silhouette_iou = IoU(result.theta, data);
-    if (config_.recovery.enabled && LooksLost(result.terms, diag.silhouette_iou) &&
+    if (config_.recovery.enabled && LooksLost(ctx, result, diag.silhouette_iou) &&
         !SecondLook(ctx, data, result, diag))
       Recover(ctx, data, result, diag);
     // The next frame starts from this frame's steps; after a re-initialisation, or on
@@ -350,7 +350,7 @@ bool HandTracker::SecondLook(const ObjectiveContext& ctx, const FrameData& data,
   const double iou = IoU(longer.theta, data);
   // Still lost: recovery starts from the frame as it was (the longer run can end further
   // off, at a higher E but a lower IoU).
-  if (LooksLost(longer.terms, iou)) return false;
+  if (LooksLost(ctx, longer, iou)) return false;
   longer.iterations += result.iterations;
   longer.accepted += result.accepted;
   result = std::move(longer);
@@ -394,7 +394,7 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
   // the data's silhouette worse. (Without E_dan, as in the ablation, a candidate whose
   // E_sim is below 0 drifts away from the camera, where E_sim rises towards 0 as the
   // model shrinks.)
-  if (!(best.result.terms.sim > EvaluateObjective(coarse_ctx, result.theta).sim &&
+  if (!(best.result.terms.value[kSimTerm] > EvaluateTerm(coarse_ctx, result.theta, kSimTerm) &&
         IoU(best.result.theta, data) >= diag.silhouette_iou))
     return;
   // Refined on the full mixture: a restart on the blob-cut frame's, the tracked pose on
@@ -435,7 +435,7 @@ void HandTracker::Remember(const HandPose& theta, const FrameDiagnostics& diag,
                            bool first_frame_masked) {
   // The first frame of two hands saw only this hand's data: not a frame to compare with.
   if (!diag.reinitialised && !first_frame_masked) {
-    recent_sim_.push_back(diag.terms.sim);
+    recent_sim_.push_back(diag.terms.value[kSimTerm]);
     recent_iou_.push_back(diag.silhouette_iou);
     if (recent_sim_.size() > static_cast<size_t>(config_.recovery.window)) {
       recent_sim_.erase(recent_sim_.begin());
@@ -485,12 +485,18 @@ std::array<HandPose, 2> HandTracker::FingerShifted(const HandPose& theta) const 
   return out;
 }
 
-bool HandTracker::LooksLost(const ObjectiveTerms& terms, double iou) const {
+bool HandTracker::LooksLost(const ObjectiveContext& ctx, const AscentResult& result,
+                            double iou) const {
   if (iou < config_.recovery.min_iou) return true;
-  // Of this hand's own fingers only: the hands touching is no sign of a failure.
-  if (config_.recovery.max_col > 0 && terms.col_self > config_.recovery.max_col) return true;
+  // Of this hand's own fingers only: the hands touching is no sign of a failure. (With
+  // E_col switched off, as in an ablation, it is evaluated here: the detector stays.)
+  if (config_.recovery.max_col > 0) {
+    ObjectiveTerms own = result.terms;
+    if (!config_.objective.terms[kColTerm].on) EvaluateTerm(ctx, result.theta, kColTerm, &own);
+    if (own.col_self > config_.recovery.max_col) return true;
+  }
   if (recent_sim_.size() < 3) return false;
-  const double sim = terms.sim;
+  const double sim = result.terms.value[kSimTerm];
   auto median = [](std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
     return v[v.size() / 2];

@@ -180,7 +180,7 @@ class HandTracker {
   // times its median over the last frames, or the silhouette IoU fell by more than
   // recovery.iou_drop below its median, or below recovery.min_iou whatever the history,
   // or E_col of its own fingers (ObjectiveTerms::col_self) is above recovery.max_col.
-  bool LooksLost(const ObjectiveTerms& terms, double iou) const;
+  bool LooksLost(const ObjectiveContext& ctx, const AscentResult& result, double iou) const;
   // The model of `scales`, also in ctx.
   void SetUserModel(const UserScales& scales, ObjectiveContext& ctx);
   // Whether this tracked frame joins the frames of the refit (user_fit.frames > 1); a

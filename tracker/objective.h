@@ -33,9 +33,12 @@
 // Gaussian the derivative with respect to its centre, then through the kinematic chain.
 #pragma once
 
+#include <array>
 #include <optional>
+#include <string_view>
 #include <vector>
 
+#include "tracker/energy_terms.h"
 #include "tracker/hand_model.h"
 #include "tracker/other_hand.h"
 #include "tracker/preprocess.h"
@@ -43,7 +46,10 @@
 namespace handtrack {
 
 struct ObjectiveTerms {
-  double sim = 0, col = 0, dan = 0, lim = 0, smo = 0;
+  // Each term's value, by kEnergyTerms' order (energy_terms.h); 0 when it is switched off.
+  std::array<double, kNumEnergyTerms> value{};
+  // The value of the term of this key; throws std::out_of_range when there is none.
+  double of(std::string_view key) const { return value.at(TermIndex(key)); }
   double col_self = 0;  // E_col without the pairs with the other hand: fingers in each other
   double total = 0;     // with the weights and switches applied
 };
@@ -87,12 +93,18 @@ double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2);
 double ModelSelfOverlap(const HandModel& model, double sigma_scale);
 
 // E from its terms: E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo, a term that is
-// switched off (ObjectiveOptions::use_*) weighing 0. The one place the total is written.
+// switched off (ObjectiveOptions::terms) weighing 0. The one place the total is written.
 double WeightedTotal(const ObjectiveTerms& terms, const ObjectiveOptions& options);
 
-// E and its terms at theta; the gradient dE/dtheta when `gradient` is not null.
+// E and its terms at theta (a term switched off is not evaluated); the gradient dE/dtheta
+// when `gradient` is not null.
 ObjectiveTerms EvaluateObjective(const ObjectiveContext& context, const HandPose& theta,
                                  HandPose* gradient = nullptr);
+
+// One term's value at theta (kEnergyTerms' index), whether it is switched on or not; what
+// it reports besides (E_col: col_self) into `out` when given.
+double EvaluateTerm(const ObjectiveContext& context, const HandPose& theta, size_t term,
+                    ObjectiveTerms* out = nullptr);
 
 // The same E, written as plainly as possible (one function per term, no shared loops):
 // the reference that EvaluateObjective is tested against.

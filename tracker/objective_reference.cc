@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <string_view>
 
 #include "tracker/objective.h"
 
@@ -26,7 +27,7 @@ double Weight(const ObjectiveContext& ctx, size_t j) {
   return ctx.visibility ? (*ctx.visibility)[j] : 1.0;
 }
 
-double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
+double Similarity(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
   double sum = 0;
   for (const ImageGaussian& i : ctx.image->gaussians) {
     double explained = 0;
@@ -73,7 +74,7 @@ double SimilarityTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vect
   return ctx.image->self_overlap > 0 ? sum / ctx.image->self_overlap : 0;
 }
 
-double CollisionTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
+double Collision(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
   double sum = 0;
   const auto& g = ctx.model->gaussians;
   for (size_t j = 0; j < centres.size(); ++j) {
@@ -95,7 +96,7 @@ double CollisionTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vecto
   return sum / ctx.model_self_overlap;
 }
 
-double DanglingTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
+double Dangling(const ObjectiveContext& ctx, const std::vector<Eigen::Vector3d>& centres) {
   const ObjectiveOptions& o = *ctx.options;
   double sum = 0;
   for (size_t j = 0; j < centres.size(); ++j) {
@@ -111,7 +112,7 @@ double DanglingTerm(const ObjectiveContext& ctx, const std::vector<Eigen::Vector
   return sum / static_cast<double>(centres.size());
 }
 
-double LimitTerm(const HandPose& theta) {
+double Limits(const HandPose& theta) {
   double sum = 0;
   for (int p = kNumGlobalParams; p < kNumPoseParams; ++p) {
     const JointLimit l = JointLimits()[p];
@@ -121,7 +122,7 @@ double LimitTerm(const HandPose& theta) {
   return sum;
 }
 
-double SmoothnessTerm(const ObjectiveContext& ctx, const HandPose& theta) {
+double Smoothness(const ObjectiveContext& ctx, const HandPose& theta) {
   if (!ctx.previous || !ctx.previous2) return 0;
   HandPose acc = Difference(theta, *ctx.previous) - Difference(*ctx.previous, *ctx.previous2);
   acc.head<3>() *= ctx.options->smo_translation_per_mm;
@@ -135,14 +136,19 @@ ObjectiveTerms EvaluateObjectiveReference(const ObjectiveContext& ctx, const Han
       GaussianCentres(*ctx.model, ForwardKinematics(ctx.model->shape, theta));
   const ObjectiveOptions& o = *ctx.options;
   ObjectiveTerms t;
-  t.sim = SimilarityTerm(ctx, centres);
-  t.col = CollisionTerm(ctx, centres);
-  ObjectiveContext own = ctx;
+  // By kEnergyTerms' keys; a term switched off is 0, as in EvaluateObjective.
+  auto set = [&](std::string_view key, double value) {
+    const size_t i = TermIndex(key);
+    t.value.at(i) = o.terms[i].on ? value : 0.0;
+  };
+  set("sim", Similarity(ctx, centres));
+  set("col", Collision(ctx, centres));
+  set("dan", Dangling(ctx, centres));
+  set("lim", Limits(theta));
+  set("smo", Smoothness(ctx, theta));
+  ObjectiveContext own = ctx;  // E_col without the other hand
   own.other_hand = nullptr;
-  t.col_self = ctx.other_hand ? CollisionTerm(own, centres) : t.col;
-  t.dan = DanglingTerm(ctx, centres);
-  t.lim = LimitTerm(theta);
-  t.smo = SmoothnessTerm(ctx, theta);
+  t.col_self = o.terms[kColTerm].on ? Collision(own, centres) : 0.0;
   t.total = WeightedTotal(t, o);
   return t;
 }

@@ -43,8 +43,8 @@ FrameOutput Tracker::Step(const DepthImage& depth) {
   FrameOutput left = hands_[1].Step(depth);
   if (!right.diagnostics.lost && !left.diagnostics.lost) {
     ++decision_.frames;
-    decision_.sim_sum[0] += right.diagnostics.terms.sim;
-    decision_.sim_sum[1] += left.diagnostics.terms.sim;
+    decision_.sim_sum[0] += right.diagnostics.terms.value[kSimTerm];
+    decision_.sim_sum[1] += left.diagnostics.terms.value[kSimTerm];
     decision_.iou_sum[0] += right.diagnostics.silhouette_iou;
     decision_.iou_sum[1] += left.diagnostics.silhouette_iou;
   }

@@ -24,17 +24,14 @@ void ForEachConfigField(TrackerConfig& c,
   fn("quadtree.min_leaf_px", &c.preprocess.min_leaf_px);
   fn("preprocess.forearm_cut_mm", &c.preprocess.forearm_cut_mm);
   fn("preprocess.component_step_mm", &c.preprocess.component_step_mm);
-  fn("terms.sim", &c.objective.use_sim);
-  fn("terms.col", &c.objective.use_col);
-  fn("terms.dan", &c.objective.use_dan);
-  fn("terms.lim", &c.objective.use_lim);
-  fn("terms.smo", &c.objective.use_smo);
+  // The terms' switches, then their weights, from the table (energy_terms.h).
+  for (size_t i = 0; i < kNumEnergyTerms; ++i)
+    fn(kEnergyTerms[i].switch_key, &c.objective.terms[i].on);
   fn("sim.clamp", &c.objective.sim_clamp);
   fn("sim.model_self_term", &c.objective.sim_model_self_term);
-  fn("weights.col", &c.objective.weights.col);
-  fn("weights.dan", &c.objective.weights.dan);
-  fn("weights.lim", &c.objective.weights.lim);
-  fn("weights.smo", &c.objective.weights.smo);
+  for (size_t i = 0; i < kNumEnergyTerms; ++i)
+    if (!kEnergyTerms[i].weight_key.empty())
+      fn(kEnergyTerms[i].weight_key, &c.objective.terms[i].weight);
   fn("collision.sigma_scale", &c.objective.collision_sigma_scale);
   fn("dangling.near_mm", &c.objective.dan_near_mm);
   fn("dangling.far_mm", &c.objective.dan_far_mm);
@@ -140,12 +137,13 @@ std::optional<std::string> TrackerConfig::Check() const {
     return bad("quadtree.max_leaf_px", p.max_leaf_px, "must be a power of two up to 256");
   if (!power_of_two(p.min_leaf_px) || p.min_leaf_px > p.max_leaf_px)
     return bad("quadtree.min_leaf_px", p.min_leaf_px, "must be a power of two <= max_leaf_px");
-  const ObjectiveWeights& w = objective.weights;
-  for (auto [key, v] : {std::pair{"weights.col", w.col},
-                        {"weights.dan", w.dan},
-                        {"weights.lim", w.lim},
-                        {"weights.smo", w.smo}}) {
-    if (!(v >= 0 && std::isfinite(v))) return bad(key, v, "must be a finite value >= 0");
+  for (size_t i = 0; i < kNumEnergyTerms; ++i) {
+    const double v = objective.terms[i].weight;
+    if (kEnergyTerms[i].weight_key.empty()) {
+      if (v != 1) return bad(kEnergyTerms[i].switch_key, v, "its weight is 1, not configurable");
+    } else if (!(v >= 0 && std::isfinite(v))) {
+      return bad(kEnergyTerms[i].weight_key, v, "must be a finite value >= 0");
+    }
   }
   if (!(objective.dan_near_mm >= 0 && objective.dan_far_mm > objective.dan_near_mm &&
         std::isfinite(objective.dan_far_mm)))

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <variant>
 
+#include "tracker/energy_terms.h"
+
 namespace handtrack {
 
 struct PreprocessOptions {
@@ -30,22 +32,13 @@ struct PreprocessOptions {
   double component_step_mm = 0;
 };
 
-// The paper's weights.
-struct ObjectiveWeights {
-  double col = 1.0;  // self-collision
-  double dan = 0.1;  // dangling parts
-  double lim = 0.2;  // joint limits
-  double smo = 1.0;  // temporal smoothness
-};
-
-// The objective's terms by their config keys (terms.<key>, weights.<key>), E_sim first.
-inline constexpr std::array<std::string_view, 5> kObjectiveTermKeys = {"sim", "col", "dan", "lim",
-                                                                       "smo"};
-
 struct ObjectiveOptions {
-  // Which terms are on, by their keys' order (terms.<key>).
-  bool use_sim = true, use_col = true, use_dan = true, use_lim = true, use_smo = true;
-  ObjectiveWeights weights;
+  // Each term of E, by kEnergyTerms' order (energy_terms.h): on or off (terms.<key>) and
+  // its weight (weights.<key>; the paper's by default).
+  std::array<TermSetting, kNumEnergyTerms> terms = DefaultTermSettings();
+  // The term of this key; throws std::out_of_range when there is none.
+  TermSetting& term(std::string_view key) { return terms.at(TermIndex(key)); }
+  const TermSetting& term(std::string_view key) const { return terms.at(TermIndex(key)); }
   // Caps each image Gaussian's contribution to E_sim at its self-overlap (see objective.h).
   bool sim_clamp = false;
   // Subtracts the model's own projected overlap: E_sim = (2 E(C_I,C_h) - E(C_h,C_h)) / E(C_I,C_I).
