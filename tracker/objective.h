@@ -31,6 +31,7 @@
 // The gradient is analytic, with respect to a step delta of the pose (hand_pose.h:
 // translation and joints added, the global rotation R <- R exp(delta)): per model
 // Gaussian the derivative with respect to its centre, then through the kinematic chain.
+// Each term is evaluated in its own file, as the table of energy_terms.h lists them.
 #pragma once
 
 #include <array>
