@@ -11,6 +11,7 @@ target_link_libraries(handtrack_image PUBLIC Eigen3::Eigen PRIVATE fmt::fmt)
 add_library(handtrack_tracker
   collision_term.cc
   dangling_term.cc
+  failure_detector.cc
   gradient_ascent.cc
   hand_blob.cc
   hand_model.cc

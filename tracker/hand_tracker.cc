@@ -59,7 +59,7 @@ PixelBox NearBox(const HandModel& model, const std::vector<HandPose>& poses,
 }  // namespace
 
 HandTracker::HandTracker(const CameraIntrinsics& camera, const TrackerConfig& config, HandSide side)
-    : camera_(camera), config_(config) {
+    : camera_(camera), config_(config), detector_(config.recovery) {
   scales_.side = side;
   model_ = MakeHandModel(scales_);
   if (auto e = camera.Check()) throw std::invalid_argument("camera: " + *e);
@@ -428,19 +428,14 @@ void HandTracker::RefitWhenDue(ObjectiveContext& ctx, const FrameData& data, Asc
   diag.user_model_refitted = true;
   carried_steps_.reset();
   // The detector's medians were of the old model.
-  recent_sim_.clear(), recent_iou_.clear();
+  detector_.Clear();
 }
 
 void HandTracker::Remember(const HandPose& theta, const FrameDiagnostics& diag,
                            bool first_frame_masked) {
   // The first frame of two hands saw only this hand's data: not a frame to compare with.
   if (!diag.reinitialised && !first_frame_masked) {
-    recent_sim_.push_back(diag.terms.value[kSimTerm]);
-    recent_iou_.push_back(diag.silhouette_iou);
-    if (recent_sim_.size() > static_cast<size_t>(config_.recovery.window)) {
-      recent_sim_.erase(recent_sim_.begin());
-      recent_iou_.erase(recent_iou_.begin());
-    }
+    detector_.Remember(diag.terms.value[kSimTerm], diag.silhouette_iou);
   }
   history_.push_back(theta);
   if (history_.size() > 2) history_.erase(history_.begin());
@@ -487,22 +482,12 @@ std::array<HandPose, 2> HandTracker::FingerShifted(const HandPose& theta) const 
 
 bool HandTracker::LooksLost(const ObjectiveContext& ctx, const AscentResult& result,
                             double iou) const {
-  if (iou < config_.recovery.min_iou) return true;
   // Of this hand's own fingers only: the hands touching is no sign of a failure. (With
   // E_col switched off, as in an ablation, it is evaluated here: the detector stays.)
-  if (config_.recovery.max_col > 0) {
-    ObjectiveTerms own = result.terms;
-    if (!config_.objective.terms[kColTerm].on) EvaluateTerm(ctx, result.theta, kColTerm, &own);
-    if (own.col_self > config_.recovery.max_col) return true;
-  }
-  if (recent_sim_.size() < 3) return false;
-  const double sim = result.terms.value[kSimTerm];
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-    return v[v.size() / 2];
-  };
-  return sim < config_.recovery.sim_ratio * median(recent_sim_) ||
-         iou < median(recent_iou_) - config_.recovery.iou_drop;
+  ObjectiveTerms own = result.terms;
+  if (config_.recovery.max_col > 0 && !config_.objective.terms[kColTerm].on)
+    EvaluateTerm(ctx, result.theta, kColTerm, &own);
+  return detector_.LooksLost(result.terms.value[kSimTerm], own.col_self, iou);
 }
 
 }  // namespace handtrack

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "tracker/depth_image.h"
+#include "tracker/failure_detector.h"
 #include "tracker/gradient_ascent.h"
 #include "tracker/objective.h"
 #include "tracker/preprocess.h"
@@ -176,10 +177,7 @@ class HandTracker {
   // recovery.finger_shift_mm's two candidates: theta moved across the hand one way and
   // the other, each finger (index..little) with its neighbour's articulation on that side.
   std::array<HandPose, 2> FingerShifted(const HandPose& theta) const;
-  // Tracking failure, from the tracker's own signals: E_sim fell below recovery.sim_ratio
-  // times its median over the last frames, or the silhouette IoU fell by more than
-  // recovery.iou_drop below its median, or below recovery.min_iou whatever the history,
-  // or E_col of its own fingers (ObjectiveTerms::col_self) is above recovery.max_col.
+  // Tracking failure (failure_detector.h) of a frame tracked to `result`.
   bool LooksLost(const ObjectiveContext& ctx, const AscentResult& result, double iou) const;
   // The model of `scales`, also in ctx.
   void SetUserModel(const UserScales& scales, ObjectiveContext& ctx);
@@ -201,8 +199,7 @@ class HandTracker {
   int frames_since_fit_frame_ = 0;
   std::vector<HandPose> history_;          // the last two poses, newest last
   std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
-  std::vector<double> recent_sim_;         // E_sim of the last tracked frames
-  std::vector<double> recent_iou_;         // and their silhouette IoU
+  FailureDetector detector_;               // of the last tracked frames
   // Per-frame images, kept only so that their storage is reused (no state between frames).
   DepthImage filtered_, hand_, fresh_hand_, blob_source_;
 };

@@ -1,0 +1,32 @@
+// Whether a tracked frame looks lost, from the tracker's own signals (the recovery.*
+// triggers of RecoveryOptions): its E_sim fell below sim_ratio times its median over the
+// last `window` remembered frames, or its silhouette IoU fell more than iou_drop below
+// its median there, or the IoU is below min_iou whatever the history, or E_col of the
+// hand's own fingers is above max_col (0 = off). The two medians need 3 frames.
+#pragma once
+
+#include <vector>
+
+#include "tracker/tracker_config.h"
+
+namespace handtrack {
+
+class FailureDetector {
+ public:
+  explicit FailureDetector(const RecoveryOptions& options) : options_(options) {}
+
+  // sim: the frame's E_sim; col_self: E_col of its own fingers (ObjectiveTerms::col_self);
+  // iou: its silhouette IoU.
+  bool LooksLost(double sim, double col_self, double iou) const;
+  // A tracked frame the next ones are compared with (the oldest beyond `window` dropped).
+  void Remember(double sim, double iou);
+  // Forgets them all (the model changed: the medians were of the old one).
+  void Clear() { recent_sim_.clear(), recent_iou_.clear(); }
+
+ private:
+  RecoveryOptions options_;
+  std::vector<double> recent_sim_;  // E_sim of the remembered frames, oldest first
+  std::vector<double> recent_iou_;  // and their silhouette IoU
+};
+
+}  // namespace handtrack
