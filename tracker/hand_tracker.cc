@@ -164,38 +164,6 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   FrameDiagnostics diag;
   const auto t0 = std::chrono::steady_clock::now();
   FrameData data = PrepareData(depth, other, other && initialised_ ? shared : nullptr);
-  // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
-  // wrist of the first start hypothesis (on the blob, below its tip end).
-  const std::vector<HandPose> hypotheses =
-      initialised_ ? std::vector<HandPose>{} : StartHypotheses(BlobSource(data));
-  const HandPose predicted = initialised_ ? Predict() : hypotheses.front();
-  const bool two_tracked = other && initialised_;
-  // Two hands, once both track: the part of the image, and of the other hand, near this
-  // hand's prediction (kNearPartGrowth).
-  const PixelBox near = two_tracked ? NearBox(model_, {predicted}, camera_) : PixelBox{};
-  if (data.shared) {
-    data.image = NearPartOf(data.shared->image, near);
-    data.silhouette = data.shared->silhouette;
-  }
-  if (data.image.gaussians.empty()) {
-    CutAtWrist(Filtered(data), predicted, hand_, data.cut_radius_mm);
-    data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
-    if (data.image.gaussians.empty()) {
-      // A predicted wrist far off the hand can cut all of it away: then the prediction is
-      // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
-      CutAtWrist(Filtered(data), InitialPoses(BlobSource(data), 1, 1).front(), hand_,
-                 data.cut_radius_mm);
-      data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
-    }
-    data.silhouette = DataSilhouette(hand_);
-  }
-  if (other && other->silhouette.size() == data.silhouette.size()) {
-    // Through pointers and a size held apart from the vectors, so that the loop vectorises.
-    uint8_t* own = data.silhouette.data();
-    const uint8_t* others = other->silhouette.data();
-    const size_t n = data.silhouette.size();
-    for (size_t i = 0; i < n; ++i) own[i] &= !others[i];
-  }
   diag.image_gaussians = static_cast<int>(data.image.gaussians.size());
   diag.preprocess_ms = MsSince(t0);
 
@@ -205,30 +173,16 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
     diag.optimize_ms = MsSince(t1);
     return Output(history_.empty() ? HandPose::Zero() : history_.back(), diag);
   }
-  ObjectiveContext ctx{&data.image,         &camera_, &model_, &config_.objective,
-                       model_self_overlap_, {},       {}};
-  std::vector<double> in_view;
-  OtherHand near_other;
-  if (other) {
-    ctx.other_hand = &other->gaussians;
-    if (two_tracked) {
-      near_other = OtherHandInBox(other->gaussians, camera_, near);
-      ctx.other_hand = &near_other;
-    }
-    if (config_.hands.occlusion && initialised_) {
-      in_view = OcclusionWeights(model_, predicted, other->gaussians, camera_);
-      ctx.visibility = &in_view;
-    }
-  }
+  ObjectiveContext ctx = Context(data);
   AscentResult result;
   if (!initialised_) {
-    result = Initialise(ctx, hypotheses, data);
+    result = Initialise(ctx, data.hypotheses, data);
     diag.silhouette_iou = IoU(result.theta, data);
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
     result = MaximiseObjective(
-        ctx, predicted, config_.optimizer, config_.optimizer.iterations,
+        ctx, data.predicted, config_.optimizer, config_.optimizer.iterations,
         config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr);
     diag.silhouette_iou = IoU(result.theta, data);
     if (config_.recovery.enabled && LooksLost(ctx, result, diag.silhouette_iou) &&
@@ -257,7 +211,53 @@ HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
   data.shared = shared;
   data.cut_radius_mm = other ? kTwoHandCutRadiusMm : std::numeric_limits<double>::infinity();
   data.first_frame_masked = !initialised_ && first_frame_mask_.size() == depth.depth_mm.size();
+  // The forearm is cut at the wrist of the predicted pose, or on the first frame at the
+  // wrist of the first start hypothesis (on the blob, below its tip end).
+  if (!initialised_) data.hypotheses = StartHypotheses(BlobSource(data));
+  data.predicted = initialised_ ? Predict() : data.hypotheses.front();
+  // Two hands, once both track: the part of the image, and of the other hand, near this
+  // hand's prediction (kNearPartGrowth).
+  if (other && initialised_) data.near = NearBox(model_, {data.predicted}, camera_);
+  if (data.shared) {
+    data.image = NearPartOf(data.shared->image, data.near);
+    data.silhouette = data.shared->silhouette;
+  }
+  if (data.image.gaussians.empty()) {
+    CutAtWrist(Filtered(data), data.predicted, hand_, data.cut_radius_mm);
+    data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
+    if (data.image.gaussians.empty()) {
+      // A predicted wrist far off the hand can cut all of it away: then the prediction is
+      // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
+      CutAtWrist(Filtered(data), InitialPoses(BlobSource(data), 1, 1).front(), hand_,
+                 data.cut_radius_mm);
+      data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
+    }
+    data.silhouette = DataSilhouette(hand_);
+  }
+  if (other && other->silhouette.size() == data.silhouette.size()) {
+    // Through pointers and a size held apart from the vectors, so that the loop vectorises.
+    uint8_t* own = data.silhouette.data();
+    const uint8_t* others = other->silhouette.data();
+    const size_t n = data.silhouette.size();
+    for (size_t i = 0; i < n; ++i) own[i] &= !others[i];
+  }
   return data;
+}
+
+ObjectiveContext HandTracker::Context(FrameData& data) const {
+  ObjectiveContext ctx{&data.image,         &camera_, &model_, &config_.objective,
+                       model_self_overlap_, {},       {}};
+  if (!data.other) return ctx;
+  ctx.other_hand = &data.other->gaussians;
+  if (initialised_) {
+    data.near_other = OtherHandInBox(data.other->gaussians, camera_, data.near);
+    ctx.other_hand = &data.near_other;
+    if (config_.hands.occlusion) {
+      data.in_view = OcclusionWeights(model_, data.predicted, data.other->gaussians, camera_);
+      ctx.visibility = &data.in_view;
+    }
+  }
+  return ctx;
 }
 
 const DepthImage& HandTracker::Filtered(FrameData& data) {

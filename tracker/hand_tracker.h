@@ -135,8 +135,13 @@ class HandTracker {
     double cut_radius_mm = 0;                 // of the forearm cuts (two hands: finite)
     bool first_frame_masked = false;          // two hands, first frame: only this hand's region
     const DepthImage* blob_source = nullptr;  // where the blob is searched: BlobSource
+    std::vector<HandPose> hypotheses;         // the first frame's start hypotheses
+    HandPose predicted;                       // or the first of them
+    PixelBox near;                            // two hands, both tracking: kNearPartGrowth
     ImageMixture image;                       // cut at the predicted wrist
     std::vector<uint8_t> silhouette;          // of the image's data (two hands: not the other's)
+    OtherHand near_other;                     // the other hand's Gaussians in `near`
+    std::vector<double> in_view;              // hands.occlusion: of this hand, at `predicted`
   };
   // The stages of Step: preprocessing (the filtered frame, in filtered_), the first
   // frame's start hypotheses or the prediction from the last two poses, the first frame's
@@ -144,6 +149,10 @@ class HandTracker {
   // multi-frame refit, and what the next frame remembers of this one.
   FrameData PrepareData(const DepthImage& depth, const OtherHandInFrame* other,
                         const SharedFrame* shared);
+  // The objective of the frame's data: with two hands the other hand in it (once both
+  // track, its part near this hand's prediction, and, with hands.occlusion, this hand's
+  // share in view at its prediction: kept in data).
+  ObjectiveContext Context(FrameData& data) const;
   // Where this hand's blob is searched (rest-pose hypotheses): the filtered frame, with
   // two hands without the other hand's silhouette; made when first needed.
   const DepthImage& BlobSource(FrameData& data);
