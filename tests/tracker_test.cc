@@ -179,6 +179,24 @@ TEST(TrackerConfig, KeysParseAndChecksReject) {
   EXPECT_THROW(Tracker(Senz3dIntrinsics(), c), std::invalid_argument);
 }
 
+// Each options struct checks itself; what relates two structs is the whole config's.
+TEST(TrackerConfig, EachOptionsStructChecksItself) {
+  EXPECT_FALSE(HandsOptions{}.Check() || PreprocessOptions{}.Check() ||
+               ObjectiveOptions{}.Check() || OptimizerOptions{}.Check() ||
+               UserFitOptions{}.Check() || RecoveryOptions{}.Check());
+  RecoveryOptions r;
+  r.window = 2;
+  EXPECT_NE(r.Check().value_or("").find("recovery.window"), std::string::npos);
+  OptimizerOptions o;
+  o.step_shrink = 1;
+  EXPECT_NE(o.Check().value_or("").find("step.shrink"), std::string::npos);
+  // recovery.min_leaf_px 8 is fine on its own, not below quadtree.min_leaf_px 16.
+  TrackerConfig c;
+  c.preprocess.min_leaf_px = 16;
+  EXPECT_FALSE(c.recovery.Check().has_value());
+  EXPECT_NE(c.Check().value_or("").find("recovery.min_leaf_px"), std::string::npos);
+}
+
 // Each bad value is named by its own key, and infinities do not pass as "large".
 TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
   const double inf = std::numeric_limits<double>::infinity();

@@ -109,105 +109,132 @@ bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_vie
   return found;
 }
 
-std::optional<std::string> TrackerConfig::Check() const {
-  auto bad = [](std::string_view key, auto value, std::string_view why) {
-    return std::optional<std::string>(fmt::format("config key {} = {}: {}", key, value, why));
-  };
-  if (hands.count < 1 || hands.count > 2) return bad("hands.count", hands.count, "must be 1 or 2");
-  if (!ParseHandSide(hands.side) && hands.side != "auto")
-    return bad("hands.side", hands.side, "must be right, left or auto");
-  if (hands.side_frames < 1 || hands.side_frames > 1000)
-    return bad("hands.side_frames", hands.side_frames, "must be in 1..1000");
-  const PreprocessOptions& p = preprocess;
-  if (!(p.near_mm >= 0 && p.far_mm > p.near_mm && std::isfinite(p.far_mm)))
-    return bad("preprocess.far_mm", p.far_mm, "the range must satisfy 0 <= near_mm < far_mm < inf");
-  if (p.median_size < 1 || p.median_size > 7 || p.median_size % 2 == 0)
-    return bad("preprocess.median_size", p.median_size, "must be 1, 3, 5 or 7");
-  if (!(p.quadtree_c_mm > 0 && std::isfinite(p.quadtree_c_mm)))
-    return bad("quadtree.c_mm", p.quadtree_c_mm, "must be a finite positive value");
-  if (!(p.component_step_mm >= 0 && std::isfinite(p.component_step_mm)))
-    return bad("preprocess.component_step_mm", p.component_step_mm,
+namespace {
+
+// "config key <key> = <value>: <why>".
+template <typename T>
+std::optional<std::string> Bad(std::string_view key, const T& value, std::string_view why) {
+  return fmt::format("config key {} = {}: {}", key, value, why);
+}
+
+bool PowerOfTwo(int v) { return v > 0 && (v & (v - 1)) == 0; }
+
+}  // namespace
+
+std::optional<std::string> HandsOptions::Check() const {
+  if (count < 1 || count > 2) return Bad("hands.count", count, "must be 1 or 2");
+  if (!ParseHandSide(side) && side != "auto")
+    return Bad("hands.side", side, "must be right, left or auto");
+  if (side_frames < 1 || side_frames > 1000)
+    return Bad("hands.side_frames", side_frames, "must be in 1..1000");
+  return std::nullopt;
+}
+
+std::optional<std::string> PreprocessOptions::Check() const {
+  if (!(near_mm >= 0 && far_mm > near_mm && std::isfinite(far_mm)))
+    return Bad("preprocess.far_mm", far_mm, "the range must satisfy 0 <= near_mm < far_mm < inf");
+  if (median_size < 1 || median_size > 7 || median_size % 2 == 0)
+    return Bad("preprocess.median_size", median_size, "must be 1, 3, 5 or 7");
+  if (!(quadtree_c_mm > 0 && std::isfinite(quadtree_c_mm)))
+    return Bad("quadtree.c_mm", quadtree_c_mm, "must be a finite positive value");
+  if (!(component_step_mm >= 0 && std::isfinite(component_step_mm)))
+    return Bad("preprocess.component_step_mm", component_step_mm,
                "must be a finite value >= 0 (0 = off)");
-  // The largest connected surface is one of the two hands.
-  if (hands.count == 2 && p.component_step_mm > 0)
-    return bad("preprocess.component_step_mm", p.component_step_mm,
-               "must be 0 (off) with hands.count = 2: it keeps only one of the hands");
-  auto power_of_two = [](int v) { return v > 0 && (v & (v - 1)) == 0; };
-  if (!power_of_two(p.max_leaf_px) || p.max_leaf_px > 256)
-    return bad("quadtree.max_leaf_px", p.max_leaf_px, "must be a power of two up to 256");
-  if (!power_of_two(p.min_leaf_px) || p.min_leaf_px > p.max_leaf_px)
-    return bad("quadtree.min_leaf_px", p.min_leaf_px, "must be a power of two <= max_leaf_px");
+  if (!PowerOfTwo(max_leaf_px) || max_leaf_px > 256)
+    return Bad("quadtree.max_leaf_px", max_leaf_px, "must be a power of two up to 256");
+  if (!PowerOfTwo(min_leaf_px) || min_leaf_px > max_leaf_px)
+    return Bad("quadtree.min_leaf_px", min_leaf_px, "must be a power of two <= max_leaf_px");
+  return std::nullopt;
+}
+
+std::optional<std::string> ObjectiveOptions::Check() const {
   for (size_t i = 0; i < kNumEnergyTerms; ++i) {
-    const double v = objective.terms[i].weight;
+    const double v = terms[i].weight;
     if (kEnergyTerms[i].weight_key.empty()) {
-      if (v != 1) return bad(kEnergyTerms[i].switch_key, v, "its weight is 1, not configurable");
+      if (v != 1) return Bad(kEnergyTerms[i].switch_key, v, "its weight is 1, not configurable");
     } else if (!(v >= 0 && std::isfinite(v))) {
-      return bad(kEnergyTerms[i].weight_key, v, "must be a finite value >= 0");
+      return Bad(kEnergyTerms[i].weight_key, v, "must be a finite value >= 0");
     }
   }
-  if (!(objective.dan_near_mm >= 0 && objective.dan_far_mm > objective.dan_near_mm &&
-        std::isfinite(objective.dan_far_mm)))
-    return bad("dangling.far_mm", objective.dan_far_mm, "must exceed dangling.near_mm >= 0");
-  if (!(objective.collision_sigma_scale > 0 && objective.collision_sigma_scale <= 2))
-    return bad("collision.sigma_scale", objective.collision_sigma_scale, "must be in (0, 2]");
-  if (!(objective.smo_translation_per_mm >= 0 && std::isfinite(objective.smo_translation_per_mm)))
-    return bad("smoothness.translation_per_mm", objective.smo_translation_per_mm,
+  if (!(dan_near_mm >= 0 && dan_far_mm > dan_near_mm && std::isfinite(dan_far_mm)))
+    return Bad("dangling.far_mm", dan_far_mm, "must exceed dangling.near_mm >= 0");
+  if (!(collision_sigma_scale > 0 && collision_sigma_scale <= 2))
+    return Bad("collision.sigma_scale", collision_sigma_scale, "must be in (0, 2]");
+  if (!(smo_translation_per_mm >= 0 && std::isfinite(smo_translation_per_mm)))
+    return Bad("smoothness.translation_per_mm", smo_translation_per_mm,
                "must be a finite value >= 0");
-  const OptimizerOptions& o = optimizer;
-  if (o.iterations < 0 || o.iterations > 1000)
-    return bad("iterations", o.iterations, "must be in 0..1000");
-  if (o.first_frame_iterations < 0 || o.first_frame_iterations > 10000)
-    return bad("first_frame_iterations", o.first_frame_iterations, "must be in 0..10000");
-  if (!(o.alpha >= 0 && o.alpha <= 1)) return bad("alpha", o.alpha, "must be in [0, 1]");
-  for (auto [key, v] : {std::pair{"step.translation_mm", o.step_translation_mm},
-                        {"step.global_rotation_rad", o.step_global_rotation_rad},
-                        {"step.finger_rad", o.step_finger_rad}}) {
-    if (!(v > 0 && std::isfinite(v))) return bad(key, v, "must be positive");
+  return std::nullopt;
+}
+
+std::optional<std::string> OptimizerOptions::Check() const {
+  if (iterations < 0 || iterations > 1000)
+    return Bad("iterations", iterations, "must be in 0..1000");
+  if (first_frame_iterations < 0 || first_frame_iterations > 10000)
+    return Bad("first_frame_iterations", first_frame_iterations, "must be in 0..10000");
+  if (!(alpha >= 0 && alpha <= 1)) return Bad("alpha", alpha, "must be in [0, 1]");
+  for (auto [key, v] : {std::pair{"step.translation_mm", step_translation_mm},
+                        {"step.global_rotation_rad", step_global_rotation_rad},
+                        {"step.finger_rad", step_finger_rad}}) {
+    if (!(v > 0 && std::isfinite(v))) return Bad(key, v, "must be positive");
   }
-  if (!(o.step_grow >= 1 && std::isfinite(o.step_grow)))
-    return bad("step.grow", o.step_grow, "must be a finite value >= 1");
-  if (!(o.step_shrink > 0 && o.step_shrink < 1))
-    return bad("step.shrink", o.step_shrink, "must be in (0, 1)");
-  if (!(o.carry_floor > 0 && o.carry_floor <= 1))
-    return bad("step.carry_floor", o.carry_floor, "must be in (0, 1]");
-  const UserFitOptions& u = user_fit;
-  if (!(u.min_scale > 0 && u.min_scale < 10))
-    return bad("user_fit.min_scale", u.min_scale, "must be in (0, 10)");
-  if (!(u.max_scale >= u.min_scale && u.max_scale < 10))
-    return bad("user_fit.max_scale", u.max_scale, "must be in [user_fit.min_scale, 10)");
-  if (u.candidates < 1 || u.candidates > 101)
-    return bad("user_fit.candidates", u.candidates, "must be in 1..101");
-  if (u.rounds < 0 || u.rounds > 10) return bad("user_fit.rounds", u.rounds, "must be in 0..10");
-  if (u.frames < 1 || u.frames > 20) return bad("user_fit.frames", u.frames, "must be in 1..20");
-  if (u.frame_spacing < 1 || u.frame_spacing > 1000)
-    return bad("user_fit.frame_spacing", u.frame_spacing, "must be in 1..1000");
-  if (u.iterations_per_candidate < 0 || u.iterations_per_candidate > 1000)
-    return bad("user_fit.iterations_per_candidate", u.iterations_per_candidate,
-               "must be in 0..1000");
-  if (!(recovery.sim_ratio >= 0 && recovery.sim_ratio <= 1))
-    return bad("recovery.sim_ratio", recovery.sim_ratio, "must be in [0, 1]");
-  if (!(recovery.iou_drop >= 0 && recovery.iou_drop <= 1))
-    return bad("recovery.iou_drop", recovery.iou_drop, "must be in [0, 1]");
-  if (recovery.window < 3 || recovery.window > 1000)
-    return bad("recovery.window", recovery.window, "must be in 3..1000");
-  if (!(recovery.max_col >= 0 && recovery.max_col <= 1))
-    return bad("recovery.max_col", recovery.max_col, "must be in [0, 1]");
-  if (!(recovery.finger_shift_mm >= 0 && recovery.finger_shift_mm <= 100))
-    return bad("recovery.finger_shift_mm", recovery.finger_shift_mm, "must be in [0, 100]");
-  if (!(recovery.min_iou >= 0 && recovery.min_iou <= 1))
-    return bad("recovery.min_iou", recovery.min_iou, "must be in [0, 1]");
-  if (recovery.turns < 1 || recovery.turns > kMaxHypothesisTurns)
-    return bad("recovery.turns", recovery.turns,
-               fmt::format("must be in 1..{}", kMaxHypothesisTurns));
-  if (recovery.shifts < 1 || recovery.shifts > kMaxHypothesisShifts)
-    return bad("recovery.shifts", recovery.shifts,
-               fmt::format("must be in 1..{}", kMaxHypothesisShifts));
-  if (recovery.second_look_iterations < 0 || recovery.second_look_iterations > 1000)
-    return bad("recovery.second_look_iterations", recovery.second_look_iterations,
-               "must be in 0..1000");
-  if (!power_of_two(recovery.min_leaf_px) || recovery.min_leaf_px < p.min_leaf_px ||
-      recovery.min_leaf_px > p.max_leaf_px)
-    return bad("recovery.min_leaf_px", recovery.min_leaf_px,
+  if (!(step_grow >= 1 && std::isfinite(step_grow)))
+    return Bad("step.grow", step_grow, "must be a finite value >= 1");
+  if (!(step_shrink > 0 && step_shrink < 1))
+    return Bad("step.shrink", step_shrink, "must be in (0, 1)");
+  if (!(carry_floor > 0 && carry_floor <= 1))
+    return Bad("step.carry_floor", carry_floor, "must be in (0, 1]");
+  return std::nullopt;
+}
+
+std::optional<std::string> UserFitOptions::Check() const {
+  if (!(min_scale > 0 && min_scale < 10))
+    return Bad("user_fit.min_scale", min_scale, "must be in (0, 10)");
+  if (!(max_scale >= min_scale && max_scale < 10))
+    return Bad("user_fit.max_scale", max_scale, "must be in [user_fit.min_scale, 10)");
+  if (candidates < 1 || candidates > 101)
+    return Bad("user_fit.candidates", candidates, "must be in 1..101");
+  if (rounds < 0 || rounds > 10) return Bad("user_fit.rounds", rounds, "must be in 0..10");
+  if (frames < 1 || frames > 20) return Bad("user_fit.frames", frames, "must be in 1..20");
+  if (frame_spacing < 1 || frame_spacing > 1000)
+    return Bad("user_fit.frame_spacing", frame_spacing, "must be in 1..1000");
+  if (iterations_per_candidate < 0 || iterations_per_candidate > 1000)
+    return Bad("user_fit.iterations_per_candidate", iterations_per_candidate, "must be in 0..1000");
+  return std::nullopt;
+}
+
+std::optional<std::string> RecoveryOptions::Check() const {
+  if (!(sim_ratio >= 0 && sim_ratio <= 1))
+    return Bad("recovery.sim_ratio", sim_ratio, "must be in [0, 1]");
+  if (!(iou_drop >= 0 && iou_drop <= 1))
+    return Bad("recovery.iou_drop", iou_drop, "must be in [0, 1]");
+  if (window < 3 || window > 1000) return Bad("recovery.window", window, "must be in 3..1000");
+  if (!(max_col >= 0 && max_col <= 1)) return Bad("recovery.max_col", max_col, "must be in [0, 1]");
+  if (!(finger_shift_mm >= 0 && finger_shift_mm <= 100))
+    return Bad("recovery.finger_shift_mm", finger_shift_mm, "must be in [0, 100]");
+  if (!(min_iou >= 0 && min_iou <= 1)) return Bad("recovery.min_iou", min_iou, "must be in [0, 1]");
+  if (turns < 1 || turns > kMaxHypothesisTurns)
+    return Bad("recovery.turns", turns, fmt::format("must be in 1..{}", kMaxHypothesisTurns));
+  if (shifts < 1 || shifts > kMaxHypothesisShifts)
+    return Bad("recovery.shifts", shifts, fmt::format("must be in 1..{}", kMaxHypothesisShifts));
+  if (second_look_iterations < 0 || second_look_iterations > 1000)
+    return Bad("recovery.second_look_iterations", second_look_iterations, "must be in 0..1000");
+  if (!PowerOfTwo(min_leaf_px))
+    return Bad("recovery.min_leaf_px", min_leaf_px, "must be a power of two");
+  return std::nullopt;
+}
+
+std::optional<std::string> TrackerConfig::Check() const {
+  for (auto e : {hands.Check(), preprocess.Check(), objective.Check(), optimizer.Check(),
+                 user_fit.Check(), recovery.Check()})
+    if (e) return e;
+  // Across the structs.
+  // The largest connected surface is one of the two hands.
+  if (hands.count == 2 && preprocess.component_step_mm > 0)
+    return Bad("preprocess.component_step_mm", preprocess.component_step_mm,
+               "must be 0 (off) with hands.count = 2: it keeps only one of the hands");
+  if (recovery.min_leaf_px < preprocess.min_leaf_px ||
+      recovery.min_leaf_px > preprocess.max_leaf_px)
+    return Bad("recovery.min_leaf_px", recovery.min_leaf_px,
                "must be a power of two from quadtree.min_leaf_px to quadtree.max_leaf_px");
   return std::nullopt;
 }

@@ -30,6 +30,9 @@ struct PreprocessOptions {
   // for real scenes with other surfaces in range. 0 = off, the default: the paper does
   // not do it and synthdexter has nothing else in range.
   double component_step_mm = 0;
+
+  // Empty when valid, else a message naming the key and the bad value.
+  std::optional<std::string> Check() const;
 };
 
 struct ObjectiveOptions {
@@ -55,6 +58,9 @@ struct ObjectiveOptions {
   double collision_sigma_scale = 0.5;
   // E_smo adds angle second differences in rad and translation ones in mm times this.
   double smo_translation_per_mm = 0.01;
+
+  // Empty when valid, else a message naming the key and the bad value.
+  std::optional<std::string> Check() const;
 };
 
 struct OptimizerOptions {
@@ -89,6 +95,9 @@ struct OptimizerOptions {
   // the error then creeps from 12 to 25 mm over the 9 frames after the recovery.
   bool carry_steps = true;
   double carry_floor = 0.5;
+
+  // Empty when valid, else a message naming the key and the bad value.
+  std::optional<std::string> Check() const;
 };
 
 struct UserFitOptions {
@@ -112,6 +121,9 @@ struct UserFitOptions {
   // 14.79 -> 15.94): compared by silhouette IoU over tracked frames the lengths shrink.
   int frames = 1;
   int frame_spacing = 10;
+
+  // Empty when valid, else a message naming the key and the bad value.
+  std::optional<std::string> Check() const;
 };
 
 inline constexpr int kMaxHypothesisTurns = 5;
@@ -166,6 +178,9 @@ struct RecoveryOptions {
   // as good on synthdev, but a wrong pose it reaches then competes in the recovery, and
   // TrackerTest.FollowsAKnownMotion ends 18.7 mm off on a frame it now tracks in 13.5.)
   int second_look_iterations = 20;
+
+  // Empty when valid, else a message naming the key and the bad value.
+  std::optional<std::string> Check() const;
 };
 
 // Which hands are tracked (tracker.h, two_hand_tracker.h).
@@ -181,6 +196,9 @@ struct HandsOptions {
   // synthtwohands_dev: right / left 20.78 / 18.60 mm against 21.76 / 21.56 without, the left
   // hand behind the right on crossing's overlap frames 45.4 against 60.3 mm.
   bool occlusion = true;
+
+  // Empty when valid, else a message naming the key and the bad value.
+  std::optional<std::string> Check() const;
 };
 
 struct TrackerConfig {
@@ -191,7 +209,8 @@ struct TrackerConfig {
   UserFitOptions user_fit;
   RecoveryOptions recovery;
 
-  // Empty when valid, else a message naming the key and the bad value.
+  // Empty when valid, else a message naming the key and the bad value: each struct's
+  // Check(), then what relates them.
   std::optional<std::string> Check() const;
 };
 
