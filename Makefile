@@ -22,7 +22,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
+.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
 
 all: build
 
@@ -82,6 +82,26 @@ sweep-dev: dev-seeds
 	@/usr/bin/python3 scripts/sweep_across.py $(foreach d,$(DEV_SEED_DIRS),$(SWEEP_OUT)/$(notdir $(d))) \
 	  --out $(SWEEP_OUT)/across.md
 	@cat $(SWEEP_OUT)/across.md
+
+# How far a figure moves when the depth moves by far less than any sensor's noise: the
+# default tracker and the paper's method on SENS_DATA (synthdev), each as it is and with
+# preprocess.jitter_mm = JITTER_MM for each of JITTER_SEEDS, into $(SENSITIVITY_OUT)/<config>
+# and <config>_plain (handtrack sweep), summarised in $(SENSITIVITY_OUT)/spread.md (.json)
+# by scripts/jitter_spread.py.
+SENS_DATA ?= $(DEV_DIR)
+JITTER_MM ?= 0.01
+JITTER_SEEDS ?= 1,2,3,4,5,6,7,8
+SENSITIVITY_OUT ?= results/latest/sensitivity
+sensitivity: $(if $(filter $(DEV_DIR),$(SENS_DATA)),dev-data,build)
+	@for c in default paper; do \
+	  $(HANDTRACK) sweep --data $(SENS_DATA) --config eval/configs/$$c.json \
+	    --out $(SENSITIVITY_OUT)/$${c}_plain --param preprocess.jitter_mm=0 || exit 1; \
+	  $(HANDTRACK) sweep --data $(SENS_DATA) --config eval/configs/$$c.json \
+	    --out $(SENSITIVITY_OUT)/$$c --param preprocess.jitter_mm=$(JITTER_MM) \
+	    --param preprocess.jitter_seed=$(JITTER_SEEDS) || exit 1; done
+	@/usr/bin/python3 scripts/jitter_spread.py \
+	  default=$(SENSITIVITY_OUT)/default_plain,$(SENSITIVITY_OUT)/default \
+	  paper=$(SENSITIVITY_OUT)/paper_plain,$(SENSITIVITY_OUT)/paper --out $(SENSITIVITY_OUT)/spread.md
 
 # The rows (eval/configs/README.md): the project's default tracker (the primary, "tracker"),
 # the paper's method as published ("paper"), the default without recovery and from a wrong

@@ -128,6 +128,32 @@ TEST(Preprocess, MedianRemovesAnIsolatedFlyingPixel) {
 // The filter against the definition: the median of the valid pixels of each window
 // (nth_element), kept only when most of the window is valid; random depths with a fifth
 // of the pixels invalid, so that every count of valid pixels occurs.
+// preprocess.jitter_mm: the pixels in range move by at most that much, a fixed pattern of
+// the seed; the others stay out.
+TEST(Preprocess, JitterMovesThePixelsInRangeByAtMostItsAmplitude) {
+  DepthImage depth;
+  depth.width = 8, depth.height = 4;
+  depth.depth_mm.assign(32, 300.f);
+  depth.depth_mm[5] = 0.f, depth.depth_mm[6] = 900.f;  // invalid, out of range
+  PreprocessOptions o;
+  o.median_size = 1;
+  const DepthImage plain = FilterDepth(depth, o);
+  o.jitter_mm = 0.01, o.jitter_seed = 3;
+  const DepthImage a = FilterDepth(depth, o), again = FilterDepth(depth, o);
+  o.jitter_seed = 4;
+  const DepthImage b = FilterDepth(depth, o);
+  EXPECT_EQ(a.depth_mm, again.depth_mm);
+  EXPECT_NE(a.depth_mm, b.depth_mm);
+  EXPECT_NE(a.depth_mm, plain.depth_mm);
+  for (size_t i = 0; i < 32; ++i) {
+    if (i == 5 || i == 6) {
+      EXPECT_EQ(a.depth_mm[i], 0.f);
+    } else {
+      EXPECT_NEAR(a.depth_mm[i], 300.0, 0.01 + 1e-4) << i;
+    }
+  }
+}
+
 TEST(Preprocess, MedianMatchesThePlainDefinition) {
   for (const int size : {3, 5}) {
     DepthImage depth(41, 29);

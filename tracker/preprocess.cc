@@ -114,8 +114,32 @@ void MedianFilterInPlace(DepthImage& image, int size, PixelBox box) {
 
 }  // namespace
 
+namespace {
+
+// preprocess.jitter_mm: each valid pixel in `valid` moved by up to amplitude_mm, a fixed
+// pattern drawn from a hash (splitmix64) of the seed and the pixel's index.
+void Jitter(DepthImage& image, const PixelBox& valid, double amplitude_mm, int seed) {
+  for (int v = valid.v0; v <= valid.v1; ++v) {
+    for (int u = valid.u0; u <= valid.u1; ++u) {
+      const size_t i = static_cast<size_t>(v) * image.width + u;
+      if (!(image.depth_mm[i] > 0)) continue;
+      uint64_t h =
+          (static_cast<uint64_t>(static_cast<uint32_t>(seed)) << 32 | i) + 0x9e3779b97f4a7c15ull;
+      h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+      h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+      h ^= h >> 31;
+      const double unit = static_cast<double>(h >> 11) * 0x1.0p-53;  // [0, 1)
+      image.depth_mm[i] += static_cast<float>(amplitude_mm * (2 * unit - 1));
+    }
+  }
+}
+
+}  // namespace
+
 void FilterDepth(const DepthImage& depth, const PreprocessOptions& options, DepthImage& out) {
   const PixelBox valid = RangeCut(depth, options, out);
+  if (options.jitter_mm > 0 && !valid.empty())
+    Jitter(out, valid, options.jitter_mm, options.jitter_seed);
   if (options.median_size <= 1 || valid.empty()) return;
   const int r = options.median_size / 2;
   MedianFilterInPlace(

@@ -24,6 +24,8 @@ void ForEachConfigField(TrackerConfig& c,
   fn("quadtree.min_leaf_px", &c.preprocess.min_leaf_px);
   fn("preprocess.forearm_cut_mm", &c.preprocess.forearm_cut_mm);
   fn("preprocess.component_step_mm", &c.preprocess.component_step_mm);
+  fn("preprocess.jitter_mm", &c.preprocess.jitter_mm);
+  fn("preprocess.jitter_seed", &c.preprocess.jitter_seed);
   // The terms' switches, then their weights, from the table (energy_terms.h).
   for (size_t i = 0; i < kNumEnergyTerms; ++i)
     fn(kEnergyTerms[i].switch_key, &c.objective.terms[i].on);
@@ -140,6 +142,8 @@ std::optional<std::string> PreprocessOptions::Check() const {
   if (!(component_step_mm >= 0 && std::isfinite(component_step_mm)))
     return Bad("preprocess.component_step_mm", component_step_mm,
                "must be a finite value >= 0 (0 = off)");
+  if (!(jitter_mm >= 0 && jitter_mm <= 10))
+    return Bad("preprocess.jitter_mm", jitter_mm, "must be in [0, 10] (0 = off)");
   if (!PowerOfTwo(max_leaf_px) || max_leaf_px > 256)
     return Bad("quadtree.max_leaf_px", max_leaf_px, "must be a power of two up to 256");
   if (!PowerOfTwo(min_leaf_px) || min_leaf_px > max_leaf_px)

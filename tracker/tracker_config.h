@@ -30,6 +30,12 @@ struct PreprocessOptions {
   // for real scenes with other surfaces in range. 0 = off, the default: the paper does
   // not do it and synthdexter has nothing else in range.
   double component_step_mm = 0;
+  // An experiment of sensitivity, not of tracking: > 0 moves every pixel kept by the range
+  // cut by up to this much (mm), a fixed pattern of jitter_seed, before the median. A
+  // tracker whose figures change much with 0.01 mm (far below any sensor's noise) is
+  // chaotic there, and differences of that size between configs are not its settings'.
+  double jitter_mm = 0;
+  int jitter_seed = 1;
 
   // Empty when valid, else a message naming the key and the bad value.
   std::optional<std::string> Check() const;
