@@ -85,9 +85,9 @@ sweep-dev: dev-seeds
 
 # How far a figure moves when the depth moves by far less than any sensor's noise: the
 # default tracker and the paper's method on SENS_DATA (synthdev), each as it is and with
-# preprocess.jitter_mm = JITTER_MM for each of JITTER_SEEDS, into $(SENSITIVITY_OUT)/<config>
-# and <config>_plain (handtrack sweep), summarised in $(SENSITIVITY_OUT)/spread.md (.json)
-# by scripts/jitter_spread.py.
+# preprocess.jitter_mm = JITTER_MM for each of JITTER_SEEDS (handtrack sweep, into
+# $(SENSITIVITY_OUT)/runs/<config> and <config>_plain), summarised in
+# $(SENSITIVITY_OUT)/spread.md (.json) by scripts/jitter_spread.py.
 SENS_DATA ?= $(DEV_DIR)
 JITTER_MM ?= 0.01
 JITTER_SEEDS ?= 1,2,3,4,5,6,7,8
@@ -95,13 +95,14 @@ SENSITIVITY_OUT ?= results/latest/sensitivity
 sensitivity: $(if $(filter $(DEV_DIR),$(SENS_DATA)),dev-data,build)
 	@for c in default paper; do \
 	  $(HANDTRACK) sweep --data $(SENS_DATA) --config eval/configs/$$c.json \
-	    --out $(SENSITIVITY_OUT)/$${c}_plain --param preprocess.jitter_mm=0 || exit 1; \
+	    --out $(SENSITIVITY_OUT)/runs/$${c}_plain --param preprocess.jitter_mm=0 || exit 1; \
 	  $(HANDTRACK) sweep --data $(SENS_DATA) --config eval/configs/$$c.json \
-	    --out $(SENSITIVITY_OUT)/$$c --param preprocess.jitter_mm=$(JITTER_MM) \
+	    --out $(SENSITIVITY_OUT)/runs/$$c --param preprocess.jitter_mm=$(JITTER_MM) \
 	    --param preprocess.jitter_seed=$(JITTER_SEEDS) || exit 1; done
 	@/usr/bin/python3 scripts/jitter_spread.py \
-	  default=$(SENSITIVITY_OUT)/default_plain,$(SENSITIVITY_OUT)/default \
-	  paper=$(SENSITIVITY_OUT)/paper_plain,$(SENSITIVITY_OUT)/paper --out $(SENSITIVITY_OUT)/spread.md
+	  default=$(SENSITIVITY_OUT)/runs/default_plain,$(SENSITIVITY_OUT)/runs/default \
+	  paper=$(SENSITIVITY_OUT)/runs/paper_plain,$(SENSITIVITY_OUT)/runs/paper \
+	  --out $(SENSITIVITY_OUT)/spread.md
 
 # The rows (eval/configs/README.md): the project's default tracker (the primary, "tracker"),
 # the paper's method as published ("paper"), the default without recovery and from a wrong

@@ -3,8 +3,9 @@
 # tracker or its defaults: synthdexter (the test set: eval and ablation), synthtwohands
 # (the two-hand set) and synthtwohands_alone (each of its hands alone, with vs_alone.md),
 # synthdev (the development set), synthtwohands_dev and synthtwohands_dev_alone (the
-# two-hand development set), the regression reference, the real frames and the real
-# sequences.
+# two-hand development set), the sensitivity of synthdev's and synthdexter's figures to a
+# jitter of the depth (make sensitivity), the regression reference, the real frames and
+# the real sequences.
 # Run from a clean work tree (the results record the git revision; a dirty tree shows as
 # "-dirty"), then review and commit results/.
 # Usage: scripts/update_reference_results.sh   (after `make build`)
@@ -23,6 +24,8 @@ step make eval-two-hands OUT=results EVAL_FLAGS=--no-pictures
 step make ablation OUT=results/synthdexter
 step make dev-data
 step make eval DATA=data/synthdev OUT=results/synthdev EVAL_FLAGS=--no-pictures
+step make sensitivity SENSITIVITY_OUT=results/synthdev/sensitivity
+step make sensitivity SENS_DATA=data/synthdexter SENSITIVITY_OUT=results/synthdexter/sensitivity
 step make eval-two-hands-dev OUT=results EVAL_FLAGS=--no-pictures
 step bash scripts/regression_run.sh build/eval/handtrack build/regression_data --update
 step make real-frames

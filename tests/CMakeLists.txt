@@ -65,6 +65,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME sweep_across_script
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_across_test.py
                    ${HT_SOURCE_ROOT}/scripts/sweep_across.py)
+  # scripts/jitter_spread.py (make sensitivity's spread of each figure) on tiny sweep.csv files.
+  add_test(NAME jitter_spread_script
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/jitter_spread_test.py
+                   ${HT_SOURCE_ROOT}/scripts/jitter_spread.py)
 endif()
 
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed

@@ -128,29 +128,31 @@ TEST(Preprocess, MedianRemovesAnIsolatedFlyingPixel) {
 // The filter against the definition: the median of the valid pixels of each window
 // (nth_element), kept only when most of the window is valid; random depths with a fifth
 // of the pixels invalid, so that every count of valid pixels occurs.
-// preprocess.jitter_mm: the pixels in range move by at most that much, a fixed pattern of
-// the seed; the others stay out.
-TEST(Preprocess, JitterMovesThePixelsInRangeByAtMostItsAmplitude) {
-  DepthImage depth;
-  depth.width = 8, depth.height = 4;
-  depth.depth_mm.assign(32, 300.f);
-  depth.depth_mm[5] = 0.f, depth.depth_mm[6] = 900.f;  // invalid, out of range
+// preprocess.jitter_mm: each leaf's depth moves by at most that much, a fixed pattern of
+// the seed; the leaves stay the same cells.
+TEST(Preprocess, JitterMovesEachLeafsDepthByAtMostItsAmplitude) {
+  DepthImage depth(64, 48);
+  for (int v = 0; v < 48; ++v)
+    for (int u = 0; u < 64; ++u) depth.at(u, v) = static_cast<float>(300 + (u / 8) * 7);
   PreprocessOptions o;
-  o.median_size = 1;
-  const DepthImage plain = FilterDepth(depth, o);
+  const ImageMixture plain = BuildImageMixture(FilterDepth(depth, o), Senz3dIntrinsics(), o);
   o.jitter_mm = 0.01, o.jitter_seed = 3;
-  const DepthImage a = FilterDepth(depth, o), again = FilterDepth(depth, o);
+  const ImageMixture a = BuildImageMixture(FilterDepth(depth, o), Senz3dIntrinsics(), o);
+  const ImageMixture again = BuildImageMixture(FilterDepth(depth, o), Senz3dIntrinsics(), o);
   o.jitter_seed = 4;
-  const DepthImage b = FilterDepth(depth, o);
-  EXPECT_EQ(a.depth_mm, again.depth_mm);
-  EXPECT_NE(a.depth_mm, b.depth_mm);
-  EXPECT_NE(a.depth_mm, plain.depth_mm);
-  for (size_t i = 0; i < 32; ++i) {
-    if (i == 5 || i == 6) {
-      EXPECT_EQ(a.depth_mm[i], 0.f);
-    } else {
-      EXPECT_NEAR(a.depth_mm[i], 300.0, 0.01 + 1e-4) << i;
-    }
+  const ImageMixture b = BuildImageMixture(FilterDepth(depth, o), Senz3dIntrinsics(), o);
+  ASSERT_EQ(a.gaussians.size(), plain.gaussians.size());
+  ASSERT_GT(a.gaussians.size(), 4u);
+  EXPECT_TRUE((a.depth_mm == again.depth_mm).all());
+  EXPECT_FALSE((a.depth_mm == b.depth_mm).all());
+  EXPECT_FALSE((a.depth_mm == plain.depth_mm).all());
+  // The same cells, each within the amplitude.
+  for (const ImageGaussian& g : a.gaussians) {
+    const auto same = std::find_if(plain.gaussians.begin(), plain.gaussians.end(), [&](auto& p) {
+      return p.u_px == g.u_px && p.v_px == g.v_px && p.sigma_px == g.sigma_px;
+    });
+    ASSERT_NE(same, plain.gaussians.end()) << g.u_px << ", " << g.v_px;
+    EXPECT_NEAR(g.depth_mm, same->depth_mm, 0.01);
   }
 }
 

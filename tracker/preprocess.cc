@@ -114,32 +114,8 @@ void MedianFilterInPlace(DepthImage& image, int size, PixelBox box) {
 
 }  // namespace
 
-namespace {
-
-// preprocess.jitter_mm: each valid pixel in `valid` moved by up to amplitude_mm, a fixed
-// pattern drawn from a hash (splitmix64) of the seed and the pixel's index.
-void Jitter(DepthImage& image, const PixelBox& valid, double amplitude_mm, int seed) {
-  for (int v = valid.v0; v <= valid.v1; ++v) {
-    for (int u = valid.u0; u <= valid.u1; ++u) {
-      const size_t i = static_cast<size_t>(v) * image.width + u;
-      if (!(image.depth_mm[i] > 0)) continue;
-      uint64_t h =
-          (static_cast<uint64_t>(static_cast<uint32_t>(seed)) << 32 | i) + 0x9e3779b97f4a7c15ull;
-      h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
-      h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
-      h ^= h >> 31;
-      const double unit = static_cast<double>(h >> 11) * 0x1.0p-53;  // [0, 1)
-      image.depth_mm[i] += static_cast<float>(amplitude_mm * (2 * unit - 1));
-    }
-  }
-}
-
-}  // namespace
-
 void FilterDepth(const DepthImage& depth, const PreprocessOptions& options, DepthImage& out) {
   const PixelBox valid = RangeCut(depth, options, out);
-  if (options.jitter_mm > 0 && !valid.empty())
-    Jitter(out, valid, options.jitter_mm, options.jitter_seed);
   if (options.median_size <= 1 || valid.empty()) return;
   const int r = options.median_size / 2;
   MedianFilterInPlace(
@@ -239,6 +215,20 @@ struct Level {
   }
 };
 
+// preprocess.jitter_mm: a leaf's depth moved by up to amplitude_mm, a fixed pattern drawn
+// from a hash (splitmix64) of the seed and the cell (its side and position).
+double Jitter(double amplitude_mm, int seed, int size, int cu, int cv) {
+  uint64_t h = (static_cast<uint64_t>(static_cast<uint32_t>(seed)) << 40) ^
+               (static_cast<uint64_t>(size) << 32) ^ (static_cast<uint64_t>(cv) << 16) ^
+               static_cast<uint64_t>(cu);
+  h += 0x9e3779b97f4a7c15ull;
+  h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+  h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+  h ^= h >> 31;
+  const double unit = static_cast<double>(h >> 11) * 0x1.0p-53;  // [0, 1)
+  return amplitude_mm * (2 * unit - 1);
+}
+
 void Subdivide(const std::vector<Level>& levels, int level, int cu, int cv,
                const CameraIntrinsics& camera, const PreprocessOptions& o,
                std::vector<ImageGaussian>& out) {
@@ -255,7 +245,8 @@ void Subdivide(const std::vector<Level>& levels, int level, int cu, int cv,
   // Pixel centres of the cell span [cu * size, (cu + 1) * size - 1].
   const double a = l.size;
   const double u = cu * a + 0.5 * (a - 1), v = cv * a + 0.5 * (a - 1),
-               depth = l.sum[i] / l.count[i];
+               depth = l.sum[i] / l.count[i] +
+                       (o.jitter_mm > 0 ? Jitter(o.jitter_mm, o.jitter_seed, l.size, cu, cv) : 0);
   out.push_back({u, v, a / std::numbers::sqrt2, depth, camera.Unproject(u, v, depth)});
 }
 

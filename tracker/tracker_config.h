@@ -30,10 +30,12 @@ struct PreprocessOptions {
   // for real scenes with other surfaces in range. 0 = off, the default: the paper does
   // not do it and synthdexter has nothing else in range.
   double component_step_mm = 0;
-  // An experiment of sensitivity, not of tracking: > 0 moves every pixel kept by the range
-  // cut by up to this much (mm), a fixed pattern of jitter_seed, before the median. A
-  // tracker whose figures change much with 0.01 mm (far below any sensor's noise) is
-  // chaotic there, and differences of that size between configs are not its settings'.
+  // An experiment of sensitivity, not of tracking: > 0 moves the depth of every quadtree
+  // leaf's Gaussian by up to this much (mm), a fixed pattern of jitter_seed (after the
+  // leaves are chosen, so that it does not decide a cell whose depth spread is exactly
+  // quadtree.c_mm, as integer-mm depths often have). A tracker whose figures change much
+  // with 0.01 mm (far below any sensor's noise) is chaotic there: differences of that
+  // size between configs are not their settings'.
   double jitter_mm = 0;
   int jitter_seed = 1;
 
