@@ -32,14 +32,13 @@ struct EnergyTerm {
   TermFunction evaluate;
 };
 
-double SimilarityTerm(const TermInput&, double, TermGradient*,
-                      ObjectiveTerms&);  // similarity_term.cc
-double CollisionTerm(const TermInput&, double, TermGradient*,
-                     ObjectiveTerms&);                                          // collision_term.cc
-double DanglingTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);  // dangling_term.cc
-double LimitTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);     // limit_term.cc
-double SmoothnessTerm(const TermInput&, double, TermGradient*,
-                      ObjectiveTerms&);  // smoothness_term.cc
+// The paper's five terms, one file each: similarity_term.cc, collision_term.cc,
+// dangling_term.cc, limit_term.cc, smoothness_term.cc.
+double SimilarityTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
+double CollisionTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
+double DanglingTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
+double LimitTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
+double SmoothnessTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
 
 // E = E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo, with the paper's weights;
 // evaluated, and summed, in this order.
