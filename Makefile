@@ -73,13 +73,20 @@ dev-seeds: dev-data
 
 # One sweep on synthdev and its other seeds, side by side in $(SWEEP_OUT)/across.md
 # (scripts/sweep_across.py). PARAMS: handtrack sweep's --param values, the current setting
-# first, e.g. make sweep-dev PARAMS="iterations=10,15 alpha=0.5,0.8".
+# first, e.g. make sweep-dev PARAMS="iterations=10,15 alpha=0.5,0.8". SWEEP_JITTER: jitter
+# seeds (e.g. 1,2), each point then run on each draw jittered by 0.01 mm with each seed
+# (preprocess.jitter_mm: make sensitivity) and its figures their mean: a plain run is one
+# sample of a chaotic figure, and the defaults were chosen on the plain ones.
 SWEEP_OUT ?= results/latest/sweep_dev
+SWEEP_JITTER ?=
+SWEEP_JITTER_PARAMS := $(if $(SWEEP_JITTER),--param preprocess.jitter_mm=0.01 --param preprocess.jitter_seed=$(SWEEP_JITTER))
 sweep-dev: dev-seeds
 	@test -n "$(PARAMS)" || { echo 'sweep-dev: set PARAMS, e.g. make sweep-dev PARAMS="iterations=10,15"'; exit 2; }
 	@for d in $(DEV_SEED_DIRS); do \
-	  $(HANDTRACK) sweep --data $$d --out $(SWEEP_OUT)/$$(basename $$d) $(foreach p,$(PARAMS),--param $(p)) || exit 1; done
+	  $(HANDTRACK) sweep --data $$d --out $(SWEEP_OUT)/$$(basename $$d) $(foreach p,$(PARAMS),--param $(p)) \
+	    $(SWEEP_JITTER_PARAMS) || exit 1; done
 	@/usr/bin/python3 scripts/sweep_across.py $(foreach d,$(DEV_SEED_DIRS),$(SWEEP_OUT)/$(notdir $(d))) \
+	  $(if $(SWEEP_JITTER),--average-over preprocess.jitter_mm --average-over preprocess.jitter_seed) \
 	  --out $(SWEEP_OUT)/across.md
 	@cat $(SWEEP_OUT)/across.md
 

@@ -3,12 +3,14 @@
 side by side: a difference of 1-2 mm on one development set is often noise (a sequence
 that fails or not), so a setting is worth taking when it wins on most of them.
 
-Usage: sweep_across.py SWEEP_DIR [SWEEP_DIR ...] [--out FILE]
+Usage: sweep_across.py SWEEP_DIR [SWEEP_DIR ...] [--average-over KEY ...] [--out FILE]
   each SWEEP_DIR the output of `handtrack sweep` (its sweep.csv) on one dataset, all with
   the same grid. Writes a markdown table (to FILE, else stdout): per configuration its
   mean fingertip error on each dataset, the mean over them, the mean share of frames that
   tried recovery, and on how many datasets it beats the first configuration (the grid's
-  first point: put the current setting first)."""
+  first point: put the current setting first). With --average-over (repeatable), the grid
+  points that differ only in those keys are one configuration, its figures their mean
+  (e.g. over preprocess.jitter_seed: `make sweep-dev SWEEP_JITTER=...`)."""
 
 import argparse
 import csv
@@ -16,7 +18,12 @@ import os
 import sys
 
 
-def read_sweep(folder):
+def without_keys(config, keys):
+    """The grid point's name without the settings of these keys."""
+    return ",".join(p for p in config.split(",") if p.split("=", 1)[0] not in keys)
+
+
+def read_sweep(folder, average_over=()):
     path = os.path.join(folder, "sweep.csv")
     if not os.path.isfile(path):
         sys.exit(f"sweep_across.py: {path} does not exist (not a `handtrack sweep` output?)")
@@ -24,7 +31,7 @@ def read_sweep(folder):
         rows = list(csv.DictReader(f))
     if not rows or "mean_error_mm" not in rows[0]:
         sys.exit(f"sweep_across.py: {path} has no rows or no mean_error_mm column")
-    table = {}
+    groups = {}  # name -> (means, tried), in the grid's order
     for r in rows:
         try:
             mean = float(r["mean_error_mm"])
@@ -32,18 +39,25 @@ def read_sweep(folder):
             sys.exit(f"sweep_across.py: {path}: config {r['config']!r}: mean_error_mm "
                      f"{r['mean_error_mm']!r} is not a number")
         tried = r.get("pct_recovery_tried", "")
-        table[r["config"]] = (mean, float(tried) if tried else None)
-    return [r["config"] for r in rows], table
+        name = without_keys(r["config"], average_over) or "(as it is)"
+        means, tries = groups.setdefault(name, ([], []))
+        means.append(mean)
+        if tried:
+            tries.append(float(tried))
+    table = {name: (sum(m) / len(m), sum(t) / len(t) if t else None)
+             for name, (m, t) in groups.items()}
+    return list(groups), table
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("dirs", nargs="+")
+    parser.add_argument("--average-over", action="append", default=[], metavar="KEY")
     parser.add_argument("--out")
     args = parser.parse_args()
     order, tables = None, []
     for d in args.dirs:
-        names, table = read_sweep(d)
+        names, table = read_sweep(d, set(args.average_over))
         if order is None:
             order = names
         elif set(names) != set(order):
@@ -62,8 +76,12 @@ def main():
                      f" | **{sum(means) / len(means):.2f}** | " +
                      (f"{sum(tried) / len(tried):.1f}%" if tried else "-") +
                      (" | - |" if name == first else f" | {wins} of {len(tables)} |"))
+    averaged = (" Each the mean over the grid points that differ only in " +
+                ", ".join(f"`{k}`" for k in args.average_over) + "."
+                if args.average_over else "")
     text = ("Mean fingertip error (mm) per dataset; recovery tried: the mean over the "
-            "datasets of the share of frames that tried recovery.\n\n" + "\n".join(lines) + "\n")
+            "datasets of the share of frames that tried recovery." + averaged + "\n\n" +
+            "\n".join(lines) + "\n")
     if args.out:
         with open(args.out, "w") as f:
             f.write(text)

@@ -38,6 +38,14 @@ with tempfile.TemporaryDirectory() as root:
     run = subprocess.run([sys.executable, SCRIPT, one, other], capture_output=True, text=True)
     check(run.returncode != 0 and "other configurations" in run.stderr and "x=3" in run.stderr,
           f"a different grid is refused, naming the configurations: {run.stderr}")
+    # Averaged over a key: the points that differ only in it are one configuration.
+    jit = sweep(root, "jit", [("x=1,j=1", 10.0, 20.0), ("x=1,j=2", 12.0, 10.0),
+                              ("x=2,j=1", 9.0, 10.0), ("x=2,j=2", 10.0, 10.0)])
+    run = subprocess.run([sys.executable, SCRIPT, jit, "--average-over", "j"],
+                         capture_output=True, text=True)
+    check(run.returncode == 0, f"exit 0 (got {run.returncode}: {run.stderr})")
+    check("| x=1 | 11.00 | **11.00** | 15.0% | - |" in run.stdout, run.stdout)
+    check("| x=2 | 9.50 | **9.50** | 10.0% | 1 of 1 |" in run.stdout, run.stdout)
     run = subprocess.run([sys.executable, SCRIPT, os.path.join(root, "missing")],
                          capture_output=True, text=True)
     check(run.returncode != 0 and "sweep.csv does not exist" in run.stderr,
