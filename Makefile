@@ -74,8 +74,8 @@ dev-seeds: dev-data
 # One sweep on synthdev and its other seeds, side by side in $(SWEEP_OUT)/across.md
 # (scripts/sweep_across.py). PARAMS: handtrack sweep's --param values, the current setting
 # first, e.g. make sweep-dev PARAMS="iterations=10,15 alpha=0.5,0.8". SWEEP_JITTER: jitter
-# seeds (e.g. 1,2), each point then run on each draw jittered by 0.01 mm with each seed
-# (preprocess.jitter_mm: make sensitivity) and its figures their mean: a plain run is one
+# seeds (e.g. 1,2): each point run on each draw jittered by 0.01 mm with each seed instead
+# (preprocess.jitter_mm: make sensitivity), its figures their mean: a plain run is one
 # sample of a chaotic figure, and the defaults were chosen on the plain ones.
 SWEEP_OUT ?= results/latest/sweep_dev
 SWEEP_JITTER ?=
