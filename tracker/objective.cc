@@ -1,12 +1,9 @@
 #include "tracker/objective.h"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
-#include <utility>
 
 #include "tracker/term_input.h"
 
