@@ -9,12 +9,19 @@
 
 namespace handtrack {
 
+namespace {
+
+// A term's signed weight in E: E_sim is added, the penalties subtracted.
+double Factor(size_t term, const ObjectiveOptions& o) {
+  return term == kSimTerm ? 1.0 : -o.terms[term].weight;
+}
+
+}  // namespace
+
 double WeightedTotal(const ObjectiveTerms& t, const ObjectiveOptions& o) {
   double total = 0;
-  for (size_t i = 0; i < kNumEnergyTerms; ++i) {
-    if (!o.terms[i].on) continue;
-    total += i == kSimTerm ? t.value[i] : -(o.terms[i].weight * t.value[i]);
-  }
+  for (size_t i = 0; i < kNumEnergyTerms; ++i)
+    if (o.terms[i].on) total += Factor(i, o) * t.value[i];
   return total;
 }
 
@@ -58,11 +65,6 @@ TermInput PoseModel(const ObjectiveContext& ctx, const HandPose& theta) {
     in.depth_mm[j] = p.depth_mm;
   }
   return in;
-}
-
-// A term's signed weight in E.
-double Factor(size_t term, const ObjectiveOptions& o) {
-  return term == kSimTerm ? 1.0 : -o.terms[term].weight;
 }
 
 }  // namespace
