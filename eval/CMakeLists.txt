@@ -34,6 +34,7 @@ add_library(handtrack_eval
   sequence_result.cc
   track_outputs.cc
   tracker_method.cc
+  user_model_report.cc
   write_predictions.cc
 )
 add_library(handtrack::eval ALIAS handtrack_eval)

@@ -65,7 +65,8 @@ nlohmann::json RealFramesJson(const RealFramesRun& run) {
          {{"length", s.scales.length},
           {"width", s.scales.width},
           {"depth", s.scales.depth},
-          {"sigma", s.scales.sigma}}},
+          {"sigma", s.scales.sigma},
+          {"fingers", s.scales.fingers}}},
         {"side", HandSideName(s.scales.side)},
         {"theta", Vec(s.theta, 5)}};
     if (const RealFrameScore* b = Find(run.base_config_frames, s)) {
@@ -142,7 +143,7 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
     md += "## Silhouette IoU against the hand mask\n\n";
     md +=
         "| frame | mask IoU | base config only | control | data IoU | image Gaussians | time (ms) "
-        "| scales (l, w, d, s) | side |\n";
+        "| scales (l, w, d, s, f) | side |\n";
     md += "|---|---|---|---|---|---|---|---|---|\n";
     double sum = 0, min = 1, base_sum = 0, control_sum = 0;
     int n = 0, base_n = 0;
@@ -152,11 +153,11 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
       std::optional<double> base_iou;
       if (b != nullptr && b->mask_iou.has_value()) base_iou = b->mask_iou.value();
       md += fmt::format(
-          "| {}/{} | {:.3f} | {} | {} | {:.3f} | {} | {:.0f} | {:.2f}, {:.2f}, {:.2f}, {:.2f} | {} "
-          "|\n",
+          "| {}/{} | {:.3f} | {} | {} | {:.3f} | {} | {:.0f} | {:.2f}, {:.2f}, {:.2f}, {:.2f}, "
+          "{:.2f} | {} |\n",
           s.sensor, s.frame, *s.mask_iou, Optional(base_iou), Optional(s.control_mask_iou),
           s.data_iou, s.image_gaussians, s.time_ms, s.scales.length, s.scales.width, s.scales.depth,
-          s.scales.sigma, HandSideName(s.scales.side));
+          s.scales.sigma, s.scales.fingers, HandSideName(s.scales.side));
       sum += *s.mask_iou, min = std::min(min, *s.mask_iou), ++n;
       control_sum += s.control_mask_iou.value_or(0);
       if (base_iou) base_sum += *base_iou, ++base_n;

@@ -13,6 +13,7 @@
 #include "eval/hand_scores.h"
 #include "eval/pictures.h"
 #include "eval/published_results.h"
+#include "eval/user_model_report.h"
 
 namespace handtrack::eval {
 namespace {
@@ -290,7 +291,7 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
     described = true;
   }
   if (described) out << "\n";
-  out << TwoHandsMarkdown(run) << HandSideMarkdown(run);
+  out << TwoHandsMarkdown(run) << HandSideMarkdown(run) << UserModelMarkdown(run);
   for (const MethodRun& m : run.methods) {
     out << fmt::format("## {}\n\n", m.name);
     if (!m.description.empty()) out << fmt::format("*{}*\n\n", m.description);
@@ -440,15 +441,22 @@ nlohmann::json PctBelowJson(const SequenceScore& score) {
 }
 
 nlohmann::json SummaryJson(const EvalRun& run) {
+  // A method's JSON with, of a synthetic dataset, its user model's error against the
+  // subjects' measurements.
+  auto method_json = [&](const MethodRun& m) {
+    nlohmann::json j = MethodJson(m);
+    if (nlohmann::json e = UserModelErrorJson(run, m); !e.is_null()) j["overall"]["user_model"] = e;
+    return j;
+  };
   nlohmann::json methods = nlohmann::json::object();
-  for (const MethodRun& m : run.methods) methods[m.name] = MethodJson(m);
+  for (const MethodRun& m : run.methods) methods[m.name] = method_json(m);
   nlohmann::json j = {{"dataset", run.dataset},
                       {"dataset_hash", run.dataset_hash},
                       {"dataset_role", run.dataset_info.value("role", "")},
                       {"git", run.git},
                       {"threads", run.threads}};
   if (!run.methods.empty()) {
-    const nlohmann::json primary = MethodJson(run.methods.front());
+    const nlohmann::json primary = method_json(run.methods.front());
     j["method"] = run.methods.front().name;
     j["config"] = primary["config"];
     j["sequences"] = primary["sequences"];

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "datasets/file_io.h"
 #include "eval/hand_scores.h"
 
@@ -41,15 +43,19 @@ Fingertips TipsOf(const json& j) {
 
 json ModelJson(const ModelPose& model) {
   const UserScales& s = model.scales;
-  return {{"scales", {s.length, s.width, s.depth, s.sigma}},
+  return {{"scales", {s.length, s.width, s.depth, s.sigma, s.fingers}},
           {"side", HandSideName(s.side)},
           {"theta", std::vector<double>(model.theta.data(), model.theta.data() + kNumPoseParams)}};
 }
 
 ModelPose ModelOf(const json& j) {
-  const auto s = j.at("scales").get<std::array<double, 4>>();
+  // Length, width, depth, sigma and fingers (absent from the files of before it: 1).
+  const auto s = j.at("scales").get<std::vector<double>>();
+  if (s.size() != 4 && s.size() != 5)
+    throw std::runtime_error(fmt::format("a model's scales are {} numbers, not 5", s.size()));
   const auto theta = j.at("theta").get<std::array<double, kNumPoseParams>>();
-  ModelPose model{Eigen::Map<const HandPose>(theta.data()), {s[0], s[1], s[2], s[3]}};
+  ModelPose model{Eigen::Map<const HandPose>(theta.data()),
+                  {s[0], s[1], s[2], s[3], s.size() > 4 ? s[4] : 1.0}};
   model.scales.side = SideOf(j.at("side"));
   return model;
 }

@@ -27,21 +27,22 @@ void WriteInNewFolder(const fs::path& file, const std::string& bytes) {
 
 void WritePoses(const SequenceRun& s, const fs::path& file) {
   std::ostringstream out;
-  // Columns: frame (0-based); scale_length, scale_width, scale_depth, scale_sigma (the
-  // user model's scales, tracker/user_model_fit.h, 1 = the default hand); then the 26
+  // Columns: frame (0-based); scale_length, scale_width, scale_depth, scale_sigma,
+  // scale_fingers (the user model's scales, tracker/user_model_fit.h, 1 = the default
+  // hand); then the 26
   // pose parameters of tracker/hand_pose.h in its order (wrist translation in mm in the
   // camera frame, rotations and joint angles in rad). Empty cells: the method has no pose.
-  out << "frame,scale_length,scale_width,scale_depth,scale_sigma";
+  out << "frame,scale_length,scale_width,scale_depth,scale_sigma,scale_fingers";
   for (int i = 0; i < kNumPoseParams; ++i) out << "," << PoseParamName(i);
   out << "\n";
   for (size_t f = 0; f < s.frames.size(); ++f) {
     out << f;
     if (const auto& m = s.frames[f].model) {
-      out << fmt::format(",{:.6g},{:.6g},{:.6g},{:.6g}", m->scales.length, m->scales.width,
-                         m->scales.depth, m->scales.sigma);
+      out << fmt::format(",{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}", m->scales.length, m->scales.width,
+                         m->scales.depth, m->scales.sigma, m->scales.fingers);
       for (int i = 0; i < kNumPoseParams; ++i) out << fmt::format(",{:.6g}", m->theta[i]);
     } else {
-      out << std::string(4 + kNumPoseParams, ',');
+      out << std::string(5 + kNumPoseParams, ',');
     }
     out << "\n";
   }

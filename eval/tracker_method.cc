@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "eval/config_io.h"
+#include "tracker/hand_measurements.h"
 #include "tracker/tracker.h"
 #include "tracker/two_hand_tracker.h"
 
@@ -11,7 +12,20 @@ namespace handtrack::eval {
 namespace {
 
 nlohmann::json ScalesJson(const UserScales& s) {
-  return {{"length", s.length}, {"width", s.width}, {"depth", s.depth}, {"sigma", s.sigma}};
+  return {{"length", s.length},
+          {"width", s.width},
+          {"depth", s.depth},
+          {"sigma", s.sigma},
+          {"fingers", s.fingers}};
+}
+
+// The fitted model's size in mm (hand_measurements.h), for user_model_report.h.
+nlohmann::json MeasurementsJson(const UserScales& s) {
+  const HandMeasurements m = MeasureHandModel(MakeHandModel(s));
+  return {{"hand_length_mm", m.hand_length_mm},
+          {"palm_length_mm", m.palm_length_mm},
+          {"palm_width_mm", m.palm_width_mm},
+          {"finger_thickness_mm", m.finger_thickness_mm}};
 }
 
 // A frame's hand as the method frame's own (tips, model, lost, IoU), and its counts.
@@ -51,10 +65,13 @@ class TrackerRunner : public SequenceRunner {
 
   nlohmann::json Info() const override {
     const UserScales& s = tracker_.scales();
-    nlohmann::json info = {
-        {"user_scales", ScalesJson(s)},           {"side", HandSideName(s.side)},
-        {"user_fit_ms", tracker_.user_fit_ms()},  {"lost_frames", counts_.lost},
-        {"recovery_tried_frames", counts_.tried}, {"reinitialised_frames", counts_.reinitialised}};
+    nlohmann::json info = {{"user_scales", ScalesJson(s)},
+                           {"user_model", MeasurementsJson(s)},
+                           {"side", HandSideName(s.side)},
+                           {"user_fit_ms", tracker_.user_fit_ms()},
+                           {"lost_frames", counts_.lost},
+                           {"recovery_tried_frames", counts_.tried},
+                           {"reinitialised_frames", counts_.reinitialised}};
     if (const auto d = tracker_.side_decision()) {
       info["side_decision"] = {{"side", HandSideName(d->side)},
                                {"frames", d->frames},
@@ -105,6 +122,7 @@ class TwoHandRunner : public SequenceRunner {
       const HandTracker& hand = tracker_.hand(side);
       const HandCounts& c = counts_[side == HandSide::kLeft];
       hands[std::string(HandSideName(side))] = {{"user_scales", ScalesJson(hand.scales())},
+                                                {"user_model", MeasurementsJson(hand.scales())},
                                                 {"user_fit_ms", hand.user_fit_ms()},
                                                 {"lost_frames", c.lost},
                                                 {"recovery_tried_frames", c.tried},

@@ -38,6 +38,8 @@ ht_add_test(tracker_test handtrack::tracker)
 # The skeleton and its point Jacobian; the optimiser, the user-model fit and the hand blob.
 ht_add_test(skeleton_test handtrack::tracker)
 ht_add_test(optimizer_test handtrack::tracker)
+# The user-specific fit on the generator's subjects, whose measurements it knows.
+ht_add_test(user_model_test handtrack::tracker handtrack::synth)
 ht_add_test(real_frames_test handtrack::eval GTest::gmock)
 # The tracker on the vendored real sequences against their hand masks (floors).
 ht_add_test(real_sequences_test handtrack::eval)

@@ -236,8 +236,8 @@ void ExpectTrackOutputs(const fs::path& out, const std::string& seq, int frames)
   const std::vector<std::string> poses = Lines(out / "poses" / "tracker" / (seq + ".csv"));
   ASSERT_EQ(poses.size(), static_cast<size_t>(frames) + 1);
   EXPECT_THAT(poses[0], testing::StartsWith("frame,scale_length,scale_width,scale_depth,"
-                                            "scale_sigma,tx_mm,"));
-  EXPECT_EQ(std::count(poses[1].begin(), poses[1].end(), ','), 30) << poses[1];
+                                            "scale_sigma,scale_fingers,tx_mm,"));
+  EXPECT_EQ(std::count(poses[1].begin(), poses[1].end(), ','), 31) << poses[1];
   const std::string report = ReadText(out / "report.md");
   EXPECT_THAT(report, HasSubstr("| " + seq + " | " + std::to_string(frames) + " |"));
   EXPECT_THAT(report, HasSubstr("pictures/" + seq + "_gallery.png"));

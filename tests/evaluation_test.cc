@@ -23,6 +23,7 @@
 #include "eval/provenance.h"
 #include "eval/report.h"
 #include "eval/tracker_method.h"
+#include "eval/user_model_report.h"
 #include "test_files.h"
 #include "test_scenes.h"
 
@@ -311,6 +312,50 @@ TEST(Provenance, DatasetHashFollowsTheDataOnly) {
     b.Write("seq/tof/depth/000000.png", changed);
     EXPECT_NE(DatasetHash(b.path()), hash) << "byte " << i;
   }
+}
+
+// A synthetic dataset's subjects against the fitted models: a single-hand sequence's and
+// a two-hand sequence's hand, in % of the subject's; a sequence without a subject and a
+// method without a user model are left out.
+TEST(UserModelReport, FittedModelAgainstTheSubject) {
+  EvalRun run;
+  run.dataset_info = nlohmann::json::parse(R"({
+    "subjects": {"2": {"hand_length_mm": 160, "palm_length_mm": 85, "palm_width_mm": 75,
+                       "finger_thickness_mm": 16}},
+    "sequences": {"a": {"subject": 2}, "b": {"hands": {"right": {"subject": 2}}}, "c": {}}})");
+  auto model = [](double length) {
+    return nlohmann::json{{"hand_length_mm", length},
+                          {"palm_length_mm", 85},
+                          {"palm_width_mm", 75},
+                          {"finger_thickness_mm", 20}};
+  };
+  MethodRun tracker;
+  tracker.name = "tracker";
+  tracker.sequences.resize(3);
+  tracker.sequences[0].name = "a";
+  tracker.sequences[0].info = {{"user_model", model(176)}};
+  tracker.sequences[1].name = "b";
+  tracker.sequences[1].info = {{"hands", {{"right", {{"user_model", model(144)}}}}}};
+  tracker.sequences[2].name = "c";
+  tracker.sequences[2].info = {{"user_model", model(100)}};
+  MethodRun other;
+  other.name = "other";
+  other.sequences.resize(1);
+  other.sequences[0].name = "a";
+  run.methods = {tracker, other};
+  const nlohmann::json e = UserModelErrorJson(run, run.methods[0]);
+  EXPECT_EQ(e["hand_length_mm"]["hands"], 2);
+  EXPECT_NEAR(e["hand_length_mm"]["mean_abs_error_pct"].get<double>(), 10, 1e-9);
+  EXPECT_NEAR(e["hand_length_mm"]["mean_error_pct"].get<double>(), 0, 1e-9);
+  EXPECT_NEAR(e["finger_thickness_mm"]["mean_error_pct"].get<double>(), 25, 1e-9);
+  EXPECT_TRUE(UserModelErrorJson(run, run.methods[1]).is_null());
+  const std::string md = UserModelMarkdown(run);
+  EXPECT_THAT(md, testing::HasSubstr("| tracker | a | – | 2 | 160 / 176 (+10.0%) |"));
+  EXPECT_THAT(md, testing::HasSubstr("| tracker | b | right | 2 | 160 / 144 (-10.0%) |"));
+  EXPECT_THAT(md, testing::Not(testing::HasSubstr("| c |")));
+  EXPECT_THAT(md, testing::Not(testing::HasSubstr("| other |")));
+  run.dataset_info = nlohmann::json::object();
+  EXPECT_EQ(UserModelMarkdown(run), "");
 }
 
 }  // namespace

@@ -130,6 +130,25 @@ TEST_F(OptimizerTest, UserModelFitFindsTheLengthAndWidthOfItsOwnModel) {
   EXPECT_GT(fit.score, default_iou + 0.05);
 }
 
+// With user_fit.finger_length, a fifth scale: the fingers' length alone, found the same way
+// on a model whose fingers alone are short.
+TEST_F(OptimizerTest, UserModelFitFindsTheFingerLengthOfItsOwnModel) {
+  TrackerConfig config;
+  config.user_fit.finger_length = true;
+  const UserFitOptions& o = config.user_fit;
+  const double grid = (o.max_scale - o.min_scale) / (o.candidates - 1);
+  UserScales truth_scales;
+  truth_scales.fingers = o.min_scale + 2 * grid;  // 0.9375
+  Paint(MakeHandModel(truth_scales));
+  const HandModel default_model = MakeHandModel();
+  const ObjectiveContext ctx = Context(default_model);
+  const UserFitResult fit =
+      FitUserModel(ctx, {{image_, DataSilhouette(filtered_), truth_}}, UserScales{}, config);
+  EXPECT_NEAR(fit.scales.fingers, truth_scales.fingers, grid + 1e-9);
+  EXPECT_NEAR(fit.scales.length, 1, grid + 1e-9);
+  EXPECT_EQ(fit.evaluations, 5 * o.candidates * o.rounds);
+}
+
 // The blob of an upright open hand: its pixels, a centroid between the wrist and the
 // fingertips over the middle of the hand, the first axis along the hand and ends a hand's
 // length apart; nothing in range, no blob.

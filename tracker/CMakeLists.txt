@@ -14,6 +14,7 @@ add_library(handtrack_tracker
   failure_detector.cc
   gradient_ascent.cc
   hand_blob.cc
+  hand_measurements.cc
   hand_model.cc
   hand_pose.cc
   hand_skeleton.cc

@@ -3,9 +3,10 @@
 namespace handtrack {
 
 HandModel MakeHandModel(double length_scale, double width_scale, double depth_scale,
-                        double sigma_scale, HandSide side) {
+                        double sigma_scale, HandSide side, double finger_length_scale) {
   HandModel m;
-  m.shape = DefaultHandShape(side).Scaled(length_scale, width_scale, depth_scale);
+  m.shape =
+      DefaultHandShape(side).Scaled(length_scale, width_scale, depth_scale, finger_length_scale);
   auto add = [&](int bone, Eigen::Vector3d offset, double sigma, int finger, bool forearm = false) {
     m.gaussians.push_back({bone, offset, sigma * sigma_scale, finger, forearm});
   };

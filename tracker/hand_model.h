@@ -29,11 +29,12 @@ struct HandModel {
 };
 
 // The default model: DefaultHandShape with Gaussians laid out along each bone, scaled by
-// the four user-specific scales (1 = default): lengths along the fingers, widths across the
-// hand, thickness along the palm normal, and every sigma.
-// A left hand (side) is the right one's mirror image (hand_skeleton.h).
+// the user-specific scales (1 = default): lengths along the hand, widths across it,
+// thickness along the palm normal, every sigma, and the digits' bones alone
+// (HandShape::Scaled). A left hand (side) is the right one's mirror image (hand_skeleton.h).
 HandModel MakeHandModel(double length_scale = 1, double width_scale = 1, double depth_scale = 1,
-                        double sigma_scale = 1, HandSide side = HandSide::kRight);
+                        double sigma_scale = 1, HandSide side = HandSide::kRight,
+                        double finger_length_scale = 1);
 
 // Centres of all model Gaussians in the camera frame.
 std::vector<Eigen::Vector3d> GaussianCentres(const HandModel& model, const SkeletonPose& pose);

@@ -20,12 +20,12 @@ Eigen::Matrix3d RotZ(double a) {
 
 }  // namespace
 
-HandShape HandShape::Scaled(double length, double width, double depth) const {
+HandShape HandShape::Scaled(double length, double width, double depth, double fingers) const {
   HandShape s = *this;
   for (FingerShape& f : s.fingers) {
     f.base_in_hand = Eigen::Vector3d(f.base_in_hand.x() * width, f.base_in_hand.y() * length,
                                      f.base_in_hand.z() * depth);
-    for (double& l : f.length_mm) l *= length;
+    for (double& l : f.length_mm) l *= length * fingers;
   }
   return s;
 }

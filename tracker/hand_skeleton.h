@@ -39,8 +39,9 @@ struct HandShape {
   std::array<FingerShape, kNumFingers> fingers;  // of this side (mirrored for the left)
 
   // Same shape with lengths along the fingers scaled by `length`, widths across the hand
-  // by `width` and the palm-normal direction by `depth` (the user-specific model scales).
-  HandShape Scaled(double length, double width, double depth) const;
+  // by `width` and the palm-normal direction by `depth` (the user-specific model scales),
+  // and the digits' bones by `fingers` more (their proportion to the palm).
+  HandShape Scaled(double length, double width, double depth, double fingers = 1) const;
 };
 
 // Proportions of an average adult hand (wrist to middle fingertip about 180 mm, palm

@@ -58,6 +58,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("user_fit.rounds", &c.user_fit.rounds);
   fn("user_fit.iterations_per_candidate", &c.user_fit.iterations_per_candidate);
   fn("user_fit.compare_by_energy", &c.user_fit.compare_by_energy);
+  fn("user_fit.finger_length", &c.user_fit.finger_length);
   fn("user_fit.frames", &c.user_fit.frames);
   fn("user_fit.frame_spacing", &c.user_fit.frame_spacing);
   fn("recovery.enabled", &c.recovery.enabled);

@@ -120,6 +120,14 @@ struct UserFitOptions {
   // Candidates compared by E, as the paper does, instead of by the silhouette IoU of
   // model and data (user_model_fit.h says why IoU is the default).
   bool compare_by_energy = false;
+  // A fifth scale after the four: the digits' lengths alone (UserScales::fingers), over the
+  // same range, for a hand whose fingers are long or short for its palm. Not the default:
+  // on the four draws of synthdev, jittered with 4 seeds each (make sweep-dev), 13.18 mm
+  // against 13.32, better on 3 of 4 but within the spread; the plain runs 12.91 against
+  // 12.55. Nor does it recover the subjects' measurements better: the hand length's mean
+  // error 3.9% against 4.2%, the palm's length 7.8% against 8.5% short (report.md's "User
+  // model against the subject"): a silhouette does not show where the fingers begin.
+  bool finger_length = false;
   // > 1: after the first frame's fit, every frame_spacing-th tracked frame (those where
   // recovery was not tried) is kept, from the first frame on, and when `frames` are kept
   // the model is refitted over them all, from the first fit's scales; a

@@ -15,15 +15,17 @@ double& Scale(UserScales& s, int i) {
       return s.width;
     case 2:
       return s.depth;
-    default:
+    case 3:
       return s.sigma;
+    default:
+      return s.fingers;
   }
 }
 
 }  // namespace
 
 HandModel MakeHandModel(const UserScales& s) {
-  return MakeHandModel(s.length, s.width, s.depth, s.sigma, s.side);
+  return MakeHandModel(s.length, s.width, s.depth, s.sigma, s.side, s.fingers);
 }
 
 UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<UserFitFrame>& frames,
@@ -47,10 +49,9 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<Us
           MaximiseObjective(ctx, from[i], config.optimizer, o.iterations_per_candidate);
       t.thetas.push_back(r.theta);
       t.terms = r.terms;
-      t.score += o.compare_by_energy
-                     ? r.terms.total
-                     : SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera),
-                                     frames[i].data_silhouette);
+      t.score += o.compare_by_energy ? r.terms.total
+                                     : SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera),
+                                                     frames[i].data_silhouette);
     }
     t.score /= static_cast<double>(frames.size());
     return t;
@@ -62,7 +63,7 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<Us
   Trial current = score(best.scales, starts);
   best.thetas = current.thetas, best.terms = current.terms, best.score = current.score;
   for (int round = 0; round < o.rounds; ++round) {
-    for (int field = 0; field < 4; ++field) {
+    for (int field = 0; field < (o.finger_length ? 5 : 4); ++field) {
       const UserScales base = best.scales;
       for (int c = 0; c < o.candidates; ++c) {
         // Rounded so that reports show 0.85, not 0.8500000000000001.

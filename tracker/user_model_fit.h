@@ -16,6 +16,7 @@ namespace handtrack {
 // The user-specific model: the four scales of the default model, and which hand it is.
 struct UserScales {
   double length = 1, width = 1, depth = 1, sigma = 1;
+  double fingers = 1;  // the digits' lengths against the palm's (user_fit.finger_length)
   HandSide side = HandSide::kRight;
 };
 
