@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
 #include "datasets/file_io.h"
+#include "tracker/hand_measurements.h"
 
 namespace handtrack::eval {
 namespace {
@@ -143,21 +145,25 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
     md += "## Silhouette IoU against the hand mask\n\n";
     md +=
         "| frame | mask IoU | base config only | control | data IoU | image Gaussians | time (ms) "
-        "| scales (l, w, d, s, f) | side |\n";
-    md += "|---|---|---|---|---|---|---|---|---|\n";
+        "| scales (l, w, d, s, f) | hand length, palm width (mm) | side |\n";
+    md += "|---|---|---|---|---|---|---|---|---|---|\n";
     double sum = 0, min = 1, base_sum = 0, control_sum = 0;
     int n = 0, base_n = 0;
+    std::map<std::string, std::vector<double>> length_mm;  // per sensor, of the fitted models
     for (const auto& s : run.frames) {
       if (!s.mask_iou) continue;
       const RealFrameScore* b = Find(run.base_config_frames, s);
       std::optional<double> base_iou;
       if (b != nullptr && b->mask_iou.has_value()) base_iou = b->mask_iou.value();
+      const HandMeasurements hand = MeasureHandModel(MakeHandModel(s.scales));
       md += fmt::format(
           "| {}/{} | {:.3f} | {} | {} | {:.3f} | {} | {:.0f} | {:.2f}, {:.2f}, {:.2f}, {:.2f}, "
-          "{:.2f} | {} |\n",
+          "{:.2f} | {:.0f}, {:.0f} | {} |\n",
           s.sensor, s.frame, *s.mask_iou, Optional(base_iou), Optional(s.control_mask_iou),
           s.data_iou, s.image_gaussians, s.time_ms, s.scales.length, s.scales.width, s.scales.depth,
-          s.scales.sigma, s.scales.fingers, HandSideName(s.scales.side));
+          s.scales.sigma, s.scales.fingers, hand.hand_length_mm, hand.palm_width_mm,
+          HandSideName(s.scales.side));
+      length_mm[s.sensor].push_back(hand.hand_length_mm);
       sum += *s.mask_iou, min = std::min(min, *s.mask_iou), ++n;
       control_sum += s.control_mask_iou.value_or(0);
       if (base_iou) base_sum += *base_iou, ++base_n;
@@ -165,7 +171,15 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
     md += fmt::format("\nMean mask IoU {:.3f}, lowest {:.3f} ({} frames); control {:.3f}", sum / n,
                       min, n, control_sum / n);
     if (base_n > 0) md += fmt::format("; with the base config only {:.3f}", base_sum / base_n);
-    md += ".\n\n";
+    md +=
+        ". The fitted models' hand length (wrist to middle fingertip, "
+        "tracker/hand_measurements.h), the least and the most of each sensor's frames (of one "
+        "user, the same hand):";
+    for (const auto& [sensor, mm] : length_mm)
+      md += fmt::format(" {} {:.0f}-{:.0f} mm;", sensor, *std::min_element(mm.begin(), mm.end()),
+                        *std::max_element(mm.begin(), mm.end()));
+    md.back() = '.';
+    md += "\n\n";
   }
 
   md += "## All frames\n\n";

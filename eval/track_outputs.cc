@@ -10,6 +10,7 @@
 #include "datasets/file_io.h"
 #include "eval/metrics.h"
 #include "eval/pictures.h"
+#include "eval/user_model_report.h"
 #include "eval/write_predictions.h"
 #include "tracker/silhouette.h"
 #include "tracker/user_model_fit.h"
@@ -123,6 +124,10 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
   if (std::any_of(m.sequences.begin(), m.sequences.end(),
                   [](const SequenceRun& s) { return !s.mask_iou.empty(); }))
     out << "\nMask IoU over time: `fig_mask_iou.png` (scripts/plot_results.py).\n";
+  if (const std::string models = FittedModelsMarkdown(m); !models.empty())
+    out << "\nThe user-specific model fitted to each sequence (tracker/hand_measurements.h; "
+           "the same hand should measure the same in each):\n\n"
+        << models;
   out << "\nPer frame: `diagnostics.csv`; fingertips (the prediction format): "
       << fmt::format("`predictions/{}/<sequence>.txt`; poses: `poses/{}/<sequence>.csv`.\n\n",
                      m.name, m.name);

@@ -82,6 +82,33 @@ nlohmann::json UserModelErrorJson(const EvalRun& run, const MethodRun& method) {
   return j;
 }
 
+std::string FittedModelsMarkdown(const MethodRun& method) {
+  std::ostringstream out;
+  auto row = [&](const std::string& sequence, const std::string& side,
+                 const nlohmann::json& hand_info) {
+    if (!hand_info.contains("user_model")) return;
+    if (out.tellp() == 0)
+      out << "| sequence | hand | hand length (mm) | palm length (mm) | palm width (mm) | finger "
+             "thickness (mm) |\n|---|---|---:|---:|---:|---:|\n";
+    out << fmt::format("| {} | {} |", sequence, side.empty() ? "–" : side);
+    for (const char* key : kHandMeasurementKeys) {
+      const nlohmann::json& m = hand_info["user_model"];
+      out << (m.contains(key) ? fmt::format(" {:.0f} |", m[key].get<double>())
+                              : std::string(" – |"));
+    }
+    out << "\n";
+  };
+  for (const SequenceRun& s : method.sequences) {
+    if (!s.info.is_object()) continue;
+    if (s.info.contains("hands")) {
+      for (const auto& [side, hand_info] : s.info["hands"].items()) row(s.name, side, hand_info);
+    } else {
+      row(s.name, "", s.info);
+    }
+  }
+  return out.str();
+}
+
 std::string UserModelMarkdown(const EvalRun& run) {
   std::ostringstream out;
   bool any = false;

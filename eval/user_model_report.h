@@ -20,6 +20,11 @@ inline constexpr const char* kHandMeasurementKeys[] = {"hand_length_mm", "palm_l
 // subject and a fitted model.
 nlohmann::json UserModelErrorJson(const EvalRun& run, const MethodRun& method);
 
+// A method's fitted models, per sequence and hand, in mm (its info's user_model), for a
+// recording without subjects: a markdown table, empty when no sequence has one. The same
+// hand in several sequences should measure the same.
+std::string FittedModelsMarkdown(const MethodRun& method);
+
 // report.md's "## User model against the subject" section; empty when there is nothing to
 // compare (not a synthetic dataset, or no method with a user model).
 std::string UserModelMarkdown(const EvalRun& run);

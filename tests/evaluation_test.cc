@@ -356,6 +356,11 @@ TEST(UserModelReport, FittedModelAgainstTheSubject) {
   EXPECT_THAT(md, testing::Not(testing::HasSubstr("| other |")));
   run.dataset_info = nlohmann::json::object();
   EXPECT_EQ(UserModelMarkdown(run), "");
+  // Without subjects, each fitted model in mm.
+  const std::string fitted = FittedModelsMarkdown(run.methods[0]);
+  EXPECT_THAT(fitted, testing::HasSubstr("| a | – | 176 | 85 | 75 | 20 |"));
+  EXPECT_THAT(fitted, testing::HasSubstr("| b | right | 144 | 85 | 75 | 20 |"));
+  EXPECT_EQ(FittedModelsMarkdown(run.methods[1]), "");
 }
 
 }  // namespace
