@@ -34,6 +34,20 @@ std::string SubjectOf(const nlohmann::json& info, const std::string& sequence,
   return std::to_string((*hand)["subject"].get<int>());
 }
 
+// fn(sequence, side, info) for each hand of each sequence of a method: a two-hand
+// sequence's info.hands.<side>, a single-hand one's info with side "".
+template <typename Fn>
+void ForEachHandInfo(const MethodRun& method, Fn fn) {
+  for (const SequenceRun& s : method.sequences) {
+    if (!s.info.is_object()) continue;
+    if (s.info.contains("hands")) {
+      for (const auto& [side, hand_info] : s.info["hands"].items()) fn(s.name, side, hand_info);
+    } else {
+      fn(s.name, "", s.info);
+    }
+  }
+}
+
 std::vector<FittedHand> FittedHands(const EvalRun& run, const MethodRun& method) {
   std::vector<FittedHand> out;
   const nlohmann::json& info = run.dataset_info;
@@ -45,14 +59,7 @@ std::vector<FittedHand> FittedHands(const EvalRun& run, const MethodRun& method)
     if (subject.empty() || !info["subjects"].contains(subject)) return;
     out.push_back({sequence, side, subject, &info["subjects"][subject], &hand_info["user_model"]});
   };
-  for (const SequenceRun& s : method.sequences) {
-    if (!s.info.is_object()) continue;
-    if (s.info.contains("hands")) {
-      for (const auto& [side, hand_info] : s.info["hands"].items()) add(s.name, side, hand_info);
-    } else {
-      add(s.name, "", s.info);
-    }
-  }
+  ForEachHandInfo(method, add);
   return out;
 }
 
@@ -98,14 +105,7 @@ std::string FittedModelsMarkdown(const MethodRun& method) {
     }
     out << "\n";
   };
-  for (const SequenceRun& s : method.sequences) {
-    if (!s.info.is_object()) continue;
-    if (s.info.contains("hands")) {
-      for (const auto& [side, hand_info] : s.info["hands"].items()) row(s.name, side, hand_info);
-    } else {
-      row(s.name, "", s.info);
-    }
-  }
+  ForEachHandInfo(method, row);
   return out.str();
 }
 
