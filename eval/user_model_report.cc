@@ -63,9 +63,11 @@ std::vector<FittedHand> FittedHands(const EvalRun& run, const MethodRun& method)
   return out;
 }
 
-// The model's error in % of the subject's measurement; nullopt without both.
+// The model's error in % of the subject's measurement; nullopt without both as numbers.
 std::optional<double> ErrorPct(const FittedHand& h, const char* key) {
-  if (!h.truth->contains(key) || !h.model->contains(key)) return std::nullopt;
+  if (!h.truth->contains(key) || !h.model->contains(key) || !(*h.truth)[key].is_number() ||
+      !(*h.model)[key].is_number())
+    return std::nullopt;
   const double truth = (*h.truth)[key].get<double>(), model = (*h.model)[key].get<double>();
   if (!(truth > 0)) return std::nullopt;
   return 100 * (model - truth) / truth;
@@ -100,8 +102,8 @@ std::string FittedModelsMarkdown(const MethodRun& method) {
     out << fmt::format("| {} | {} |", sequence, side.empty() ? "–" : side);
     for (const char* key : kHandMeasurementKeys) {
       const nlohmann::json& m = hand_info["user_model"];
-      out << (m.contains(key) ? fmt::format(" {:.0f} |", m[key].get<double>())
-                              : std::string(" – |"));
+      out << (m.contains(key) && m[key].is_number() ? fmt::format(" {:.0f} |", m[key].get<double>())
+                                                    : std::string(" – |"));
     }
     out << "\n";
   };

@@ -323,6 +323,7 @@ TEST(UserModelReport, FittedModelAgainstTheSubject) {
     "subjects": {"2": {"hand_length_mm": 160, "palm_length_mm": 85, "palm_width_mm": 75,
                        "finger_thickness_mm": 16}},
     "sequences": {"a": {"subject": 2}, "b": {"hands": {"right": {"subject": 2}}}, "c": {}}})");
+  run.dataset_info["subjects"]["2"]["palm_length_mm"] = "not a number";  // that cell: "–"
   auto model = [](double length) {
     return nlohmann::json{{"hand_length_mm", length},
                           {"palm_length_mm", 85},
@@ -350,7 +351,8 @@ TEST(UserModelReport, FittedModelAgainstTheSubject) {
   EXPECT_NEAR(e["finger_thickness_mm"]["mean_error_pct"].get<double>(), 25, 1e-9);
   EXPECT_TRUE(UserModelErrorJson(run, run.methods[1]).is_null());
   const std::string md = UserModelMarkdown(run);
-  EXPECT_THAT(md, testing::HasSubstr("| tracker | a | – | 2 | 160 / 176 (+10.0%) |"));
+  EXPECT_THAT(md, testing::HasSubstr("| tracker | a | – | 2 | 160 / 176 (+10.0%) | – |"));
+  EXPECT_FALSE(e.contains("palm_length_mm"));
   EXPECT_THAT(md, testing::HasSubstr("| tracker | b | right | 2 | 160 / 144 (-10.0%) |"));
   EXPECT_THAT(md, testing::Not(testing::HasSubstr("| c |")));
   EXPECT_THAT(md, testing::Not(testing::HasSubstr("| other |")));
