@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <span>
+#include <sstream>
 
 #include "datasets/depth_png.h"
 #include "datasets/file_io.h"
@@ -30,6 +31,18 @@ std::vector<fs::path> FoldersWith(const fs::path& dir, const char* marker) {
 }
 
 }  // namespace
+
+bool ReadPalmFacesCamera(const fs::path& file) {
+  std::istringstream in(ReadWholeFile(file));
+  std::string word, extra;
+  if (!(in >> word) || (in >> extra) || (word != "palm" && word != "back")) {
+    throw DataError(
+        fmt::format("{}: expected one word, \"palm\" or \"back\" (the side of the "
+                    "hand that faces the camera)",
+                    file.string()));
+  }
+  return word == "palm";
+}
 
 std::vector<uint8_t> ReadMaskPng(const fs::path& file, const CameraIntrinsics& camera) {
   const std::string bytes = ReadWholeFile(file);
@@ -73,6 +86,9 @@ std::vector<RealSensor> ReadRealFrames(const fs::path& root) {
       }
       if (fs::exists(frame_dir / "joints_uvd.txt", ec)) {
         frame.nyu_joints = ReadNyuJointsUvd(frame_dir / "joints_uvd.txt");
+      }
+      if (fs::exists(frame_dir / "facing.txt", ec)) {
+        frame.palm_faces_camera = ReadPalmFacesCamera(frame_dir / "facing.txt");
       }
       sensor.frames.push_back(std::move(frame));
     }

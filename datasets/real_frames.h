@@ -7,6 +7,8 @@
 //   <root>/<sensor>/<frame>/depth.png         the depth frame
 //   <root>/<sensor>/<frame>/mask.png          optional: 8-bit hand mask, nonzero = hand
 //   <root>/<sensor>/<frame>/joints_uvd.txt    optional: NYU 14-joint label (nyu_label.h)
+//   <root>/<sensor>/<frame>/facing.txt        optional: "palm" or "back", the side of the
+//                                             hand that faces the camera
 //
 // Sensors are the sub-folders of root that hold a camera.json, frames the sub-folders of
 // a sensor that hold a depth.png, both sorted by name. Masks and labels are for scoring
@@ -32,6 +34,7 @@ struct RealFrame {
   DepthImage depth;
   std::vector<uint8_t> mask;  // row-major, 1 = hand; empty when there is no mask.png
   std::optional<NyuJointsUvd> nyu_joints;
+  std::optional<bool> palm_faces_camera;  // facing.txt: "palm" true, "back" false
 };
 
 struct RealSensor {
@@ -44,6 +47,10 @@ struct RealSensor {
 
 // Reads an 8-bit single-channel mask PNG of the camera's size; 1 where nonzero.
 std::vector<uint8_t> ReadMaskPng(const std::filesystem::path& file, const CameraIntrinsics& camera);
+
+// Reads facing.txt: its one word, "palm" (true) or "back" (false); anything else throws
+// DataError naming the file.
+bool ReadPalmFacesCamera(const std::filesystem::path& file);
 
 // Every sensor under root with its frames. Throws when root has no sensor folder or a
 // sensor no frame.

@@ -61,8 +61,8 @@ bool OnData(const DepthImage& depth, const CameraIntrinsics& camera, const Eigen
 
 }  // namespace
 
-RealFrameScore TrackRealFrame(const datasets::RealSensor& sensor,
-                              const datasets::RealFrame& frame, const TrackerConfig& config) {
+RealFrameScore TrackRealFrame(const datasets::RealSensor& sensor, const datasets::RealFrame& frame,
+                              const TrackerConfig& config) {
   const CameraIntrinsics& camera = sensor.camera.camera;
   RealFrameScore score;
   score.sensor = sensor.name;
@@ -80,6 +80,12 @@ RealFrameScore TrackRealFrame(const datasets::RealSensor& sensor,
   score.data_iou = out.diagnostics.silhouette_iou;
   score.scales = tracker.scales();
   score.theta = out.theta;
+  const Eigen::Matrix3d camera_from_hand = GlobalRotation(out.theta);
+  const Eigen::Vector3d palm_centre =
+      out.theta.head<3>() + camera_from_hand * PalmCentreInHand(tracker.model());
+  score.model_palm_faces_camera =
+      (camera_from_hand * -Eigen::Vector3d::UnitZ()).dot(palm_centre) < 0;
+  score.palm_faces_camera = frame.palm_faces_camera;
 
   score.tips_in_image = score.tips_in_range = true;
   for (int f = 0; f < kNumFingers; ++f) {

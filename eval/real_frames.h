@@ -42,7 +42,7 @@ struct RealFrameScore {
   double time_ms = 0;   // the whole Step: preprocessing, hypotheses, user fit, iterations
   double data_iou = 0;  // the tracker's own IoU (model vs its range- and forearm-cut data)
   std::optional<double> mask_iou;
-  std::optional<double> control_mask_iou;  // rest pose at the blob centroid
+  std::optional<double> control_mask_iou;            // rest pose at the blob centroid
   std::array<Eigen::Vector3d, kNumFingers> tips_mm;  // thumb..little, camera frame
   std::array<Eigen::Vector2d, kNumFingers> tips_px;
   bool tips_in_image = false;  // all five project inside the image
@@ -52,6 +52,11 @@ struct RealFrameScore {
   std::array<bool, kNumFingers> tip_on_data{};
   int tips_on_data = 0;
   std::optional<NyuTipScore> nyu;
+  // Whether the model's palm faces the camera (its palm normal, the hand frame's -z,
+  // towards the camera centre), and the frame's facing.txt when it has one: for a hand of
+  // the known side, the thumb on the correct side.
+  bool model_palm_faces_camera = false;
+  std::optional<bool> palm_faces_camera;
   UserScales scales;
   HandPose theta = HandPose::Zero();
 };
@@ -59,8 +64,8 @@ struct RealFrameScore {
 // The base config with the sensor's tracker.json applied (when it has one).
 TrackerConfig SensorConfig(const datasets::RealSensor& sensor, const TrackerConfig& base);
 
-RealFrameScore TrackRealFrame(const datasets::RealSensor& sensor,
-                              const datasets::RealFrame& frame, const TrackerConfig& config);
+RealFrameScore TrackRealFrame(const datasets::RealSensor& sensor, const datasets::RealFrame& frame,
+                              const TrackerConfig& config);
 
 // Every frame of every sensor, in order.
 std::vector<RealFrameScore> TrackRealFrames(const std::vector<datasets::RealSensor>& sensors,

@@ -70,6 +70,9 @@ nlohmann::json RealFramesJson(const RealFramesRun& run) {
           {"sigma", s.scales.sigma},
           {"fingers", s.scales.fingers}}},
         {"side", HandSideName(s.scales.side)},
+        {"model_palm_faces_camera", s.model_palm_faces_camera},
+        {"palm_faces_camera",
+         s.palm_faces_camera ? nlohmann::json(*s.palm_faces_camera) : nlohmann::json()},
         {"theta", Vec(s.theta, 5)}};
     if (const RealFrameScore* b = Find(run.base_config_frames, s)) {
       j["base_config"] = {
@@ -188,19 +191,34 @@ std::string RealFramesMarkdown(const RealFramesRun& run) {
       "and 40 mm (in depth); the others float off the hand.\n\n";
   md +=
       "| frame | range (mm) | lost | image Gaussians | tips in image | tips in range | tips on "
-      "data | data IoU | time (ms) |\n";
-  md += "|---|---|---|---|---|---|---|---|---|\n";
+      "data | data IoU | time (ms) | facing the camera: model (labelled) |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|\n";
+  int facing_labelled = 0, facing_right = 0;
+  auto side_name = [](bool palm) { return palm ? "palm" : "back"; };
   for (const auto& s : run.frames) {
     std::string off;
     for (int f = 0; f < kNumFingers; ++f) {
       if (!s.tip_on_data[f]) off += std::string(off.empty() ? " (off: " : ", ") + kFingerNames[f];
     }
     if (!off.empty()) off += ")";
-    md += fmt::format("| {}/{} | {:.0f}-{:.0f} | {} | {} | {} | {} | {}/5{} | {:.3f} | {:.0f} |\n",
-                      s.sensor, s.frame, s.near_mm, s.far_mm, s.lost ? "yes" : "no",
-                      s.image_gaussians, s.tips_in_image ? "yes" : "no",
-                      s.tips_in_range ? "yes" : "no", s.tips_on_data, off, s.data_iou, s.time_ms);
+    std::string facing = side_name(s.model_palm_faces_camera);
+    if (s.palm_faces_camera) {
+      const bool right = *s.palm_faces_camera == s.model_palm_faces_camera;
+      facing += fmt::format(" ({}{})", side_name(*s.palm_faces_camera), right ? "" : ": wrong");
+      ++facing_labelled, facing_right += right;
+    }
+    md += fmt::format(
+        "| {}/{} | {:.0f}-{:.0f} | {} | {} | {} | {} | {}/5{} | {:.3f} | {:.0f} | {} |\n", s.sensor,
+        s.frame, s.near_mm, s.far_mm, s.lost ? "yes" : "no", s.image_gaussians,
+        s.tips_in_image ? "yes" : "no", s.tips_in_range ? "yes" : "no", s.tips_on_data, off,
+        s.data_iou, s.time_ms, facing);
   }
+  if (facing_labelled > 0)
+    md += fmt::format(
+        "\nThe side of the hand facing the camera as labelled (`facing.txt`, from the colour "
+        "frames) on {} of {} frames; of a hand of the known side, a wrong side puts the thumb "
+        "on the wrong side.\n",
+        facing_right, facing_labelled);
 
   md +=
       "\n## Fingertips found\n\nCamera frame (x right, y down, z forward), mm, and pixel (u, "

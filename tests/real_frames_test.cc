@@ -37,6 +37,9 @@ const fs::path kRoot = fs::path(HT_TEST_DATA_DIR) / "real_frames";
 // on frame 6 (0.398 against 0.395), whose palm lies on the wrist.
 constexpr double kSr300FrameIouFloor = 0.35;
 constexpr double kSr300MeanIouFloor = 0.50;
+// The side of the hand facing the camera (facing.txt) as labelled on 6 of the 8 SR300
+// frames when this floor was set (wrong on frames 4 and 6: the thumb on the wrong side).
+constexpr int kSr300FacingFloor = 6;
 // NYU frame 1: mean fingertip distance to the label's fingertip joints, measured 11.6 mm.
 constexpr double kNyuTipErrorCeilingMm = 25;
 
@@ -76,7 +79,12 @@ TEST_F(RealFramesTest, ReadsEverySensorWithItsCameraAndDepthFormat) {
   ASSERT_EQ(sr300.frames.size(), 8u);
   EXPECT_EQ(sr300.camera.camera.width, 320);
   EXPECT_DOUBLE_EQ(sr300.camera.camera.fx, 287.26);
-  for (const auto& f : sr300.frames) EXPECT_EQ(f.mask.size(), 320u * 240u) << f.name;
+  for (const auto& f : sr300.frames) {
+    EXPECT_EQ(f.mask.size(), 320u * 240u) << f.name;
+    // facing.txt: the back of frames 5, 7 and 8 faces the camera, the palm of the others.
+    ASSERT_TRUE(f.palm_faces_camera.has_value()) << f.name;
+    EXPECT_EQ(*f.palm_faces_camera, f.name != "5" && f.name != "7" && f.name != "8") << f.name;
+  }
   const auto& sr305 = Sensor("sr305");
   EXPECT_EQ(sr305.camera.depth.unit_mm, 0.125);
   EXPECT_EQ(sr305.frames.size(), 4u);
@@ -118,6 +126,15 @@ TEST_F(RealFramesTest, Sr300SilhouetteIouFloorOnEveryFrame) {
   EXPECT_GE(mean, kSr300MeanIouFloor);
   // The floor means something: a rest pose sitting on the hand blob stays below it.
   EXPECT_LT(control_mean, kSr300MeanIouFloor);
+}
+
+TEST_F(RealFramesTest, Sr300FacingTheCameraAsLabelled) {
+  int right = 0;
+  for (const RealFrameScore* s : Scores("sr300")) {
+    ASSERT_TRUE(s->palm_faces_camera.has_value()) << s->frame;
+    right += *s->palm_faces_camera == s->model_palm_faces_camera;
+  }
+  EXPECT_GE(right, kSr300FacingFloor);
 }
 
 // (Of single frames it reaches 0.36, above kSr300FrameIouFloor: that floor only guards
@@ -206,6 +223,17 @@ TEST_F(RealFramesFilesTest, NyuJointFileErrorsNameTheFile) {
   }
   EXPECT_THAT(DataErrorOf([&] { datasets::ReadNyuJointsUvd(root_ / "none.txt"); }),
               HasSubstr("none.txt"));
+}
+
+TEST_F(RealFramesFilesTest, FacingFileIsPalmOrBack) {
+  EXPECT_TRUE(datasets::ReadPalmFacesCamera(Write("palm.txt", "palm\n")));
+  EXPECT_FALSE(datasets::ReadPalmFacesCamera(Write("back.txt", " back ")));
+  for (const std::string text : {"", "palms", "palm back", "Palm"}) {
+    const fs::path file = Write("bad.txt", text);
+    const std::string message = DataErrorOf([&] { datasets::ReadPalmFacesCamera(file); });
+    EXPECT_THAT(message, HasSubstr(file.string())) << text;
+    EXPECT_THAT(message, HasSubstr("\"palm\" or \"back\"")) << text;
+  }
 }
 
 TEST_F(RealFramesFilesTest, LayoutErrorsNameTheFolderOrFile) {
