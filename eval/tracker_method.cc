@@ -4,7 +4,7 @@
 #include <chrono>
 
 #include "eval/config_io.h"
-#include "tracker/hand_measurements.h"
+#include "eval/user_model_report.h"
 #include "tracker/tracker.h"
 #include "tracker/two_hand_tracker.h"
 
@@ -17,15 +17,6 @@ nlohmann::json ScalesJson(const UserScales& s) {
           {"depth", s.depth},
           {"sigma", s.sigma},
           {"fingers", s.fingers}};
-}
-
-// The fitted model's size in mm (hand_measurements.h), for user_model_report.h.
-nlohmann::json MeasurementsJson(const UserScales& s) {
-  const HandMeasurements m = MeasureHandModel(MakeHandModel(s));
-  return {{"hand_length_mm", m.hand_length_mm},
-          {"palm_length_mm", m.palm_length_mm},
-          {"palm_width_mm", m.palm_width_mm},
-          {"finger_thickness_mm", m.finger_thickness_mm}};
 }
 
 // A frame's hand as the method frame's own (tips, model, lost, IoU), and its counts.
@@ -66,7 +57,7 @@ class TrackerRunner : public SequenceRunner {
   nlohmann::json Info() const override {
     const UserScales& s = tracker_.scales();
     nlohmann::json info = {{"user_scales", ScalesJson(s)},
-                           {"user_model", MeasurementsJson(s)},
+                           {"user_model", UserModelJson(s)},
                            {"side", HandSideName(s.side)},
                            {"user_fit_ms", tracker_.user_fit_ms()},
                            {"lost_frames", counts_.lost},
@@ -121,12 +112,10 @@ class TwoHandRunner : public SequenceRunner {
     for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
       const HandTracker& hand = tracker_.hand(side);
       const HandCounts& c = counts_[side == HandSide::kLeft];
-      hands[std::string(HandSideName(side))] = {{"user_scales", ScalesJson(hand.scales())},
-                                                {"user_model", MeasurementsJson(hand.scales())},
-                                                {"user_fit_ms", hand.user_fit_ms()},
-                                                {"lost_frames", c.lost},
-                                                {"recovery_tried_frames", c.tried},
-                                                {"reinitialised_frames", c.reinitialised}};
+      hands[std::string(HandSideName(side))] = {
+          {"user_scales", ScalesJson(hand.scales())}, {"user_model", UserModelJson(hand.scales())},
+          {"user_fit_ms", hand.user_fit_ms()},        {"lost_frames", c.lost},
+          {"recovery_tried_frames", c.tried},         {"reinitialised_frames", c.reinitialised}};
     }
     return {{"hands", hands}};
   }

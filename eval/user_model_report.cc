@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <iterator>
 #include <sstream>
 #include <vector>
+
+#include "tracker/hand_measurements.h"
 
 namespace handtrack::eval {
 namespace {
@@ -74,6 +77,14 @@ std::optional<double> ErrorPct(const FittedHand& h, const char* key) {
 }
 
 }  // namespace
+
+nlohmann::json UserModelJson(const UserScales& scales) {
+  const HandMeasurements m = MeasureHandModel(MakeHandModel(scales));
+  const double mm[] = {m.hand_length_mm, m.palm_length_mm, m.palm_width_mm, m.finger_thickness_mm};
+  nlohmann::json j = nlohmann::json::object();
+  for (size_t i = 0; i < std::size(kHandMeasurementKeys); ++i) j[kHandMeasurementKeys[i]] = mm[i];
+  return j;
+}
 
 nlohmann::json UserModelErrorJson(const EvalRun& run, const MethodRun& method) {
   const std::vector<FittedHand> hands = FittedHands(run, method);

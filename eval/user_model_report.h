@@ -8,12 +8,17 @@
 #include <string>
 
 #include "eval/evaluation.h"
+#include "tracker/user_model_fit.h"
 
 namespace handtrack::eval {
 
 // The measurements compared, as named in both JSONs.
 inline constexpr const char* kHandMeasurementKeys[] = {"hand_length_mm", "palm_length_mm",
                                                        "palm_width_mm", "finger_thickness_mm"};
+
+// A method's info "user_model": the model of these scales measured (hand_measurements.h),
+// by kHandMeasurementKeys.
+nlohmann::json UserModelJson(const UserScales& scales);
 
 // summary.json, a method's overall "user_model": per measurement {"hands": n,
 // "mean_abs_error_pct": e, "mean_error_pct": signed}; null when no sequence has both a

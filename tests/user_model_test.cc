@@ -1,5 +1,5 @@
-// The user-specific fit against hands of known size: the first frame of each synthdev
-// sequence (its subject and motion; the generator's surface, not a sum of Gaussians),
+// The user-specific fit against hands of known size: the start of each synthdev sequence
+// (its subject and motion; the generator's surface, not a sum of Gaussians),
 // rendered without noise, tracked from the rest-pose hypotheses as any first frame is; the
 // fitted model's measurements (hand_measurements.h) against the subject's.
 #include <gtest/gtest.h>
@@ -10,8 +10,8 @@
 #include <cstdio>
 
 #include "datasets/synth/procedural_motion.h"
-#include "datasets/synth/subject_hand.h"
 #include "datasets/synth/surface_renderer.h"
+#include "datasets/synth/synth_dev.h"
 #include "tracker/hand_measurements.h"
 #include "tracker/tracker.h"
 
@@ -25,20 +25,15 @@ struct Fitted {
   HandMeasurements model;
 };
 
-// synthdev's subjects 1..6, each in the first frame of its own sequence (synth_dev.cc's
-// themes and motion seeds at seed 1), fitted with `config`.
+// synthdev's subjects 1..6, each at the start of its own sequence's motion (SynthDevHand at
+// seed 1, two frames of it), fitted with `config`.
 std::vector<Fitted> FitSynthdevSubjects(const TrackerConfig& config) {
   const CameraIntrinsics camera = Senz3dIntrinsics();
   std::vector<Fitted> out;
-  const auto& themes = datasets::MotionThemes();
-  for (size_t i = 0; i < themes.size(); ++i) {
-    const datasets::SubjectHand subject =
-        datasets::MakeSubject(datasets::SubjectMeasurementsOf(static_cast<int>(i) + 1));
-    datasets::MotionOptions motion;
-    motion.theme = themes[i];
-    motion.frames = 2;
-    const datasets::SubjectPose first =
-        datasets::ProceduralMotion(subject, motion, 7919 + i).front();
+  for (size_t i = 0; i < datasets::MotionThemes().size(); ++i) {
+    const datasets::SyntheticHand hand = datasets::SynthDevHand(i, 1, 2, HandSide::kRight);
+    const datasets::SubjectHand& subject = hand.subject;
+    const datasets::SubjectPose& first = hand.poses.front();
     const DepthImage depth = datasets::RenderDepth(
         datasets::SubjectScene(subject, datasets::PoseSubjectHand(subject, first), {0, 0, 1}, 850),
         camera);

@@ -12,26 +12,39 @@
 
 namespace handtrack::datasets {
 
+namespace {
+
+// Sequence i's motion and noise seed.
+uint64_t SequenceSeed(uint64_t seed, size_t sequence) { return seed * 7919 + sequence; }
+
+}  // namespace
+
+SyntheticHand SynthDevHand(size_t sequence, uint64_t seed, int frames, HandSide side) {
+  MotionOptions motion;
+  motion.frames = frames;
+  motion.theme = MotionThemes().at(sequence);
+  SyntheticHand hand{side, MakeSubject(SubjectMeasurementsOf(static_cast<int>(sequence) + 1)), {}};
+  hand.poses = ProceduralMotion(hand.subject, motion, SequenceSeed(seed, sequence));
+  return hand;
+}
+
 int GenerateSynthDev(const SynthDevOptions& options,
                      const std::function<void(const std::string&)>& progress) {
   std::filesystem::create_directories(options.out_dir);
   WriteCameraJson(options.out_dir / "camera.json", Senz3dIntrinsics());
-  MotionOptions motion;
-  motion.frames = options.max_frames >= 0
-                      ? std::min(options.max_frames, options.frames_per_sequence)
-                      : options.frames_per_sequence;
+  const int frames = options.max_frames >= 0
+                         ? std::min(options.max_frames, options.frames_per_sequence)
+                         : options.frames_per_sequence;
   std::vector<ContactTile> tiles;
   nlohmann::json subjects = nlohmann::json::object(), sequences = nlohmann::json::object();
   int total = 0;
   const auto& themes = MotionThemes();
   for (size_t i = 0; i < themes.size(); ++i) {
     const int subject_id = static_cast<int>(i) + 1;
-    const uint64_t seed = options.seed * 7919 + i;
-    motion.theme = themes[i];
+    const uint64_t seed = SequenceSeed(options.seed, i);
     SyntheticSequence sequence;
     sequence.name = fmt::format("{}_s{}", themes[i], subject_id);
-    SyntheticHand hand{options.side, MakeSubject(SubjectMeasurementsOf(subject_id)), {}};
-    hand.poses = ProceduralMotion(hand.subject, motion, seed);
+    SyntheticHand hand = SynthDevHand(i, options.seed, frames, options.side);
     const SubjectMeasurements measurements = hand.subject.measurements;
     sequence.hands.push_back(std::move(hand));
     NoiseRng wall(seed ^ 0xA11ull);
@@ -45,17 +58,17 @@ int GenerateSynthDev(const SynthDevOptions& options,
     for (const ContactTile& t : written.tiles) tiles.push_back(t);
     const nlohmann::json speed = FingertipSpeed(written.truth[0]);
     subjects[std::to_string(subject_id)] = measurements.ToJson();
-    sequences[sequence.name] = {{"frames", motion.frames},
+    sequences[sequence.name] = {{"frames", frames},
                                 {"subject", subject_id},
                                 {"theme", themes[i]},
                                 {"wall_offset_mm", sequence.wall_offset_mm},
                                 {"fingertip_speed", speed}};
-    total += motion.frames;
+    total += frames;
     if (progress) {
       progress(fmt::format(
           "synth-dev: {:<12} {:4d} frames, subject {} (hand length {:.0f} mm), fingertip speed "
           "median {:.1f} mm/frame, p95 {:.1f}",
-          sequence.name, motion.frames, subject_id, measurements.hand_length_mm,
+          sequence.name, frames, subject_id, measurements.hand_length_mm,
           speed["median_mm_per_frame"].get<double>(), speed["p95_mm_per_frame"].get<double>()));
     }
   }

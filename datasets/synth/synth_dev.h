@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "datasets/synth/synth_writer.h"
 #include "datasets/synth/tof_noise.h"
 #include "tracker/hand_side.h"
 
@@ -25,6 +26,12 @@ struct SynthDevOptions {
   HandSide side = HandSide::kRight;
   TofNoiseOptions noise;
 };
+
+// Sequence i's hand (0-based, i < MotionThemes().size()): subject i + 1 as a hand of
+// `side`, moving through theme i's procedural motion for `frames` frames, drawn with the
+// set's seed. What GenerateSynthDev renders, for a test that needs a sequence's poses
+// without its files.
+SyntheticHand SynthDevHand(size_t sequence, uint64_t seed, int frames, HandSide side);
 
 // Writes one sequence per motion theme, sequence i (0-based) with subject i + 1, under
 // options.out_dir (camera.json, synth_info.json with the subjects' measurements and each
