@@ -104,6 +104,33 @@ TEST_F(OptimizerTest, NeverReturnsWorseThanTheStartAndZeroIterationsReturnIt) {
   EXPECT_EQ(none.terms.total, EvaluateObjective(ctx, start).total);
 }
 
+// Until converged (max_iterations): from a perturbed start the ascent goes on past the
+// fixed count and ends higher; started where the fixed count ended it converged, it stops
+// within a few iterations; it never passes max_iterations, and 0 is the fixed count.
+TEST_F(OptimizerTest, GoesOnUntilConvergedUpToTheCap) {
+  const HandModel model = MakeHandModel();
+  Paint(model);
+  const ObjectiveContext ctx = Context(model);
+  OptimizerOptions options;
+  const HandPose start = Perturbed();
+  const AscentResult fixed = MaximiseObjective(ctx, start, options, 10);
+  EXPECT_EQ(fixed.iterations, 10);
+  EXPECT_EQ(MaximiseObjective(ctx, start, options, 10, nullptr, 0).iterations, 10);
+  const AscentResult longer = MaximiseObjective(ctx, start, options, 10, nullptr, 40);
+  EXPECT_GT(longer.iterations, 10);
+  EXPECT_LE(longer.iterations, 40);
+  EXPECT_GT(longer.terms.total, fixed.terms.total);
+  // Converged: a long run's end, with its own small steps, barely moves.
+  const AscentResult settled = MaximiseObjective(ctx, start, options, 200);
+  const AscentResult again = MaximiseObjective(ctx, settled.theta, options, 1, &settled.steps, 40);
+  EXPECT_LT(again.iterations, 10);
+  // A tolerance no gain reaches: the fixed count; a tolerance of 0: the cap.
+  options.converge_tol = 1e9;
+  EXPECT_EQ(MaximiseObjective(ctx, start, options, 10, nullptr, 40).iterations, 10);
+  options.converge_tol = 0;
+  EXPECT_EQ(MaximiseObjective(ctx, start, options, 10, nullptr, 40).iterations, 40);
+}
+
 // A frame of the model itself at a length and width off the default, on the search's
 // grid: the fit, from the default scales and the true pose, finds them within one grid
 // step (0.069); the model it fits covers the data's silhouette better than the default.

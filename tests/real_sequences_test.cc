@@ -33,7 +33,7 @@ TEST(RealSequencesTest, MaskIoUFloors) {
   const std::map<std::string, std::pair<double, double>> floors = {{"bar_red", {0.37, 0.92}},
                                                                    {"cube_white", {0.24, 0.38}}};
   const std::map<std::string, std::pair<double, double>> visible_floors = {
-      {"bar_red", {0.54, 0.36}}, {"cube_white", {0.43, 0.03}}};
+      {"bar_red", {0.53, 0.30}}, {"cube_white", {0.41, 0.01}}};
   ASSERT_EQ(run.methods.front().sequences.size(), floors.size());
   for (const SequenceRun& s : run.methods.front().sequences) {
     const TrackSummary t = SummariseTrack(s);
@@ -45,7 +45,9 @@ TEST(RealSequencesTest, MaskIoUFloors) {
                       [](const std::optional<double>& v) { return v && *v >= 0.3; });
     EXPECT_GE(fair / t.frames, floors.at(s.name).second) << s.name;
     // Outside the object: floors 0.05 below the medians reached when set (bar_red 0.589,
-    // cube_white 0.477), and of the share >= 0.6 (41.8% and 8.7%) 5 points below.
+    // cube_white 0.477), and of the share >= 0.6 (41.8% and 8.7%) 5 points below. Re-set
+    // with the convergence rule (optimizer.max_iterations 30, 0.85 mm better on synthdev):
+    // medians 0.578 and 0.456, shares 35.3% and 6.4%.
     ASSERT_TRUE(t.visible_mask_iou) << s.name;
     EXPECT_EQ(t.visible_mask_iou->frames, t.frames) << s.name;
     EXPECT_GE(t.visible_mask_iou->median, visible_floors.at(s.name).first) << s.name;

@@ -332,9 +332,10 @@ TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   for (size_t f = 3; f < shifted.size(); ++f) EXPECT_LT(shifted[f], 25.0) << "frame " << f;
 }
 
-// A jump of the hand that 10 iterations do not catch up with makes the frame look lost;
-// with recovery.second_look_iterations the same frame is iterated further and tracked,
-// without trying the hypotheses.
+// A jump of the hand that a fixed 10 iterations do not catch up with makes the frame look
+// lost; with recovery.second_look_iterations the same frame is iterated further and
+// tracked, without trying the hypotheses. The default's convergence rule (max_iterations)
+// catches it in the frame's own iterations.
 TEST_F(TrackerTest, ASecondLookCatchesUpWithAJumpWithoutRecovery) {
   const HandModel model = MakeHandModel();
   std::vector<DepthImage> frames(frames_.begin(), frames_.begin() + 6);
@@ -345,9 +346,10 @@ TEST_F(TrackerTest, ASecondLookCatchesUpWithAJumpWithoutRecovery) {
   jumped[0] += 70, jumped[1] -= 35;
   frames.push_back(PaintModel(model, jumped, camera_));
   tips.push_back(ModelFingertips(model, ForwardKinematics(model.shape, jumped)));
-  auto last_frame = [&](int second_look) {
+  auto last_frame = [&](int second_look, int max_iterations = 0) {
     TrackerConfig config = config_;
     config.recovery.second_look_iterations = second_look;
+    config.optimizer.max_iterations = max_iterations;
     Tracker tracker(camera_, config);
     FrameOutput out;
     for (const DepthImage& frame : frames) out = tracker.Step(frame);
@@ -363,6 +365,10 @@ TEST_F(TrackerTest, ASecondLookCatchesUpWithAJumpWithoutRecovery) {
   EXPECT_FALSE(with.recovery_tried);
   EXPECT_EQ(with.iterations, config_.optimizer.iterations + 20);
   EXPECT_LT(with_mm, 15.0) << "without the second look: " << without_mm << " mm";
+  const auto [converged, converged_mm] = last_frame(0, TrackerConfig{}.optimizer.max_iterations);
+  EXPECT_FALSE(converged.recovery_tried);
+  EXPECT_GT(converged.iterations, config_.optimizer.iterations);
+  EXPECT_LT(converged_mm, 15.0);
 }
 
 // recovery.max_col: a frame whose E_col is above it looks lost, whatever the other
@@ -392,6 +398,9 @@ TEST_F(TrackerTest, SelfCollisionAboveMaxColLooksLost) {
 TEST_F(TrackerTest, RefitsTheUserModelOverSeveralFramesOnce) {
   TrackerConfig config = config_;
   config.user_fit.enabled = true;
+  // With the default's convergence rule (max_iterations 30) the refit goes to the length
+  // scale's lower bound (0.8) here: the refit's shrink (user_fit.frames, off by default).
+  config.optimizer.max_iterations = 0;
   config.user_fit.frames = 3, config.user_fit.frame_spacing = 3;
   Tracker tracker(camera_, config);
   int refits = 0, refit_frame = -1;

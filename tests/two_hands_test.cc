@@ -158,7 +158,8 @@ TEST(TwoHandTracker, TracksTwoApproachingHandsEachWithItsOwnModel) {
   const HandModel right = MakeHandModel(1, 1, 1, 1, HandSide::kRight);
   const HandModel left = MakeHandModel(1, 1, 1, 1, HandSide::kLeft);
   TrackerConfig config;
-  config.user_fit.enabled = false;  // the truth is the default model
+  config.user_fit.enabled = false;      // the truth is the default model
+  config.optimizer.max_iterations = 0;  // as eval/configs/two_hands.json
   HandTracker right_alone(camera, config, HandSide::kRight);
   HandTracker left_alone(camera, config, HandSide::kLeft);
   TwoHandTracker two(camera, config);

@@ -1,5 +1,8 @@
 #include "tracker/gradient_ascent.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace handtrack {
 namespace {
 
@@ -26,14 +29,16 @@ namespace {
 // is returned.
 AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& start,
                                 const OptimizerOptions& options, int iterations,
-                                const HandPose* carried_steps) {
+                                const HandPose* carried_steps, int max_iterations) {
   AscentResult r;
   HandPose theta = start, grad, last_grad = HandPose::Zero(), step;
   for (const Group& g : Groups(options)) step.segment(g.first, g.count).setConstant(g.base_step);
   if (carried_steps) step = carried_steps->cwiseMax(options.carry_floor * step).cwiseMin(step);
   r.theta = start;
   r.terms = EvaluateObjective(ctx, theta, &grad);
-  for (int it = 0; it < iterations; ++it) {
+  const int last = std::max(iterations, max_iterations);
+  std::vector<double> best_after;  // the best total after each iteration
+  for (int it = 0; it < last; ++it) {
     HandPose delta;
     for (int p = 0; p < kNumPoseParams; ++p) {
       const double agreement = grad[p] * last_grad[p];
@@ -44,10 +49,16 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
     theta = Retract(theta, delta);
     last_grad = grad;
     // The last evaluation's gradient would go unused.
-    const ObjectiveTerms terms =
-        EvaluateObjective(ctx, theta, it + 1 < iterations ? &grad : nullptr);
+    const ObjectiveTerms terms = EvaluateObjective(ctx, theta, it + 1 < last ? &grad : nullptr);
     ++r.iterations;
     if (terms.total > r.terms.total) r.theta = theta, r.terms = terms, ++r.accepted;
+    best_after.push_back(r.terms.total);
+    // Past the fixed iterations, on while the best E still rises by converge_tol over the
+    // last kConvergeWindow iterations.
+    constexpr int kConvergeWindow = 3;
+    if (it + 1 >= iterations && it + 1 > kConvergeWindow &&
+        r.terms.total - best_after[it - kConvergeWindow] < options.converge_tol)
+      break;
   }
   r.steps = step;
   return r;
@@ -57,9 +68,9 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
 
 AscentResult MaximiseObjective(const ObjectiveContext& ctx, const HandPose& start,
                                const OptimizerOptions& options, int iterations,
-                               const HandPose* carried_steps) {
+                               const HandPose* carried_steps, int max_iterations) {
   if (options.per_parameter_steps)
-    return PerParameterAscent(ctx, start, options, iterations, carried_steps);
+    return PerParameterAscent(ctx, start, options, iterations, carried_steps, max_iterations);
   AscentResult r;
   r.theta = start;
   HandPose grad;

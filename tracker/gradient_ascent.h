@@ -21,8 +21,10 @@ struct AscentResult {
 
 // carried_steps (per-parameter steps only; null for the base steps): the steps a
 // previous run ended with, clamped to [step.carry_floor, 1] x the base steps.
+// max_iterations > iterations (per-parameter steps only): past `iterations`, on until the
+// best E rises by less than options.converge_tol over 3 iterations, or max_iterations.
 AscentResult MaximiseObjective(const ObjectiveContext& context, const HandPose& start,
                                const OptimizerOptions& options, int iterations,
-                               const HandPose* carried_steps = nullptr);
+                               const HandPose* carried_steps = nullptr, int max_iterations = 0);
 
 }  // namespace handtrack

@@ -181,9 +181,10 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
-    result = MaximiseObjective(
-        ctx, data.predicted, config_.optimizer, config_.optimizer.iterations,
-        config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr);
+    const HandPose* carried =
+        config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr;
+    result = MaximiseObjective(ctx, data.predicted, config_.optimizer, config_.optimizer.iterations,
+                               carried, config_.optimizer.max_iterations);
     diag.silhouette_iou = IoU(result.theta, data);
     if (config_.recovery.enabled && LooksLost(ctx, result, diag.silhouette_iou) &&
         !SecondLook(ctx, data, result, diag))

@@ -40,6 +40,8 @@ void ForEachConfigField(TrackerConfig& c,
   fn("smoothness.translation_per_mm", &c.objective.smo_translation_per_mm);
   fn("iterations", &c.optimizer.iterations);
   fn("first_frame_iterations", &c.optimizer.first_frame_iterations);
+  fn("max_iterations", &c.optimizer.max_iterations);
+  fn("converge_tol", &c.optimizer.converge_tol);
   fn("alpha", &c.optimizer.alpha);
   fn("init.palm_away", &c.optimizer.palm_away_hypotheses);
   fn("init.wrong_start", &c.optimizer.wrong_start);
@@ -176,6 +178,10 @@ std::optional<std::string> OptimizerOptions::Check() const {
     return Bad("iterations", iterations, "must be in 0..1000");
   if (first_frame_iterations < 0 || first_frame_iterations > 10000)
     return Bad("first_frame_iterations", first_frame_iterations, "must be in 0..10000");
+  if (max_iterations < 0 || max_iterations > 1000)
+    return Bad("max_iterations", max_iterations, "must be in 0..1000");
+  if (!(converge_tol >= 0 && std::isfinite(converge_tol)))
+    return Bad("converge_tol", converge_tol, "must be a finite value >= 0");
   if (!(alpha >= 0 && alpha <= 1)) return Bad("alpha", alpha, "must be in [0, 1]");
   for (auto [key, v] : {std::pair{"step.translation_mm", step_translation_mm},
                         {"step.global_rotation_rad", step_global_rotation_rad},

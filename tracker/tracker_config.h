@@ -75,6 +75,14 @@ struct OptimizerOptions {
   int iterations = 10;              // gradient-ascent iterations per frame (the paper's 10)
   int first_frame_iterations = 60;  // from the rest-pose initialisation
   double alpha = 0.5;               // start from theta(t-1) + alpha (theta(t-1) - theta(t-2))
+  // Until converged (per-parameter steps): a tracked frame goes on past `iterations`, up to
+  // max_iterations, while its best E still rises by more than converge_tol (E's units: a
+  // tracked frame's E_sim is about 0.5-1) over the last 3 iterations. 0 = a fixed count.
+  // On synthdev's four draws (jittered, 4 seeds each) 12.47 mm against 13.32 with a fixed
+  // 10, in a mean of 16 iterations and 1.76 ms a frame against 1.37 (a fixed 20: 12.42 mm,
+  // 2.13 ms; up to 40: 12.70 mm).
+  int max_iterations = 30;
+  double converge_tol = 1e-3;
   // Rest-pose hypotheses (first frame, recovery) with the back of the hand towards the
   // camera besides the palm-towards ones; doubles their number. Off by default: Dexter 1
   // shows the palm.
