@@ -1,7 +1,7 @@
 #include "tracker/gradient_ascent.h"
 
 #include <algorithm>
-#include <vector>
+#include <array>
 
 namespace handtrack {
 namespace {
@@ -37,7 +37,10 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
   r.theta = start;
   r.terms = EvaluateObjective(ctx, theta, &grad);
   const int last = std::max(iterations, max_iterations);
-  std::vector<double> best_after;  // the best total after each iteration
+  // The best total after each of the last kConvergeWindow iterations, iteration j in slot
+  // j % kConvergeWindow.
+  constexpr int kConvergeWindow = 3;
+  std::array<double, kConvergeWindow> best_after{};
   for (int it = 0; it < last; ++it) {
     HandPose delta;
     for (int p = 0; p < kNumPoseParams; ++p) {
@@ -52,13 +55,13 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
     const ObjectiveTerms terms = EvaluateObjective(ctx, theta, it + 1 < last ? &grad : nullptr);
     ++r.iterations;
     if (terms.total > r.terms.total) r.theta = theta, r.terms = terms, ++r.accepted;
-    best_after.push_back(r.terms.total);
     // Past the fixed iterations, on while the best E still rises by converge_tol over the
-    // last kConvergeWindow iterations.
-    constexpr int kConvergeWindow = 3;
-    if (it + 1 >= iterations && it + 1 > kConvergeWindow &&
-        r.terms.total - best_after[it - kConvergeWindow] < options.converge_tol)
-      break;
+    // last kConvergeWindow iterations (the slot holds iteration it - kConvergeWindow's).
+    double& window_ago = best_after[it % kConvergeWindow];
+    const bool converged =
+        it + 1 > kConvergeWindow && r.terms.total - window_ago < options.converge_tol;
+    window_ago = r.terms.total;
+    if (it + 1 >= iterations && converged) break;
   }
   r.steps = step;
   return r;
