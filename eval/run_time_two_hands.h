@@ -5,7 +5,9 @@
 // hand is timed here frame by frame: for each sequence S of the two-hand set, frame k of S
 // (the two-hand tracker), of S_right and of S_left (the single-hand tracker on each hand
 // alone, synthtwohands_alone), one after the other, in an order that rotates with k, so that
-// whatever slows the machine slows all three alike.
+// whatever slows the machine slows all three alike. Beside it, what two single-hand trackers
+// (one per hand) take: the median over frames of the right alone plus the left alone, and
+// how often each setup tried recovery, for what the two-hand tracker adds to that.
 #pragma once
 
 #include <string>

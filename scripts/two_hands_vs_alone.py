@@ -301,6 +301,13 @@ def markdown(r):
                     f"({pm['two_hands_frames']} frames) and one hand alone "
                     f"{cell(pm['alone_median'])} ms ({pm['alone_frames']} frames): ratio "
                     f"{cell(pm['ratio'])}.", ""]
+        if "both_alone_median" in pm:
+            out[-1:] = [f"Two single-hand trackers, one per hand (a frame's right alone plus its "
+                        f"left alone), would take {cell(pm['both_alone_median'])} ms: "
+                        f"{cell(pm['both_alone_ratio'])}x one hand. The two-hand tracker tried "
+                        f"recovery on {100 * pm['tried_two_hands']:.1f}% of the frames (either "
+                        f"hand), the hands alone on {100 * pm['tried_alone_either']:.1f}% (either "
+                        f"hand).", ""]
     out += [f"Note: {n}" for n in notes] + ([""] if notes else [])
     t = r["targets"]
     out += ["## Targets", "", "| target | right | left | both | met |", "|---|---:|---:|---:|---|"]
@@ -336,6 +343,12 @@ def use_paired_time(r, path):
               "alone_median": float(paired["one_hand_median_ms"]),
               "ratio": float(paired["ratio"]), "two_hands_frames": int(paired["two_hands_frames"]),
               "alone_frames": int(paired["one_hand_frames"])}
+        if "both_alone_median_ms" in paired:  # written since session 19
+            share = paired["recovery_tried_share"]
+            pm.update(both_alone_median=float(paired["both_alone_median_ms"]),
+                      both_alone_ratio=float(paired["both_alone_ratio"]),
+                      tried_two_hands=float(share["two_hands"]),
+                      tried_alone_either=float(share["alone_either_hand"]))
     except OSError as e:
         raise InputError(f"{path}: cannot be read ({e.strerror})")
     except (ValueError, KeyError, TypeError) as e:

@@ -175,6 +175,17 @@ TEST_F(CliTest, TimeTwoHandsTimesBothAgainstEachHandAlone) {
   EXPECT_NEAR(j["ratio"].get<double>(),
               j["two_hands_median_ms"].get<double>() / j["one_hand_median_ms"].get<double>(),
               1e-12);
+  // Two single-hand trackers: each frame's right alone plus its left alone.
+  EXPECT_GT(j["both_alone_median_ms"].get<double>(), 0);
+  EXPECT_NEAR(j["both_alone_ratio"].get<double>(),
+              j["both_alone_median_ms"].get<double>() / j["one_hand_median_ms"].get<double>(),
+              1e-12);
+  for (const char* who : {"two_hands", "alone_either_hand"}) {
+    const double share = j["recovery_tried_share"][who].get<double>();
+    EXPECT_TRUE(share >= 0 && share <= 1) << who << " " << share;
+  }
+  EXPECT_EQ(j["sequences"][0]["frames"], 3);
+  EXPECT_TRUE(j["sequences"][0].contains("both_alone_median_ms"));
   EXPECT_EQ(j["two_hands"]["config"]["hands"]["count"], 2);
   EXPECT_EQ(j["alone"]["left_config"]["hands"]["side"], "left");
   fs::remove(alone / "s_left" / "tof" / "depth" / "depth_2.png");

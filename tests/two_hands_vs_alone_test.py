@@ -113,6 +113,20 @@ with tempfile.TemporaryDirectory() as tmp:
     md = open(os.path.join(two_dir, "vs_alone.md")).read()
     check("| frame time (paired): two hands / one hand <= 2.2 | | | 2.00 | met |" in md,
           "vs_alone.md judges the paired ratio")
+    check("Two single-hand trackers" not in md,
+          "a paired timing without the hands-alone sum says nothing of it")
+    # With the sum of each hand alone and the recovery shares: vs_alone.md gives them.
+    with open(paired, "w") as f:
+        json.dump({"two_hands_median_ms": 4.0, "one_hand_median_ms": 2.0, "ratio": 2.0,
+                   "two_hands_frames": 5, "one_hand_frames": 10, "both_alone_median_ms": 4.4,
+                   "both_alone_ratio": 2.2,
+                   "recovery_tried_share": {"two_hands": 0.4, "alone_either_hand": 0.2}}, f)
+    p, two_dir, _ = run(tmp, [TWO_HEADER] + TWO_ROWS, [ALONE_HEADER] + ALONE_ROWS,
+                        "--paired-time", paired)
+    check(p.returncode == 0, f"runs with the hands-alone sum (exit {p.returncode}: {p.stderr})")
+    md = open(os.path.join(two_dir, "vs_alone.md")).read()
+    check("would take 4.40 ms: 2.20x one hand" in md and "on 40.0% of the frames" in md
+          and "alone on 20.0%" in md, "vs_alone.md gives the hands-alone sum and the shares")
     with open(paired, "w") as f:
         json.dump({"ratio": 2.0}, f)
     p, two_dir, _ = run(tmp, [TWO_HEADER] + TWO_ROWS, [ALONE_HEADER] + ALONE_ROWS,
