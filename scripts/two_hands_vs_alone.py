@@ -343,7 +343,7 @@ def use_paired_time(r, path):
               "alone_median": float(paired["one_hand_median_ms"]),
               "ratio": float(paired["ratio"]), "two_hands_frames": int(paired["two_hands_frames"]),
               "alone_frames": int(paired["one_hand_frames"])}
-        if "both_alone_median_ms" in paired:  # written since session 19
+        if "both_alone_median_ms" in paired:  # older files lack them
             share = paired["recovery_tried_share"]
             pm.update(both_alone_median=float(paired["both_alone_median_ms"]),
                       both_alone_ratio=float(paired["both_alone_ratio"]),
