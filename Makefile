@@ -22,7 +22,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
+.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
 
 all: build
 
@@ -89,6 +89,14 @@ sweep-dev: dev-seeds
 	  $(if $(SWEEP_JITTER),--average-over preprocess.jitter_mm --average-over preprocess.jitter_seed) \
 	  --out $(SWEEP_OUT)/across.md
 	@cat $(SWEEP_OUT)/across.md
+
+# The same sweep on four other draws (seeds 5-8, CHECK_SEEDS), into $(SWEEP_OUT)_check: kept
+# apart from the choosing, run once for a change chosen on sweep-dev, to see that it holds
+# on draws it was not chosen on.
+CHECK_SEEDS ?= 5 6 7 8
+sweep-dev-check:
+	@$(MAKE) --no-print-directory sweep-dev DEV_SEEDS="$(CHECK_SEEDS)" \
+	  DEV_SEED_DIRS="$(foreach s,$(CHECK_SEEDS),data/synthdev_seed$(s))" SWEEP_OUT=$(SWEEP_OUT)_check
 
 # How far a figure moves when the depth moves by far less than any sensor's noise: the
 # default tracker and the paper's method on SENS_DATA (synthdev), each as it is and with
