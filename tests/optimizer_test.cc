@@ -95,13 +95,17 @@ TEST_F(OptimizerTest, NeverReturnsWorseThanTheStartAndZeroIterationsReturnIt) {
   const HandModel model = MakeHandModel();
   Paint(model);
   const ObjectiveContext ctx = Context(model);
+  // E evaluated as the ascent evaluates it, with its gradient: the sums with and without
+  // the gradient may round apart in the last bits (-ffast-math's vectorised loops; seen on
+  // an AVX-512 machine).
+  HandPose grad;
   const AscentResult still = MaximiseObjective(ctx, truth_, OptimizerOptions{}, 10);
-  EXPECT_GE(still.terms.total, EvaluateObjective(ctx, truth_).total);
+  EXPECT_GE(still.terms.total, EvaluateObjective(ctx, truth_, &grad).total);
   const HandPose start = Perturbed();
   const AscentResult none = MaximiseObjective(ctx, start, OptimizerOptions{}, 0);
   EXPECT_EQ(none.iterations, 0);
   EXPECT_EQ(none.theta, start);
-  EXPECT_EQ(none.terms.total, EvaluateObjective(ctx, start).total);
+  EXPECT_EQ(none.terms.total, EvaluateObjective(ctx, start, &grad).total);
 }
 
 // Until converged (max_iterations): from a perturbed start the ascent goes on past the
