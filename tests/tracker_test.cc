@@ -332,6 +332,45 @@ TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   for (size_t f = 3; f < shifted.size(); ++f) EXPECT_LT(shifted[f], 25.0) << "frame " << f;
 }
 
+// recovery.last_good: a bent hand, tracked, is away for a frame and then back where it
+// was. Recovery's rest-pose hypotheses are of an open hand, and the tracked pose followed
+// the jump; the last pose that raised no alarm is where the hand is again (seen: 5 mm
+// against 14 without it).
+TEST_F(TrackerTest, RecoveryTriesTheLastPoseThatRaisedNoAlarm) {
+  const HandModel model = MakeHandModel();
+  std::vector<DepthImage> frames;
+  std::vector<std::array<Eigen::Vector3d, kNumFingers>> tips;
+  for (int f = 0; f < 7; ++f) {
+    HandPose theta = truth_[f];
+    for (int finger = kIndex; finger <= kLittle; ++finger) {
+      theta[FingerParam(finger, 1)] = 0.9, theta[FingerParam(finger, 2)] = 1.0;
+      theta[FingerParam(finger, 3)] = 0.5;
+    }
+    if (f == 5) theta[0] += 150, theta[5] += 0.6;  // away for a frame, then back
+    frames.push_back(PaintModel(model, theta, camera_));
+    tips.push_back(ModelFingertips(model, ForwardKinematics(model.shape, theta)));
+  }
+  auto last_frame = [&](bool last_good) {
+    TrackerConfig config = config_;
+    config.optimizer.max_iterations = 0, config.recovery.second_look_iterations = 0;
+    config.recovery.last_good = last_good;
+    config.recovery.max_col = 0;  // the bent fingers touch
+    Tracker tracker(camera_, config);
+    FrameOutput out;
+    for (const DepthImage& frame : frames) out = tracker.Step(frame);
+    double e = 0;
+    for (int i = 0; i < kNumFingers; ++i)
+      e += (out.fingertips_in_camera[i] - tips.back()[i]).norm() / kNumFingers;
+    return std::pair(out.diagnostics, e);
+  };
+  const auto [with, with_mm] = last_frame(true);
+  const auto [without, without_mm] = last_frame(false);
+  EXPECT_TRUE(with.reinitialised);
+  EXPECT_TRUE(without.recovery_tried);
+  EXPECT_LT(with_mm, 10.0);
+  EXPECT_LT(with_mm, without_mm - 5.0);
+}
+
 // A jump of the hand that a fixed 10 iterations do not catch up with makes the frame look
 // lost; with recovery.second_look_iterations the same frame is iterated further and
 // tracked, without trying the hypotheses. The default's convergence rule (max_iterations)

@@ -186,9 +186,9 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
     result = MaximiseObjective(ctx, data.predicted, config_.optimizer, config_.optimizer.iterations,
                                carried, config_.optimizer.max_iterations);
     diag.silhouette_iou = IoU(result.theta, data);
-    if (config_.recovery.enabled && LooksLost(ctx, result, diag.silhouette_iou) &&
-        !SecondLook(ctx, data, result, diag))
-      Recover(ctx, data, result, diag);
+    const bool alarm = config_.recovery.enabled && LooksLost(ctx, result, diag.silhouette_iou);
+    if (alarm && !SecondLook(ctx, data, result, diag)) Recover(ctx, data, result, diag);
+    if (!alarm) last_good_ = result.theta;
     // The next frame starts from this frame's steps; after a re-initialisation, or on
     // the first frame, from the initial steps.
     carried_steps_.reset();
@@ -335,6 +335,7 @@ AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<Ha
   AscentResult result =
       MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
   initialised_ = true;
+  last_good_ = result.theta;
   refit_pending_ = config_.user_fit.enabled && config_.user_fit.frames > 1;
   fit_frames_.clear();
   frames_since_fit_frame_ = 0;
@@ -374,6 +375,14 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
   std::vector<HandPose> candidates = restarts;
   if (config_.recovery.finger_shift_mm > 0) {
     for (const HandPose& shifted : FingerShifted(result.theta)) candidates.push_back(shifted);
+  }
+  if (config_.recovery.last_good && last_good_) {
+    // The last pose that raised no alarm, and its fingers on the blob's rest pose.
+    candidates.push_back(*last_good_);
+    HandPose fingers_on_blob = restarts.front();
+    fingers_on_blob.tail(kNumPoseParams - kNumGlobalParams) =
+        last_good_->tail(kNumPoseParams - kNumGlobalParams);
+    candidates.push_back(fingers_on_blob);
   }
   candidates.push_back(result.theta);  // last
   ObjectiveContext coarse_ctx = ctx;

@@ -207,6 +207,7 @@ class HandTracker {
   std::vector<UserFitFrame> fit_frames_;  // kept for the refit
   int frames_since_fit_frame_ = 0;
   std::vector<HandPose> history_;          // the last two poses, newest last
+  std::optional<HandPose> last_good_;      // the last pose that raised no alarm
   std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
   FailureDetector detector_;               // of the last tracked frames
   // Per-frame images, kept only so that their storage is reused (no state between frames).

@@ -69,6 +69,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("recovery.window", &c.recovery.window);
   fn("recovery.max_col", &c.recovery.max_col);
   fn("recovery.finger_shift_mm", &c.recovery.finger_shift_mm);
+  fn("recovery.last_good", &c.recovery.last_good);
   fn("recovery.min_iou", &c.recovery.min_iou);
   fn("recovery.turns", &c.recovery.turns);
   fn("recovery.shifts", &c.recovery.shifts);

@@ -189,6 +189,13 @@ struct RecoveryOptions {
   // gain is noise; the other pairing (each finger taking the neighbour on the far side)
   // was worse, 12.90.
   double finger_shift_mm = 0;
+  // Two more candidates: the last pose that raised no alarm (a hand lost over several
+  // frames keeps trying, and the pose it had before is nearer than a rest pose), and its
+  // finger articulation on the blob's first rest-pose hypothesis. On synthdev's four draws
+  // (jittered, 4 seeds each) 12.51 mm against 12.69, better on 4 of 4; on four fresh
+  // draws (make sweep-dev-check) 11.50 against 11.90, 4 of 4. Either candidate alone:
+  // 12.52 and 12.58; the articulation on every rest-pose hypothesis: 12.64.
+  bool last_good = true;
   // The candidates compete on a mixture of the frame whose quadtree stops at leaves this
   // big (pixels; quadtree.min_leaf_px = as fine as the tracking mixture). 8 gives about
   // a third of the Gaussians, and an E and gradient about 60% as costly.
