@@ -281,6 +281,21 @@ class TrackerTest : public testing::Test {
     config_.hands.side = "right";      // ... a right hand (TellsALeftHand... tests auto)
   }
 
+  // Tracks `frames` with `config`: the last frame's diagnostics and its mean fingertip
+  // error (mm) against `tips`' last.
+  std::pair<FrameDiagnostics, double> LastFrame(
+      const std::vector<DepthImage>& frames,
+      const std::vector<std::array<Eigen::Vector3d, kNumFingers>>& tips,
+      const TrackerConfig& config) const {
+    Tracker tracker(camera_, config);
+    FrameOutput out;
+    for (const DepthImage& frame : frames) out = tracker.Step(frame);
+    double e = 0;
+    for (int i = 0; i < kNumFingers; ++i)
+      e += (out.fingertips_in_camera[i] - tips.back()[i]).norm() / kNumFingers;
+    return {out.diagnostics, e};
+  }
+
   CameraIntrinsics camera_;
   TrackerConfig config_;
   std::vector<HandPose> truth_;
@@ -355,13 +370,7 @@ TEST_F(TrackerTest, RecoveryTriesTheLastPoseThatRaisedNoAlarm) {
     config.optimizer.max_iterations = 0, config.recovery.second_look_iterations = 0;
     config.recovery.last_good = last_good;
     config.recovery.max_col = 0;  // the bent fingers touch
-    Tracker tracker(camera_, config);
-    FrameOutput out;
-    for (const DepthImage& frame : frames) out = tracker.Step(frame);
-    double e = 0;
-    for (int i = 0; i < kNumFingers; ++i)
-      e += (out.fingertips_in_camera[i] - tips.back()[i]).norm() / kNumFingers;
-    return std::pair(out.diagnostics, e);
+    return LastFrame(frames, tips, config);
   };
   const auto [with, with_mm] = last_frame(true);
   const auto [without, without_mm] = last_frame(false);
@@ -389,13 +398,7 @@ TEST_F(TrackerTest, ASecondLookCatchesUpWithAJumpWithoutRecovery) {
     TrackerConfig config = config_;
     config.recovery.second_look_iterations = second_look;
     config.optimizer.max_iterations = max_iterations;
-    Tracker tracker(camera_, config);
-    FrameOutput out;
-    for (const DepthImage& frame : frames) out = tracker.Step(frame);
-    double e = 0;
-    for (int i = 0; i < kNumFingers; ++i)
-      e += (out.fingertips_in_camera[i] - tips.back()[i]).norm() / kNumFingers;
-    return std::pair(out.diagnostics, e);
+    return LastFrame(frames, tips, config);
   };
   const auto [without, without_mm] = last_frame(0);
   const auto [with, with_mm] = last_frame(20);
