@@ -263,6 +263,22 @@ TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
       << message(c);
 }
 
+// hands.side = auto's rule: the relative gains of the left model in E_sim and in the IoU,
+// summed. Cases of the development data and the real cube_white (tracker.cc).
+TEST(SideDecision, TheLeftWinsOnItsSummedRelativeGains) {
+  auto left = [](double sim_right, double sim_left, double iou_right, double iou_left) {
+    SideDecision d;
+    d.frames = 30, d.sim_sum = {sim_right, sim_left}, d.iou_sum = {iou_right, iou_left};
+    return LeftWins(d);
+  };
+  EXPECT_TRUE(left(13.5, 14.4, 18.8, 21.4));   // both measures choose the left
+  EXPECT_FALSE(left(17.1, 15.0, 23.0, 19.5));  // both the right
+  EXPECT_TRUE(left(16.9, 16.6, 19.5, 21.0));   // E_sim the right by 2%, the IoU the left by 7%
+  EXPECT_FALSE(left(17.4, 17.1, 18.5, 18.7));  // E_sim the right by 2%, the IoU the left by 1%
+  EXPECT_FALSE(left(-1.0, -1.2, 15.0, 15.1));  // E_sim below 0: by its magnitude
+  EXPECT_FALSE(left(0, 0, 0, 0));              // nothing compared: the right
+}
+
 class TrackerTest : public testing::Test {
  protected:
   // A hand of the default model moving sideways and turning, 12 frames.

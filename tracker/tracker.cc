@@ -1,5 +1,6 @@
 #include "tracker/tracker.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace handtrack {
@@ -24,17 +25,29 @@ void Tracker::SetInitialPose(const HandPose& theta) {
   for (HandTracker& hand : hands_) hand.SetInitialPose(theta);
 }
 
+bool LeftWins(const SideDecision& d) {
+  // The left side when its relative gain in E_sim and in the silhouette IoU, summed, is
+  // positive (each the difference of the sums over their mean magnitude); else the right.
+  // Either measure alone can be fooled: on the real cube_white (a right hand) the IoU
+  // chose the left by 1% (E_sim the right by 4%), and on paintings of the tracker's own
+  // right model (tests) E_sim chose the left, whose user-model fit went better. On synthdev
+  // and its mirror image (12 sequences, 30 frames) both chose the true side every time,
+  // E_sim by 5-19%, the IoU by 9-27%. Requiring both to choose the left (before) kept two
+  // left hands of synthtwohands_dev_alone right, where E_sim chose the right by 0.1% and
+  // 1.4% and the IoU the left by 16% and 8%; the sum was right on all 20 of those
+  // development sequences. Seen afterwards on the test set: a right hand holding a ball
+  // (synthtwohands_alone's ball_right), E_sim the right by 6%, the IoU the left by 9%, is
+  // taken for a left one (both measures had kept it right).
+  auto left_gain = [](const std::array<double, 2>& sums) {
+    const double scale = (std::abs(sums[0]) + std::abs(sums[1])) / 2;
+    return scale > 0 ? (sums[1] - sums[0]) / scale : 0.0;
+  };
+  return left_gain(d.sim_sum) + left_gain(d.iou_sum) > 0;
+}
+
 size_t Tracker::Leader() const {
   if (hands_.size() == 1) return 0;
-  // The left side when its model explains the data better by both measures, E_sim and the
-  // silhouette IoU; else the right, the common case. Either alone can be fooled: on the
-  // real cube_white (a right hand) the IoU chose the left by 1% (E_sim the right by 4%),
-  // and on paintings of the tracker's own right model (tests) E_sim chose the left, whose
-  // user-model fit went better. On synthdev and its mirror image (12 sequences, 30
-  // frames) both chose the true side every time, E_sim by 10-21%, the IoU by 5-19%.
-  const bool left =
-      decision_.sim_sum[1] > decision_.sim_sum[0] && decision_.iou_sum[1] > decision_.iou_sum[0];
-  return left ? 1 : 0;
+  return LeftWins(decision_) ? 1 : 0;
 }
 
 FrameOutput Tracker::Step(const DepthImage& depth) {

@@ -26,6 +26,9 @@ struct SideDecision {
   std::array<double, 2> iou_sum{};  // summed silhouette IoU, likewise
 };
 
+// Whether the left model won the comparison (tracker.cc says by what rule).
+bool LeftWins(const SideDecision& decision);
+
 class Tracker {
  public:
   // Throws std::invalid_argument when the config or the camera fails its Check().
