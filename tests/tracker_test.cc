@@ -363,6 +363,43 @@ TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   for (size_t f = 3; f < shifted.size(); ++f) EXPECT_LT(shifted[f], 25.0) << "frame " << f;
 }
 
+// user_fit.refit_if_never_tracked: started from a wrong pose, the first fit is made
+// there; the first re-initialisation, before any frame looked tracked, fits again. A
+// track that is right from the first frame never does.
+TEST_F(TrackerTest, AFitMadeAtAWrongFirstPoseIsRedoneAtTheReinitialisation) {
+  HandPose wrong = truth_[0];
+  wrong[5] += 1.8, wrong[0] += 40;
+  auto run = [&](bool refit, const HandPose* start) {
+    TrackerConfig config = config_;
+    config.user_fit.enabled = true;
+    config.user_fit.refit_if_never_tracked = refit;
+    Tracker tracker(camera_, config);
+    if (start) tracker.SetInitialPose(*start);
+    int refits = 0, reinit_frame = -1, refit_frame = -1;
+    double last_mm = 0;
+    for (size_t f = 0; f < frames_.size(); ++f) {
+      const FrameOutput out = tracker.Step(frames_[f]);
+      const FrameDiagnostics& d = out.diagnostics;
+      if (d.reinitialised && reinit_frame < 0) reinit_frame = static_cast<int>(f);
+      if (d.user_model_refitted) ++refits, refit_frame = static_cast<int>(f);
+      last_mm = 0;
+      for (int i = 0; i < kNumFingers; ++i)
+        last_mm += (out.fingertips_in_camera[i] - tips_[f][i]).norm() / kNumFingers;
+    }
+    return std::tuple(refits, reinit_frame, refit_frame, last_mm);
+  };
+  const auto [refits, reinit_frame, refit_frame, last_mm] = run(true, &wrong);
+  EXPECT_EQ(refits, 1);
+  EXPECT_GE(reinit_frame, 1);
+  EXPECT_EQ(refit_frame, reinit_frame);
+  EXPECT_LT(last_mm, 15.0);  // the track holds through the change of model
+  EXPECT_EQ(std::get<0>(run(false, &wrong)), 0);
+  EXPECT_EQ(std::get<0>(run(true, nullptr)), 0);  // tracked from the first frame
+  // (What the refit buys is measured on synthdev's wrong_start row, tracker_config.h: on
+  // these 12 frames of the default model the first fit is no worse, 7.1 mm at the end
+  // against 8.4 with the refit.)
+}
+
 // recovery.last_good: a bent hand, tracked, is away for a frame and then back where it
 // was. Recovery's rest-pose hypotheses are of an open hand, and the tracked pose followed
 // the jump; the last pose that raised no alarm is where the hand is again (seen: 5 mm

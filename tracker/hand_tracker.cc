@@ -188,12 +188,13 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
     diag.silhouette_iou = IoU(result.theta, data);
     const bool alarm = config_.recovery.enabled && LooksLost(ctx, result, diag.silhouette_iou);
     if (alarm && !SecondLook(ctx, data, result, diag)) Recover(ctx, data, result, diag);
-    if (!alarm) last_good_ = result.theta;
+    if (!alarm) last_good_ = result.theta, tracked_once_ = true;
     // The next frame starts from this frame's steps; after a re-initialisation, or on
     // the first frame, from the initial steps.
     carried_steps_.reset();
     if (!diag.reinitialised) carried_steps_ = result.steps;
     if (refit_pending_ && KeepForRefit(diag)) RefitWhenDue(ctx, data, result, diag);
+    if (diag.reinitialised && !tracked_once_) RefitIfNeverTracked(ctx, data, result, diag);
   }
   diag.terms = result.terms;
   diag.iterations = result.iterations;
@@ -429,9 +430,25 @@ void HandTracker::RefitWhenDue(ObjectiveContext& ctx, const FrameData& data, Asc
   fit_frames_.push_back({data.image, data.silhouette, result.theta});
   if (fit_frames_.size() < static_cast<size_t>(config_.user_fit.frames)) return;
   const UserFitResult fit = FitUserModel(ctx, fit_frames_, scales_, config_);
-  SetUserModel(fit.scales, ctx);
   fit_frames_.clear();
   refit_pending_ = false;
+  AdoptFit(fit, ctx, data, result, diag);
+}
+
+void HandTracker::RefitIfNeverTracked(ObjectiveContext& ctx, const FrameData& data,
+                                      AscentResult& result, FrameDiagnostics& diag) {
+  if (!config_.user_fit.enabled || !config_.user_fit.refit_if_never_tracked) return;
+  tracked_once_ = true;  // once
+  const UserFitResult fit = FitUserModel(ctx, {{data.image, data.silhouette, result.theta}},
+                                         UserScales{.side = scales_.side}, config_);
+  // The motion history is of the wrong track, as in the re-initialisation.
+  ctx.previous.reset(), ctx.previous2.reset();
+  AdoptFit(fit, ctx, data, result, diag);
+}
+
+void HandTracker::AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, const FrameData& data,
+                           AscentResult& result, FrameDiagnostics& diag) {
+  SetUserModel(fit.scales, ctx);
   result =
       MaximiseObjective(ctx, fit.thetas.back(), config_.optimizer, config_.optimizer.iterations);
   diag.silhouette_iou = IoU(result.theta, data);

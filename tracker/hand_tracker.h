@@ -41,7 +41,8 @@ struct FrameDiagnostics {
   // re-optimised without the motion prior) beat the tracked pose's E_sim there with no
   // lower silhouette IoU: it is refined on the full mixture and taken, the history reset.
   bool reinitialised = false;
-  bool user_model_refitted = false;  // user_fit.frames > 1: the model was refitted here
+  bool user_model_refitted = false;  // the model was refitted here (user_fit.frames > 1 or
+                                     // user_fit.refit_if_never_tracked)
   bool side_decided = false;         // hands.side = auto decided the side on this frame (tracker.h)
 };
 
@@ -172,6 +173,13 @@ class HandTracker {
                FrameDiagnostics& diag);
   void RefitWhenDue(ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
                     FrameDiagnostics& diag);
+  // user_fit.refit_if_never_tracked: after this frame's re-initialisation, when no frame
+  // before it looked tracked.
+  void RefitIfNeverTracked(ObjectiveContext& ctx, const FrameData& data, AscentResult& result,
+                           FrameDiagnostics& diag);
+  // Takes the fit's model and tracks the frame again from the fit's pose.
+  void AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, const FrameData& data,
+                AscentResult& result, FrameDiagnostics& diag);
   void Remember(const HandPose& theta, const FrameDiagnostics& diag, bool first_frame_masked);
   // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
   // With two hands (cut_radius_mm finite) only near the forearm's axis.
@@ -207,6 +215,7 @@ class HandTracker {
   std::vector<UserFitFrame> fit_frames_;  // kept for the refit
   int frames_since_fit_frame_ = 0;
   std::vector<HandPose> history_;          // the last two poses, newest last
+  bool tracked_once_ = false;              // a frame since the first raised no alarm
   std::optional<HandPose> last_good_;      // the last pose that raised no alarm
   std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
   FailureDetector detector_;               // of the last tracked frames

@@ -63,6 +63,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("user_fit.finger_length", &c.user_fit.finger_length);
   fn("user_fit.frames", &c.user_fit.frames);
   fn("user_fit.frame_spacing", &c.user_fit.frame_spacing);
+  fn("user_fit.refit_if_never_tracked", &c.user_fit.refit_if_never_tracked);
   fn("recovery.enabled", &c.recovery.enabled);
   fn("recovery.sim_ratio", &c.recovery.sim_ratio);
   fn("recovery.iou_drop", &c.recovery.iou_drop);

@@ -145,6 +145,15 @@ struct UserFitOptions {
   // 14.79 -> 15.94): compared by silhouette IoU over tracked frames the lengths shrink.
   int frames = 1;
   int frame_spacing = 10;
+  // A re-initialisation before any frame has looked tracked (every frame since the first
+  // raised an alarm: the first fit was made at a wrong pose) fits the model again, afresh,
+  // at the re-initialised pose. On synthdev's wrong_start row (4 draws x 2 jitter seeds)
+  // 15.58 mm against 18.17, on four fresh draws 14.45 against 18.59, better in all 16
+  // runs; the default row is unchanged there (no such re-initialisation). Refitting after
+  // any re-initialisation in the first 60 frames: the wrong start 14.89 mm, but the
+  // default 13.15 against 12.51 (4 draws x 4 seeds): an early re-initialisation of a good
+  // track is made at a pose worse than the first frame's.
+  bool refit_if_never_tracked = true;
 
   // Empty when valid, else a message naming the key and the bad value.
   std::optional<std::string> Check() const;
