@@ -264,7 +264,7 @@ TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
 }
 
 // hands.side = auto's rule: the relative gains of the left model in E_sim and in the IoU,
-// summed. Cases of the development data and the real cube_white (tracker.cc).
+// summed. Cases like those of the development data (tracker.cc).
 TEST(SideDecision, TheLeftWinsOnItsSummedRelativeGains) {
   auto left = [](double sim_right, double sim_left, double iou_right, double iou_left) {
     SideDecision d;
