@@ -438,7 +438,7 @@ void HandTracker::RefitWhenDue(ObjectiveContext& ctx, const FrameData& data, Asc
 void HandTracker::RefitIfNeverTracked(ObjectiveContext& ctx, const FrameData& data,
                                       AscentResult& result, FrameDiagnostics& diag) {
   if (!config_.user_fit.enabled || !config_.user_fit.refit_if_never_tracked) return;
-  tracked_once_ = true;  // once
+  tracked_once_ = true;  // the refit is made once, whatever the frames after it look like
   const UserFitResult fit = FitUserModel(ctx, {{data.image, data.silhouette, result.theta}},
                                          UserScales{.side = scales_.side}, config_);
   // The motion history is of the wrong track, as in the re-initialisation.

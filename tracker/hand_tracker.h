@@ -214,8 +214,9 @@ class HandTracker {
   bool refit_pending_ = false;            // user_fit.frames > 1 and not yet refitted
   std::vector<UserFitFrame> fit_frames_;  // kept for the refit
   int frames_since_fit_frame_ = 0;
-  std::vector<HandPose> history_;          // the last two poses, newest last
-  bool tracked_once_ = false;              // a frame since the first raised no alarm
+  std::vector<HandPose> history_;  // the last two poses, newest last
+  // A frame since the first raised no alarm, or the never-tracked refit was made (once).
+  bool tracked_once_ = false;
   std::optional<HandPose> last_good_;      // the last pose that raised no alarm
   std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
   FailureDetector detector_;               // of the last tracked frames
