@@ -1,5 +1,6 @@
 # Metrics, batch runners, reports, the subcommands (run_*) and the command-line program.
 add_library(handtrack_eval
+  alarms_report.cc
   baseline.cc
   batch.cc
   config_io.cc

@@ -46,9 +46,12 @@ struct MethodFrame {
   std::optional<ModelPose> model;  // empty for a method without this project's hand model
   double preprocess_ms = 0;
   double optimize_ms = 0;
-  bool lost = false;                     // the method itself reports it has no hand in this frame
-  bool recovery_tried = false;           // the method suspected a failure and tried to restart
-  bool reinitialised = false;            // ... and did restart
+  bool lost = false;            // the method itself reports it has no hand in this frame
+  bool recovery_tried = false;  // the method suspected a failure and tried to restart
+  bool reinitialised = false;   // ... and did restart
+  // Which of its failure triggers fired, when the method says (the tracker: the names of
+  // tracker/failure_detector.h's AlarmNames, "+"-joined; of two hands, either hand's).
+  std::string alarms;
   std::optional<double> silhouette_iou;  // the method's own fit to the data, when it has one
   // Iterations of the method's optimiser on this frame, when it has one (the tracker: of
   // the run whose pose it gave; 10, 30 after a second look, 60 on the first frame).

@@ -114,6 +114,7 @@ json FrameJson(const SequenceRun& run, size_t f) {
             {"reinitialised", m.reinitialised},
             {"silhouette_iou", Optional(m.silhouette_iou)}};
   if (m.iterations) j["iterations"] = *m.iterations;
+  if (!m.alarms.empty()) j["alarms"] = m.alarms;
   if (m.model) j["model"] = ModelJson(*m.model);
   if (m.side) j["side"] = HandSideName(*m.side);
   if (m.second_hand) {
@@ -151,6 +152,7 @@ void AddFrame(const json& j, SequenceRun& run) {
   m.reinitialised = j.at("reinitialised").get<bool>();
   m.silhouette_iou = OptionalOf(j.at("silhouette_iou"));
   if (j.contains("iterations")) m.iterations = j["iterations"].get<int>();
+  if (j.contains("alarms")) m.alarms = j["alarms"].get<std::string>();
   if (j.contains("model")) m.model = ModelOf(j["model"]);
   if (j.contains("side")) m.side = SideOf(j["side"]);
   if (j.contains("second_hand")) {

@@ -8,6 +8,7 @@
 
 #include "datasets/depth_sequence.h"
 #include "datasets/file_io.h"
+#include "eval/alarms_report.h"
 #include "eval/metrics.h"
 #include "eval/pictures.h"
 #include "eval/user_model_report.h"
@@ -58,9 +59,10 @@ void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
   // empty when lost); mask_iou (the model against the hand mask, empty without masks);
   // visible_mask_iou (the same outside the held object, empty without object masks);
   // iterations (of the method's optimiser, empty when lost or it has none); preprocess_ms,
-  // optimize_ms, frame_ms (wall time).
+  // optimize_ms, frame_ms (wall time); alarms (the failure triggers that fired, "+"-joined,
+  // empty when none: tracker/failure_detector.h).
   out << "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,mask_iou,"
-         "visible_mask_iou,iterations,preprocess_ms,optimize_ms,frame_ms\n";
+         "visible_mask_iou,iterations,preprocess_ms,optimize_ms,frame_ms,alarms\n";
   const auto cell = [](const std::optional<double>& v) {
     return v ? fmt::format("{:.4f}", *v) : std::string();
   };
@@ -70,12 +72,12 @@ void WriteDiagnostics(const MethodRun& m, const fs::path& file) {
   for (const SequenceRun& s : m.sequences) {
     for (size_t f = 0; f < s.frames.size(); ++f) {
       const MethodFrame& x = s.frames[f];
-      out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f}\n", s.name, f,
+      out << fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4f},{}\n", s.name, f,
                          x.lost ? 1 : 0, x.recovery_tried ? 1 : 0, x.reinitialised ? 1 : 0,
                          cell(x.silhouette_iou), cell(at(s.mask_iou, f)),
                          cell(at(s.visible_mask_iou, f)),
                          x.iterations ? std::to_string(*x.iterations) : "", x.preprocess_ms,
-                         x.optimize_ms, x.frame_ms());
+                         x.optimize_ms, x.frame_ms(), x.alarms);
     }
   }
   WriteInNewFolder(file, out.str());
@@ -124,6 +126,7 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
   if (std::any_of(m.sequences.begin(), m.sequences.end(),
                   [](const SequenceRun& s) { return !s.mask_iou.empty(); }))
     out << "\nMask IoU over time: `fig_mask_iou.png` (scripts/plot_results.py).\n";
+  if (const std::string alarms = AlarmsMarkdown({m}); !alarms.empty()) out << "\n" << alarms;
   if (const std::string models = FittedModelsMarkdown(m); !models.empty())
     out << "\nThe user-specific model fitted to each sequence (tracker/hand_measurements.h; "
            "the same hand should measure the same in each):\n\n"

@@ -1,10 +1,12 @@
 #include "eval/tracker_method.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 
 #include "eval/config_io.h"
 #include "eval/user_model_report.h"
+#include "tracker/failure_detector.h"
 #include "tracker/tracker.h"
 #include "tracker/two_hand_tracker.h"
 
@@ -29,11 +31,19 @@ void CopyHand(const FrameOutput& out, const UserScales& scales, MethodFrame& f) 
   f.side = out.side;
 }
 
-// Lost, recovery-tried and re-initialised frames of one hand.
+// Lost, recovery-tried and re-initialised frames of one hand, and the frames each failure
+// trigger fired on.
 struct HandCounts {
   int lost = 0, tried = 0, reinitialised = 0;
+  std::array<int, 4> alarm = {};  // min_iou, col, sim, iou_drop
   void Add(const FrameDiagnostics& d) {
     lost += d.lost, tried += d.recovery_tried, reinitialised += d.reinitialised;
+    for (int b = 0; b < 4; ++b) alarm[b] += (d.alarms >> b) & 1;
+  }
+  nlohmann::json AlarmJson() const {
+    nlohmann::json j;
+    for (int b = 0; b < 4; ++b) j[AlarmNames(static_cast<uint8_t>(1 << b))] = alarm[b];
+    return j;
   }
 };
 
@@ -50,6 +60,7 @@ class TrackerRunner : public SequenceRunner {
     f.optimize_ms = out.diagnostics.optimize_ms;
     f.recovery_tried = out.diagnostics.recovery_tried;
     f.reinitialised = out.diagnostics.reinitialised;
+    f.alarms = AlarmNames(out.diagnostics.alarms);
     counts_.Add(out.diagnostics);
     return f;
   }
@@ -62,7 +73,8 @@ class TrackerRunner : public SequenceRunner {
                            {"user_fit_ms", tracker_.user_fit_ms()},
                            {"lost_frames", counts_.lost},
                            {"recovery_tried_frames", counts_.tried},
-                           {"reinitialised_frames", counts_.reinitialised}};
+                           {"reinitialised_frames", counts_.reinitialised},
+                           {"alarm_frames", counts_.AlarmJson()}};
     if (const auto d = tracker_.side_decision()) {
       info["side_decision"] = {{"side", HandSideName(d->side)},
                                {"frames", d->frames},
@@ -96,13 +108,16 @@ class TwoHandRunner : public SequenceRunner {
     MethodFrame left;
     CopyHand(out[1], tracker_.hand(HandSide::kLeft).scales(), left);
     f.second_hand = SecondHand{left.tips_in_camera, left.model, left.lost, left.silhouette_iou};
+    uint8_t alarms = 0;
     for (size_t h = 0; h < 2; ++h) {
       const FrameDiagnostics& d = out[h].diagnostics;
       f.preprocess_ms += d.preprocess_ms;
       f.recovery_tried |= d.recovery_tried;
       f.reinitialised |= d.reinitialised;
+      alarms |= d.alarms;
       counts_[h].Add(d);
     }
+    f.alarms = AlarmNames(alarms);
     f.optimize_ms = std::max(0.0, step_ms - f.preprocess_ms);
     return f;
   }
@@ -112,10 +127,13 @@ class TwoHandRunner : public SequenceRunner {
     for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
       const HandTracker& hand = tracker_.hand(side);
       const HandCounts& c = counts_[side == HandSide::kLeft];
-      hands[std::string(HandSideName(side))] = {
-          {"user_scales", ScalesJson(hand.scales())}, {"user_model", UserModelJson(hand.scales())},
-          {"user_fit_ms", hand.user_fit_ms()},        {"lost_frames", c.lost},
-          {"recovery_tried_frames", c.tried},         {"reinitialised_frames", c.reinitialised}};
+      hands[std::string(HandSideName(side))] = {{"user_scales", ScalesJson(hand.scales())},
+                                                {"user_model", UserModelJson(hand.scales())},
+                                                {"user_fit_ms", hand.user_fit_ms()},
+                                                {"lost_frames", c.lost},
+                                                {"recovery_tried_frames", c.tried},
+                                                {"reinitialised_frames", c.reinitialised},
+                                                {"alarm_frames", c.AlarmJson()}};
     }
     return {{"hands", hands}};
   }

@@ -242,7 +242,7 @@ void ExpectTrackOutputs(const fs::path& out, const std::string& seq, int frames)
   EXPECT_EQ(
       diagnostics[0],
       "sequence,frame,lost,recovery_tried,reinitialised,silhouette_iou,mask_iou,visible_mask_iou,"
-      "iterations,preprocess_ms,optimize_ms,frame_ms");
+      "iterations,preprocess_ms,optimize_ms,frame_ms,alarms");
   EXPECT_THAT(diagnostics[1], testing::StartsWith(seq + ",0,"));
   const std::vector<std::string> poses = Lines(out / "poses" / "tracker" / (seq + ".csv"));
   ASSERT_EQ(poses.size(), static_cast<size_t>(frames) + 1);

@@ -196,7 +196,8 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
     }
   }
   // The lost frames are marked in per_frame.csv (column "lost", the 12th); the others give
-  // the tracker's iterations (the 16th: 60 on the first frame, at least 10 after).
+  // the tracker's iterations (the 16th: 60 on the first frame, at least 10 after), and a
+  // frame that tried recovery (the 14th) names the triggers that fired (alarms, the 17th).
   std::stringstream csv(ReadText(out / "per_frame.csv"));
   std::string row;
   int lost_rows = 0, rows_with_iterations = 0;
@@ -208,9 +209,11 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
     ASSERT_GE(cells.size(), 12u) << row;  // getline drops a trailing empty cell
     lost_rows += cells[11] == "1";
     if (cells[11] == "0") {
-      ASSERT_EQ(cells.size(), 16u) << row;
+      ASSERT_GE(cells.size(), 16u) << row;
+      ASSERT_LE(cells.size(), 17u) << row;
       EXPECT_GE(std::stoi(cells[15]), 10) << row;
       ++rows_with_iterations;
+      if (cells[13] == "1") EXPECT_TRUE(cells.size() == 17 && !cells[16].empty()) << row;
     }
   }
   EXPECT_EQ(lost_rows, 4 + 3);

@@ -45,6 +45,23 @@ TEST(FailureDetectorTest, OwnFingersInEachOther) {
   EXPECT_FALSE(Steady(0, off).LooksLost(0.5, 1.0, 0.8));
 }
 
+TEST(FailureDetectorTest, SaysWhichTriggersFired) {
+  EXPECT_EQ(Steady(10).Alarms(0.5, 0.0, 0.8), 0);
+  EXPECT_EQ(Steady(10).Alarms(0.29, 0.0, 0.8), kAlarmSim);
+  EXPECT_EQ(Steady(10).Alarms(0.5, 0.0, 0.75), kAlarmIouDrop);
+  EXPECT_EQ(Steady(10).Alarms(0.5, 0.006, 0.8), kAlarmCol);
+  // 0.45: below the floor and 0.35 below the median.
+  EXPECT_EQ(Steady(10).Alarms(0.29, 0.006, 0.45),
+            kAlarmMinIou | kAlarmCol | kAlarmSim | kAlarmIouDrop);
+  EXPECT_EQ(FailureDetector(Triggers()).Alarms(0.01, 0.0, 0.45), kAlarmMinIou)
+      << "without history only the floor and E_col";
+  EXPECT_EQ(AlarmNames(0), "");
+  EXPECT_EQ(AlarmNames(kAlarmIouDrop), "iou_drop");
+  EXPECT_EQ(AlarmNames(kAlarmSim | kAlarmMinIou), "min_iou+sim");
+  EXPECT_EQ(AlarmNames(kAlarmMinIou | kAlarmCol | kAlarmSim | kAlarmIouDrop),
+            "min_iou+col+sim+iou_drop");
+}
+
 TEST(FailureDetectorTest, TheMediansAreOfTheLastWindowOfFrames) {
   FailureDetector d = Steady(10);
   // Five frames (the window) at a lower IoU: the old ones are forgotten.

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "datasets/camera_file.h"
@@ -210,10 +211,9 @@ TEST_F(TwoHandEvalTest, ASideThatDiffersFromTheLabelsIsWarnedAbout) {
   // The two-hand fake's own hand is a right one: on the left-hand sequence it is scored
   // against the one labelled hand (the left, 100 mm away, less its 10 mm) and warned about.
   EXPECT_NEAR(Run(0, "lefty").score.mean_error_mm, 90, 1e-9);
-  EXPECT_THAT(
-      run_.warnings,
-      testing::ElementsAre("sequence lefty is labelled left; the tracker tracked it as right",
-                           "sequence lefty is labelled left; swapper tracked it as right"));
+  EXPECT_THAT(run_.warnings, testing::ElementsAre(
+                                 "sequence lefty is labelled left; the tracker tracked it as right",
+                                 "sequence lefty is labelled left; swapper tracked it as right"));
   EXPECT_NEAR(Run(1, "lefty").score.mean_error_mm, 5, 1e-9);
 }
 
@@ -222,8 +222,23 @@ TEST_F(TwoHandEvalTest, ResultFilesReportEachHand) {
   ASSERT_EQ(run_.methods[0].sequences[0].name, "both");
   run_.methods[0].sequences[0].info = {{"hands", {{"left", {{"recovery_tried_frames", 3}}}}},
                                        {"scale", 1.23456}};
+  // Two frames of the tracker's raised alarms.
+  run_.methods[0].sequences[0].frames[0].alarms = "iou_drop";
+  run_.methods[0].sequences[0].frames[1].alarms = "min_iou+iou_drop";
+  size_t frames = 0;
+  for (const SequenceRun& s : run_.methods[0].sequences) frames += s.frames.size();
   WriteEvalOutputs(run_, out.path());
   const std::string md = ReadText(out.path() / "report.md");
+  // The triggers: the tracker's row only (the other methods name none).
+  const auto pct = [&](int n) {
+    char text[16];
+    std::snprintf(text, sizeof text, "%.1f%%", 100.0 * n / static_cast<double>(frames));
+    return std::string(text);
+  };
+  EXPECT_THAT(md, HasSubstr("## Failure triggers"));
+  EXPECT_THAT(md, HasSubstr("| tracker | " + std::to_string(frames) + " | " + pct(2) + " | " +
+                            pct(1) + " | 0.0% | 0.0% | " + pct(2) + " |\n\n"));
+  EXPECT_THAT(md, Not(HasSubstr("| swapper | " + std::to_string(frames) + " | ")));
   // The methods' own facts: a row per fact, a column per sequence (lefty has none).
   EXPECT_THAT(md, HasSubstr("| | both | lefty |\n|---|---:|---:|\n"
                             "| `hands.left.recovery_tried_frames` | 3 | - |\n"
@@ -245,9 +260,11 @@ TEST_F(TwoHandEvalTest, ResultFilesReportEachHand) {
       summary["methods"]["tracker"]["overall"]["hands"]["right"]["mean_error_mm"].get<double>(),
       10);
   const std::string csv = ReadText(out.path() / "per_frame.csv");
+  EXPECT_THAT(csv, HasSubstr(",min_iou+iou_drop,"));
   EXPECT_THAT(
       csv,
-      HasSubstr("silhouette_iou,iterations,side,right_error_mm,left_error_mm,hands_overlap_px\n"));
+      HasSubstr(
+          "silhouette_iou,iterations,alarms,side,right_error_mm,left_error_mm,hands_overlap_px\n"));
   EXPECT_THAT(csv, HasSubstr(",right,10.000,40.000,30\n"));  // tracker, both, frame 2
 }
 

@@ -1,6 +1,7 @@
 #include "tracker/failure_detector.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace handtrack {
 namespace {
@@ -12,12 +13,26 @@ double Median(std::vector<double> v) {
 
 }  // namespace
 
-bool FailureDetector::LooksLost(double sim, double col_self, double iou) const {
-  if (iou < options_.min_iou) return true;
-  if (options_.max_col > 0 && col_self > options_.max_col) return true;
-  if (recent_sim_.size() < 3) return false;
-  return sim < options_.sim_ratio * Median(recent_sim_) ||
-         iou < Median(recent_iou_) - options_.iou_drop;
+std::string AlarmNames(uint8_t alarms) {
+  std::string names;
+  for (const auto& [bit, name] :
+       {std::pair{kAlarmMinIou, "min_iou"}, std::pair{kAlarmCol, "col"},
+        std::pair{kAlarmSim, "sim"}, std::pair{kAlarmIouDrop, "iou_drop"}}) {
+    if (!(alarms & bit)) continue;
+    if (!names.empty()) names += '+';
+    names += name;
+  }
+  return names;
+}
+
+uint8_t FailureDetector::Alarms(double sim, double col_self, double iou) const {
+  uint8_t alarms = 0;
+  if (iou < options_.min_iou) alarms |= kAlarmMinIou;
+  if (options_.max_col > 0 && col_self > options_.max_col) alarms |= kAlarmCol;
+  if (recent_sim_.size() < 3) return alarms;
+  if (sim < options_.sim_ratio * Median(recent_sim_)) alarms |= kAlarmSim;
+  if (iou < Median(recent_iou_) - options_.iou_drop) alarms |= kAlarmIouDrop;
+  return alarms;
 }
 
 void FailureDetector::Remember(double sim, double iou) {

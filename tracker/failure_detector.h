@@ -5,11 +5,25 @@
 // hand's own fingers is above max_col (0 = off). The two medians need 3 frames.
 #pragma once
 
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "tracker/tracker_config.h"
 
 namespace handtrack {
+
+// The triggers, as bits of a frame's alarms (FrameDiagnostics::alarms).
+enum AlarmBit : uint8_t {
+  kAlarmMinIou = 1,   // IoU < min_iou
+  kAlarmCol = 2,      // E_col of its own fingers > max_col
+  kAlarmSim = 4,      // E_sim < sim_ratio x its median
+  kAlarmIouDrop = 8,  // IoU < its median - iou_drop
+};
+
+// The triggers of `alarms` by name ("min_iou", "col", "sim", "iou_drop"), joined by "+"
+// in that order; empty when none.
+std::string AlarmNames(uint8_t alarms);
 
 class FailureDetector {
  public:
@@ -17,7 +31,11 @@ class FailureDetector {
 
   // sim: the frame's E_sim; col_self: E_col of its own fingers (ObjectiveTerms::col_self);
   // iou: its silhouette IoU.
-  bool LooksLost(double sim, double col_self, double iou) const;
+  bool LooksLost(double sim, double col_self, double iou) const {
+    return Alarms(sim, col_self, iou) != 0;
+  }
+  // The triggers that fire (AlarmBit), 0 when the frame does not look lost.
+  uint8_t Alarms(double sim, double col_self, double iou) const;
   // A tracked frame the next ones are compared with (the oldest beyond `window` dropped).
   void Remember(double sim, double iou);
   // Forgets them all (the model changed: the medians were of the old one).

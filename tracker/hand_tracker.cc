@@ -186,7 +186,8 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
     result = MaximiseObjective(ctx, data.predicted, config_.optimizer, config_.optimizer.iterations,
                                carried, config_.optimizer.max_iterations);
     diag.silhouette_iou = IoU(result.theta, data);
-    const bool alarm = config_.recovery.enabled && LooksLost(ctx, result, diag.silhouette_iou);
+    if (config_.recovery.enabled) diag.alarms = Alarms(ctx, result, diag.silhouette_iou);
+    const bool alarm = diag.alarms != 0;
     if (alarm && !SecondLook(ctx, data, result, diag)) Recover(ctx, data, result, diag);
     if (!alarm) last_good_ = result.theta, tracked_once_ = true;
     // The next frame starts from this frame's steps; after a re-initialisation, or on
@@ -353,7 +354,7 @@ bool HandTracker::SecondLook(const ObjectiveContext& ctx, const FrameData& data,
   const double iou = IoU(longer.theta, data);
   // Still lost: recovery starts from the frame as it was (the longer run can end further
   // off, at a higher E but a lower IoU).
-  if (LooksLost(ctx, longer, iou)) return false;
+  if (Alarms(ctx, longer, iou)) return false;
   longer.iterations += result.iterations;
   longer.accepted += result.accepted;
   result = std::move(longer);
@@ -507,14 +508,14 @@ std::array<HandPose, 2> HandTracker::FingerShifted(const HandPose& theta) const 
   return out;
 }
 
-bool HandTracker::LooksLost(const ObjectiveContext& ctx, const AscentResult& result,
+uint8_t HandTracker::Alarms(const ObjectiveContext& ctx, const AscentResult& result,
                             double iou) const {
   // Of this hand's own fingers only: the hands touching is no sign of a failure. (With
   // E_col switched off, as in an ablation, it is evaluated here: the detector stays.)
   ObjectiveTerms own = result.terms;
   if (config_.recovery.max_col > 0 && !config_.objective.terms[kColTerm].on)
     EvaluateTerm(ctx, result.theta, kColTerm, &own);
-  return detector_.LooksLost(result.terms.value[kSimTerm], own.col_self, iou);
+  return detector_.Alarms(result.terms.value[kSimTerm], own.col_self, iou);
 }
 
 }  // namespace handtrack

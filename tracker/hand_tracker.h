@@ -34,8 +34,11 @@ struct FrameDiagnostics {
   int image_gaussians = 0;
   double silhouette_iou = 0;  // model against data silhouette (silhouette.h), forearm cut
   double preprocess_ms = 0;
-  double optimize_ms = 0;       // includes the user-model fit on the first frame
-  bool lost = false;            // no hand in range: the pose was held
+  double optimize_ms = 0;  // includes the user-model fit on the first frame
+  bool lost = false;       // no hand in range: the pose was held
+  // The failure triggers the tracked pose raised (failure_detector.h's AlarmBit), before
+  // any second look; 0 when it did not look lost or recovery is off.
+  uint8_t alarms = 0;
   bool recovery_tried = false;  // the frame looked lost and the hypotheses were tried
   // ... and the winner on the coarse mixture (a rest-pose hypothesis, or the tracked pose
   // re-optimised without the motion prior) beat the tracked pose's E_sim there with no
@@ -194,8 +197,8 @@ class HandTracker {
   // recovery.finger_shift_mm's two candidates: theta moved across the hand one way and
   // the other, each finger (index..little) with its neighbour's articulation on that side.
   std::array<HandPose, 2> FingerShifted(const HandPose& theta) const;
-  // Tracking failure (failure_detector.h) of a frame tracked to `result`.
-  bool LooksLost(const ObjectiveContext& ctx, const AscentResult& result, double iou) const;
+  // The failure triggers (failure_detector.h) a frame tracked to `result` raises.
+  uint8_t Alarms(const ObjectiveContext& ctx, const AscentResult& result, double iou) const;
   // The model of `scales`, also in ctx.
   void SetUserModel(const UserScales& scales, ObjectiveContext& ctx);
   // Whether this tracked frame joins the frames of the refit (user_fit.frames > 1); a

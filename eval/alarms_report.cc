@@ -1,0 +1,57 @@
+#include "eval/alarms_report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <string_view>
+
+namespace handtrack::eval {
+
+namespace {
+
+// Whether "+"-joined names hold `name`.
+bool HasAlarm(std::string_view names, std::string_view name) {
+  while (!names.empty()) {
+    const size_t end = std::min(names.find('+'), names.size());
+    if (names.substr(0, end) == name) return true;
+    names.remove_prefix(std::min(end + 1, names.size()));
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string AlarmsMarkdown(const std::vector<MethodRun>& methods) {
+  constexpr std::array<std::string_view, 4> kNames = {"min_iou", "col", "sim", "iou_drop"};
+  std::string rows;
+  for (const MethodRun& m : methods) {
+    int frames = 0, any = 0;
+    std::array<int, 4> fired = {};
+    for (const SequenceRun& s : m.sequences) {
+      for (const MethodFrame& f : s.frames) {
+        ++frames;
+        if (f.alarms.empty()) continue;
+        ++any;
+        for (size_t k = 0; k < kNames.size(); ++k) fired[k] += HasAlarm(f.alarms, kNames[k]);
+      }
+    }
+    if (any == 0 || frames == 0) continue;
+    const auto pct = [&](int n) { return fmt::format("{:.1f}%", 100.0 * n / frames); };
+    rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", m.name, frames, pct(any),
+                        pct(fired[0]), pct(fired[1]), pct(fired[2]), pct(fired[3]));
+  }
+  if (rows.empty()) return "";
+  return "## Failure triggers\n\nWhich of the failure detector's triggers "
+         "(`tracker/failure_detector.h`) fired on the tracked pose, before any second look: the "
+         "share of all frames (a frame can raise several; of two hands, either hand's; "
+         "the per-frame CSV's `alarms` column has them per frame, `summary.json`'s "
+         "`alarm_frames` per hand). min_iou: IoU below `recovery.min_iou`; col: E_col of the "
+         "hand's own fingers above `recovery.max_col`; sim: E_sim below `recovery.sim_ratio` "
+         "times its median; iou_drop: IoU `recovery.iou_drop` below its median.\n\n"
+         "| method | frames | any | min_iou | col | sim | iou_drop |\n"
+         "|---|---:|---:|---:|---:|---:|---:|\n" +
+         rows + "\n";
+}
+
+}  // namespace handtrack::eval
