@@ -20,27 +20,27 @@ bool HasAlarm(std::string_view names, std::string_view name) {
   return false;
 }
 
-}  // namespace
-
-std::string AlarmsMarkdown(const std::vector<MethodRun>& methods) {
+// A table row: `name`, then over `sequences`' frames how many there are, and the share
+// of them on which any trigger and each trigger fired; empty when none fired.
+std::string Row(const std::string& name, const std::vector<const SequenceRun*>& sequences) {
   constexpr std::array<std::string_view, 4> kNames = {"min_iou", "col", "sim", "iou_drop"};
-  std::string rows;
-  for (const MethodRun& m : methods) {
-    int frames = 0, any = 0;
-    std::array<int, 4> fired = {};
-    for (const SequenceRun& s : m.sequences) {
-      for (const MethodFrame& f : s.frames) {
-        ++frames;
-        if (f.alarms.empty()) continue;
-        ++any;
-        for (size_t k = 0; k < kNames.size(); ++k) fired[k] += HasAlarm(f.alarms, kNames[k]);
-      }
+  int frames = 0, any = 0;
+  std::array<int, 4> fired = {};
+  for (const SequenceRun* s : sequences) {
+    for (const MethodFrame& f : s->frames) {
+      ++frames;
+      if (f.alarms.empty()) continue;
+      ++any;
+      for (size_t k = 0; k < kNames.size(); ++k) fired[k] += HasAlarm(f.alarms, kNames[k]);
     }
-    if (any == 0 || frames == 0) continue;
-    const auto pct = [&](int n) { return fmt::format("{:.1f}%", 100.0 * n / frames); };
-    rows += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", m.name, frames, pct(any),
-                        pct(fired[0]), pct(fired[1]), pct(fired[2]), pct(fired[3]));
   }
+  if (any == 0) return "";
+  const auto pct = [&](int n) { return fmt::format("{:.1f}%", 100.0 * n / frames); };
+  return fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", name, frames, pct(any),
+                     pct(fired[0]), pct(fired[1]), pct(fired[2]), pct(fired[3]));
+}
+
+std::string Table(const std::string& first_column, const std::string& rows) {
   if (rows.empty()) return "";
   return "## Failure triggers\n\nWhich of the failure detector's triggers "
          "(`tracker/failure_detector.h`) fired on the tracked pose, before any second look: the "
@@ -49,9 +49,29 @@ std::string AlarmsMarkdown(const std::vector<MethodRun>& methods) {
          "`alarm_frames` per hand). min_iou: IoU below `recovery.min_iou`; col: E_col of the "
          "hand's own fingers above `recovery.max_col`; sim: E_sim below `recovery.sim_ratio` "
          "times its median; iou_drop: IoU `recovery.iou_drop` below its median.\n\n"
-         "| method | frames | any | min_iou | col | sim | iou_drop |\n"
+         "| " +
+         first_column +
+         " | frames | any | min_iou | col | sim | iou_drop |\n"
          "|---|---:|---:|---:|---:|---:|---:|\n" +
          rows + "\n";
+}
+
+}  // namespace
+
+std::string AlarmsMarkdown(const std::vector<MethodRun>& methods) {
+  std::string rows;
+  for (const MethodRun& m : methods) {
+    std::vector<const SequenceRun*> sequences;
+    for (const SequenceRun& s : m.sequences) sequences.push_back(&s);
+    rows += Row(m.name, sequences);
+  }
+  return Table("method", rows);
+}
+
+std::string SequenceAlarmsMarkdown(const MethodRun& method) {
+  std::string rows;
+  for (const SequenceRun& s : method.sequences) rows += Row(s.name, {&s});
+  return Table("sequence", rows);
 }
 
 }  // namespace handtrack::eval

@@ -1,5 +1,6 @@
-// The report's table of failure triggers: per method that says which of its triggers
-// fired on a frame (MethodFrame::alarms), the share of all frames on which each fired.
+// The reports' table of failure triggers: per method (or per sequence) that says which of
+// its triggers fired on a frame (MethodFrame::alarms), the share of the frames on which
+// each fired.
 #pragma once
 
 #include <string>
@@ -11,5 +12,8 @@ namespace handtrack::eval {
 
 // A "## Failure triggers" section with a row per method that names any; empty when none does.
 std::string AlarmsMarkdown(const std::vector<MethodRun>& methods);
+
+// The same with a row per sequence of one method (handtrack track's report).
+std::string SequenceAlarmsMarkdown(const MethodRun& method);
 
 }  // namespace handtrack::eval

@@ -126,7 +126,7 @@ void WriteReport(const EvalRun& run, const fs::path& file) {
   if (std::any_of(m.sequences.begin(), m.sequences.end(),
                   [](const SequenceRun& s) { return !s.mask_iou.empty(); }))
     out << "\nMask IoU over time: `fig_mask_iou.png` (scripts/plot_results.py).\n";
-  if (const std::string alarms = AlarmsMarkdown({m}); !alarms.empty()) out << "\n" << alarms;
+  if (const std::string alarms = SequenceAlarmsMarkdown(m); !alarms.empty()) out << "\n" << alarms;
   if (const std::string models = FittedModelsMarkdown(m); !models.empty())
     out << "\nThe user-specific model fitted to each sequence (tracker/hand_measurements.h; "
            "the same hand should measure the same in each):\n\n"

@@ -11,6 +11,7 @@
 
 #include "datasets/camera_file.h"
 #include "datasets/label_text.h"
+#include "eval/alarms_report.h"
 #include "eval/evaluation.h"
 #include "eval/hand_scores.h"
 #include "eval/report.h"
@@ -239,6 +240,13 @@ TEST_F(TwoHandEvalTest, ResultFilesReportEachHand) {
   EXPECT_THAT(md, HasSubstr("| tracker | " + std::to_string(frames) + " | " + pct(2) + " | " +
                             pct(1) + " | 0.0% | 0.0% | " + pct(2) + " |\n\n"));
   EXPECT_THAT(md, Not(HasSubstr("| swapper | " + std::to_string(frames) + " | ")));
+  // handtrack track's form: a row per sequence, none for lefty (no alarms).
+  const std::vector<MethodFrame>& both = run_.methods[0].sequences[0].frames;
+  ASSERT_EQ(both.size(), 4u);
+  const std::string by_sequence = SequenceAlarmsMarkdown(run_.methods[0]);
+  EXPECT_THAT(by_sequence, HasSubstr("| sequence | frames |"));
+  EXPECT_THAT(by_sequence, HasSubstr("| both | 4 | 50.0% | 25.0% | 0.0% | 0.0% | 50.0% |\n\n"));
+  EXPECT_THAT(by_sequence, Not(HasSubstr("| lefty |")));
   // The methods' own facts: a row per fact, a column per sequence (lefty has none).
   EXPECT_THAT(md, HasSubstr("| | both | lefty |\n|---|---:|---:|\n"
                             "| `hands.left.recovery_tried_frames` | 3 | - |\n"
