@@ -6,6 +6,8 @@
 #include <array>
 #include <string_view>
 
+#include "tracker/failure_detector.h"
+
 namespace handtrack::eval {
 
 namespace {
@@ -23,7 +25,9 @@ bool HasAlarm(std::string_view names, std::string_view name) {
 // A table row: `name`, then over `sequences`' frames how many there are, and the share
 // of them on which any trigger and each trigger fired; empty when none fired.
 std::string Row(const std::string& name, const std::vector<const SequenceRun*>& sequences) {
-  constexpr std::array<std::string_view, 4> kNames = {"min_iou", "col", "sim", "iou_drop"};
+  // The triggers' names, in AlarmBit's order: the table's columns.
+  const std::array<std::string, 4> names = {AlarmNames(kAlarmMinIou), AlarmNames(kAlarmCol),
+                                            AlarmNames(kAlarmSim), AlarmNames(kAlarmIouDrop)};
   int frames = 0, any = 0;
   std::array<int, 4> fired = {};
   for (const SequenceRun* s : sequences) {
@@ -31,7 +35,7 @@ std::string Row(const std::string& name, const std::vector<const SequenceRun*>& 
       ++frames;
       if (f.alarms.empty()) continue;
       ++any;
-      for (size_t k = 0; k < kNames.size(); ++k) fired[k] += HasAlarm(f.alarms, kNames[k]);
+      for (size_t k = 0; k < names.size(); ++k) fired[k] += HasAlarm(f.alarms, names[k]);
     }
   }
   if (any == 0) return "";
