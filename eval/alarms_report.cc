@@ -25,17 +25,15 @@ bool HasAlarm(std::string_view names, std::string_view name) {
 // A table row: `name`, then over `sequences`' frames how many there are, and the share
 // of them on which any trigger and each trigger fired; empty when none fired.
 std::string Row(const std::string& name, const std::vector<const SequenceRun*>& sequences) {
-  // The triggers' names, in AlarmBit's order: the table's columns.
-  const std::array<std::string, 4> names = {AlarmNames(kAlarmMinIou), AlarmNames(kAlarmCol),
-                                            AlarmNames(kAlarmSim), AlarmNames(kAlarmIouDrop)};
   int frames = 0, any = 0;
-  std::array<int, 4> fired = {};
+  std::array<int, kAlarmBits.size()> fired = {};  // the table's columns, in kAlarmBits' order
   for (const SequenceRun* s : sequences) {
     for (const MethodFrame& f : s->frames) {
       ++frames;
       if (f.alarms.empty()) continue;
       ++any;
-      for (size_t k = 0; k < names.size(); ++k) fired[k] += HasAlarm(f.alarms, names[k]);
+      for (size_t k = 0; k < kAlarmBits.size(); ++k)
+        fired[k] += HasAlarm(f.alarms, AlarmName(kAlarmBits[k]));
     }
   }
   if (any == 0) return "";

@@ -35,14 +35,15 @@ void CopyHand(const FrameOutput& out, const UserScales& scales, MethodFrame& f) 
 // trigger fired on.
 struct HandCounts {
   int lost = 0, tried = 0, reinitialised = 0;
-  std::array<int, 4> alarm = {};  // min_iou, col, sim, iou_drop
+  std::array<int, kAlarmBits.size()> alarm = {};  // in kAlarmBits' order
   void Add(const FrameDiagnostics& d) {
     lost += d.lost, tried += d.recovery_tried, reinitialised += d.reinitialised;
-    for (int b = 0; b < 4; ++b) alarm[b] += (d.alarms >> b) & 1;
+    for (size_t k = 0; k < kAlarmBits.size(); ++k) alarm[k] += (d.alarms & kAlarmBits[k]) != 0;
   }
   nlohmann::json AlarmJson() const {
     nlohmann::json j;
-    for (int b = 0; b < 4; ++b) j[AlarmNames(static_cast<uint8_t>(1 << b))] = alarm[b];
+    for (size_t k = 0; k < kAlarmBits.size(); ++k)
+      j[std::string(AlarmName(kAlarmBits[k]))] = alarm[k];
     return j;
   }
 };

@@ -20,29 +20,29 @@ FailureDetector Steady(int frames, const RecoveryOptions& o = Triggers()) {
 }
 
 TEST(FailureDetectorTest, ASteadyFrameIsNotLost) {
-  EXPECT_FALSE(Steady(10).LooksLost(0.5, 0.0, 0.8));
-  EXPECT_FALSE(Steady(10).LooksLost(0.31, 0.004, 0.77));  // just inside every trigger
+  EXPECT_EQ(0, Steady(10).Alarms(0.5, 0.0, 0.8));
+  EXPECT_EQ(0, Steady(10).Alarms(0.31, 0.004, 0.77));  // just inside every trigger
 }
 
 TEST(FailureDetectorTest, SimilarityFallsBelowItsMedian) {
-  EXPECT_TRUE(Steady(10).LooksLost(0.29, 0.0, 0.8));  // 0.29 < 0.6 x 0.5
+  EXPECT_NE(0, Steady(10).Alarms(0.29, 0.0, 0.8));  // 0.29 < 0.6 x 0.5
 }
 
 TEST(FailureDetectorTest, IoUDropsBelowItsMedian) {
-  EXPECT_TRUE(Steady(10).LooksLost(0.5, 0.0, 0.75));  // 0.75 < 0.8 - 0.04
+  EXPECT_NE(0, Steady(10).Alarms(0.5, 0.0, 0.75));  // 0.75 < 0.8 - 0.04
 }
 
 TEST(FailureDetectorTest, IoUBelowTheFloorWithoutHistory) {
   FailureDetector none(Triggers());
-  EXPECT_TRUE(none.LooksLost(0.5, 0.0, 0.45));
-  EXPECT_FALSE(none.LooksLost(0.01, 0.0, 0.55)) << "the medians need three frames";
+  EXPECT_NE(0, none.Alarms(0.5, 0.0, 0.45));
+  EXPECT_EQ(0, none.Alarms(0.01, 0.0, 0.55)) << "the medians need three frames";
 }
 
 TEST(FailureDetectorTest, OwnFingersInEachOther) {
-  EXPECT_TRUE(Steady(0).LooksLost(0.5, 0.006, 0.8));
+  EXPECT_NE(0, Steady(0).Alarms(0.5, 0.006, 0.8));
   RecoveryOptions off = Triggers();
   off.max_col = 0;
-  EXPECT_FALSE(Steady(0, off).LooksLost(0.5, 1.0, 0.8));
+  EXPECT_EQ(0, Steady(0, off).Alarms(0.5, 1.0, 0.8));
 }
 
 TEST(FailureDetectorTest, SaysWhichTriggersFired) {
@@ -66,9 +66,9 @@ TEST(FailureDetectorTest, TheMediansAreOfTheLastWindowOfFrames) {
   FailureDetector d = Steady(10);
   // Five frames (the window) at a lower IoU: the old ones are forgotten.
   for (int i = 0; i < 5; ++i) d.Remember(0.5, 0.6);
-  EXPECT_FALSE(d.LooksLost(0.5, 0.0, 0.58));
+  EXPECT_EQ(0, d.Alarms(0.5, 0.0, 0.58));
   d.Clear();
-  EXPECT_FALSE(d.LooksLost(0.01, 0.0, 0.55)) << "cleared: no history";
+  EXPECT_EQ(0, d.Alarms(0.01, 0.0, 0.55)) << "cleared: no history";
 }
 
 }  // namespace

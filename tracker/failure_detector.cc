@@ -1,7 +1,6 @@
 #include "tracker/failure_detector.h"
 
 #include <algorithm>
-#include <utility>
 
 namespace handtrack {
 namespace {
@@ -13,14 +12,26 @@ double Median(std::vector<double> v) {
 
 }  // namespace
 
+std::string_view AlarmName(AlarmBit bit) {
+  switch (bit) {
+    case kAlarmMinIou:
+      return "min_iou";
+    case kAlarmCol:
+      return "col";
+    case kAlarmSim:
+      return "sim";
+    case kAlarmIouDrop:
+      return "iou_drop";
+  }
+  return "";
+}
+
 std::string AlarmNames(uint8_t alarms) {
   std::string names;
-  for (const auto& [bit, name] :
-       {std::pair{kAlarmMinIou, "min_iou"}, std::pair{kAlarmCol, "col"},
-        std::pair{kAlarmSim, "sim"}, std::pair{kAlarmIouDrop, "iou_drop"}}) {
+  for (const AlarmBit bit : kAlarmBits) {
     if (!(alarms & bit)) continue;
     if (!names.empty()) names += '+';
-    names += name;
+    names += AlarmName(bit);
   }
   return names;
 }

@@ -5,8 +5,10 @@
 // hand's own fingers is above max_col (0 = off). The two medians need 3 frames.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tracker/tracker_config.h"
@@ -20,9 +22,12 @@ enum AlarmBit : uint8_t {
   kAlarmSim = 4,      // E_sim < sim_ratio x its median
   kAlarmIouDrop = 8,  // IoU < its median - iou_drop
 };
+inline constexpr std::array<AlarmBit, 4> kAlarmBits = {kAlarmMinIou, kAlarmCol, kAlarmSim,
+                                                       kAlarmIouDrop};
 
-// The triggers of `alarms` by name ("min_iou", "col", "sim", "iou_drop"), joined by "+"
-// in that order; empty when none.
+// A trigger's name: "min_iou", "col", "sim" or "iou_drop".
+std::string_view AlarmName(AlarmBit bit);
+// The triggers of `alarms` by name, joined by "+" in kAlarmBits' order; empty when none.
 std::string AlarmNames(uint8_t alarms);
 
 class FailureDetector {
@@ -31,9 +36,6 @@ class FailureDetector {
 
   // sim: the frame's E_sim; col_self: E_col of its own fingers (ObjectiveTerms::col_self);
   // iou: its silhouette IoU.
-  bool LooksLost(double sim, double col_self, double iou) const {
-    return Alarms(sim, col_self, iou) != 0;
-  }
   // The triggers that fire (AlarmBit), 0 when the frame does not look lost.
   uint8_t Alarms(double sim, double col_self, double iou) const;
   // A tracked frame the next ones are compared with (the oldest beyond `window` dropped).
