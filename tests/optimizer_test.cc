@@ -8,6 +8,7 @@
 #include "test_scenes.h"
 #include "tracker/gradient_ascent.h"
 #include "tracker/hand_blob.h"
+#include "tracker/lbfgs_ascent.h"
 #include "tracker/preprocess.h"
 #include "tracker/silhouette.h"
 #include "tracker/tracker_config.h"
@@ -133,6 +134,41 @@ TEST_F(OptimizerTest, GoesOnUntilConvergedUpToTheCap) {
   EXPECT_EQ(MaximiseObjective(ctx, start, options, 10, nullptr, 40).iterations, 10);
   options.converge_tol = 0;
   EXPECT_EQ(MaximiseObjective(ctx, start, options, 10, nullptr, 40).iterations, 40);
+}
+
+// L-BFGS (a tracked frame's rule by default): from the perturbed start it climbs E and
+// moves towards the truth, never returns worse than the start, keeps to the iteration
+// counts as the per-parameter rule does, and in the same number of evaluations of E ends
+// higher than that rule and nearer the truth (coupled parameters: the reason it is used).
+TEST_F(OptimizerTest, LbfgsClimbsFasterThanPerParameterSteps) {
+  const HandModel model = MakeHandModel();
+  Paint(model);
+  const ObjectiveContext ctx = Context(model);
+  const HandPose start = Perturbed();
+  const double start_mm = MeanCentreDistanceMm(model, start, truth_);
+  OptimizerOptions options;
+  for (const int n : {10, 20}) {
+    const AscentResult lbfgs = LbfgsAscent(ctx, start, options, n, 0);
+    const AscentResult rprop = MaximiseObjective(ctx, start, options, n);
+    EXPECT_EQ(lbfgs.iterations, n);
+    EXPECT_GT(lbfgs.accepted, 0);
+    EXPECT_NEAR(lbfgs.terms.total, EvaluateObjective(ctx, lbfgs.theta).total, 1e-12);
+    EXPECT_GT(lbfgs.terms.total, rprop.terms.total) << n << " evaluations";
+    const double lbfgs_mm = MeanCentreDistanceMm(model, lbfgs.theta, truth_);
+    EXPECT_LT(lbfgs_mm, MeanCentreDistanceMm(model, rprop.theta, truth_)) << n << " evaluations";
+    EXPECT_LT(lbfgs_mm, 0.5 * start_mm);
+  }
+  // Until converged: past the fixed count, never past the cap; at the truth's optimum it
+  // stops at the fixed count.
+  const AscentResult longer = LbfgsAscent(ctx, start, options, 10, 40);
+  EXPECT_GE(longer.iterations, 10);
+  EXPECT_LE(longer.iterations, 40);
+  const AscentResult settled = LbfgsAscent(ctx, longer.theta, options, 1, 40);
+  EXPECT_LT(settled.iterations, 10);
+  EXPECT_GE(settled.terms.total, longer.terms.total);
+  options.converge_tol = 0;
+  EXPECT_EQ(LbfgsAscent(ctx, start, options, 10, 40).iterations, 40);
+  EXPECT_EQ(LbfgsAscent(ctx, start, options, 0, 0).iterations, 0);
 }
 
 // A frame of the model itself at a length and width off the default, on the search's

@@ -20,6 +20,7 @@ add_library(handtrack_tracker
   hand_skeleton.cc
   hand_tracker.cc
   largest_component.cc
+  lbfgs_ascent.cc
   limit_term.cc
   objective.cc
   objective_reference.cc

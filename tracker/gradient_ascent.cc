@@ -21,6 +21,12 @@ std::array<Group, 7> Groups(const OptimizerOptions& o) {
 
 }  // namespace
 
+HandPose BaseSteps(const OptimizerOptions& options) {
+  HandPose steps;
+  for (const Group& g : Groups(options)) steps.segment(g.first, g.count).setConstant(g.base_step);
+  return steps;
+}
+
 namespace {
 
 // Per-parameter steps: each parameter moves by its own step along the sign of its
@@ -31,8 +37,7 @@ AscentResult PerParameterAscent(const ObjectiveContext& ctx, const HandPose& sta
                                 const OptimizerOptions& options, int iterations,
                                 const HandPose* carried_steps, int max_iterations) {
   AscentResult r;
-  HandPose theta = start, grad, last_grad = HandPose::Zero(), step;
-  for (const Group& g : Groups(options)) step.segment(g.first, g.count).setConstant(g.base_step);
+  HandPose theta = start, grad, last_grad = HandPose::Zero(), step = BaseSteps(options);
   if (carried_steps) step = carried_steps->cwiseMax(options.carry_floor * step).cwiseMin(step);
   r.theta = start;
   r.terms = EvaluateObjective(ctx, theta, &grad);

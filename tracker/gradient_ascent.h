@@ -19,6 +19,10 @@ struct AscentResult {
   HandPose steps = HandPose::Zero();
 };
 
+// Each parameter's base step: step_translation_mm, step_global_rotation_rad or
+// step_finger_rad by its group.
+HandPose BaseSteps(const OptimizerOptions& options);
+
 // carried_steps (per-parameter steps only; null for the base steps): the steps a
 // previous run ended with, clamped to [step.carry_floor, 1] x the base steps.
 // max_iterations > iterations (per-parameter steps only): past `iterations`, on until the

@@ -13,6 +13,7 @@
 #include "tracker/gradient_ascent.h"
 #include "tracker/hand_blob.h"
 #include "tracker/largest_component.h"
+#include "tracker/lbfgs_ascent.h"
 #include "tracker/preprocess.h"
 #include "tracker/silhouette.h"
 
@@ -183,8 +184,12 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
     const HandPose* carried =
         config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr;
-    result = MaximiseObjective(ctx, data.predicted, config_.optimizer, config_.optimizer.iterations,
-                               carried, config_.optimizer.max_iterations);
+    const OptimizerOptions& o = config_.optimizer;
+    result =
+        o.lbfgs_memory > 0 && o.max_iterations > o.iterations
+            ? LbfgsAscent(ctx, data.predicted, o, o.iterations, o.max_iterations,
+                          o.carry_steps ? &carried_pairs_ : nullptr)
+            : MaximiseObjective(ctx, data.predicted, o, o.iterations, carried, o.max_iterations);
     diag.silhouette_iou = IoU(result.theta, data);
     if (config_.recovery.enabled) diag.alarms = Alarms(ctx, result, diag.silhouette_iou);
     const bool alarm = diag.alarms != 0;
@@ -194,6 +199,7 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
     // the first frame, from the initial steps.
     carried_steps_.reset();
     if (!diag.reinitialised) carried_steps_ = result.steps;
+    if (diag.reinitialised) carried_pairs_.clear();
     if (refit_pending_ && KeepForRefit(diag)) RefitWhenDue(ctx, data, result, diag);
     if (diag.reinitialised && !tracked_once_) RefitIfNeverTracked(ctx, data, result, diag);
   }
@@ -455,6 +461,7 @@ void HandTracker::AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, cons
   diag.silhouette_iou = IoU(result.theta, data);
   diag.user_model_refitted = true;
   carried_steps_.reset();
+  carried_pairs_.clear();
   // The detector's medians were of the old model.
   detector_.Clear();
 }

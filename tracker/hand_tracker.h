@@ -14,12 +14,14 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <optional>
 #include <vector>
 
 #include "tracker/depth_image.h"
 #include "tracker/failure_detector.h"
 #include "tracker/gradient_ascent.h"
+#include "tracker/lbfgs_ascent.h"
 #include "tracker/objective.h"
 #include "tracker/preprocess.h"
 #include "tracker/tracker_config.h"
@@ -222,6 +224,7 @@ class HandTracker {
   bool tracked_once_ = false;
   std::optional<HandPose> last_good_;      // the last pose that raised no alarm
   std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
+  std::deque<LbfgsPair> carried_pairs_;    // step.lbfgs_memory: the last tracked frame's
   FailureDetector detector_;               // of the last tracked frames
   // Per-frame images, kept only so that their storage is reused (no state between frames).
   DepthImage filtered_, hand_, fresh_hand_, blob_source_;

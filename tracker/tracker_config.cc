@@ -53,6 +53,8 @@ void ForEachConfigField(TrackerConfig& c,
   fn("step.shrink", &c.optimizer.step_shrink);
   fn("step.carry", &c.optimizer.carry_steps);
   fn("step.carry_floor", &c.optimizer.carry_floor);
+  fn("step.lbfgs_memory", &c.optimizer.lbfgs_memory);
+  fn("step.lbfgs_max_step", &c.optimizer.lbfgs_max_step);
   fn("user_fit.enabled", &c.user_fit.enabled);
   fn("user_fit.min_scale", &c.user_fit.min_scale);
   fn("user_fit.max_scale", &c.user_fit.max_scale);
@@ -196,6 +198,10 @@ std::optional<std::string> OptimizerOptions::Check() const {
     return Bad("step.shrink", step_shrink, "must be in (0, 1)");
   if (!(carry_floor > 0 && carry_floor <= 1))
     return Bad("step.carry_floor", carry_floor, "must be in (0, 1]");
+  if (lbfgs_memory < 0 || lbfgs_memory > 50)
+    return Bad("step.lbfgs_memory", lbfgs_memory, "must be in 0..50 (0 = off)");
+  if (!(lbfgs_max_step > 0 && std::isfinite(lbfgs_max_step)))
+    return Bad("step.lbfgs_max_step", lbfgs_max_step, "must be a finite value > 0");
   return std::nullopt;
 }
 

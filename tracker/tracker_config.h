@@ -111,6 +111,24 @@ struct OptimizerOptions {
   // the error then creeps from 12 to 25 mm over the 9 frames after the recovery.
   bool carry_steps = true;
   double carry_floor = 0.5;
+  // > 0, with the convergence rule (max_iterations > iterations): a tracked frame's
+  // iterations (from the prediction) by L-BFGS with this many correction pairs
+  // (lbfgs_ascent.h), each direction capped at lbfgs_max_step base steps in any
+  // parameter, starting from the last tracked frame's pairs (with step.carry; emptied by
+  // a re-initialisation or a refit). The first frame, the user-model fit, the second look,
+  // recovery and a fixed count of iterations keep the rule above. 0 = off.
+  // On synthdev's four draws (jittered, 4 seeds each) 12.07 mm against 12.51, better on
+  // 4 of 4, in a mean of 12.4 iterations a frame against 16.2 (median frame 0.55 against
+  // 0.64-0.72 ms); on four fresh draws (make sweep-dev-check) 11.29 against 11.51. 3 and 12
+  // pairs: 12.19 and 12.33; lbfgs_max_step 1 and 4: 11.97 and 12.50. Without the carried
+  // pairs: 12.04 mm, but on the tests' painted motion (TrackerTest.FollowsAKnownMotion) it
+  // ended at a lower E than the per-parameter rule and drifted to 17 mm. On every run
+  // (first frame, recovery...) 12.01 mm, but the real sequence bar_red's frames with
+  // visible mask IoU >= 0.6 fell from 38.9% to 6.7%. With a fixed count its line searches'
+  // evaluations count against it, and on the tests' painted bent hands
+  // (RecoveryTriesTheLastPoseThatRaisedNoAlarm) it held the pose worse than the rule above.
+  int lbfgs_memory = 6;
+  double lbfgs_max_step = 2;
 
   // Empty when valid, else a message naming the key and the bad value.
   std::optional<std::string> Check() const;
