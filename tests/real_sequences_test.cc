@@ -3,7 +3,7 @@
 // by the colour rule (datasets/hand_mask_rule.h).
 //
 // The floors are guards, not targets: a little below what the tracker reached when they
-// were set (results/real_sequences/report.md), so that a regression fails them. The
+// were set (over five runs, below), so that a regression fails them. The
 // issue's target, mask IoU >= 0.6 on 90% of the frames, is far off: the model covers the
 // fingers behind the object, which the mask does not. Outside the object (the visible mask
 // IoU, against the object masks of the same colour rules) it is nearer.
@@ -18,40 +18,58 @@
 namespace handtrack::eval {
 namespace {
 
+// The figures a run reaches on real data are chaotic: moving every quadtree leaf's depth
+// by at most 0.01 mm (preprocess.jitter_mm, far below the sensor's noise) moved bar_red's
+// share of frames with visible mask IoU >= 0.6 between 6% and 33% (and between 6% and 39%
+// before L-BFGS). A floor on one run would fail with a change that does nothing, or guard
+// nothing. So the floors are of the mean over the plain run and four jittered ones.
 TEST(RealSequencesTest, MaskIoUFloors) {
   EvalOptions options;
   options.data_dir = std::filesystem::path(HT_TEST_DATA_DIR) / "real_sequences";
   options.depth_only = true;
   options.progress = false;
   options.source_dir = HT_SOURCE_DIR;
-  EvalRun run = RunEvaluation(options, {TrackerMethod(TrackerConfig{})});
-  ScoreHandMasks(options, run);
-  // Floors of the median mask IoU and of the share of frames with mask IoU >= 0.3, 0.05
-  // below what was reached when set: bar_red 0.424 and 97.1%, cube_white 0.290 and 43.4%
-  // (with recovery.max_col: 0.418 and 97.1%, 0.295 and 47.2%).
-  // (No frame reaches 0.6 yet, so a floor on that share would guard nothing.)
-  const std::map<std::string, std::pair<double, double>> floors = {{"bar_red", {0.37, 0.92}},
-                                                                   {"cube_white", {0.24, 0.38}}};
-  const std::map<std::string, std::pair<double, double>> visible_floors = {
-      {"bar_red", {0.53, 0.30}}, {"cube_white", {0.41, 0.01}}};
-  ASSERT_EQ(run.methods.front().sequences.size(), floors.size());
-  for (const SequenceRun& s : run.methods.front().sequences) {
-    const TrackSummary t = SummariseTrack(s);
-    ASSERT_TRUE(t.mask_iou) << s.name;
-    EXPECT_EQ(t.mask_iou->frames, t.frames) << s.name;
-    EXPECT_GE(t.mask_iou->median, floors.at(s.name).first) << s.name;
-    const double fair =
-        std::count_if(s.mask_iou.begin(), s.mask_iou.end(),
-                      [](const std::optional<double>& v) { return v && *v >= 0.3; });
-    EXPECT_GE(fair / t.frames, floors.at(s.name).second) << s.name;
-    // Outside the object: floors 0.05 below the medians reached when set (bar_red 0.589,
-    // cube_white 0.477), and of the share >= 0.6 (41.8% and 8.7%) 5 points below. Re-set
-    // with the convergence rule (optimizer.max_iterations 30, 0.85 mm better on synthdev):
-    // medians 0.578 and 0.456, shares 35.3% and 6.4%.
-    ASSERT_TRUE(t.visible_mask_iou) << s.name;
-    EXPECT_EQ(t.visible_mask_iou->frames, t.frames) << s.name;
-    EXPECT_GE(t.visible_mask_iou->median, visible_floors.at(s.name).first) << s.name;
-    EXPECT_GE(t.visible_mask_iou->good_fraction, visible_floors.at(s.name).second) << s.name;
+  struct Figures {
+    double mask_median = 0, mask_fair = 0, visible_median = 0, visible_good = 0;
+  };
+  std::map<std::string, Figures> mean;
+  constexpr int kRuns = 5;  // jitter seed 0: the plain run
+  for (int seed = 0; seed < kRuns; ++seed) {
+    TrackerConfig config;
+    config.preprocess.jitter_mm = seed > 0 ? 0.01 : 0;
+    config.preprocess.jitter_seed = std::max(seed, 1);
+    EvalRun run = RunEvaluation(options, {TrackerMethod(config)});
+    ScoreHandMasks(options, run);
+    ASSERT_EQ(run.methods.front().sequences.size(), 2u);
+    for (const SequenceRun& s : run.methods.front().sequences) {
+      const TrackSummary t = SummariseTrack(s);
+      ASSERT_TRUE(t.mask_iou && t.visible_mask_iou) << s.name;
+      EXPECT_EQ(t.mask_iou->frames, t.frames) << s.name;
+      EXPECT_EQ(t.visible_mask_iou->frames, t.frames) << s.name;
+      const double fair =
+          std::count_if(s.mask_iou.begin(), s.mask_iou.end(),
+                        [](const std::optional<double>& v) { return v && *v >= 0.3; });
+      Figures& m = mean[s.name];
+      m.mask_median += t.mask_iou->median / kRuns;
+      m.mask_fair += fair / t.frames / kRuns;
+      m.visible_median += t.visible_mask_iou->median / kRuns;
+      m.visible_good += t.visible_mask_iou->good_fraction / kRuns;
+    }
+  }
+  // Floors of the means, 0.04 below the medians' and 5 points below the shares' when set
+  // (L-BFGS tracked frames): bar_red's mask IoU median 0.389, share >= 0.3 93.1%, visible
+  // median 0.539, share >= 0.6 16.5%; cube_white's 0.288, 44.5%, 0.464, 8.0%. (No frame's
+  // mask IoU reaches 0.6 yet, so a floor on that share would guard nothing. Outside the
+  // object, the visible mask IoU, it is nearer.)
+  const std::map<std::string, Figures> floors = {{"bar_red", {0.35, 0.88, 0.50, 0.11}},
+                                                 {"cube_white", {0.25, 0.39, 0.42, 0.03}}};
+  for (const auto& [name, f] : floors) {
+    ASSERT_TRUE(mean.count(name)) << name;
+    const Figures& m = mean.at(name);
+    EXPECT_GE(m.mask_median, f.mask_median) << name;
+    EXPECT_GE(m.mask_fair, f.mask_fair) << name;
+    EXPECT_GE(m.visible_median, f.visible_median) << name;
+    EXPECT_GE(m.visible_good, f.visible_good) << name;
   }
 }
 
