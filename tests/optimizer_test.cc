@@ -158,8 +158,8 @@ TEST_F(OptimizerTest, LbfgsClimbsFasterThanPerParameterSteps) {
     EXPECT_LT(lbfgs_mm, MeanCentreDistanceMm(model, rprop.theta, truth_)) << n << " evaluations";
     EXPECT_LT(lbfgs_mm, 0.5 * start_mm);
   }
-  // Until converged: past the fixed count, never past the cap; at the truth's optimum it
-  // stops at the fixed count.
+  // Until converged: past the fixed count, never past the cap; started where such a run
+  // ended, it stops within a few evaluations; a tolerance of 0 runs to the cap.
   const AscentResult longer = LbfgsAscent(ctx, start, options, 10, 40);
   EXPECT_GE(longer.iterations, 10);
   EXPECT_LE(longer.iterations, 40);
