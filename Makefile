@@ -203,9 +203,22 @@ htrack-dexter1: build
 # results/real_sequences: fingertips, poses, diagnostics, report, galleries, animations,
 # fig_mask_iou.png (the model against the hand masks over time).
 REAL_SEQ_OUT ?= results/real_sequences
+# Then the same with the depth jittered by JITTER_MM, once per REAL_JITTER_SEEDS, into
+# $(REAL_SEQ_OUT)/jitter/ (not committed), and how far each figure moved
+# (scripts/track_spread.py: $(REAL_SEQ_OUT)/spread.md): one run of a real sequence is one
+# sample of a chaotic figure.
+REAL_JITTER_SEEDS ?= 1 2 3 4
 real-sequences: build
 	@$(HANDTRACK) track --data tests/data/real_sequences --out $(REAL_SEQ_OUT)
 	@/usr/bin/python3 scripts/plot_results.py $(REAL_SEQ_OUT)
+	@mkdir -p $(REAL_SEQ_OUT)/jitter
+	@for s in $(REAL_JITTER_SEEDS); do \
+	  echo "{\"preprocess\": {\"jitter_mm\": $(JITTER_MM), \"jitter_seed\": $$s}}" \
+	    > $(REAL_SEQ_OUT)/jitter/seed$$s.json; \
+	  $(HANDTRACK) track --data tests/data/real_sequences --out $(REAL_SEQ_OUT)/jitter/seed$$s \
+	    --config $(REAL_SEQ_OUT)/jitter/seed$$s.json --no-pictures > /dev/null || exit 1; done
+	@/usr/bin/python3 scripts/track_spread.py $(REAL_SEQ_OUT) \
+	  $(foreach s,$(REAL_JITTER_SEEDS),$(REAL_SEQ_OUT)/jitter/seed$(s)) --out $(REAL_SEQ_OUT)/spread.md
 
 test: build
 	@cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)

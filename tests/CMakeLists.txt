@@ -71,6 +71,11 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME jitter_spread_script
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/jitter_spread_test.py
                    ${HT_SOURCE_ROOT}/scripts/jitter_spread.py)
+  # scripts/track_spread.py (make real-sequences' spread of each figure) on tiny
+  # diagnostics.csv files.
+  add_test(NAME track_spread_script
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/track_spread_test.py
+                   ${HT_SOURCE_ROOT}/scripts/track_spread.py)
 endif()
 
 # Accuracy regression: first 150 frames of each synthdexter sequence against the committed
