@@ -183,27 +183,33 @@ void BM_ObjectiveValueReference(benchmark::State& state) {
 }
 BENCHMARK(BM_ObjectiveValueReference)->Unit(benchmark::kMicrosecond);
 
-// A whole tracked frame: preprocessing + 10 iterations (the first frame, with its
-// initialisation and model fit, is done before timing starts).
+// A whole tracked frame: preprocessing + the tracked frame's iterations (the first frame,
+// with its initialisation and model fit, is done before timing starts). Arg: the tracked
+// frame's rule, 1 = L-BFGS (the default, step.lbfgs_memory 6), 0 = per-parameter steps
+// (step.lbfgs_memory 0), on the same frames in the same process.
 void BM_WholeFrame(benchmark::State& state) {
   // A slow back-and-forth motion, so that the timing is of tracking, not of recovery.
   std::vector<DepthImage> frames;
   for (int i = 0; i < 16; ++i) frames.push_back(NoisyFrame(0.05 * (i < 8 ? i : 16 - i), 10 + i));
-  Tracker tracker(Senz3dIntrinsics(), TrackerConfig{});
+  TrackerConfig config;
+  if (state.range(0) == 0) config.optimizer.lbfgs_memory = 0;
+  Tracker tracker(Senz3dIntrinsics(), config);
   tracker.Step(frames[0]);
   size_t i = 0;
-  double pre = 0, opt = 0, reinit = 0;
+  double pre = 0, opt = 0, reinit = 0, iterations = 0;
   for (auto _ : state) {
     const FrameOutput out = tracker.Step(frames[i++ % frames.size()]);
     pre += out.diagnostics.preprocess_ms, opt += out.diagnostics.optimize_ms,
-        reinit += out.diagnostics.reinitialised;
+        reinit += out.diagnostics.reinitialised, iterations += out.diagnostics.iterations;
     benchmark::DoNotOptimize(out.theta.data());
   }
-  state.counters["preprocess_ms"] = pre / static_cast<double>(state.iterations());
-  state.counters["optimize_ms"] = opt / static_cast<double>(state.iterations());
+  const double n = static_cast<double>(state.iterations());
+  state.counters["preprocess_ms"] = pre / n;
+  state.counters["optimize_ms"] = opt / n;
+  state.counters["iterations"] = iterations / n;
   state.counters["reinitialised"] = reinit;
 }
-BENCHMARK(BM_WholeFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WholeFrame)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 // ---- Two hands (hands.count = 2) against one hand alone on the same frames: the
 // benchmark subject's right hand on the image's left and its mirror image, a left hand,
