@@ -69,7 +69,8 @@ AscentResult LbfgsAscent(const ObjectiveContext& ctx, const HandPose& start,
       const ObjectiveTerms terms = EvaluateObjective(ctx, candidate, &candidate_grad);
       ++r.iterations;
       if (terms.total > r.terms.total) r.theta = candidate, r.terms = terms, ++r.accepted;
-      if (-terms.total > f + kArmijo * length * d.dot(g)) continue;
+      // Not enough rise by the Armijo rule (nor a NaN E): shorter.
+      if (!(-terms.total <= f + kArmijo * length * d.dot(g))) continue;
       const HandPose g_new = -scale.cwiseProduct(candidate_grad);
       LbfgsPair pair{length * d, g_new - g};
       if (pair.step.dot(pair.gradient_change) > 1e-12) {
