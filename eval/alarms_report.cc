@@ -37,13 +37,17 @@ std::string Row(const std::string& name, const std::vector<const SequenceRun*>& 
     }
   }
   if (any == 0) return "";
-  const auto pct = [&](int n) { return fmt::format("{:.1f}%", 100.0 * n / frames); };
-  return fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", name, frames, pct(any),
-                     pct(fired[0]), pct(fired[1]), pct(fired[2]), pct(fired[3]));
+  const auto pct = [&](int n) { return fmt::format(" {:.1f}% |", 100.0 * n / frames); };
+  std::string row = fmt::format("| {} | {} |", name, frames) + pct(any);
+  for (const int n : fired) row += pct(n);
+  return row + "\n";
 }
 
 std::string Table(const std::string& first_column, const std::string& rows) {
   if (rows.empty()) return "";
+  std::string columns, rules;  // a column per trigger, in kAlarmBits' order (as Row's)
+  for (const AlarmBit bit : kAlarmBits)
+    columns += fmt::format(" {} |", AlarmName(bit)), rules += "---:|";
   return "## Failure triggers\n\nWhich of the failure detector's triggers "
          "(`tracker/failure_detector.h`) fired on the tracked pose, before any second look: the "
          "share of all frames (a frame can raise several; of two hands, either hand's; "
@@ -52,10 +56,8 @@ std::string Table(const std::string& first_column, const std::string& rows) {
          "hand's own fingers above `recovery.max_col`; sim: E_sim below `recovery.sim_ratio` "
          "times its median; iou_drop: IoU `recovery.iou_drop` below its median.\n\n"
          "| " +
-         first_column +
-         " | frames | any | min_iou | col | sim | iou_drop |\n"
-         "|---|---:|---:|---:|---:|---:|---:|\n" +
-         rows + "\n";
+         first_column + " | frames | any |" + columns + "\n|---|---:|---:|" + rules + "\n" + rows +
+         "\n";
 }
 
 }  // namespace

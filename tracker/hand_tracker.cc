@@ -195,11 +195,13 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
     const bool alarm = diag.alarms != 0;
     if (alarm && !SecondLook(ctx, data, result, diag)) Recover(ctx, data, result, diag);
     if (!alarm) last_good_ = result.theta, tracked_once_ = true;
-    // The next frame starts from this frame's steps; after a re-initialisation, or on
-    // the first frame, from the initial steps.
+    // The next frame starts from this frame's steps (or L-BFGS pairs); after a
+    // re-initialisation, or on the first frame, from the initial steps (and no pairs).
     carried_steps_.reset();
-    if (!diag.reinitialised) carried_steps_ = result.steps;
-    if (diag.reinitialised) carried_pairs_.clear();
+    if (diag.reinitialised)
+      carried_pairs_.clear();
+    else
+      carried_steps_ = result.steps;
     if (refit_pending_ && KeepForRefit(diag)) RefitWhenDue(ctx, data, result, diag);
     if (diag.reinitialised && !tracked_once_) RefitIfNeverTracked(ctx, data, result, diag);
   }

@@ -31,11 +31,11 @@ struct LbfgsPair {
   HandPose step, gradient_change;
 };
 
-// Its `steps` are the base steps (it keeps none of its own to carry). `pairs` (may be
+// Its `steps` are the base steps (it keeps none of its own to carry). `carried` (may be
 // null): the pairs to start from, oldest first (a tracked frame's: the last frame's, E's
 // curvature changing little from frame to frame), and on return the run's last ones.
 AscentResult LbfgsAscent(const ObjectiveContext& context, const HandPose& start,
                          const OptimizerOptions& options, int iterations, int max_iterations,
-                         std::deque<LbfgsPair>* pairs = nullptr);
+                         std::deque<LbfgsPair>* carried = nullptr);
 
 }  // namespace handtrack
