@@ -644,6 +644,23 @@ TEST(SilhouetteTest, IoUOutsideLeavesTheIgnoredPixelsOut) {
   EXPECT_DOUBLE_EQ(SilhouetteIoUOutside(a, b, std::vector<uint8_t>(6, 1)), 0.0);
 }
 
+// Near the model (its box grown by half its size) and outside the ignored pixels: the data
+// beyond the box and the pixels the other hand's silhouette covers count on neither side.
+TEST(SilhouetteTest, IoUNearCountsNearTheModelOutsideTheIgnoredPixels) {
+  constexpr int kWidth = 12, kHeight = 4;
+  std::vector<uint8_t> model(kWidth * kHeight, 0), data = model, ignored = model;
+  auto at = [](int u, int v) { return static_cast<size_t>(v) * kWidth + u; };
+  for (int u = 2; u <= 5; ++u) model[at(u, 1)] = model[at(u, 2)] = 1;  // box 4 x 2
+  for (int u = 3; u <= 5; ++u) data[at(u, 1)] = data[at(u, 2)] = 1;
+  data[at(11, 0)] = data[at(0, 3)] = 1;  // beyond the grown box (u 1-6, v 1-2)
+  EXPECT_DOUBLE_EQ(SilhouetteIoUNear(model, data, ignored, kWidth), 6.0 / 8);
+  ignored[at(2, 1)] = ignored[at(2, 2)] = 1;  // the model's pixels without data
+  EXPECT_DOUBLE_EQ(SilhouetteIoUNear(model, data, ignored, kWidth), 1.0);
+  ignored[at(3, 1)] = 1, data[at(1, 1)] = 1;  // a shared pixel, and data in the box
+  EXPECT_DOUBLE_EQ(SilhouetteIoUNear(model, data, ignored, kWidth), 5.0 / 6);
+  EXPECT_DOUBLE_EQ(SilhouetteIoUNear(model, std::vector<uint8_t>(3, 0), ignored, kWidth), 0.0);
+}
+
 // HandOnly drops the wrist and forearm Gaussians and nothing else: the fingertips stay
 // where they were, and its silhouette is the full model's less the forearm's.
 TEST_F(TrackerTest, HandOnlyDropsTheForearmGaussians) {

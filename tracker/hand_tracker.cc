@@ -25,22 +25,6 @@ double MsSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-// With two hands, the IoU of this hand's model silhouette with the data (already without
-// the other hand's silhouette) inside the model silhouette's bounding box grown by half
-// its size on each side, so that data of the other hand beyond it do not count against
-// this one. (The model's pixels all lie in the box: both are counted there only.)
-double NearIoU(const std::vector<uint8_t>& model, const std::vector<uint8_t>& data, int width) {
-  const int height = static_cast<int>(model.size()) / width;
-  const PixelBox box = MaskBox(model, width).Grown(0.5, width, height);
-  uint32_t inter = 0, uni = 0;
-  for (int v = box.v0; v <= box.v1; ++v) {
-    const uint8_t* m = model.data() + static_cast<size_t>(v) * width;
-    const uint8_t* d = data.data() + static_cast<size_t>(v) * width;
-    for (int u = box.u0; u <= box.u1; ++u) inter += m[u] & d[u], uni += m[u] | d[u];
-  }
-  return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
-}
-
 // Two hands: the part of a frame's mixture in `near` (PartInBox), or all of it when none
 // of it lies there.
 ImageMixture NearPartOf(const ImageMixture& whole, const PixelBox& near) {
@@ -325,7 +309,13 @@ HandPose HandTracker::Predict() const {
 double HandTracker::IoU(const HandPose& theta, const FrameData& data) const {
   const std::vector<uint8_t> model_silhouette = ModelSilhouette(model_, theta, camera_);
   if (!data.other) return SilhouetteIoU(model_silhouette, data.silhouette);
-  return NearIoU(model_silhouette, data.silhouette, camera_.width);
+  // With two hands, near this hand's model, so that data of the other hand beyond it do
+  // not count against this one, and outside the other hand's silhouette: where the two
+  // overlap the image shows one of them, and which one is not this IoU's to judge.
+  // (Counted there, a hand lost IoU wherever it passed behind or in front of the other,
+  // which raised alarms.)
+  return SilhouetteIoUNear(model_silhouette, data.silhouette, data.other->silhouette,
+                           camera_.width);
 }
 
 AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,

@@ -95,6 +95,25 @@ double SilhouetteIoUOutside(const std::vector<uint8_t>& a, const std::vector<uin
   return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
 }
 
+double SilhouetteIoUNear(const std::vector<uint8_t>& model, const std::vector<uint8_t>& data,
+                         const std::vector<uint8_t>& ignored, int width) {
+  if (data.size() != model.size() || ignored.size() != model.size() || width <= 0) return 0.0;
+  const int height = static_cast<int>(model.size() / width);
+  const PixelBox box = MaskBox(model, width).Grown(0.5, width, height);
+  uint32_t inter = 0, uni = 0;
+  for (int v = box.v0; v <= box.v1; ++v) {
+    const size_t row = static_cast<size_t>(v) * width;
+    const uint8_t* m = model.data() + row;
+    const uint8_t* d = data.data() + row;
+    const uint8_t* o = ignored.data() + row;
+    for (int u = box.u0; u <= box.u1; ++u) {
+      const uint8_t keep = o[u] == 0;
+      inter += m[u] & d[u] & keep, uni += (m[u] | d[u]) & keep;
+    }
+  }
+  return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
+}
+
 std::vector<uint8_t> HandSilhouette(const HandModel& model, const HandPose& theta,
                                     const CameraIntrinsics& camera) {
   return ModelSilhouette(HandOnly(model), theta, camera);

@@ -26,6 +26,12 @@ double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& 
 double SilhouetteIoUOutside(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b,
                             const std::vector<uint8_t>& ignored);
 
+// SilhouetteIoUOutside counted only inside `model`'s bounding box grown by half its size
+// on each side (every mask row-major, `width` pixels wide): a model silhouette against data
+// that hold more than it (two hands: the other hand's data beyond it do not count).
+double SilhouetteIoUNear(const std::vector<uint8_t>& model, const std::vector<uint8_t>& data,
+                         const std::vector<uint8_t>& ignored, int width);
+
 // The silhouette of the model's hand (HandOnly: without its forearm Gaussians), for
 // scoring against a hand mask, which ends at the wrist.
 std::vector<uint8_t> HandSilhouette(const HandModel& model, const HandPose& theta,
