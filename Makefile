@@ -22,7 +22,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
+.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sweep-two-hands-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
 
 all: build
 
@@ -89,6 +89,23 @@ sweep-dev: dev-seeds
 	  $(if $(SWEEP_JITTER),--average-over preprocess.jitter_mm --average-over preprocess.jitter_seed) \
 	  --out $(SWEEP_OUT)/across.md
 	@cat $(SWEEP_OUT)/across.md
+
+# The same sweep of the two-hand tracker (from eval/configs/two_hands.json) on the two-hand
+# development set and a second draw of it (data/synthtwohands_dev_seed2), into
+# $(SWEEP2_OUT); every figure of both hands (their mean error). SWEEP_JITTER as above.
+SWEEP2_OUT ?= results/latest/sweep_two_hands_dev
+SWEEP2_DIRS := $(SYNTH2_DEV_DIR) data/synthtwohands_dev_seed2
+sweep-two-hands-dev: two-hands-dev-data
+	@test -n "$(PARAMS)" || { echo 'sweep-two-hands-dev: set PARAMS, e.g. PARAMS="recovery.shifts=2,1"'; exit 2; }
+	@bash scripts/make_synthetic.sh $(HANDTRACK) data/synthtwohands_dev_seed2 2 -1 --two-hands --dev
+	@for d in $(SWEEP2_DIRS); do \
+	  $(HANDTRACK) sweep --data $$d --out $(SWEEP2_OUT)/$$(basename $$d) \
+	    --config eval/configs/two_hands.json $(foreach p,$(PARAMS),--param $(p)) \
+	    $(SWEEP_JITTER_PARAMS) || exit 1; done
+	@/usr/bin/python3 scripts/sweep_across.py $(foreach d,$(SWEEP2_DIRS),$(SWEEP2_OUT)/$(notdir $(d))) \
+	  $(if $(SWEEP_JITTER),--average-over preprocess.jitter_mm --average-over preprocess.jitter_seed) \
+	  --out $(SWEEP2_OUT)/across.md
+	@cat $(SWEEP2_OUT)/across.md
 
 # The same sweep on four other draws (seeds 5-8, CHECK_SEEDS), into $(SWEEP_OUT)_check: kept
 # apart from the choosing, run once for a change chosen on sweep-dev, to see that it holds

@@ -69,6 +69,38 @@ std::optional<double> RecoveryTriedPercent(const nlohmann::json& overall) {
   return 100 * tried / (tried + others);
 }
 
+// Both hands of a two-hand summary (its "hands" object, report.cc, with a right and a left
+// entry), or null: then the only hand's (or of two, the right one's) are the plain keys.
+const nlohmann::json* BothHands(const nlohmann::json& scored) {
+  if (!scored.contains("hands")) return nullptr;
+  const nlohmann::json& hands = scored.at("hands");
+  return hands.contains("right") && hands.contains("left") ? &hands : nullptr;
+}
+
+// A summary's "overall" or one sequence's: its mean error, of two hands the mean of both
+// hands' (the plain mean_error_mm is the right hand's alone there).
+double TableMeanErrorMm(const nlohmann::json& scored) {
+  if (const nlohmann::json* hands = BothHands(scored))
+    return 0.5 * (hands->at("right").at("mean_error_mm").get<double>() +
+                  hands->at("left").at("mean_error_mm").get<double>());
+  return scored.at("mean_error_mm").get<double>();
+}
+
+// One sequence's frames scored and its share of them under 25 mm (%); of two hands, over
+// both hands' frames.
+std::pair<double, double> TableFramesAndPctBelow25(const nlohmann::json& seq) {
+  auto of = [](const nlohmann::json& s) {
+    return std::pair{s.at("valid_frames").get<double>(),
+                     s.at("pct_below_mm").at("25").get<double>()};
+  };
+  const nlohmann::json* hands = BothHands(seq);
+  if (!hands) return of(seq);
+  const auto [right_frames, right_pct] = of(hands->at("right"));
+  const auto [left_frames, left_pct] = of(hands->at("left"));
+  const double frames = right_frames + left_frames;
+  return {frames, frames > 0 ? (right_frames * right_pct + left_frames * left_pct) / frames : 0};
+}
+
 }  // namespace
 
 std::vector<NamedConfig> AblationConfigs(const TrackerConfig& base) {
@@ -193,9 +225,11 @@ std::vector<EvalRun> RunConfigs(const EvalOptions& options, const std::vector<Na
   for (MethodRun& m : method_runs) {
     EvalRun run = together;
     run.methods.push_back(std::move(m));
-    WriteEvalOutputs(run, out_dir / run.methods.front().name);
+    const std::filesystem::path method_dir = out_dir / run.methods.front().name;
+    WriteEvalOutputs(run, method_dir);
+    // Of both hands on a two-hand set, as in the sweep's table.
     fmt::print(stderr, "[{}] mean fingertip error {:.2f} mm\n", run.methods.front().name,
-               run.methods.front().overall.mean_error_mm);
+               TableMeanErrorMm(ReadJson(method_dir / "summary.json").at("overall")));
     runs.push_back(std::move(run));
   }
   return runs;
@@ -235,11 +269,13 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
   std::ostringstream md, csv;
   // CSV columns: config; mean_error_mm (mean over sequences); pct_below_25mm (over all
   // frames of all sequences); pct_recovery_tried (of all frames, empty when the summary
-  // does not say); then per sequence <seq>_mean_error_mm and <seq>_pct_below_25mm.
+  // does not say); then per sequence <seq>_mean_error_mm and <seq>_pct_below_25mm. Of a
+  // sequence that labels two hands, both hands' (TableMeanErrorMm).
   md << "# " << title
-     << "\n\nPer cell: mean fingertip error (mm) / % of frames under 25 mm. Recovery tried: "
-        "the share of all frames where the tracker tried to recover.\n\n| config | mean | "
-        "<25 mm | recovery tried |";
+     << "\n\nPer cell: mean fingertip error (mm) / % of frames under 25 mm; of a sequence with "
+        "two hands, of both (the mean of the two hands' errors, the share of both hands' "
+        "frames). Recovery tried: the share of all frames where the tracker tried to "
+        "recover.\n\n| config | mean | <25 mm | recovery tried |";
   csv << "config,mean_error_mm,pct_below_25mm,pct_recovery_tried";
   for (const std::string& s : sequences)
     md << " " << s << " |", csv << "," << s << "_mean_error_mm," << s << "_pct_below_25mm";
@@ -250,11 +286,11 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
   for (const auto& [name, s] : rows) {
     double below = 0, frames = 0;
     for (const auto& [_, seq] : s.at("sequences").items()) {
-      below += seq.at("pct_below_mm").at("25").get<double>() * seq.at("valid_frames").get<double>();
-      frames += seq.at("valid_frames").get<double>();
+      const auto [n, pct_below] = TableFramesAndPctBelow25(seq);
+      below += pct_below * n, frames += n;
     }
     const double pct = frames > 0 ? below / frames : 0;
-    const double mean = s.at("overall").at("mean_error_mm").get<double>();
+    const double mean = TableMeanErrorMm(s.at("overall"));
     const std::optional<double> tried = RecoveryTriedPercent(s.at("overall"));
     md << fmt::format("| {} | {:.2f} | {:.1f}% | {} |", name, mean, pct,
                       tried ? fmt::format("{:.1f}%", *tried) : "-");
@@ -266,8 +302,7 @@ void WriteCombinedTable(const std::vector<std::filesystem::path>& config_dirs,
         continue;
       }
       const nlohmann::json& seq = s.at("sequences").at(seq_name);
-      const double e = seq.at("mean_error_mm").get<double>(),
-                   p = seq.at("pct_below_mm").at("25").get<double>();
+      const double e = TableMeanErrorMm(seq), p = TableFramesAndPctBelow25(seq).second;
       md << fmt::format(" {:.1f} / {:.0f}% |", e, p);
       csv << fmt::format(",{:.4f},{:.2f}", e, p);
     }

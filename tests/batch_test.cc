@@ -168,6 +168,26 @@ TEST(CombinedTable, MeanShareUnder25AndRecoveryTried) {
   std::filesystem::remove_all(root);
 }
 
+// Of a two-hand set both hands count (the plain keys of a two-hand summary are its right
+// hand's): each cell the mean of the hands' errors and the share over both hands' frames.
+TEST(CombinedTable, TwoHandsCountBothHands) {
+  const auto root = std::filesystem::temp_directory_path() / "handtrack_combined_table_two";
+  std::filesystem::remove_all(root);
+  std::filesystem::create_directories(root / "two");
+  std::ofstream(root / "two" / "summary.json")
+      << R"({"sequences": {"a": {"mean_error_mm": 10, "pct_below_mm": {"25": 100},)"
+      << R"( "valid_frames": 30, "hands": {)"
+      << R"("right": {"mean_error_mm": 10, "pct_below_mm": {"25": 100}, "valid_frames": 30},)"
+      << R"( "left": {"mean_error_mm": 30, "pct_below_mm": {"25": 50}, "valid_frames": 10}}}},)"
+      << R"( "overall": {"mean_error_mm": 10, "hands": {"right": {"mean_error_mm": 10},)"
+      << R"( "left": {"mean_error_mm": 30}}}})";
+  WriteCombinedTable({root / "two"}, root, "table", "T");
+  std::ifstream in(root / "table.md");
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(md, HasSubstr("| two | 20.00 | 87.5% | - | 20.0 / 88% |\n"));
+  std::filesystem::remove_all(root);
+}
+
 TEST(Merge, ShardsInTheGridsOrder) {
   const auto root = std::filesystem::temp_directory_path() / "handtrack_merge_order";
   std::filesystem::remove_all(root);
