@@ -658,7 +658,8 @@ TEST(SilhouetteTest, IoUNearCountsNearTheModelOutsideTheIgnoredPixels) {
   EXPECT_DOUBLE_EQ(SilhouetteIoUNear(model, data, ignored, kWidth), 1.0);
   ignored[at(3, 1)] = 1, data[at(1, 1)] = 1;  // a shared pixel, and data in the box
   EXPECT_DOUBLE_EQ(SilhouetteIoUNear(model, data, ignored, kWidth), 5.0 / 6);
-  EXPECT_DOUBLE_EQ(SilhouetteIoUNear(model, std::vector<uint8_t>(3, 0), ignored, kWidth), 0.0);
+  EXPECT_THROW(SilhouetteIoUNear(model, std::vector<uint8_t>(3, 0), ignored, kWidth),
+               std::invalid_argument);
 }
 
 // HandOnly drops the wrist and forearm Gaussians and nothing else: the fingertips stay

@@ -1,7 +1,10 @@
 #include "tracker/silhouette.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace handtrack {
 
@@ -97,7 +100,10 @@ double SilhouetteIoUOutside(const std::vector<uint8_t>& a, const std::vector<uin
 
 double SilhouetteIoUNear(const std::vector<uint8_t>& model, const std::vector<uint8_t>& data,
                          const std::vector<uint8_t>& ignored, int width) {
-  if (data.size() != model.size() || ignored.size() != model.size() || width <= 0) return 0.0;
+  if (data.size() != model.size() || ignored.size() != model.size() || width <= 0)
+    throw std::invalid_argument(
+        fmt::format("SilhouetteIoUNear: masks of {}, {} and {} pixels, {} wide: not one image's",
+                    model.size(), data.size(), ignored.size(), width));
   const int height = static_cast<int>(model.size() / width);
   const PixelBox box = MaskBox(model, width).Grown(0.5, width, height);
   uint32_t inter = 0, uni = 0;

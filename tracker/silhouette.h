@@ -28,7 +28,8 @@ double SilhouetteIoUOutside(const std::vector<uint8_t>& a, const std::vector<uin
 
 // SilhouetteIoUOutside counted only inside `model`'s bounding box grown by half its size
 // on each side (every mask row-major, `width` pixels wide): a model silhouette against data
-// that hold more than it (two hands: the other hand's data beyond it do not count).
+// that hold more than it (two hands: the other hand's data beyond it do not count). Throws
+// std::invalid_argument when the masks are not of one image.
 double SilhouetteIoUNear(const std::vector<uint8_t>& model, const std::vector<uint8_t>& data,
                          const std::vector<uint8_t>& ignored, int width);
 
