@@ -166,9 +166,8 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
-    const HandPose* carried =
-        config_.optimizer.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr;
     const OptimizerOptions& o = config_.optimizer;
+    const HandPose* carried = o.carry_steps && carried_steps_ ? &*carried_steps_ : nullptr;
     result =
         o.lbfgs_memory > 0 && o.max_iterations > o.iterations
             ? LbfgsAscent(ctx, data.predicted, o, o.iterations, o.max_iterations,
