@@ -6,6 +6,7 @@ add_library(handtrack_eval
   config_io.cc
   evaluation.cc
   failure_detection.cc
+  failure_kinds.cc
   frame_drawing.cc
   frame_stream.cc
   gif_writer.cc

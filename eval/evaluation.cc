@@ -252,9 +252,10 @@ void ScoreSequenceRun(const std::vector<datasets::LabelFrame>& labels, SequenceR
     throw std::invalid_argument(fmt::format("sequence {}: {} frames to score but {} labels",
                                             sr.name, sr.frames.size(), labels.size()));
   }
-  sr.errors_mm.clear(), sr.tip_errors_mm.clear();
+  sr.errors_mm.clear(), sr.tip_errors_mm.clear(), sr.failure_kinds.clear();
   for (size_t f = 0; f < sr.frames.size(); ++f) {
     sr.errors_mm.push_back(FrameFingertipError(sr.frames[f].tips_in_camera, labels[f]));
+    sr.failure_kinds.push_back(ClassifyFailure(sr.frames[f].tips_in_camera, labels[f]));
     std::array<std::optional<double>, 5> tips;
     for (int i = 0; i < 5; ++i) {
       if (labels[f].valid[i])

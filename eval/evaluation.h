@@ -12,6 +12,7 @@
 
 #include "datasets/dexter_reader.h"
 #include "datasets/label_axes.h"
+#include "eval/failure_kinds.h"
 #include "eval/method.h"
 #include "eval/metrics.h"
 
@@ -39,6 +40,7 @@ struct SequenceRun {
   nlohmann::json info;                                              // MethodOutput::info
   std::vector<std::optional<double>> errors_mm;                     // per frame, nullopt = no label
   std::vector<std::array<std::optional<double>, 5>> tip_errors_mm;  // per frame and finger
+  std::vector<FailureKind> failure_kinds;  // per frame, of the same hand (failure_kinds.h)
   // The errors above are of the method's own hand of each frame (MethodFrame::side)
   // against the labels of its side, or without a side the single-hand labels.
   // A two-hand sequence: each labelled hand, right then left; empty for one hand.

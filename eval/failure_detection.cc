@@ -11,17 +11,28 @@ FailureDetection ScoreFailureDetection(const std::vector<SequenceRun>& sequences
       if (!(*s.errors_mm[f] > kFailureMm)) continue;
       ++d.failed;
       (s.frames[f].recovery_tried ? d.failed_tried : d.failed_missed) += 1;
+      const FailureKind kind =
+          f < s.failure_kinds.size() ? s.failure_kinds[f] : FailureKind::kOther;
+      ++d.kinds[static_cast<int>(kind)];
+      d.kinds_mean_error_mm[static_cast<int>(kind)] += *s.errors_mm[f];
     }
   }
+  for (double& e : d.kinds_mean_error_mm) e = d.scored_frames > 0 ? e / d.scored_frames : 0;
   return d;
 }
 
 nlohmann::json FailureDetectionJson(const FailureDetection& d) {
+  nlohmann::json kinds = nlohmann::json::object();
+  for (int k = 1; k < kNumFailureKinds; ++k) {
+    kinds[std::string(FailureKindName(static_cast<FailureKind>(k)))] = {
+        {"frames", d.kinds[k]}, {"mean_error_part_mm", d.kinds_mean_error_mm[k]}};
+  }
   return {{"threshold_mm", kFailureMm},
           {"scored_frames", d.scored_frames},
           {"failed_frames", d.failed},
           {"failed_recovery_tried", d.failed_tried},
-          {"failed_recovery_not_tried", d.failed_missed}};
+          {"failed_recovery_not_tried", d.failed_missed},
+          {"failed_kinds", kinds}};
 }
 
 }  // namespace handtrack::eval

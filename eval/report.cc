@@ -20,6 +20,32 @@
 namespace handtrack::eval {
 namespace {
 
+// How each method's failed frames failed (failure_kinds.h), over all sequences.
+std::string FailureKindsMarkdown(const std::vector<MethodRun>& methods) {
+  std::string out =
+      "## How the failed frames failed\n\nThe frames over 25 mm by what their fingertips "
+      "say against the labels (`eval/failure_kinds.h`): *mirrored*, the hand seen from its "
+      "other side (each tip where the labels have its mirror finger's: thumb and little, "
+      "index and ring swapped); *misnamed*, the fingers in another order (e.g. each one "
+      "place over); *displaced*, the hand's shape right but all of it moved (e.g. slid down "
+      "the forearm); *other*, neither: the pose wrong (an explanation counts when it halves "
+      "the frame's error or takes it under 25 mm). Each: frames, and in brackets their part "
+      "of the mean error over all frames (mm).\n\n| method | frames > 25 mm | mirrored | misnamed "
+      "| "
+      "displaced | other |\n|---|---:|---:|---:|---:|---:|\n";
+  for (const MethodRun& m : methods) {
+    const FailureDetection d = ScoreFailureDetection(m.sequences);
+    out += fmt::format("| {} | {} |", m.name, d.failed);
+    for (const FailureKind k : {FailureKind::kMirrored, FailureKind::kMisnamed,
+                                FailureKind::kDisplaced, FailureKind::kOther}) {
+      const int i = static_cast<int>(k);
+      out += fmt::format(" {} ({:.2f}) |", d.kinds[i], d.kinds_mean_error_mm[i]);
+    }
+    out += "\n";
+  }
+  return out + "\n";
+}
+
 nlohmann::json SequenceJson(const SequenceScore& s) {
   return {{"frames", s.frames},
           {"valid_frames", s.valid_frames},
@@ -68,6 +94,8 @@ nlohmann::json MethodJson(const MethodRun& m) {
     seqs[s.name] = SequenceJson(s.score);
     if (!s.info.empty()) seqs[s.name]["info"] = s.info;
     if (const auto side = TrackedSide(s)) seqs[s.name]["tracked_side"] = HandSideName(*side);
+    if (!s.errors_mm.empty())
+      seqs[s.name]["failure_detection"] = FailureDetectionJson(ScoreFailureDetection({s}));
     if (!s.hands.empty()) {
       seqs[s.name]["hands"] = SequenceHandsJson(s);
       seqs[s.name]["hands_swapped_frames"] = SwappedFrames(s);
@@ -284,6 +312,7 @@ void WriteReportMd(const EvalRun& run, const std::filesystem::path& file) {
   out << "\nFrames > 25 mm: the frames that failed (the labels say so, the method does not "
          "see them); of them not tried: where the method did not even try to recover, its "
          "failure detector silent (`failure_detection.h`).\n\n";
+  out << FailureKindsMarkdown(run.methods);
   out << AlarmsMarkdown(run.methods);
   if (HasTwoHandSequences(run))
     out << "Two-hand sequences: each frame's error here is of the method's own hand (a "

@@ -138,6 +138,8 @@ json FrameJson(const SequenceRun& run, size_t f) {
     json tip_errors = json::array();
     for (const auto& e : run.tip_errors_mm[f]) tip_errors.push_back(Optional(e));
     j["tip_errors_mm"] = tip_errors;
+    if (f < run.failure_kinds.size() && run.failure_kinds[f] != FailureKind::kNone)
+      j["failure_kind"] = FailureKindName(run.failure_kinds[f]);
   }
   return j;
 }
@@ -181,6 +183,14 @@ void AddFrame(const json& j, SequenceRun& run) {
   std::array<std::optional<double>, 5> e;
   for (int k = 0; k < 5; ++k) e[k] = OptionalOf(tip_errors.at(k));
   run.tip_errors_mm.push_back(e);
+  FailureKind kind = FailureKind::kNone;
+  if (j.contains("failure_kind")) {
+    const std::string name = j["failure_kind"].get<std::string>();
+    const std::optional<FailureKind> k = FailureKindOf(name);
+    if (!k) throw std::runtime_error(fmt::format("unknown failure_kind '{}'", name));
+    kind = *k;
+  }
+  run.failure_kinds.push_back(kind);
 }
 
 // What differs between the file's origin and this run's; empty when nothing that matters.

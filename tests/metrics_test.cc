@@ -46,6 +46,68 @@ TEST(Metrics, FailureDetectionCountsMissedFailures) {
   EXPECT_EQ(FailureDetectionJson(d)["failed_recovery_not_tried"], 2);
 }
 
+// Labels of an open hand, tips 40 mm apart across it; the estimate made from them.
+datasets::LabelFrame OpenHandLabels() {
+  datasets::LabelFrame l;
+  for (int k = 0; k < 5; ++k)
+    l.point_mm[k] = {40.0 * k, -100.0 + (k == 0 ? 60 : 0), 300}, l.valid[k] = true;
+  return l;
+}
+
+Fingertips Renamed(const datasets::LabelFrame& l, const std::array<int, 5>& order,
+                   const Eigen::Vector3d& offset = Eigen::Vector3d::Zero()) {
+  Fingertips t;
+  for (int k = 0; k < 5; ++k) t[k] = l.point_mm[order[k]] + offset;
+  return t;
+}
+
+// A failed frame's kind is what explains most of its error: the tips named wrong (the
+// mirror order, or another), or all of them moved; a frame within 25 mm has none.
+TEST(Metrics, FailureKindsSayHowAFrameFailed) {
+  const datasets::LabelFrame l = OpenHandLabels();
+  const Eigen::Vector3d small(3, -2, 4);
+  EXPECT_EQ(ClassifyFailure(Renamed(l, {0, 1, 2, 3, 4}, small), l), FailureKind::kNone);
+  EXPECT_EQ(ClassifyFailure(Renamed(l, {4, 3, 2, 1, 0}, small), l), FailureKind::kMirrored);
+  // Each finger one place over (the little finger where the index is): misnamed.
+  EXPECT_EQ(ClassifyFailure(Renamed(l, {0, 2, 3, 4, 1}, small), l), FailureKind::kMisnamed);
+  // The whole hand 60 mm down the arm: displaced.
+  EXPECT_EQ(ClassifyFailure(Renamed(l, {0, 1, 2, 3, 4}, {0, 60, 0}), l), FailureKind::kDisplaced);
+  // The hand mirrored and 20 mm off: the renaming halves the error, the offset does not.
+  EXPECT_EQ(ClassifyFailure(Renamed(l, {4, 3, 2, 1, 0}, {0, 20, 0}), l), FailureKind::kMirrored);
+  // Tips scattered: neither explains it.
+  Fingertips scattered = Renamed(l, {0, 1, 2, 3, 4});
+  scattered[0] += Eigen::Vector3d(0, 0, 90), scattered[2] += Eigen::Vector3d(0, 80, 0);
+  scattered[4] += Eigen::Vector3d(-70, 0, -40);
+  EXPECT_EQ(ClassifyFailure(scattered, l), FailureKind::kOther);
+  // A failed frame without all five tips labelled cannot be read: other.
+  datasets::LabelFrame partial = l;
+  partial.valid[3] = false;
+  EXPECT_EQ(ClassifyFailure(Renamed(l, {0, 1, 2, 3, 4}, {0, 60, 0}), partial), FailureKind::kOther);
+  datasets::LabelFrame none;
+  EXPECT_EQ(ClassifyFailure(Renamed(l, {4, 3, 2, 1, 0}), none), FailureKind::kNone);
+  for (int k = 0; k < kNumFailureKinds; ++k) {
+    const auto kind = static_cast<FailureKind>(k);
+    EXPECT_EQ(FailureKindOf(FailureKindName(kind)), kind);
+  }
+  EXPECT_FALSE(FailureKindOf("flipped"));
+}
+
+// The failed frames are counted by kind, each kind's errors as its part of the mean
+// error over the scored frames.
+TEST(Metrics, FailureDetectionCountsTheKinds) {
+  SequenceRun a;
+  a.errors_mm = {10.0, 30.0, 50.0, std::nullopt};
+  a.frames.resize(4);
+  a.failure_kinds = {FailureKind::kNone, FailureKind::kMirrored, FailureKind::kOther,
+                     FailureKind::kNone};
+  const FailureDetection d = ScoreFailureDetection({a});
+  EXPECT_EQ(d.kinds[static_cast<int>(FailureKind::kMirrored)], 1);
+  EXPECT_EQ(d.kinds[static_cast<int>(FailureKind::kOther)], 1);
+  EXPECT_EQ(d.kinds[static_cast<int>(FailureKind::kDisplaced)], 0);
+  EXPECT_DOUBLE_EQ(d.kinds_mean_error_mm[static_cast<int>(FailureKind::kOther)], 50.0 / 3);
+  EXPECT_EQ(FailureDetectionJson(d)["failed_kinds"]["mirrored"]["frames"], 1);
+}
+
 TEST(Metrics, SequenceScoreHandComputed) {
   const std::vector<std::optional<double>> errors = {10.0, 18.0, 22.0, std::nullopt, 40.0};
   const SequenceScore s = ScoreSequence(errors, {1, 2, 3, 4, 100});

@@ -87,6 +87,7 @@ SequenceRun AwkwardRun() {
     run.frames.push_back(m);
     run.errors_mm.push_back(f == 1 ? std::nullopt : std::optional<double>(std::sqrt(2.0) * f));
     run.tip_errors_mm.push_back({std::nullopt, 1.0 / 7, 2.0, std::nullopt, 1e10});
+    run.failure_kinds.push_back(f == 2 ? FailureKind::kMirrored : FailureKind::kNone);
   }
   ScoreFromErrors(run);
   return run;
@@ -149,6 +150,7 @@ TEST(SequenceResult, ReadsBackBitForBit) {
     }
     EXPECT_EQ(r.errors_mm[f], run.errors_mm[f]);
     EXPECT_EQ(r.tip_errors_mm[f], run.tip_errors_mm[f]);
+    EXPECT_EQ(r.failure_kinds[f], run.failure_kinds[f]);
   }
   EXPECT_TRUE(SameBits(r.score.mean_error_mm, run.score.mean_error_mm));
   EXPECT_EQ(r.score.valid_frames, 2);
