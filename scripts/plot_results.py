@@ -27,6 +27,7 @@ Writes into RESULTS_DIR:
   fig_pct_below.png        % of frames below an error threshold (Table 1)
   fig_error_over_time.png  per-frame error of every sequence
   fig_frame_time.png       histograms of the per-frame time
+  fig_failure_kinds.png    per method, the mean error split by how the failed frames failed
   fig_two_hands.png        of a two-hand dataset: per method, per sequence and hand, the
                            mean error on the frames where the hands overlap in the image
                            and on the others (summary.json's "hands")
@@ -278,6 +279,60 @@ def plot_mean_error(summary, methods, paper, out_path):
     ax.grid(axis="x", visible=False)
     ax.legend(loc="upper center", ncol=min(len(methods) + 1, 3), frameon=True)
     fig.tight_layout()
+    return save_figure(fig, out_path)
+
+
+FAILURE_KINDS = [("mirrored", "tab:red"), ("misnamed", "tab:orange"),
+                 ("displaced", "tab:olive"), ("other", "tab:purple")]
+
+
+def plot_failure_kinds(summary, methods, out_path):
+    """Per method a panel: per sequence (and overall, over all frames) the mean error split
+    into the frames under 25 mm and each kind of failed frame (eval/failure_kinds.h):
+    which failures cost what. The baseline, which never tracks, is left out."""
+    sequences = sorted(summary.get("sequences", {}))
+    panels = []
+    for method in methods:
+        per_seq = method_sequences(summary, method)
+        if method == "baseline" or not all("failure_detection" in per_seq.get(s, {})
+                                           for s in sequences):
+            continue
+        panels.append((method, per_seq))
+    if not sequences or not panels:
+        print("note: no failure kinds in summary.json, skipping fig_failure_kinds.png")
+        return None
+    overall = {m: summary.get("methods", {}).get(m, {}).get("overall", {}) for m, _ in panels}
+    groups = sequences + ["all frames"]
+    fig, axes = plt.subplots(1, len(panels), figsize=(max(7, 4.5 * len(panels)), 4.5),
+                             squeeze=False)
+    for ax, (method, per_seq) in zip(axes[0], panels):
+        entries = [per_seq[s] for s in sequences]
+        totals = [e["mean_error_mm"] for e in entries]
+        kinds = [e["failure_detection"]["failed_kinds"] for e in entries]
+        whole = overall[method]
+        if "failure_detection" in whole:
+            totals.append(whole.get("mean_error_mm_all_frames", math.nan))
+            kinds.append(whole["failure_detection"]["failed_kinds"])
+        x = np.arange(len(totals))
+        failed = [sum(k[name]["mean_error_part_mm"] for name, _ in FAILURE_KINDS) for k in kinds]
+        bottom = np.array([t - f for t, f in zip(totals, failed)])
+        ax.bar(x, bottom, 0.7, color="lightsteelblue", edgecolor="black", linewidth=0.4,
+               label="frames under 25 mm")
+        for name, colour in FAILURE_KINDS:
+            part = np.array([k[name]["mean_error_part_mm"] for k in kinds])
+            ax.bar(x, part, 0.7, bottom=bottom, color=colour, edgecolor="black",
+                   linewidth=0.4, label=name)
+            bottom = bottom + part
+        ax.set_xticks(x)
+        ax.set_xticklabels(groups[:len(totals)], rotation=45, ha="right")
+        ax.set_ylabel("mean fingertip error (mm)")
+        ax.set_title(method_label(method))
+        ax.grid(axis="x", visible=False)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=9)
+    fig.suptitle(f"How the failed frames failed ({summary.get('dataset', '?')}): each "
+                 "kind's part of the mean error")
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
     return save_figure(fig, out_path)
 
 
@@ -704,6 +759,10 @@ def make_figures(results_dir, summary, per_frame, paper):
         (lambda p: plot_frame_time(per_frame, primary, summary, paper, p), "fig_frame_time.png",
          f"Per-frame time of '{primary}' (preprocess + optimise), and the two parts "
          f"separately. {paper.time_note()}."),
+        (lambda p: plot_failure_kinds(summary, methods, p), "fig_failure_kinds.png",
+         "Each method's mean error per sequence, split into its frames under 25 mm and its "
+         "failed frames by how they failed (report.md's \"How the failed frames failed\", "
+         "eval/failure_kinds.h); the last bar is over all frames."),
         (lambda p: plot_two_hands(summary, methods, p), "fig_two_hands.png",
          "Two hands: per method, sequence and hand, the mean error on the frames where the "
          "hands are apart in the image and where they overlap (hatched); overall = over all "
