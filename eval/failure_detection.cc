@@ -11,10 +11,10 @@ FailureDetection ScoreFailureDetection(const std::vector<SequenceRun>& sequences
       if (!(*s.errors_mm[f] > kFailureMm)) continue;
       ++d.failed;
       (s.frames[f].recovery_tried ? d.failed_tried : d.failed_missed) += 1;
-      const FailureKind kind =
-          f < s.failure_kinds.size() ? s.failure_kinds[f] : FailureKind::kOther;
-      ++d.kinds[static_cast<int>(kind)];
-      d.kinds_mean_error_mm[static_cast<int>(kind)] += *s.errors_mm[f];
+      if (f >= s.failure_kinds.size()) continue;  // not classified: in no kind
+      const int kind = static_cast<int>(s.failure_kinds[f]);
+      ++d.kinds[kind];
+      d.kinds_mean_error_mm[kind] += *s.errors_mm[f];
     }
   }
   for (double& e : d.kinds_mean_error_mm) e = d.scored_frames > 0 ? e / d.scored_frames : 0;

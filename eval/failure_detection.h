@@ -20,8 +20,8 @@ struct FailureDetection {
   int failed_tried = 0;   // failed, recovery tried (and not enough)
   int failed_missed = 0;  // failed, recovery not tried
   // The failed frames by how they failed (failure_kinds.h; index: FailureKind, kNone's
-  // entry unused), and the sum of their errors over the scored frames: each kind's part of
-  // the mean error.
+  // entry unused; a run without SequenceRun::failure_kinds counts in none), and the sum of
+  // their errors over the scored frames: each kind's part of the mean error.
   std::array<int, kNumFailureKinds> kinds{};
   std::array<double, kNumFailureKinds> kinds_mean_error_mm{};
 };

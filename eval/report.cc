@@ -30,9 +30,9 @@ std::string FailureKindsMarkdown(const std::vector<MethodRun>& methods) {
       "place over); *displaced*, the hand's shape right but all of it moved (e.g. slid down "
       "the forearm); *other*, neither: the pose wrong (an explanation counts when it halves "
       "the frame's error or takes it under 25 mm). Each: frames, and in brackets their part "
-      "of the mean error over all frames (mm).\n\n| method | frames > 25 mm | mirrored | misnamed "
-      "| "
-      "displaced | other |\n|---|---:|---:|---:|---:|---:|\n";
+      "of the mean error over all frames (mm).\n\n"
+      "| method | frames > 25 mm | mirrored | misnamed | displaced | other |\n"
+      "|---|---:|---:|---:|---:|---:|\n";
   for (const MethodRun& m : methods) {
     const FailureDetection d = ScoreFailureDetection(m.sequences);
     out += fmt::format("| {} | {} |", m.name, d.failed);
