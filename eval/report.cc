@@ -163,7 +163,9 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   // (the method's own model-data silhouette IoU, empty when it has none); iterations (of
   // its optimiser on the frame, empty when it has none); alarms (the failure triggers that
   // fired, "+"-joined, e.g. iou_drop+sim; empty when none or the method does not say;
-  // tracker/failure_detector.h). A dataset with
+  // tracker/failure_detector.h); failure_kind (of a frame over 25 mm, how it failed:
+  // mirrored, misnamed, displaced or other, eval/failure_kinds.h; empty otherwise). A
+  // dataset with
   // two-hand sequences has four more: side (of the method's own hand, which the columns
   // above are of; empty when the method does not say); right_error_mm and left_error_mm
   // (each labelled hand against the method's hand of its side, empty when unscored: no
@@ -173,21 +175,23 @@ void WritePerFrameCsv(const EvalRun& run, const std::filesystem::path& file) {
   std::string out =
       "method,sequence,frame,error_mm,thumb_mm,index_mm,middle_mm,ring_mm,little_mm,"
       "preprocess_ms,optimize_ms,lost,reinitialised,recovery_tried,silhouette_iou,iterations,"
-      "alarms";
+      "alarms,failure_kind";
   out += two_hands ? ",side,right_error_mm,left_error_mm,hands_overlap_px\n" : "\n";
   for (const MethodRun& m : run.methods) {
     for (size_t i = 0; i < m.sequences.size(); ++i) {
       const SequenceRun& s = m.sequences[i];
       for (size_t f = 0; f < s.frames.size(); ++f) {
         const auto& t = s.tip_errors_mm[f];
-        out += fmt::format("{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{},{},{}",
-                           NameCell(m.name), NameCell(s.name), f, Cell(s.errors_mm[f]), Cell(t[0]),
-                           Cell(t[1]), Cell(t[2]), Cell(t[3]), Cell(t[4]),
-                           s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
-                           s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0,
-                           s.frames[f].recovery_tried ? 1 : 0, Cell(s.frames[f].silhouette_iou),
-                           s.frames[f].iterations ? std::to_string(*s.frames[f].iterations) : "",
-                           NameCell(s.frames[f].alarms));
+        const FailureKind kind =
+            f < s.failure_kinds.size() ? s.failure_kinds[f] : FailureKind::kNone;
+        out += fmt::format(
+            "{},{},{},{},{},{},{},{},{},{:.4f},{:.4f},{},{},{},{},{},{},{}", NameCell(m.name),
+            NameCell(s.name), f, Cell(s.errors_mm[f]), Cell(t[0]), Cell(t[1]), Cell(t[2]),
+            Cell(t[3]), Cell(t[4]), s.frames[f].preprocess_ms, s.frames[f].optimize_ms,
+            s.frames[f].lost ? 1 : 0, s.frames[f].reinitialised ? 1 : 0,
+            s.frames[f].recovery_tried ? 1 : 0, Cell(s.frames[f].silhouette_iou),
+            s.frames[f].iterations ? std::to_string(*s.frames[f].iterations) : "",
+            NameCell(s.frames[f].alarms), kind == FailureKind::kNone ? "" : FailureKindName(kind));
         if (two_hands) {
           std::array<std::optional<double>, 2> hand_mm;  // right, left
           for (const HandRun& h : s.hands) hand_mm[h.side == HandSide::kLeft] = h.errors_mm[f];

@@ -352,7 +352,7 @@ nlohmann::json WithoutTimes(nlohmann::json j) {
   return out;
 }
 
-// per_frame.csv without its columns preprocess_ms and optimize_ms, the 7th and 8th from
+// per_frame.csv without its columns preprocess_ms and optimize_ms, the 8th and 9th from
 // the end (a sweep's method names hold commas: quoted, they still split here).
 std::string WithoutTimeColumns(const std::string& csv) {
   std::stringstream in(csv);
@@ -362,7 +362,7 @@ std::string WithoutTimeColumns(const std::string& csv) {
     std::stringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
     if (line.back() == ',') cells.emplace_back();
-    cells.erase(cells.end() - 8, cells.end() - 6);
+    cells.erase(cells.end() - 9, cells.end() - 7);
     for (size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
     out += "\n";
   }

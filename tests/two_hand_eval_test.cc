@@ -271,8 +271,8 @@ TEST_F(TwoHandEvalTest, ResultFilesReportEachHand) {
   EXPECT_THAT(csv, HasSubstr(",min_iou+iou_drop,"));
   EXPECT_THAT(
       csv,
-      HasSubstr(
-          "silhouette_iou,iterations,alarms,side,right_error_mm,left_error_mm,hands_overlap_px\n"));
+      HasSubstr("silhouette_iou,iterations,alarms,failure_kind,side,right_error_mm,left_error_mm,"
+                "hands_overlap_px\n"));
   EXPECT_THAT(csv, HasSubstr(",right,10.000,40.000,30\n"));  // tracker, both, frame 2
 }
 
