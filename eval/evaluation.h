@@ -28,6 +28,8 @@ struct HandRun {
   // The same hand against the other labelled hand's labels (two labelled hands; else
   // empty): a hand nearer the other's labels than its own has swapped places with it.
   std::vector<std::optional<double>> other_side_errors_mm;
+  // Per frame how this hand failed (failure_kinds.h; kNone where it did not or is unscored).
+  std::vector<FailureKind> failure_kinds;
   int reported_frames = 0;  // frames in which the method gave a hand of this side
   SequenceScore score;      // every frame
   SequenceScore overlap;    // the frames where the hands overlap (hands_overlap_px > 0)

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
+#include <array>
 #include <sstream>
 
 #include "eval/hand_scores.h"
@@ -59,6 +61,38 @@ bool SaysSide(const MethodRun& m) {
   return n[0] + n[1] > 0;
 }
 
+// Per hand, its failed frames by how they failed (failure_kinds.h), each cell the apart
+// frames' count / the overlap frames'.
+std::string HandFailureKindsMarkdown(const EvalRun& run, const MethodRun& m) {
+  constexpr std::array<FailureKind, 4> kKinds = {FailureKind::kMirrored, FailureKind::kMisnamed,
+                                                 FailureKind::kDisplaced, FailureKind::kOther};
+  std::string out =
+      "How each hand's failed frames (over 25 mm) failed (`eval/failure_kinds.h`, as in "
+      "\"How the failed frames failed\" above), each cell the apart frames / the overlap "
+      "frames:\n\n| hand | failed | mirrored | misnamed | displaced | other |\n"
+      "|---|---:|---:|---:|---:|---:|\n";
+  for (const HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+    std::array<std::array<int, 2>, kNumFailureKinds> n{};  // [kind][overlap]
+    for (size_t i = 0; i < m.sequences.size(); ++i) {
+      const std::vector<int>& overlap =
+          i < run.sequences.size() ? run.sequences[i].hands_overlap_px : std::vector<int>{};
+      for (const HandRun& h : m.sequences[i].hands) {
+        if (h.side != side) continue;
+        for (size_t f = 0; f < h.failure_kinds.size(); ++f)
+          ++n[static_cast<int>(h.failure_kinds[f])][f < overlap.size() && overlap[f] > 0];
+      }
+    }
+    std::array<int, 2> failed{};
+    for (const FailureKind k : kKinds)
+      failed[0] += n[static_cast<int>(k)][0], failed[1] += n[static_cast<int>(k)][1];
+    out += fmt::format("| {} | {} / {} |", HandSideName(side), failed[0], failed[1]);
+    for (const FailureKind k : kKinds)
+      out += fmt::format(" {} / {} |", n[static_cast<int>(k)][0], n[static_cast<int>(k)][1]);
+    out += "\n";
+  }
+  return out + "\n";
+}
+
 }  // namespace
 
 bool HasTwoHandSequences(const EvalRun& run) {
@@ -80,6 +114,12 @@ nlohmann::json SequenceHandsJson(const SequenceRun& run) {
         {"overlap", PartJson(h.overlap.valid_frames, h.overlap.mean_error_mm)},
         {"apart", PartJson(h.apart.valid_frames, h.apart.mean_error_mm)},
         {"overlap_ratio", RatioJson(Ratio(h))}};
+    nlohmann::json kinds = nlohmann::json::object();
+    for (int k = 1; k < kNumFailureKinds; ++k) {
+      kinds[std::string(FailureKindName(static_cast<FailureKind>(k)))] = static_cast<int>(
+          std::count(h.failure_kinds.begin(), h.failure_kinds.end(), static_cast<FailureKind>(k)));
+    }
+    hands[std::string(HandSideName(h.side))]["failed_kinds"] = kinds;
   }
   return hands;
 }
@@ -168,6 +208,7 @@ std::string TwoHandsMarkdown(const EvalRun& run) {
           "Swapped hands (frames where each hand is nearer the other hand's labels than its "
           "own): {}; {} of {} frames.\n\n",
           fmt::join(cells, ", "), swapped, frames);
+      out << HandFailureKindsMarkdown(run, m);
     }
   }
   return out.str();

@@ -47,6 +47,8 @@ void ScoreHands(const std::vector<datasets::HandLabels>& hands, const std::vecto
       const Fingertips* tips = HandTips(run.frames[f], labels.side);
       hand.reported_frames += tips != nullptr;
       hand.errors_mm.push_back(tips ? FrameFingertipError(*tips, labels.frames[f]) : std::nullopt);
+      hand.failure_kinds.push_back(tips ? ClassifyFailure(*tips, labels.frames[f])
+                                        : FailureKind::kNone);
       if (other)
         hand.other_side_errors_mm.push_back(tips ? FrameFingertipError(*tips, other->frames[f])
                                                  : std::nullopt);

@@ -132,6 +132,10 @@ json FrameJson(const SequenceRun& run, size_t f) {
     for (const HandRun& h : run.hands)
       if (f < h.other_side_errors_mm.size()) others.push_back(Optional(h.other_side_errors_mm[f]));
     if (others.size() == run.hands.size()) j["hand_other_side_errors_mm"] = others;
+    json kinds = json::array();
+    for (const HandRun& h : run.hands)
+      if (f < h.failure_kinds.size()) kinds.push_back(FailureKindName(h.failure_kinds[f]));
+    if (kinds.size() == run.hands.size()) j["hand_failure_kinds"] = kinds;
   }
   if (!run.errors_mm.empty()) {
     j["error_mm"] = Optional(run.errors_mm[f]);
@@ -142,6 +146,13 @@ json FrameJson(const SequenceRun& run, size_t f) {
       j["failure_kind"] = FailureKindName(run.failure_kinds[f]);
   }
   return j;
+}
+
+FailureKind KindOf(const json& j) {
+  const std::string name = j.get<std::string>();
+  const std::optional<FailureKind> kind = FailureKindOf(name);
+  if (!kind) throw std::runtime_error(fmt::format("unknown failure kind '{}'", name));
+  return *kind;
 }
 
 void AddFrame(const json& j, SequenceRun& run) {
@@ -176,6 +187,11 @@ void AddFrame(const json& j, SequenceRun& run) {
       for (size_t h = 0; h < run.hands.size() && h < others.size(); ++h)
         run.hands[h].other_side_errors_mm.push_back(OptionalOf(others[h]));
     }
+    if (j.contains("hand_failure_kinds")) {
+      const json& kinds = j["hand_failure_kinds"];
+      for (size_t h = 0; h < run.hands.size() && h < kinds.size(); ++h)
+        run.hands[h].failure_kinds.push_back(KindOf(kinds[h]));
+    }
   }
   if (!j.contains("error_mm")) return;
   run.errors_mm.push_back(OptionalOf(j["error_mm"]));
@@ -183,14 +199,8 @@ void AddFrame(const json& j, SequenceRun& run) {
   std::array<std::optional<double>, 5> e;
   for (int k = 0; k < 5; ++k) e[k] = OptionalOf(tip_errors.at(k));
   run.tip_errors_mm.push_back(e);
-  FailureKind kind = FailureKind::kNone;
-  if (j.contains("failure_kind")) {
-    const std::string name = j["failure_kind"].get<std::string>();
-    const std::optional<FailureKind> k = FailureKindOf(name);
-    if (!k) throw std::runtime_error(fmt::format("unknown failure_kind '{}'", name));
-    kind = *k;
-  }
-  run.failure_kinds.push_back(kind);
+  run.failure_kinds.push_back(j.contains("failure_kind") ? KindOf(j["failure_kind"])
+                                                         : FailureKind::kNone);
 }
 
 // What differs between the file's origin and this run's; empty when nothing that matters.

@@ -6,6 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -287,6 +288,11 @@ TEST_F(TwoHandEvalTest, ASavedTwoHandResultReadsBackWithItsHands) {
   EXPECT_NEAR(saved.run->run.hands[1].overlap.mean_error_mm, 40, 1e-9);
   EXPECT_EQ(saved.run->run.hands[1].other_side_errors_mm,
             run_.methods[0].sequences[0].hands[1].other_side_errors_mm);
+  // The left hand's overlap frames (40 mm off) failed, and are read back as they failed.
+  const std::vector<FailureKind>& kinds = run_.methods[0].sequences[0].hands[1].failure_kinds;
+  EXPECT_NE(std::count(kinds.begin(), kinds.end(), FailureKind::kNone),
+            static_cast<std::ptrdiff_t>(kinds.size()));
+  EXPECT_EQ(saved.run->run.hands[1].failure_kinds, kinds);
   EXPECT_EQ(saved.run->run.hands[0].reported_frames, kFrames);
   ASSERT_TRUE(saved.run->run.frames[0].second_hand);
   EXPECT_EQ(saved.run->run.frames[0].side, HandSide::kRight);
