@@ -2,7 +2,7 @@
 
 namespace handtrack::eval {
 
-FailureDetection ScoreFailureDetection(const std::vector<SequenceRun>& sequences) {
+FailureDetection ScoreFailureDetection(std::span<const SequenceRun> sequences) {
   FailureDetection d;
   for (const SequenceRun& s : sequences) {
     for (size_t f = 0; f < s.errors_mm.size() && f < s.frames.size(); ++f) {
@@ -23,9 +23,10 @@ FailureDetection ScoreFailureDetection(const std::vector<SequenceRun>& sequences
 
 nlohmann::json FailureDetectionJson(const FailureDetection& d) {
   nlohmann::json kinds = nlohmann::json::object();
-  for (int k = 1; k < kNumFailureKinds; ++k) {
-    kinds[std::string(FailureKindName(static_cast<FailureKind>(k)))] = {
-        {"frames", d.kinds[k]}, {"mean_error_part_mm", d.kinds_mean_error_mm[k]}};
+  for (const FailureKind k : kFailedKinds) {
+    const int i = static_cast<int>(k);
+    kinds[std::string(FailureKindName(k))] = {{"frames", d.kinds[i]},
+                                              {"mean_error_part_mm", d.kinds_mean_error_mm[i]}};
   }
   return {{"threshold_mm", kFailureMm},
           {"scored_frames", d.scored_frames},

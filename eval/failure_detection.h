@@ -7,7 +7,7 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
-#include <vector>
+#include <span>
 
 #include "eval/evaluation.h"
 #include "eval/failure_kinds.h"
@@ -26,7 +26,7 @@ struct FailureDetection {
   std::array<double, kNumFailureKinds> kinds_mean_error_mm{};
 };
 
-FailureDetection ScoreFailureDetection(const std::vector<SequenceRun>& sequences);
+FailureDetection ScoreFailureDetection(std::span<const SequenceRun> sequences);
 nlohmann::json FailureDetectionJson(const FailureDetection& d);
 
 }  // namespace handtrack::eval

@@ -11,6 +11,7 @@
 // method's fingertips, so that trackers can be compared by how they fail.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -24,6 +25,9 @@ inline constexpr double kFailureMm = 25;  // the paper's Table 1 threshold: fail
 
 enum class FailureKind : uint8_t { kNone, kMirrored, kMisnamed, kDisplaced, kOther };
 inline constexpr int kNumFailureKinds = 5;
+// The kinds of a failed frame, in the order the reports list them.
+inline constexpr std::array<FailureKind, 4> kFailedKinds = {
+    FailureKind::kMirrored, FailureKind::kMisnamed, FailureKind::kDisplaced, FailureKind::kOther};
 
 std::string_view FailureKindName(FailureKind kind);  // "none", "mirrored", ...
 std::optional<FailureKind> FailureKindOf(std::string_view name);

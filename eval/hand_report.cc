@@ -64,8 +64,6 @@ bool SaysSide(const MethodRun& m) {
 // Per hand, its failed frames by how they failed (failure_kinds.h), each cell the apart
 // frames' count / the overlap frames'.
 std::string HandFailureKindsMarkdown(const EvalRun& run, const MethodRun& m) {
-  constexpr std::array<FailureKind, 4> kKinds = {FailureKind::kMirrored, FailureKind::kMisnamed,
-                                                 FailureKind::kDisplaced, FailureKind::kOther};
   std::string out =
       "How each hand's failed frames (over 25 mm) failed (`eval/failure_kinds.h`, as in "
       "\"How the failed frames failed\" above), each cell the apart frames / the overlap "
@@ -83,10 +81,10 @@ std::string HandFailureKindsMarkdown(const EvalRun& run, const MethodRun& m) {
       }
     }
     std::array<int, 2> failed{};
-    for (const FailureKind k : kKinds)
+    for (const FailureKind k : kFailedKinds)
       failed[0] += n[static_cast<int>(k)][0], failed[1] += n[static_cast<int>(k)][1];
     out += fmt::format("| {} | {} / {} |", HandSideName(side), failed[0], failed[1]);
-    for (const FailureKind k : kKinds)
+    for (const FailureKind k : kFailedKinds)
       out += fmt::format(" {} / {} |", n[static_cast<int>(k)][0], n[static_cast<int>(k)][1]);
     out += "\n";
   }
@@ -115,9 +113,9 @@ nlohmann::json SequenceHandsJson(const SequenceRun& run) {
         {"apart", PartJson(h.apart.valid_frames, h.apart.mean_error_mm)},
         {"overlap_ratio", RatioJson(Ratio(h))}};
     nlohmann::json kinds = nlohmann::json::object();
-    for (int k = 1; k < kNumFailureKinds; ++k) {
-      kinds[std::string(FailureKindName(static_cast<FailureKind>(k)))] = static_cast<int>(
-          std::count(h.failure_kinds.begin(), h.failure_kinds.end(), static_cast<FailureKind>(k)));
+    for (const FailureKind k : kFailedKinds) {
+      kinds[std::string(FailureKindName(k))] =
+          static_cast<int>(std::count(h.failure_kinds.begin(), h.failure_kinds.end(), k));
     }
     hands[std::string(HandSideName(h.side))]["failed_kinds"] = kinds;
   }

@@ -36,8 +36,7 @@ std::string FailureKindsMarkdown(const std::vector<MethodRun>& methods) {
   for (const MethodRun& m : methods) {
     const FailureDetection d = ScoreFailureDetection(m.sequences);
     out += fmt::format("| {} | {} |", m.name, d.failed);
-    for (const FailureKind k : {FailureKind::kMirrored, FailureKind::kMisnamed,
-                                FailureKind::kDisplaced, FailureKind::kOther}) {
+    for (const FailureKind k : kFailedKinds) {
       const int i = static_cast<int>(k);
       out += fmt::format(" {} ({:.2f}) |", d.kinds[i], d.kinds_mean_error_mm[i]);
     }
@@ -95,7 +94,7 @@ nlohmann::json MethodJson(const MethodRun& m) {
     if (!s.info.empty()) seqs[s.name]["info"] = s.info;
     if (const auto side = TrackedSide(s)) seqs[s.name]["tracked_side"] = HandSideName(*side);
     if (!s.errors_mm.empty())
-      seqs[s.name]["failure_detection"] = FailureDetectionJson(ScoreFailureDetection({s}));
+      seqs[s.name]["failure_detection"] = FailureDetectionJson(ScoreFailureDetection({&s, 1}));
     if (!s.hands.empty()) {
       seqs[s.name]["hands"] = SequenceHandsJson(s);
       seqs[s.name]["hands_swapped_frames"] = SwappedFrames(s);

@@ -38,7 +38,7 @@ TEST(Metrics, FailureDetectionCountsMissedFailures) {
   b.errors_mm = {40.0, 5.0};
   b.frames.resize(2);
   b.frames[1].recovery_tried = true;  // a false alarm, or a recovery that worked
-  const FailureDetection d = ScoreFailureDetection({a, b});
+  const FailureDetection d = ScoreFailureDetection(std::vector<SequenceRun>{a, b});
   EXPECT_EQ(d.scored_frames, 6);
   EXPECT_EQ(d.failed, 3);
   EXPECT_EQ(d.failed_tried, 1);
@@ -100,7 +100,7 @@ TEST(Metrics, FailureDetectionCountsTheKinds) {
   a.frames.resize(4);
   a.failure_kinds = {FailureKind::kNone, FailureKind::kMirrored, FailureKind::kOther,
                      FailureKind::kNone};
-  const FailureDetection d = ScoreFailureDetection({a});
+  const FailureDetection d = ScoreFailureDetection(std::vector<SequenceRun>{a});
   EXPECT_EQ(d.kinds[static_cast<int>(FailureKind::kMirrored)], 1);
   EXPECT_EQ(d.kinds[static_cast<int>(FailureKind::kOther)], 1);
   EXPECT_EQ(d.kinds[static_cast<int>(FailureKind::kDisplaced)], 0);
