@@ -22,7 +22,8 @@ using testing_scenes::PaintModel;
 TEST(Preprocess, FlatPlaneGivesRootCellsWithTheirDepth) {
   DepthImage depth(64, 32);
   std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 400.f);
-  const PreprocessOptions options;  // 16 px root cells
+  PreprocessOptions options;
+  options.max_leaf_px = 16;  // 16 px root cells
   const ImageMixture m =
       BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
   ASSERT_EQ(m.gaussians.size(), 8u);
@@ -40,6 +41,7 @@ TEST(Preprocess, DepthStepSplitsTheCellAndRangeCutDropsFarPixels) {
     for (int u = 0; u < 16; ++u) depth.at(u, v) = u < 8 ? 300.f : 340.f;  // 40 mm step
   PreprocessOptions options;
   options.median_size = 1;
+  options.max_leaf_px = 16;
   ImageMixture m = BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
   ASSERT_EQ(m.gaussians.size(), 4u);  // split once into 8 px cells, each flat
   for (const ImageGaussian& g : m.gaussians) EXPECT_DOUBLE_EQ(g.depth_mm, g.u_px < 8 ? 300 : 340);
@@ -54,7 +56,8 @@ TEST(Preprocess, PartInBoxKeepsTheGaussiansInsideWithTheWholesNormaliser) {
   std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 400.f);
   for (int v = 0; v < 32; ++v)
     for (int u = 32; u < 64; ++u) depth.at(u, v) = 450.f;  // the right half further away
-  const PreprocessOptions options;
+  PreprocessOptions options;
+  options.max_leaf_px = 16;
   const ImageMixture all =
       BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
   ASSERT_EQ(all.gaussians.size(), 8u);  // 16 px root cells centred at u = 7.5, 23.5, ...
@@ -220,6 +223,7 @@ TEST(TrackerConfig, EachOptionsStructChecksItself) {
   EXPECT_NE(o.Check().value_or("").find("step.shrink"), std::string::npos);
   // recovery.min_leaf_px 8 is fine on its own, not below quadtree.min_leaf_px 16.
   TrackerConfig c;
+  c.preprocess.max_leaf_px = 32;
   c.preprocess.min_leaf_px = 16;
   EXPECT_FALSE(c.recovery.Check().has_value());
   EXPECT_NE(c.Check().value_or("").find("recovery.min_leaf_px"), std::string::npos);
@@ -242,6 +246,10 @@ TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
   EXPECT_NE(message(c).find("dangling.far_mm"), std::string::npos) << message(c);
   c = {}, c.preprocess.quadtree_c_mm = inf;
   EXPECT_NE(message(c).find("quadtree.c_mm"), std::string::npos) << message(c);
+  c = {}, c.preprocess.first_frame_max_leaf_px = 12;
+  EXPECT_NE(message(c).find("quadtree.first_frame_max_leaf_px"), std::string::npos) << message(c);
+  c = {}, c.preprocess.first_frame_max_leaf_px = 0;  // the tracked frames' root cells
+  EXPECT_EQ(message(c), "(passes)");
   c = {}, c.user_fit.frames = 0;
   EXPECT_NE(message(c).find("user_fit.frames"), std::string::npos) << message(c);
   c = {};

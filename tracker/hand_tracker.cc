@@ -218,13 +218,17 @@ HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
   }
   if (data.image.gaussians.empty()) {
     CutAtWrist(Filtered(data), data.predicted, hand_, data.cut_radius_mm);
-    data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
+    // The first frame's mixture with its own root cells (quadtree.first_frame_max_leaf_px).
+    PreprocessOptions mixture = config_.preprocess;
+    if (!initialised_ && mixture.first_frame_max_leaf_px > 0)
+      mixture.max_leaf_px = mixture.first_frame_max_leaf_px;
+    data.image = BuildImageMixture(hand_, camera_, mixture);
     if (data.image.gaussians.empty()) {
       // A predicted wrist far off the hand can cut all of it away: then the prediction is
       // lost, not the hand. Cut at the wrist of the rest pose on the blob, as recovery does.
       CutAtWrist(Filtered(data), InitialPoses(BlobSource(data), 1, 1).front(), hand_,
                  data.cut_radius_mm);
-      data.image = BuildImageMixture(hand_, camera_, config_.preprocess);
+      data.image = BuildImageMixture(hand_, camera_, mixture);
     }
     data.silhouette = DataSilhouette(hand_);
   }

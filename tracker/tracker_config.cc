@@ -21,6 +21,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("preprocess.median_size", &c.preprocess.median_size);
   fn("quadtree.c_mm", &c.preprocess.quadtree_c_mm);
   fn("quadtree.max_leaf_px", &c.preprocess.max_leaf_px);
+  fn("quadtree.first_frame_max_leaf_px", &c.preprocess.first_frame_max_leaf_px);
   fn("quadtree.min_leaf_px", &c.preprocess.min_leaf_px);
   fn("preprocess.forearm_cut_mm", &c.preprocess.forearm_cut_mm);
   fn("preprocess.component_step_mm", &c.preprocess.component_step_mm);
@@ -155,6 +156,11 @@ std::optional<std::string> PreprocessOptions::Check() const {
     return Bad("quadtree.max_leaf_px", max_leaf_px, "must be a power of two up to 256");
   if (!PowerOfTwo(min_leaf_px) || min_leaf_px > max_leaf_px)
     return Bad("quadtree.min_leaf_px", min_leaf_px, "must be a power of two <= max_leaf_px");
+  if (first_frame_max_leaf_px != 0 &&
+      (!PowerOfTwo(first_frame_max_leaf_px) || first_frame_max_leaf_px > 256 ||
+       first_frame_max_leaf_px < min_leaf_px))
+    return Bad("quadtree.first_frame_max_leaf_px", first_frame_max_leaf_px,
+               "must be 0 (= max_leaf_px) or a power of two from min_leaf_px up to 256");
   return std::nullopt;
 }
 

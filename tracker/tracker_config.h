@@ -18,10 +18,23 @@ namespace handtrack {
 struct PreprocessOptions {
   double near_mm = 150;  // range cut
   double far_mm = 600;
-  int median_size = 3;        // median filter window (odd); 1 = off
-  double quadtree_c_mm = 20;  // a node is a leaf when its depth spread is below this
-  int max_leaf_px = 16;       // side of the quadtree's root cells
-  int min_leaf_px = 2;        // nodes this small are leaves whatever their spread
+  int median_size = 3;  // median filter window (odd); 1 = off
+  // A node is a leaf when its depth spread is below quadtree_c_mm (20 mm, as the method's
+  // summary); root cells are max_leaf_px wide, first_frame_max_leaf_px on the first frame
+  // (0 = the same; neither stated in the paper, whose row keeps 16 for both); nodes of
+  // min_leaf_px are leaves whatever their spread. 8 px roots on the tracked frames draw the
+  // hand's flat parts and outline with smaller Gaussians, at about the same frame time: on
+  // synthdev's four draws (jittered, 4 seeds each) 10.96 mm against 12.07 with 16, on four
+  // fresh draws (make sweep-dev-check) 10.09 against 11.29 (8 px on the first frame too:
+  // 11.35 and 9.97, the two-hand development sets 20.56 against 20.91 mm; c 12.5 mm: 10.42
+  // and 11.08; 4 px roots 9.70-9.99 on the four draws, a median frame 25% slower). The
+  // first frame keeps 16 px: with 8 its fit of the hand's length was 5.6% off in the mean
+  // (tests/user_model_test.cc's ceiling 5%) and the NYU real frame was fitted palm away,
+  // though the SR300 frames' mask IoU rose from 0.555 to 0.635 (README, Real sensor frames).
+  double quadtree_c_mm = 20;
+  int max_leaf_px = 8;
+  int first_frame_max_leaf_px = 16;
+  int min_leaf_px = 2;
   // Data further than this past the wrist of the predicted pose (along the forearm) is
   // dropped; <= 0 keeps the forearm.
   double forearm_cut_mm = 40;
