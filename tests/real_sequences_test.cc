@@ -56,12 +56,13 @@ TEST(RealSequencesTest, MaskIoUFloors) {
       m.visible_good += t.visible_mask_iou->good_fraction / kRuns;
     }
   }
-  // Floors of the means, 0.04 below the medians' and 5 points below the shares' when set
-  // (L-BFGS tracked frames): bar_red's mask IoU median 0.389, share >= 0.3 93.1%, visible
-  // median 0.539, share >= 0.6 16.5%; cube_white's 0.288, 44.5%, 0.464, 8.0%. (No frame's
-  // mask IoU reaches 0.6 yet, so a floor on that share would guard nothing. Outside the
-  // object, the visible mask IoU, it is nearer.)
-  const std::map<std::string, Figures> floors = {{"bar_red", {0.35, 0.88, 0.50, 0.11}},
+  // Floors of the means, 0.04 below the medians' and 5 points below the shares' when set:
+  // bar_red's, set with the tracked frames' 8 px quadtree roots, mask IoU median 0.412,
+  // share >= 0.3 96.3%, visible median 0.585, share >= 0.6 41.1%; cube_white's, set with
+  // L-BFGS tracked frames before, 0.288, 44.5%, 0.464, 8.0% (with the 8 px roots 0.279,
+  // 41.2%, 0.478, 10.1%). (No frame's mask IoU reaches 0.6 yet, so a floor on that share
+  // would guard nothing. Outside the object, the visible mask IoU, it is nearer.)
+  const std::map<std::string, Figures> floors = {{"bar_red", {0.37, 0.91, 0.54, 0.36}},
                                                  {"cube_white", {0.25, 0.39, 0.42, 0.03}}};
   for (const auto& [name, f] : floors) {
     ASSERT_TRUE(mean.count(name)) << name;

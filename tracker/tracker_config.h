@@ -29,8 +29,8 @@ struct PreprocessOptions {
   // 11.35 and 9.97, the two-hand development sets 20.56 against 20.91 mm; c 12.5 mm: 10.42
   // and 11.08; 4 px roots 9.70-9.99 on the four draws, a median frame 25% slower). The
   // first frame keeps 16 px: with 8 its fit of the hand's length was 5.6% off in the mean
-  // (tests/user_model_test.cc's ceiling 5%) and the NYU real frame was fitted palm away,
-  // though the SR300 frames' mask IoU rose from 0.555 to 0.635 (README, Real sensor frames).
+  // against 3.6% (tests/user_model_test.cc's ceiling 5%) and the NYU real frame was fitted
+  // palm away, though the SR300 frames' mask IoU rose from 0.555 to 0.635 (README).
   double quadtree_c_mm = 20;
   int max_leaf_px = 8;
   int first_frame_max_leaf_px = 16;
