@@ -84,6 +84,28 @@ double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen
   return best;
 }
 
+double NearestSqInRunUntil(const ImageMixture& image, const Eigen::Vector3d& c, Eigen::Index lo,
+                           Eigen::Index hi, double enough_sq) {
+  constexpr Eigen::Index kBlock = 32;  // four of AVX-512's vectors
+  double best = kNoDistanceSq;
+  for (Eigen::Index b = lo; b < hi && best > enough_sq; b += kBlock)
+    best = std::min(best, NearestSqInRun(image, c, b, std::min(b + kBlock, hi)));
+  return best;
+}
+
+Eigen::Index NearestInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen::Index lo,
+                          Eigen::Index hi) {
+  Eigen::Index best_i = lo;
+  double best = kNoDistanceSq;
+  for (Eigen::Index i = lo; i < hi; ++i) {
+    const double dx = image.x_mm[i] - c.x(), dy = image.y_mm[i] - c.y(),
+                 dz = image.depth_mm[i] - c.z();
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    if (d2 < best) best = d2, best_i = i;
+  }
+  return best_i;
+}
+
 namespace {
 
 // The inner loops, with and without the gradient as separate loops so that each vectorises.

@@ -30,6 +30,17 @@ double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen
 
 inline constexpr double kNoDistanceSq = 1e300;
 
+// The same, but it may stop early, in blocks, once a distance <= enough_sq is found: then
+// it returns the smallest of the part searched (<= enough_sq), else that of the whole run.
+double NearestSqInRunUntil(const ImageMixture& image, const Eigen::Vector3d& c, Eigen::Index lo,
+                           Eigen::Index hi, double enough_sq);
+
+// The index of the image Gaussian centre nearest to c (3D) in [lo, hi), the first of
+// equals (a plain loop: E_dan asks for it only for the few Gaussians that dangle); lo
+// when the run is empty.
+Eigen::Index NearestInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen::Index lo,
+                          Eigen::Index hi);
+
 // The projected model Gaussians as columns (n of each).
 struct ModelColumns {
   int n;
