@@ -642,6 +642,22 @@ TEST_F(TrackerTest, ModelSilhouetteMatchesItsOwnPainting) {
             0.6);
 }
 
+// ModelSilhouetteIoU, which draws the model in its box only, gives the full-image IoU's
+// value bit for bit: on the painting, off it, partly outside the image, behind the camera.
+TEST_F(TrackerTest, ModelSilhouetteIoUIsTheFullImageIoU) {
+  const HandModel model = MakeHandModel();
+  const std::vector<uint8_t> data = DataSilhouette(frames_[0]);
+  HandPose aside = truth_[0], off_image = truth_[0], behind = truth_[0];
+  aside[0] += 30, off_image[0] += 150, behind[2] = -300;
+  for (const HandPose& theta : {truth_[0], aside, off_image, behind}) {
+    EXPECT_EQ(ModelSilhouetteIoU(model, theta, camera_, data),
+              SilhouetteIoU(ModelSilhouette(model, theta, camera_), data));
+  }
+  EXPECT_EQ(ModelSilhouetteIoU(model, behind, camera_, data), 0.0);
+  EXPECT_THROW(ModelSilhouetteIoU(model, truth_[0], camera_, std::vector<uint8_t>(10)),
+               std::invalid_argument);
+}
+
 // Outside the ignored pixels, the IoU of what is left; inside, neither side counts.
 TEST(SilhouetteTest, IoUOutsideLeavesTheIgnoredPixelsOut) {
   const std::vector<uint8_t> a = {1, 1, 1, 0, 0, 1}, b = {1, 0, 0, 1, 0, 0};

@@ -310,8 +310,8 @@ HandPose HandTracker::Predict() const {
 }
 
 double HandTracker::IoU(const HandPose& theta, const FrameData& data) const {
+  if (!data.other) return ModelSilhouetteIoU(model_, theta, camera_, data.silhouette);
   const std::vector<uint8_t> model_silhouette = ModelSilhouette(model_, theta, camera_);
-  if (!data.other) return SilhouetteIoU(model_silhouette, data.silhouette);
   // With two hands, near this hand's model, so that data of the other hand beyond it do
   // not count against this one, and outside the other hand's silhouette: where the two
   // overlap the image shows one of them, and which one is not this IoU's to judge.

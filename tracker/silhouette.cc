@@ -13,13 +13,18 @@ namespace handtrack {
 
 namespace {
 
-// Calls fn(centre_u, centre_v, radius, box) for each of the model's projected 1-sigma
-// disks, with its pixel box clipped to the image (maybe empty).
-template <typename Fn>
-void ForEachModelDisk(const HandModel& model, const HandPose& theta, const CameraIntrinsics& camera,
-                      Fn fn) {
+// The model's projected 1-sigma disks: centre, radius and pixel box clipped to the image
+// (maybe empty).
+struct Disk {
+  double uc, vc, r;
+  PixelBox box;
+};
+std::vector<Disk> Disks(const HandModel& model, const HandPose& theta,
+                        const CameraIntrinsics& camera) {
   const std::vector<Eigen::Vector3d> centres =
       GaussianCentres(model, ForwardKinematics(model.shape, theta));
+  std::vector<Disk> disks;
+  disks.reserve(centres.size());
   for (size_t j = 0; j < centres.size(); ++j) {
     const auto uv = camera.Project(centres[j]);
     if (!uv) continue;
@@ -29,7 +34,23 @@ void ForEachModelDisk(const HandModel& model, const HandPose& theta, const Camer
                        std::max(0, static_cast<int>(std::floor(vc - r))),
                        std::min(camera.width - 1, static_cast<int>(std::ceil(uc + r))),
                        std::min(camera.height - 1, static_cast<int>(std::ceil(vc + r)))};
-    fn(uc, vc, r, box);
+    disks.push_back({uc, vc, r, box});
+  }
+  return disks;
+}
+
+// The disks' pixels set in `out`, a mask of `box` (row-major, its width a row).
+void DrawDisks(const std::vector<Disk>& disks, const PixelBox& box, uint8_t* out) {
+  const int width = box.u1 - box.u0 + 1;
+  for (const Disk& d : disks) {
+    for (int v = d.box.v0; v <= d.box.v1; ++v) {
+      const double dv = v - d.vc;
+      uint8_t* row = out + static_cast<size_t>(v - box.v0) * width - box.u0;
+      for (int u = d.box.u0; u <= d.box.u1; ++u) {
+        const double du = u - d.uc;
+        row[u] |= static_cast<uint8_t>(du * du + dv * dv <= d.r * d.r);
+      }
+    }
   }
 }
 
@@ -38,25 +59,39 @@ void ForEachModelDisk(const HandModel& model, const HandPose& theta, const Camer
 std::vector<uint8_t> ModelSilhouette(const HandModel& model, const HandPose& theta,
                                      const CameraIntrinsics& camera) {
   std::vector<uint8_t> mask(static_cast<size_t>(camera.width) * camera.height, 0);
-  uint8_t* const out = mask.data();
-  ForEachModelDisk(model, theta, camera, [&](double uc, double vc, double r, const PixelBox& box) {
-    for (int v = box.v0; v <= box.v1; ++v) {
-      const double dv = v - vc;
-      uint8_t* row = out + static_cast<size_t>(v) * camera.width;
-      for (int u = box.u0; u <= box.u1; ++u) {
-        const double du = u - uc;
-        row[u] |= static_cast<uint8_t>(du * du + dv * dv <= r * r);
-      }
-    }
-  });
+  DrawDisks(Disks(model, theta, camera), {0, 0, camera.width - 1, camera.height - 1}, mask.data());
   return mask;
+}
+
+double ModelSilhouetteIoU(const HandModel& model, const HandPose& theta,
+                          const CameraIntrinsics& camera, const std::vector<uint8_t>& data) {
+  if (data.size() != static_cast<size_t>(camera.width) * camera.height)
+    throw std::invalid_argument(fmt::format("ModelSilhouetteIoU: a mask of {} pixels, not {}x{}",
+                                            data.size(), camera.width, camera.height));
+  const std::vector<Disk> disks = Disks(model, theta, camera);
+  PixelBox box;
+  for (const Disk& d : disks) box = box.United(d.box);
+  const uint8_t* pd = data.data();
+  uint32_t data_pixels = 0;
+  for (size_t i = 0; i < data.size(); ++i) data_pixels += pd[i] != 0;
+  if (box.empty()) return 0.0;  // no model pixel: no intersection
+  const int width = box.u1 - box.u0 + 1;
+  std::vector<uint8_t> mask(static_cast<size_t>(width) * (box.v1 - box.v0 + 1), 0);
+  DrawDisks(disks, box, mask.data());
+  uint32_t inter = 0, model_pixels = 0;
+  for (int v = box.v0; v <= box.v1; ++v) {
+    const uint8_t* m = mask.data() + static_cast<size_t>(v - box.v0) * width;
+    const uint8_t* d = pd + static_cast<size_t>(v) * camera.width + box.u0;
+    for (int u = 0; u < width; ++u) inter += m[u] & (d[u] != 0), model_pixels += m[u];
+  }
+  const uint32_t uni = model_pixels + data_pixels - inter;
+  return uni > 0 ? static_cast<double>(inter) / uni : 0.0;
 }
 
 PixelBox ModelSilhouetteBox(const HandModel& model, const HandPose& theta,
                             const CameraIntrinsics& camera) {
   PixelBox all;
-  ForEachModelDisk(model, theta, camera,
-                   [&](double, double, double, const PixelBox& box) { all = all.United(box); });
+  for (const Disk& d : Disks(model, theta, camera)) all = all.United(d.box);
   return all;
 }
 

@@ -20,6 +20,12 @@ std::vector<uint8_t> DataSilhouette(const DepthImage& filtered);
 PixelBox ModelSilhouetteBox(const HandModel& model, const HandPose& theta,
                             const CameraIntrinsics& camera);
 
+// SilhouetteIoU(ModelSilhouette(model, theta, camera), data), the same value, drawing the
+// model only in its box (what the tracker asks each frame). Throws std::invalid_argument
+// when `data` is not a mask of the camera's image.
+double ModelSilhouetteIoU(const HandModel& model, const HandPose& theta,
+                          const CameraIntrinsics& camera, const std::vector<uint8_t>& data);
+
 // Intersection over union of two masks of the same size; 0 when both are empty.
 double SilhouetteIoU(const std::vector<uint8_t>& a, const std::vector<uint8_t>& b);
 // The same over the pixels where `ignored` (the same size) is 0.

@@ -49,9 +49,9 @@ UserFitResult FitUserModel(const ObjectiveContext& context, const std::vector<Us
           MaximiseObjective(ctx, from[i], config.optimizer, o.iterations_per_candidate);
       t.thetas.push_back(r.theta);
       t.terms = r.terms;
-      t.score += o.compare_by_energy ? r.terms.total
-                                     : SilhouetteIoU(ModelSilhouette(model, r.theta, *ctx.camera),
-                                                     frames[i].data_silhouette);
+      t.score += o.compare_by_energy
+                     ? r.terms.total
+                     : ModelSilhouetteIoU(model, r.theta, *ctx.camera, frames[i].data_silhouette);
     }
     t.score /= static_cast<double>(frames.size());
     return t;
