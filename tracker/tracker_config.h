@@ -248,14 +248,7 @@ struct RecoveryOptions {
   // 19.9 / 21.8%; 20: 11.47 / 14.32 mm, 18.5 / 20.0%. (Always keeping the longer run was
   // as good on synthdev, but a wrong pose it reaches then competes in the recovery, and
   // TrackerTest.FollowsAKnownMotion ends 18.7 mm off on a frame it now tracks in 13.5.)
-  // 0 since the tracked frames' L-BFGS runs to convergence (optimizer.max_iterations):
-  // there the second look no longer paid. On synthdev's four draws (jittered, 4 seeds
-  // each) 10.93 mm against 10.96 with 20 (10: 10.97), recovery tried on 18.4% of frames
-  // against 17.5%, a p95 frame 2.67 ms against 3.39; on four fresh draws (make
-  // sweep-dev-check) 10.11 against 10.09, p95 1.80 against 2.30 ms. A fixed count of
-  // iterations still wants it: two_hands.json sets 20 (0 there: synthtwohands_dev and its
-  // second draw 20.60 / 23.97 mm against 21.29 / 21.26, recovery on 51% against 45%).
-  int second_look_iterations = 0;
+  int second_look_iterations = 20;
 
   // Empty when valid, else a message naming the key and the bad value.
   std::optional<std::string> Check() const;
