@@ -32,14 +32,16 @@ using testing_files::DataErrorOf;
 const fs::path kRoot = fs::path(HT_TEST_DATA_DIR) / "real_frames";
 
 // Silhouette IoU of the model's hand (without its forearm Gaussians) against mask.png on
-// the 8 SR300 frames, measured 0.395-0.667 (mean 0.555) with the settings of
-// sr300/tracker.json; the control scores 0.271-0.403 (mean 0.368), and beats the tracker
-// on frame 6 (0.398 against 0.395), whose palm lies on the wrist.
-constexpr double kSr300FrameIouFloor = 0.35;
-constexpr double kSr300MeanIouFloor = 0.50;
-// The side of the hand facing the camera (facing.txt) as labelled on 6 of the 8 SR300
-// frames when this floor was set (wrong on frames 4 and 6: the thumb on the wrong side).
-constexpr int kSr300FacingFloor = 6;
+// the 8 SR300 frames, measured 0.503-0.700 (mean 0.570) with the settings of
+// sr300/tracker.json, since init.palm_away's two sides compete after the first frame's
+// full iterations (0.395-0.667, mean 0.555, before; the floors were 0.35 and 0.50); the
+// control scores 0.271-0.403 (mean 0.368).
+constexpr double kSr300FrameIouFloor = 0.45;
+constexpr double kSr300MeanIouFloor = 0.52;
+// The side of the hand facing the camera (facing.txt) as labelled on 7 of the 8 SR300
+// frames when this floor was set (wrong on frame 2: the thumb on the wrong side; before
+// the sides competed after the full iterations, on 6, wrong on frames 4 and 6).
+constexpr int kSr300FacingFloor = 7;
 // NYU frame 1: mean fingertip distance to the label's fingertip joints, measured 11.6 mm.
 constexpr double kNyuTipErrorCeilingMm = 25;
 

@@ -324,11 +324,14 @@ double HandTracker::IoU(const HandPose& theta, const FrameData& data) const {
 AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
                                      const FrameData& data) {
   // The hypotheses compete for a few iterations each; the best by E goes on.
-  HandPose start = BestHypothesis(ctx, hypotheses).result.theta;
+  const std::optional<AscentResult> facing = BestFacing(ctx, hypotheses);
+  HandPose start = facing ? facing->theta : BestHypothesis(ctx, hypotheses).result.theta;
   if (config_.user_fit.enabled) {
     const auto fit_start = std::chrono::steady_clock::now();
-    const AscentResult coarse =
-        MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
+    const AscentResult coarse = facing
+                                    ? *facing
+                                    : MaximiseObjective(ctx, start, config_.optimizer,
+                                                        config_.optimizer.first_frame_iterations);
     const UserFitResult fit = FitUserModel(ctx, {{data.image, data.silhouette, coarse.theta}},
                                            UserScales{.side = scales_.side}, config_);
     SetUserModel(fit.scales, ctx);
@@ -344,6 +347,23 @@ AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<Ha
   frames_since_fit_frame_ = 0;
   if (refit_pending_) fit_frames_.push_back({data.image, data.silhouette, result.theta});
   return result;
+}
+
+std::optional<AscentResult> HandTracker::BestFacing(const ObjectiveContext& ctx,
+                                                    const std::vector<HandPose>& hypotheses) const {
+  if (!config_.optimizer.palm_away_hypotheses || hypotheses.size() < 2 || hypotheses.size() % 2)
+    return std::nullopt;
+  // InitialPoses: the palm-towards hypotheses first, then as many palm-away ones.
+  const auto half = static_cast<std::ptrdiff_t>(hypotheses.size() / 2);
+  std::optional<AscentResult> best;
+  for (const std::vector<HandPose> side :
+       {std::vector<HandPose>(hypotheses.begin(), hypotheses.begin() + half),
+        std::vector<HandPose>(hypotheses.begin() + half, hypotheses.end())}) {
+    AscentResult r = MaximiseObjective(ctx, BestHypothesis(ctx, side).result.theta,
+                                       config_.optimizer, config_.optimizer.first_frame_iterations);
+    if (!best || r.terms.total > best->terms.total) best = std::move(r);
+  }
+  return best;
 }
 
 bool HandTracker::SecondLook(const ObjectiveContext& ctx, const FrameData& data,

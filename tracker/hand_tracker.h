@@ -196,6 +196,11 @@ class HandTracker {
     size_t index = 0;  // in the hypotheses
   };
   Winner BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
+  // With init.palm_away, the first frame's two sides of the hand compete after
+  // first_frame_iterations, not after a few: the best hypothesis of each facing iterated
+  // that long, the one with the higher E (nullopt without palm_away).
+  std::optional<AscentResult> BestFacing(const ObjectiveContext& ctx,
+                                         const std::vector<HandPose>& hypotheses) const;
   // recovery.finger_shift_mm's two candidates: theta moved across the hand one way and
   // the other, each finger (index..little) with its neighbour's articulation on that side.
   std::array<HandPose, 2> FingerShifted(const HandPose& theta) const;
