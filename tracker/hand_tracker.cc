@@ -323,7 +323,8 @@ double HandTracker::IoU(const HandPose& theta, const FrameData& data) const {
 
 AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
                                      const FrameData& data) {
-  // The hypotheses compete for a few iterations each; the best by E goes on.
+  // The hypotheses compete for a few iterations each; the best by E goes on (with
+  // init.palm_away, of each side, and the sides compete after more: BestFacing).
   const std::optional<AscentResult> facing = BestFacing(ctx, hypotheses);
   HandPose start = facing ? facing->theta : BestHypothesis(ctx, hypotheses).result.theta;
   if (config_.user_fit.enabled) {

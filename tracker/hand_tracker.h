@@ -7,8 +7,9 @@
 // First frame with a hand: open-hand rest poses placed on the hand blob (fingers towards
 // the blob's upper end along its principal axis, palm towards the camera, and with
 // init.palm_away also away from it; a few in-plane rotations and shifts of it), the best
-// by E after a few iterations, more iterations, then the user-specific model fit, then the
-// same iterations with the fitted model. A frame without a hand in range keeps the last
+// by E after a few iterations, more iterations (with init.palm_away the best of each side,
+// and of the two the higher E after those: BestFacing), then the user-specific model fit,
+// then the same iterations with the fitted model. A frame without a hand in range keeps the last
 // pose and is marked lost. With preprocess.component_step_mm > 0 every frame's data is
 // first reduced to its largest connected surface (largest_component.h).
 #pragma once
