@@ -357,7 +357,7 @@ std::optional<AscentResult> HandTracker::BestFacing(const ObjectiveContext& ctx,
   // InitialPoses: the palm-towards hypotheses first, then as many palm-away ones.
   const auto half = static_cast<std::ptrdiff_t>(hypotheses.size() / 2);
   std::optional<AscentResult> best;
-  for (const std::vector<HandPose> side :
+  for (const std::vector<HandPose>& side :
        {std::vector<HandPose>(hypotheses.begin(), hypotheses.begin() + half),
         std::vector<HandPose>(hypotheses.begin() + half, hypotheses.end())}) {
     AscentResult r = MaximiseObjective(ctx, BestHypothesis(ctx, side).result.theta,
