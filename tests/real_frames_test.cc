@@ -32,7 +32,7 @@ using testing_files::DataErrorOf;
 const fs::path kRoot = fs::path(HT_TEST_DATA_DIR) / "real_frames";
 
 // Silhouette IoU of the model's hand (without its forearm Gaussians) against mask.png on
-// the 8 SR300 frames, measured 0.503-0.700 (mean 0.570) with the settings of
+// the 8 SR300 frames, measured 0.503-0.667 (mean 0.570) with the settings of
 // sr300/tracker.json, since init.palm_away's two sides compete after the first frame's
 // full iterations (0.395-0.667, mean 0.555, before; the floors were 0.35 and 0.50); the
 // control scores 0.271-0.403 (mean 0.368).
@@ -42,7 +42,7 @@ constexpr double kSr300MeanIouFloor = 0.52;
 // frames when this floor was set (wrong on frame 2: the thumb on the wrong side; before
 // the sides competed after the full iterations, on 6, wrong on frames 4 and 6).
 constexpr int kSr300FacingFloor = 7;
-// NYU frame 1: mean fingertip distance to the label's fingertip joints, measured 11.6 mm.
+// NYU frame 1: mean fingertip distance to the label's fingertip joints, measured 17.4 mm.
 constexpr double kNyuTipErrorCeilingMm = 25;
 
 class RealFramesTest : public testing::Test {
