@@ -22,7 +22,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sweep-two-hands-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
+.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sweep-dev-alone sweep-two-hands-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
 
 all: build
 
@@ -106,6 +106,24 @@ sweep-two-hands-dev: two-hands-dev-data
 	  $(if $(SWEEP_JITTER),--average-over preprocess.jitter_mm --average-over preprocess.jitter_seed) \
 	  --out $(SWEEP2_OUT)/across.md
 	@cat $(SWEEP2_OUT)/across.md
+
+# The same sweep on each hand alone of the two-hand development set
+# (synthtwohands_dev_alone: scenes synthdev lacks, a held ball, a hand taken out of the
+# scene), the default tracker told each hand's side: into $(SWEEP_OUT)_alone/right and
+# .../left, side by side in $(SWEEP_OUT)_alone/across.md. A change judged on sweep-dev
+# alone can be worse here (README: no second look).
+sweep-dev-alone: two-hands-dev-alone-data
+	@test -n "$(PARAMS)" || { echo 'sweep-dev-alone: set PARAMS, e.g. make sweep-dev-alone PARAMS="iterations=10,15"'; exit 2; }
+	@for side in right left; do \
+	  $(HANDTRACK) sweep --data $(SYNTH2_DEV_ALONE_DIR) --out $(SWEEP_OUT)_alone/$$side \
+	    --sequences approach_$$side,ball_$$side,crossing_$$side,sidebyside_$$side \
+	    --param hands.side=$$side $(foreach p,$(PARAMS),--param $(p)) $(SWEEP_JITTER_PARAMS) \
+	    || exit 1; done
+	@/usr/bin/python3 scripts/sweep_across.py $(SWEEP_OUT)_alone/right $(SWEEP_OUT)_alone/left \
+	  --average-over hands.side \
+	  $(if $(SWEEP_JITTER),--average-over preprocess.jitter_mm --average-over preprocess.jitter_seed) \
+	  --out $(SWEEP_OUT)_alone/across.md
+	@cat $(SWEEP_OUT)_alone/across.md
 
 # The same sweep on four other draws (seeds 5-8, CHECK_SEEDS), into $(SWEEP_OUT)_check: kept
 # apart from the choosing, run once for a change chosen on sweep-dev, to see that it holds

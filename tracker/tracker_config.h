@@ -248,9 +248,10 @@ struct RecoveryOptions {
   // 19.9 / 21.8%; 20: 11.47 / 14.32 mm, 18.5 / 20.0%. (Always keeping the longer run was
   // as good on synthdev, but a wrong pose it reaches then competes in the recovery, and
   // TrackerTest.FollowsAKnownMotion ends 18.7 mm off on a frame it now tracks in 13.5.)
-  // With L-BFGS tracked frames and 8 px roots, 0 was as accurate on synthdev and cut the
-  // p95 frame by a fifth, but on synthtwohands_dev_alone it tried recovery on 60% more
-  // frames (README, "Nor ... no second look").
+  // With L-BFGS tracked frames and 8 px roots, 0 was as accurate on every development set
+  // and cut the p95 frame by a fifth (README, "Nor ... no second look"); the fixed-count
+  // configs (two_hands.json, right_hand.json, left_hand.json) need it, and would have to
+  // set 20 when the default changes.
   int second_look_iterations = 20;
 
   // Empty when valid, else a message naming the key and the bad value.
