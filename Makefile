@@ -115,8 +115,9 @@ sweep-two-hands-dev: two-hands-dev-data
 sweep-dev-alone: two-hands-dev-alone-data
 	@test -n "$(PARAMS)" || { echo 'sweep-dev-alone: set PARAMS, e.g. make sweep-dev-alone PARAMS="iterations=10,15"'; exit 2; }
 	@for side in right left; do \
+	  seqs=$$(cd $(SYNTH2_DEV_ALONE_DIR) && ls -d *_$$side | paste -sd, -) || exit 1; \
 	  $(HANDTRACK) sweep --data $(SYNTH2_DEV_ALONE_DIR) --out $(SWEEP_OUT)_alone/$$side \
-	    --sequences approach_$$side,ball_$$side,crossing_$$side,sidebyside_$$side \
+	    --sequences $$seqs \
 	    --param hands.side=$$side $(foreach p,$(PARAMS),--param $(p)) $(SWEEP_JITTER_PARAMS) \
 	    || exit 1; done
 	@/usr/bin/python3 scripts/sweep_across.py $(SWEEP_OUT)_alone/right $(SWEEP_OUT)_alone/left \

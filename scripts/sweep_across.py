@@ -9,9 +9,10 @@ Usage: sweep_across.py SWEEP_DIR [SWEEP_DIR ...] [--average-over KEY ...] [--out
   mean fingertip error on each dataset, the mean over them, the mean share of frames that
   tried recovery, the mean of its runs' median frame times (from each grid point's
   summary.json; - when one is missing), and on how many datasets it beats the first
-  configuration (the grid's first point: put the current setting first). With --average-over (repeatable), the grid
-  points that differ only in those keys are one configuration, its figures their mean
-  (e.g. over preprocess.jitter_seed: `make sweep-dev SWEEP_JITTER=...`)."""
+  configuration (the grid's first point: put the current setting first). With
+  --average-over (repeatable), the grid points that differ only in those keys are one
+  configuration, its figures their mean (e.g. over preprocess.jitter_seed: `make
+  sweep-dev SWEEP_JITTER=...`)."""
 
 import argparse
 import csv

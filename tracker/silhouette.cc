@@ -39,6 +39,13 @@ std::vector<Disk> Disks(const HandModel& model, const HandPose& theta,
   return disks;
 }
 
+// The box of the disks' boxes (empty when there are none, or all are).
+PixelBox BoxOf(const std::vector<Disk>& disks) {
+  PixelBox all;
+  for (const Disk& d : disks) all = all.United(d.box);
+  return all;
+}
+
 // The disks' pixels set in `out`, a mask of `box` (row-major, its width a row).
 void DrawDisks(const std::vector<Disk>& disks, const PixelBox& box, uint8_t* out) {
   const int width = box.u1 - box.u0 + 1;
@@ -69,12 +76,11 @@ double ModelSilhouetteIoU(const HandModel& model, const HandPose& theta,
     throw std::invalid_argument(fmt::format("ModelSilhouetteIoU: a mask of {} pixels, not {}x{}",
                                             data.size(), camera.width, camera.height));
   const std::vector<Disk> disks = Disks(model, theta, camera);
-  PixelBox box;
-  for (const Disk& d : disks) box = box.United(d.box);
+  const PixelBox box = BoxOf(disks);
+  if (box.empty()) return 0.0;  // no model pixel: no intersection
   const uint8_t* pd = data.data();
   uint32_t data_pixels = 0;
   for (size_t i = 0; i < data.size(); ++i) data_pixels += pd[i] != 0;
-  if (box.empty()) return 0.0;  // no model pixel: no intersection
   const int width = box.u1 - box.u0 + 1;
   std::vector<uint8_t> mask(static_cast<size_t>(width) * (box.v1 - box.v0 + 1), 0);
   DrawDisks(disks, box, mask.data());
@@ -90,9 +96,7 @@ double ModelSilhouetteIoU(const HandModel& model, const HandPose& theta,
 
 PixelBox ModelSilhouetteBox(const HandModel& model, const HandPose& theta,
                             const CameraIntrinsics& camera) {
-  PixelBox all;
-  for (const Disk& d : Disks(model, theta, camera)) all = all.United(d.box);
-  return all;
+  return BoxOf(Disks(model, theta, camera));
 }
 
 std::vector<uint8_t> DataSilhouette(const DepthImage& filtered) {
