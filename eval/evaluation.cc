@@ -69,7 +69,13 @@ std::vector<SequenceRun> RunSequence(const std::vector<const Method*>& methods, 
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < n; ++i) {
     const DepthImage depth = stream.Next();
-    for (size_t k = 0; k < methods.size(); ++k) runs[k].frames.push_back(runners[k]->Step(depth));
+    // The order rotates frame by frame: the first method to see a frame pays for bringing
+    // it into the cache (on synthdev about 0.015 ms a frame, 3% of a median frame), so a
+    // fixed order made the first row of a report or sweep look slower.
+    for (size_t j = 0; j < methods.size(); ++j) {
+      const size_t k = (j + static_cast<size_t>(i)) % methods.size();
+      runs[k].frames.push_back(runners[k]->Step(depth));
+    }
     progress.Frame(label, seq.name, start, i, n);
   }
   for (size_t k = 0; k < methods.size(); ++k) {

@@ -75,7 +75,7 @@ struct SequenceInput {
 };
 
 // One method on one sequence, given the frames in order. The evaluation decodes each
-// frame once and hands it to every method in turn.
+// frame once and hands it to every method in turn (the order rotating frame by frame).
 class SequenceRunner {
  public:
   virtual ~SequenceRunner() = default;

@@ -99,7 +99,8 @@ def main():
     text = ("Mean fingertip error (mm) per dataset; recovery tried: the mean over the "
             "datasets of the share of frames that tried recovery; frame ms: the mean of the "
             "runs' median frame times (the grid points are the methods of one evaluation, "
-            "each frame handed to each in turn, the sequences in parallel on every core: "
+            "each frame handed to each in turn, the order rotating, the sequences in "
+            "parallel on every core: "
             "comparable with each other, but time a choice on one core, README's Speed)." +
             averaged + "\n\n" +
             "\n".join(lines) + "\n")

@@ -818,14 +818,14 @@ TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
     EXPECT_NE(c.Check()->find("recovery.shifts"), std::string::npos);
   }
   c.recovery.shifts = 2;
-  EXPECT_EQ(c.recovery.second_look_iterations, 20);
-  EXPECT_TRUE(SetConfigField(c, "recovery.second_look_iterations", "0"));
+  EXPECT_EQ(c.recovery.second_look_iterations, 0);
+  EXPECT_TRUE(SetConfigField(c, "recovery.second_look_iterations", "20"));
   EXPECT_FALSE(c.Check().has_value());
   c.recovery.second_look_iterations = -1;
   ASSERT_TRUE(c.Check().has_value());
   EXPECT_NE(c.Check()->find("recovery.second_look_iterations = -1"), std::string::npos)
       << *c.Check();
-  c.recovery.second_look_iterations = 20;
+  c.recovery.second_look_iterations = 0;
   EXPECT_TRUE(SetConfigField(c, "recovery.max_col", "0"));
   EXPECT_FALSE(c.Check().has_value());
   for (const double bad : {-0.001, std::numeric_limits<double>::quiet_NaN()}) {

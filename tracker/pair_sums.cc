@@ -33,42 +33,61 @@ namespace {
 
 }  // namespace
 
-PairSums SumOverRun(const ImageMixture& image, const double* keep, Eigen::Index lo, Eigen::Index hi,
-                    const ProjectedGaussian& g, bool with_gradient) {
+namespace {
+
+// SumOverRun's loop. With kTable, 1 / (s2_i + s2) is looked up: s2_i is one of the
+// mixture's few sigma^2 (ImageMixture::sigma2_levels), and the quotient is the same
+// double as the division's, which is a fifth of the loop's time.
+template <bool kGradient, bool kTable>
+PairSums SumOverRunLoop(const ImageMixture& image, const double* __restrict keep_i, Eigen::Index lo,
+                        Eigen::Index hi, const ProjectedGaussian& g) {
   const double* __restrict u_i = image.u_px.data();
   const double* __restrict v_i = image.v_px.data();
   const double* __restrict s2_i = image.sigma2_px2.data();
   const double* __restrict d_i = image.depth_mm.data();
-  const double* __restrict keep_i = keep;
   const double u = g.u_px, v = g.v_px, d = g.depth_mm;
   const double s = g.sigma_px, s2 = s * s, c = 2 * std::numbers::pi * s2;
   const double inv_window = 1 / g.window_mm, two_over_s = 2 / s;
+  constexpr int kLevels = ImageMixture::kMaxSigmaLevels;
+  double level[kLevels], inv_level[kLevels];
+  for (int l = 0; l < kLevels; ++l)
+    level[l] = image.sigma2_levels[l], inv_level[l] = 1 / (level[l] + s2);
   double sim = 0, d_u = 0, d_v = 0, d_s = 0, d_d = 0;
-  if (!with_gradient) {
-    for (Eigen::Index i = lo; i < hi; ++i) {
-      const double du = u_i[i] - u, dv = v_i[i] - v, dd = d_i[i] - d;
-      const double inv = 1 / (s2_i[i] + s2);
-      const double overlap = c * s2_i[i] * inv * ExpNonPositive(-0.5 * (du * du + dv * dv) * inv);
-      sim += std::max(0.0, 1 - std::abs(dd) * inv_window) * keep_i[i] * overlap;
-    }
-    return {sim, 0, 0, 0, 0};
-  }
   for (Eigen::Index i = lo; i < hi; ++i) {
     const double du = u_i[i] - u, dv = v_i[i] - v, dd = d_i[i] - d;
-    const double inv = 1 / (s2_i[i] + s2);
+    double inv;
+    if constexpr (kTable) {
+      inv = inv_level[0];
+      for (int l = 1; l < kLevels; ++l) inv = s2_i[i] == level[l] ? inv_level[l] : inv;
+    } else {
+      inv = 1 / (s2_i[i] + s2);
+    }
     const double r2 = du * du + dv * dv;
     const double overlap = c * s2_i[i] * inv * ExpNonPositive(-0.5 * r2 * inv);
     const double delta = std::max(0.0, 1 - std::abs(dd) * inv_window);
     const double w = delta * keep_i[i] * overlap;
     sim += w;
-    d_u += w * du * inv;
-    d_v += w * dv * inv;
-    d_s += w * (two_over_s - 2 * s * inv + r2 * s * inv * inv);
-    // d Delta / d depth = sign(d_i - d) / window inside the window, 0 outside.
-    const double sign = dd > 0 ? 1.0 : (dd < 0 ? -1.0 : 0.0);
-    d_d += delta > 0 ? keep_i[i] * overlap * sign : 0.0;
+    if constexpr (kGradient) {
+      d_u += w * du * inv;
+      d_v += w * dv * inv;
+      d_s += w * (two_over_s - 2 * s * inv + r2 * s * inv * inv);
+      // d Delta / d depth = sign(d_i - d) / window inside the window, 0 outside.
+      const double sign = dd > 0 ? 1.0 : (dd < 0 ? -1.0 : 0.0);
+      d_d += delta > 0 ? keep_i[i] * overlap * sign : 0.0;
+    }
   }
   return {sim, d_u, d_v, d_s, d_d * inv_window};
+}
+
+}  // namespace
+
+PairSums SumOverRun(const ImageMixture& image, const double* keep, Eigen::Index lo, Eigen::Index hi,
+                    const ProjectedGaussian& g, bool with_gradient) {
+  if (image.sigma2_levels_complete)
+    return with_gradient ? SumOverRunLoop<true, true>(image, keep, lo, hi, g)
+                         : SumOverRunLoop<false, true>(image, keep, lo, hi, g);
+  return with_gradient ? SumOverRunLoop<true, false>(image, keep, lo, hi, g)
+                       : SumOverRunLoop<false, false>(image, keep, lo, hi, g);
 }
 
 double NearestSqInRun(const ImageMixture& image, const Eigen::Vector3d& c, Eigen::Index lo,

@@ -303,6 +303,16 @@ ImageMixture SortedMixture(std::vector<ImageGaussian> sorted) {
     m.depth_mm[i] = g.depth_mm;
     m.x_mm[i] = g.point_in_camera.x(), m.y_mm[i] = g.point_in_camera.y();
   }
+  int levels = 0;
+  m.sigma2_levels_complete = true;
+  for (Eigen::Index i = 0; i < n && m.sigma2_levels_complete; ++i) {
+    const auto end = m.sigma2_levels.begin() + levels;
+    if (std::find(m.sigma2_levels.begin(), end, m.sigma2_px2[i]) != end) continue;
+    if (levels == ImageMixture::kMaxSigmaLevels)
+      m.sigma2_levels_complete = false;
+    else
+      m.sigma2_levels[levels++] = m.sigma2_px2[i];
+  }
   if (n > 0) {
     m.depth_origin_mm = m.depth_mm[0];
     auto bin = [&](double depth) {

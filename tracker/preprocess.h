@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -29,6 +30,12 @@ struct ImageMixture {
   std::vector<ImageGaussian> gaussians;  // in increasing depth
   // The same, one column per quantity, for the objective's vectorised loops.
   Eigen::ArrayXd u_px, v_px, sigma2_px2, depth_mm, x_mm, y_mm;  // z_mm is depth_mm
+  // The distinct values of sigma2_px2 (one per quadtree level), when there are at most
+  // kMaxSigmaLevels of them (complete; else false and unused): the objective then looks up
+  // 1 / (sigma_i^2 + sigma^2) instead of dividing (pair_sums.cc).
+  static constexpr int kMaxSigmaLevels = 4;
+  std::array<double, kMaxSigmaLevels> sigma2_levels = {-1, -1, -1, -1};
+  bool sigma2_levels_complete = false;
   // E(C_I, C_I): the sum of all pairwise 2D overlaps (self included), E_sim's normaliser.
   double self_overlap = 0;
   // An index of the sorted depths for CountDepthBelow: Gaussian i is in bin

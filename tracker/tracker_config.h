@@ -242,17 +242,17 @@ struct RecoveryOptions {
   int min_leaf_px = 8;
   // A frame that looks lost first gets this many more iterations from its tracked pose
   // (its steps carried on), taken when it then no longer looks lost; otherwise the
-  // hypotheses are tried from the frame as it was. 0 = none (before). Most alarms are of
+  // hypotheses are tried from the frame as it was. 0 = none. Most alarms are of
   // frames that 10 iterations leave short of the data. On synthdev (seed 1 / seed 2; 3 shifts):
   // 0: 12.41 / 15.15 mm, recovery tried on 27.1 / 29.2% of frames; 10: 12.36 / 14.38 mm,
   // 19.9 / 21.8%; 20: 11.47 / 14.32 mm, 18.5 / 20.0%. (Always keeping the longer run was
   // as good on synthdev, but a wrong pose it reaches then competes in the recovery, and
   // TrackerTest.FollowsAKnownMotion ends 18.7 mm off on a frame it now tracks in 13.5.)
-  // With L-BFGS tracked frames and 8 px roots, 0 was as accurate on every development set
-  // and cut the p95 frame by a fifth (README, "Nor ... no second look"); the fixed-count
-  // configs (two_hands.json, right_hand.json, left_hand.json) need it, and would have to
-  // set 20 when the default changes.
-  int second_look_iterations = 20;
+  // With L-BFGS tracked frames and 8 px roots 0 is as accurate on every development set
+  // and cuts the p95 frame by a fifth (README, "Nor ... a second look"): the default. The
+  // fixed-count configs (two_hands.json, right_hand.json, left_hand.json) set 20: a fixed
+  // 10 iterations leave more frames short of the data.
+  int second_look_iterations = 0;
 
   // Empty when valid, else a message naming the key and the bad value.
   std::optional<std::string> Check() const;
