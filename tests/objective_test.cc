@@ -333,6 +333,33 @@ TEST_F(ObjectiveTest, FastEqualsReference) {
   }
 }
 
+// E_sim looks 1 / (sigma_i^2 + sigma^2) up in the mixture's table of its sigma^2 levels
+// (ImageMixture::sigma2_levels) when there are at most four, else divides: either way the
+// reference's value. The painted frame's Gaussians with four sigmas fill the table, with
+// six they do not, and are divided.
+TEST_F(ObjectiveTest, SimilarityWithAndWithoutTheSigmaTableEqualsReference) {
+  for (const int sigmas : {4, 6}) {
+    std::vector<ImageGaussian> gaussians = image_.gaussians;
+    for (size_t i = 0; i < gaussians.size(); ++i) gaussians[i].sigma_px = 2 + 0.5 * (i % sigmas);
+    const ImageMixture mixture = MakeImageMixture(gaussians);
+    ASSERT_EQ(mixture.sigma2_levels_complete, sigmas <= ImageMixture::kMaxSigmaLevels);
+    for (const double s2 : mixture.sigma2_px2) {
+      if (mixture.sigma2_levels_complete)
+        EXPECT_NE(std::find(mixture.sigma2_levels.begin(), mixture.sigma2_levels.end(), s2),
+                  mixture.sigma2_levels.end());
+    }
+    const ObjectiveOptions o = Only({"sim"});
+    ObjectiveContext ctx = Context(o);
+    ctx.image = &mixture;
+    HandPose theta = truth_;
+    theta[0] += 6, theta[FingerParam(kIndex, 1)] += 0.3;
+    EXPECT_NEAR(EvaluateObjective(ctx, theta).of("sim"),
+                EvaluateObjectiveReference(ctx, theta).of("sim"), 1e-12)
+        << sigmas << " sigmas";
+    ExpectGradientMatches(ctx, theta);
+  }
+}
+
 TEST_F(ObjectiveTest, TruthScoresBetterThanAShiftedPose) {
   ObjectiveOptions o;
   const ObjectiveContext ctx = Context(o);
