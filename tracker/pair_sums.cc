@@ -35,9 +35,10 @@ namespace {
 
 namespace {
 
-// SumOverRun's loop. With kTable, 1 / (s2_i + s2) is looked up: s2_i is one of the
-// mixture's few sigma^2 (ImageMixture::sigma2_levels), and the quotient is the same
-// double as the division's, which is a fifth of the loop's time.
+// SumOverRun's loop. With kTable, 1 / (s2_i + s2) is looked up, not divided for each
+// pair: s2_i is one of the mixture's few sigma^2 (ImageMixture::sigma2_levels). E_sim's
+// value and gradient 25.3 -> 23.7 us (BM_TermValueAndGradient/0); the same quotient, but
+// -ffast-math had folded the division into the products, so the last bits differ.
 template <bool kGradient, bool kTable>
 PairSums SumOverRunLoop(const ImageMixture& image, const double* __restrict keep_i, Eigen::Index lo,
                         Eigen::Index hi, const ProjectedGaussian& g) {
