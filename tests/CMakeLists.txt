@@ -33,7 +33,8 @@ ht_add_test(objective_test handtrack::tracker)
 ht_add_test(energy_terms_test handtrack::tracker GTest::gmock)
 ht_add_test(failure_detector_test handtrack::tracker)
 ht_add_test(hand_side_test handtrack::tracker)
-ht_add_test(two_hands_test handtrack::tracker)
+# The two-hand tracker test reads eval/configs/two_hands.json (eval/config_io.h).
+ht_add_test(two_hands_test handtrack::tracker handtrack::eval)
 ht_add_test(tracker_test handtrack::tracker)
 # The skeleton and its point Jacobian; the optimiser, the user-model fit and the hand blob.
 ht_add_test(skeleton_test handtrack::tracker)

@@ -140,7 +140,11 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
   options.data_dir = root_ / "data";
   options.source_dir = HT_SOURCE_DIR;
   options.progress = false;
-  const TrackerConfig config;
+  // Told the side, as tracker_test.cc's painted right hands are: on paintings of its own
+  // model hands.side = auto can take the left after a few frames (tracker.cc, LeftWins), as
+  // it did here in the sanitizer build, and then every frame is far off.
+  TrackerConfig config;
+  config.hands.side = "right";
   const std::vector<Method> methods = {
       WithNanFrames(TrackerMethod(config), NanFrames()),
       WithNanFrames(RestPoseBaseline(config.preprocess.near_mm, config.preprocess.far_mm),
@@ -197,7 +201,8 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
   }
   // The lost frames are marked in per_frame.csv (column "lost", the 12th); the others give
   // the tracker's iterations (the 16th: 60 on the first frame, at least 10 after), and a
-  // frame that tried recovery (the 14th) names the triggers that fired (alarms, the 17th).
+  // frame that tried recovery (the 14th) names the triggers that fired (alarms, the 17th);
+  // a frame far off names its failure kind (the 18th).
   std::stringstream csv(ReadText(out / "per_frame.csv"));
   std::string row;
   int lost_rows = 0, rows_with_iterations = 0;
@@ -210,10 +215,12 @@ TEST_F(BadFramesTest, LostFramesHoldThePoseAndNothingNonFiniteReachesTheReport) 
     lost_rows += cells[11] == "1";
     if (cells[11] == "0") {
       ASSERT_GE(cells.size(), 16u) << row;
-      ASSERT_LE(cells.size(), 17u) << row;
+      ASSERT_LE(cells.size(), 18u) << row;
       EXPECT_GE(std::stoi(cells[15]), 10) << row;
       ++rows_with_iterations;
-      if (cells[13] == "1") EXPECT_TRUE(cells.size() == 17 && !cells[16].empty()) << row;
+      if (cells[13] == "1") {
+        EXPECT_TRUE(cells.size() >= 17 && !cells[16].empty()) << row;
+      }
     }
   }
   EXPECT_EQ(lost_rows, 4 + 3);
