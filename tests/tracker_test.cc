@@ -369,6 +369,14 @@ TEST_F(TrackerTest, RecoversFromAWrongFirstPose) {
   config_.recovery.finger_shift_mm = 18;
   const std::vector<double> shifted = errors(true);
   for (size_t f = 3; f < shifted.size(); ++f) EXPECT_LT(shifted[f], 25.0) << "frame " << f;
+  // And with the candidates racing: only the best after 2 iterations go on.
+  config_.recovery.finger_shift_mm = 0;
+  for (const int keep : {1, 2}) {
+    config_.recovery.race_iterations = 2, config_.recovery.race_keep = keep;
+    const std::vector<double> raced = errors(true);
+    for (size_t f = 3; f < raced.size(); ++f)
+      EXPECT_LT(raced[f], 25.0) << "race_keep " << keep << ", frame " << f;
+  }
 }
 
 // user_fit.refit_if_never_tracked: started from a wrong pose, the first fit is made
@@ -439,6 +447,12 @@ TEST_F(TrackerTest, RecoveryTriesTheLastPoseThatRaisedNoAlarm) {
   EXPECT_TRUE(without.recovery_tried);
   EXPECT_LT(with_mm, 10.0);
   EXPECT_LT(with_mm, without_mm - 5.0);
+  // The last good pose also wins when the candidates race and one goes on after 2
+  // iterations.
+  config_.recovery.race_iterations = 2, config_.recovery.race_keep = 1;
+  const auto [raced, raced_mm] = last_frame(true);
+  EXPECT_TRUE(raced.reinitialised);
+  EXPECT_LT(raced_mm, 10.0);
 }
 
 // A jump of the hand that a fixed 10 iterations do not catch up with makes the frame look
@@ -850,6 +864,19 @@ TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
     EXPECT_NE(c.Check()->find("recovery.min_leaf_px"), std::string::npos);
   }
   c.recovery.min_leaf_px = 8;
+  // The race: at least one candidate kept; as many iterations as a full run is no race.
+  EXPECT_EQ(c.recovery.race_iterations, 5);
+  EXPECT_EQ(c.recovery.race_keep, 2);
+  EXPECT_TRUE(SetConfigField(c, "recovery.race_iterations", "30"));
+  EXPECT_TRUE(SetConfigField(c, "recovery.race_keep", "1"));
+  EXPECT_FALSE(c.Check().has_value());
+  for (const auto& [key, value] :
+       {std::pair{"recovery.race_iterations", "-1"}, std::pair{"recovery.race_keep", "0"}}) {
+    TrackerConfig bad = c;
+    EXPECT_TRUE(SetConfigField(bad, key, value));
+    ASSERT_TRUE(bad.Check().has_value()) << key << " = " << value;
+    EXPECT_NE(bad.Check()->find(key), std::string::npos) << *bad.Check();
+  }
   c.optimizer.carry_floor = 0;
   ASSERT_TRUE(c.Check().has_value());
   EXPECT_NE(c.Check()->find("step.carry_floor"), std::string::npos);

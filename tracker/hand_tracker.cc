@@ -7,6 +7,7 @@
 #include <chrono>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
 #include <utility>
 
@@ -127,14 +128,36 @@ void HandTracker::CutAtWrist(const DepthImage& filtered, const HandPose& wrist_p
 }
 
 HandTracker::Winner HandTracker::BestHypothesis(const ObjectiveContext& ctx,
-                                                const std::vector<HandPose>& hypotheses) const {
+                                                const std::vector<HandPose>& hypotheses,
+                                                int race_iterations, int race_keep) const {
+  const int total = config_.optimizer.iterations;
+  const bool race = race_iterations > 0 && race_iterations < total &&
+                    hypotheses.size() > static_cast<size_t>(race_keep);
+  std::vector<AscentResult> runs;
+  runs.reserve(hypotheses.size());
+  for (const HandPose& start : hypotheses)
+    runs.push_back(
+        MaximiseObjective(ctx, start, config_.optimizer, race ? race_iterations : total));
+  std::vector<size_t> order(runs.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (race) {
+    // Ties keep the hypotheses' order, as without the race.
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return runs[a].terms.total > runs[b].terms.total; });
+    order.resize(race_keep);
+    std::sort(order.begin(), order.end());
+    for (size_t i : order) {
+      AscentResult more = MaximiseObjective(ctx, runs[i].theta, config_.optimizer,
+                                            total - race_iterations, &runs[i].steps);
+      more.iterations += runs[i].iterations;
+      more.accepted += runs[i].accepted;
+      runs[i] = std::move(more);
+    }
+  }
   Winner best;
   best.result.terms.total = -std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < hypotheses.size(); ++i) {
-    AscentResult r =
-        MaximiseObjective(ctx, hypotheses[i], config_.optimizer, config_.optimizer.iterations);
-    if (r.terms.total > best.result.terms.total) best = {std::move(r), i};
-  }
+  for (size_t i : order)
+    if (runs[i].terms.total > best.result.terms.total) best = {std::move(runs[i]), i};
   return best;
 }
 
@@ -423,7 +446,8 @@ void HandTracker::Recover(const ObjectiveContext& ctx, FrameData& data, AscentRe
     coarse_ctx.other_hand = &near_other;
   }
   coarse_ctx.image = &coarse;
-  const Winner best = BestHypothesis(coarse_ctx, candidates);
+  const Winner best = BestHypothesis(coarse_ctx, candidates, config_.recovery.race_iterations,
+                                     config_.recovery.race_keep);
   // Taken when it explains the coarse data better than the tracked pose and does not fit
   // the data's silhouette worse. (Without E_dan, as in the ablation, a candidate whose
   // E_sim is below 0 drifts away from the camera, where E_sim rises towards 0 as the

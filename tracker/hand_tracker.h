@@ -191,12 +191,14 @@ class HandTracker {
   // With two hands (cut_radius_mm finite) only near the forearm's axis.
   void CutAtWrist(const DepthImage& filtered, const HandPose& wrist_pose, DepthImage& out,
                   double cut_radius_mm) const;
-  // The hypothesis that reaches the highest E after optimizer.iterations iterations.
+  // The hypothesis that reaches the highest E after optimizer.iterations iterations. With
+  // race_iterations > 0, only the race_keep best after race_iterations go on.
   struct Winner {
     AscentResult result;
     size_t index = 0;  // in the hypotheses
   };
-  Winner BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses) const;
+  Winner BestHypothesis(const ObjectiveContext& ctx, const std::vector<HandPose>& hypotheses,
+                        int race_iterations = 0, int race_keep = 0) const;
   // With init.palm_away, the first frame's two sides of the hand compete after
   // first_frame_iterations, not after a few: the best hypothesis of each facing iterated
   // that long, the one with the higher E (nullopt without palm_away).

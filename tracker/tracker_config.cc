@@ -79,6 +79,8 @@ void ForEachConfigField(TrackerConfig& c,
   fn("recovery.shifts", &c.recovery.shifts);
   fn("recovery.min_leaf_px", &c.recovery.min_leaf_px);
   fn("recovery.second_look_iterations", &c.recovery.second_look_iterations);
+  fn("recovery.race_iterations", &c.recovery.race_iterations);
+  fn("recovery.race_keep", &c.recovery.race_keep);
 }
 
 bool SetConfigField(TrackerConfig& config, std::string_view key, std::string_view text) {
@@ -245,6 +247,8 @@ std::optional<std::string> RecoveryOptions::Check() const {
     return Bad("recovery.second_look_iterations", second_look_iterations, "must be in 0..1000");
   if (!PowerOfTwo(min_leaf_px))
     return Bad("recovery.min_leaf_px", min_leaf_px, "must be a power of two");
+  if (race_iterations < 0) return Bad("recovery.race_iterations", race_iterations, "must be >= 0");
+  if (race_keep < 1) return Bad("recovery.race_keep", race_keep, "must be >= 1");
   return std::nullopt;
 }
 
