@@ -865,7 +865,7 @@ TEST(TrackerConfig, RecoveryHypothesesAndStepCarryAreChecked) {
   }
   c.recovery.min_leaf_px = 8;
   // The race: at least one candidate kept; as many iterations as a full run is no race.
-  EXPECT_EQ(c.recovery.race_iterations, 5);
+  EXPECT_EQ(c.recovery.race_iterations, 0);
   EXPECT_EQ(c.recovery.race_keep, 2);
   EXPECT_TRUE(SetConfigField(c, "recovery.race_iterations", "30"));
   EXPECT_TRUE(SetConfigField(c, "recovery.race_keep", "1"));

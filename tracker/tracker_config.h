@@ -256,13 +256,13 @@ struct RecoveryOptions {
   // > 0: the recovery candidates race. Each gets this many iterations on the coarse
   // mixture, then only the race_keep with the highest E go on to optimizer.iterations (their
   // steps carried on); 0, or at least optimizer.iterations: every candidate gets
-  // optimizer.iterations. Development sets,
-  // jittered (README, "The recovery candidates race"), 5 and 2 against no race: synthdev's
-  // four draws 10.95 against 10.95 mm, a recovery frame 1.33 against 1.57 ms and the p95
-  // frame 1.53 against 1.77; four fresh draws 10.07 against 10.19; each hand alone of the
-  // two-hand set 14.97 against 14.81; two hands 20.30 against 21.33. 3 and 2: 10.97, but
-  // 10.74 on the fresh draws (one sequence lost for good); keeping 1: 11.83 and worse.
-  int race_iterations = 5;
+  // optimizer.iterations. The two-hand configs race 5 and keep 2 (two_hands.json): on the
+  // two-hand development set and its second draw 20.30 mm against 21.33, better on both.
+  // Not the default (README, "The recovery candidates race"): on synthdev's four draws x 4
+  // jitter seeds 10.95 against 10.95 mm and the p95 frame 1.53 against 1.77 ms, but 10.80
+  // against 10.50 over synthdev's 8 jitter seeds and 14.97 against 14.81 on each hand alone
+  // of the two-hand set; 3 and 2 lost a fresh draw's sequence for good; keeping 1, worse.
+  int race_iterations = 0;
   int race_keep = 2;
 
   // Empty when valid, else a message naming the key and the bad value.
