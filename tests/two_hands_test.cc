@@ -204,7 +204,7 @@ ApproachErrors TrackApproachingHands(double start_x_mm) {
 
 // Palms 220 mm apart at first, the thumbs 30 mm apart; they pass each other on frame 5 and
 // end 48 mm past. Both hands are tracked, each with its own model, not much worse than each
-// hand alone in the same frames (measured: 7.05 against 7.07 mm). A swap of the hands, or
+// hand alone in the same frames (measured: 7.40 against 7.07 mm). A swap of the hands, or
 // both on one, is far worse.
 TEST(TwoHandTracker, TracksTwoApproachingHandsEachWithItsOwnModel) {
   const ApproachErrors mean = TrackApproachingHands(110);
@@ -216,8 +216,10 @@ TEST(TwoHandTracker, TracksTwoApproachingHandsEachWithItsOwnModel) {
 // 180 mm apart, where the thumbs already lie across each other (10 mm apart in x, each past
 // the other hand's thumb) on the first frame. The first frame's 2-means split
 // (two_hand_tracker.cc) gives each thumb to the other hand, and the two-hand tracker does
-// not get them back: the right thumb ends 70 mm off (4 mm alone), 13.2 against 6.5 mm in
-// all. From 200 mm apart (thumbs 10 mm apart, not across), 7.5 against 6.8 mm.
+// not get them back: 13.1 against 6.5 mm in all (before the two-hand config's racing
+// recovery candidates the right thumb ended 70 mm off, 4 mm alone), nor with the first frame
+// tracked again 1-5 times. From 200 mm apart (thumbs 10 mm apart, not across), 7.5 against
+// 6.8 mm.
 TEST(TwoHandTracker, DISABLED_ThumbsAcrossEachOtherOnTheFirstFrame) {
   const ApproachErrors mean = TrackApproachingHands(90);
   EXPECT_LT(mean.two_mm, 1.5 * mean.alone_mm)
