@@ -218,8 +218,11 @@ TEST(TwoHandTracker, TracksTwoApproachingHandsEachWithItsOwnModel) {
 // (two_hand_tracker.cc) gives each thumb to the other hand, and the two-hand tracker does
 // not get them back: 13.1 against 6.5 mm in all (before the two-hand config's racing
 // recovery candidates the right thumb ended 70 mm off, 4 mm alone), nor with the first frame
-// tracked again 1-5 times. From 200 mm apart (thumbs 10 mm apart, not across), 7.5 against
-// 6.8 mm.
+// tracked again 1-5 times. Given each hand's pixels from its own painting as its first-frame
+// mask, it passes: the split is what fails. Tried and not enough: splitting again by the
+// nearer fitted model (the same thumb pixels go the same way), and by the nearer 2-means
+// centre along the surface (no step across 5-40 mm of depth), 13.6-14.1 mm. From 200 mm apart
+// (thumbs 10 mm apart, not across), 7.5 against 6.8 mm.
 TEST(TwoHandTracker, DISABLED_ThumbsAcrossEachOtherOnTheFirstFrame) {
   const ApproachErrors mean = TrackApproachingHands(90);
   EXPECT_LT(mean.two_mm, 1.5 * mean.alone_mm)
