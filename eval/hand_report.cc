@@ -249,4 +249,22 @@ std::string HandSideMarkdown(const EvalRun& run) {
   return md;
 }
 
+std::string MethodSummaryLine(const MethodRun& method) {
+  std::string line = fmt::format(
+      "{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)",
+      method.name, method.overall.mean_error_mm, method.sequences.size(),
+      method.overall.mean_error_mm_all_frames);
+  const std::vector<HandOverall> hands = HandOveralls(method);
+  if (hands.empty()) return line;
+  std::vector<std::string> parts;
+  for (const HandOverall& h : hands)
+    parts.push_back(h.sequences > 0
+                        ? fmt::format("{} {:.2f} mm", HandSideName(h.side), h.mean_error_mm)
+                        : fmt::format("{} unscored", HandSideName(h.side)));
+  return line + fmt::format(
+                    "; of the two-hand sequences each hand: {} (the figures before: "
+                    "each frame's own hand, of two the right)",
+                    fmt::join(parts, ", "));
+}
+
 }  // namespace handtrack::eval

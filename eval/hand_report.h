@@ -27,6 +27,12 @@ nlohmann::json OverallHandsJson(const MethodRun& method);
 // sequence labels two hands.
 std::string TwoHandsMarkdown(const EvalRun& run);
 
+// The command line's line per method (handtrack eval, score): its mean fingertip error over
+// the sequences and over all frames, and when it ran two-hand sequences each hand's mean
+// over them, since the first figures are of each frame's own hand (a two-hand method's
+// right) and alone would hide the left.
+std::string MethodSummaryLine(const MethodRun& method);
+
 // report.md's "## Hand side" section: per method that says which hand it tracked, per
 // single-hand sequence the labelled side, the side tracked and, for hands.side = auto,
 // the sums side_decision compared. Empty when there is nothing to show.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "eval/config_io.h"
+#include "eval/hand_report.h"
 #include "eval/method_list.h"
 #include "eval/published_results.h"
 #include "eval/report.h"
@@ -23,9 +24,7 @@ int RunEvalCommand(const EvalCommandOptions& o) {
   WriteEvalOutputs(run, o.run.out_dir);
   if (o.write_predictions) WritePredictions(run, o.run.out_dir);
   for (const auto& m : run.methods) {
-    fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",
-               m.name, m.overall.mean_error_mm, m.sequences.size(),
-               m.overall.mean_error_mm_all_frames);
+    fmt::print("{}\n", MethodSummaryLine(m));
   }
   fmt::print("results written to {}\n", o.run.out_dir);
   return 0;

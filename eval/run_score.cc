@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "datasets/comma_list.h"
+#include "eval/hand_report.h"
 #include "eval/published_results.h"
 #include "eval/report.h"
 
@@ -37,9 +38,7 @@ int RunScoreCommand(const ScoreCommandOptions& o) {
   }
   WriteEvalOutputs(run, o.out_dir);
   const auto& m = run.methods.front();
-  fmt::print("{}: mean fingertip error {:.2f} mm over {} sequences ({:.2f} mm over all frames)\n",
-             m.name, m.overall.mean_error_mm, m.sequences.size(),
-             m.overall.mean_error_mm_all_frames);
+  fmt::print("{}\n", MethodSummaryLine(m));
   fmt::print("results written to {}\n", o.out_dir);
   return 0;
 }

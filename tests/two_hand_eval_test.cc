@@ -3,6 +3,7 @@
 // every figure is known: each hand against the labels of its side, the overlap frames
 // apart from the others, a single-hand method's other hand unscored, the side warning,
 // the result files, and the saved result read back.
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include "datasets/label_text.h"
 #include "eval/alarms_report.h"
 #include "eval/evaluation.h"
+#include "eval/hand_report.h"
 #include "eval/hand_scores.h"
 #include "eval/report.h"
 #include "eval/sequence_result.h"
@@ -180,6 +182,21 @@ TEST_F(TwoHandEvalTest, OverlapFramesAreScoredApart) {
   ASSERT_TRUE(overall[1].overlap_ratio());
   EXPECT_NEAR(*overall[1].overlap_ratio(), 2.0, 1e-9);
   EXPECT_NEAR(*overall[0].overlap_ratio(), 1.0, 1e-9);
+}
+
+// The command line's figure of a two-hand method is its right hand's (each frame's own),
+// so the line gives each hand too: here the left is 30 mm off where the right is 10.
+TEST_F(TwoHandEvalTest, TheCommandLineGivesEachHand) {
+  const std::vector<HandOverall> overall = HandOveralls(run_.methods[0]);
+  ASSERT_EQ(overall.size(), 2u);
+  const std::string line = MethodSummaryLine(run_.methods[0]);
+  EXPECT_THAT(line, HasSubstr(fmt::format("right {:.2f} mm, left {:.2f} mm",
+                                          overall[0].mean_error_mm, overall[1].mean_error_mm)))
+      << line;
+  EXPECT_GT(overall[1].mean_error_mm, overall[0].mean_error_mm + 5);
+  MethodRun one_hand = run_.methods[0];
+  one_hand.sequences.erase(one_hand.sequences.begin());  // "lefty" only: no two-hand sequence
+  EXPECT_THAT(MethodSummaryLine(one_hand), Not(HasSubstr("each hand"))) << line;
 }
 
 TEST_F(TwoHandEvalTest, SwappedHandsAreCounted) {
