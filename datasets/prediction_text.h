@@ -4,6 +4,8 @@
 //   <pred>/<sequence>.txt   one line per frame, from frame 0: whitespace-separated numbers,
 //                           the 3D joints of one hand, x y z of joint 1, of joint 2, ...
 //                           (mm, camera frame)
+//   <pred>/right/<sequence>.txt, <pred>/left/<sequence>.txt: the same, of a hand with a
+//                           side, or of two hands (the folders: eval/score.h)
 //
 // Every line has the same number of joints. Blank lines are allowed only at the end of
 // the file. The reader throws DataError naming the file, the line (1-based), the frame

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "datasets/hand_labels.h"
+#include "datasets/hands_overlap_text.h"
 
 namespace handtrack::datasets {
 namespace fs = std::filesystem;
@@ -70,33 +71,45 @@ SequenceLabels ReadSequenceLabels(const fs::path& root, const std::string& name,
     Sequence seq = ReadSequence(root, name, options);
     result.label_file = seq.hands[kPrimaryHand].file;
     result.labels = std::move(seq.labels);
+    result.hands = std::move(seq.hands);
+    result.hands_overlap_px = std::move(seq.hands_overlap_px);
     result.axis_check = seq.axis_check;
     result.warnings = std::move(seq.warnings);
     return result;
   }
 
-  result.label_file = FindHandLabelFiles(root / name, name)[kPrimaryHand].file;
-  if (!fs::is_regular_file(result.label_file, ec)) {
+  std::vector<HandLabelFile> files = FindHandLabelFiles(root / name, name);
+  if (!fs::is_regular_file(files[kPrimaryHand].file, ec)) {
     const fs::path flat = FlatLabelFile(root, name);
     if (!fs::is_regular_file(flat, ec)) {
       throw DataError(fmt::format("sequence {}: no labels: neither {} nor {} exists", name,
-                                  result.label_file.string(), flat.string()));
+                                  files[kPrimaryHand].file.string(), flat.string()));
     }
-    result.label_file = flat;
+    files = {{HandSide::kRight, flat, false}};
   }
-  std::vector<LabelFrame> raw = ReadPos3D(result.label_file);
-  if (raw.empty()) {
-    throw DataError(
-        fmt::format("sequence {}: {} contains no frames", name, result.label_file.string()));
-  }
-  if (options.max_frames >= 0 && raw.size() > static_cast<size_t>(options.max_frames))
-    raw.resize(options.max_frames);
+  result.label_file = files[kPrimaryHand].file;
   result.axis_check.without_depth = true;
   result.axis_check.overridden = options.label_axes.has_value();
   result.axis_check.chosen = options.label_axes.value_or(LabelAxes::kAsIs);
-  result.labels.reserve(raw.size());
-  for (const LabelFrame& frame : raw)
-    result.labels.push_back(ApplyLabelAxes(result.axis_check.chosen, frame));
+  for (const HandLabelFile& file : files) {
+    std::vector<LabelFrame> raw = ReadPos3D(file.file);
+    if (raw.empty())
+      throw DataError(fmt::format("sequence {}: {} contains no frames", name, file.file.string()));
+    if (options.max_frames >= 0 && raw.size() > static_cast<size_t>(options.max_frames))
+      raw.resize(options.max_frames);
+    HandLabels& hand = result.hands.emplace_back(HandLabels{file.side, file.file, {}});
+    hand.frames.reserve(raw.size());
+    for (const LabelFrame& frame : raw)
+      hand.frames.push_back(ApplyLabelAxes(result.axis_check.chosen, frame));
+  }
+  result.labels = result.hands[kPrimaryHand].frames;
+  const fs::path overlap_file = root / name / "annotations" / "hands_overlap.txt";
+  if (fs::is_regular_file(overlap_file, ec)) {
+    result.hands_overlap_px = ReadHandsOverlap(overlap_file);
+    if (options.max_frames >= 0 &&
+        result.hands_overlap_px.size() > static_cast<size_t>(options.max_frames))
+      result.hands_overlap_px.resize(options.max_frames);
+  }
   return result;
 }
 

@@ -21,6 +21,7 @@
 
 #include "datasets/data_error.h"
 #include "datasets/dexter_reader.h"
+#include "datasets/hand_labels.h"
 
 namespace handtrack::datasets {
 
@@ -28,6 +29,10 @@ struct SequenceLabels {
   std::string name;
   std::filesystem::path label_file;
   std::vector<LabelFrame> labels;  // in the canonical axes (axis_check.chosen applied)
+  // Every labelled hand, right before left (of a flat label file: one right hand), the
+  // same axes; `labels` is hands[kPrimaryHand]'s.
+  std::vector<HandLabels> hands;
+  std::vector<int> hands_overlap_px;  // annotations/hands_overlap.txt; empty when absent
   AxisCheck axis_check;
   std::vector<std::string> warnings;
 };

@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   eval->add_flag("--write-predictions", eval_o.write_predictions,
                  "Also write each method's fingertips to OUT/predictions/<method>/<sequence>.txt "
-                 "(the format handtrack score reads)");
+                 "(of two hands right/ and left/<sequence>.txt: the format handtrack score reads)");
 
   ev::ScoreCommandOptions score_o;
   std::string score_tips = "1,2,3,4,5", score_pred_axes = "as-is", score_label_axes;
@@ -134,7 +134,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   score
       ->add_option("--pred", score_o.pred_dir,
-                   "Predictions: <pred>/<sequence>.txt, a line per frame, x y z per joint (mm)")
+                   "Predictions: <pred>/<sequence>.txt, a line per frame, x y z per joint (mm); "
+                   "a hand with a side, or two hands: <pred>/right/ and <pred>/left/<sequence>.txt")
       ->required()
       ->check(CLI::ExistingDirectory);
   score->add_option("--out", score_o.out_dir, "Output folder")->required();

@@ -29,6 +29,88 @@ std::string DatasetName(const fs::path& dir) {
   return name;
 }
 
+constexpr std::array<HandSide, 2> kSides = {HandSide::kRight, HandSide::kLeft};
+
+fs::path SideFile(const fs::path& pred_dir, HandSide side, const std::string& name) {
+  return pred_dir / std::string(HandSideName(side)) / (name + ".txt");
+}
+
+// One prediction file's joints: no more lines than the sequence has label frames (fewer:
+// a warning naming the frames left unscored).
+std::vector<datasets::JointsFrame> ReadJoints(const fs::path& file, const std::string& name,
+                                              size_t frames, int min_joints,
+                                              std::vector<std::string>& warnings) {
+  std::vector<datasets::JointsFrame> joints = datasets::ReadPredictionText(file, min_joints);
+  if (joints.size() > frames) {
+    throw datasets::DataError(
+        fmt::format("{}: line {}: {} prediction lines, but sequence {} has {} label frames (0-{})",
+                    file.string(), frames + 1, joints.size(), name, frames, frames - 1));
+  }
+  if (joints.size() < frames) {
+    const std::string unscored = joints.size() + 1 == frames
+                                     ? fmt::format("frame {}", frames - 1)
+                                     : fmt::format("frames {}-{}", joints.size(), frames - 1);
+    warnings.push_back(
+        fmt::format("sequence {}: {} has {} prediction lines for {} label frames; {} left unscored",
+                    name, file.string(), joints.size(), frames, unscored));
+  }
+  return joints;
+}
+
+// A sequence's predicted frames from its files (score.h's layout).
+std::vector<MethodFrame> ReadPredictedFrames(const ScoreOptions& options, const std::string& name,
+                                             size_t frames, std::vector<std::string>& warnings) {
+  const int min_joints = *std::max_element(options.tips_1based.begin(), options.tips_1based.end());
+  auto tips = [&](const datasets::JointsFrame& frame) {
+    Fingertips t;
+    for (int i = 0; i < 5; ++i)
+      t[i] = datasets::ApplyAxes(options.pred_axes, frame[options.tips_1based[i] - 1]);
+    return t;
+  };
+  std::error_code ec;
+  const fs::path plain = options.pred_dir / (name + ".txt");
+  std::vector<HandSide> sides;
+  for (HandSide side : kSides)
+    if (fs::is_regular_file(SideFile(options.pred_dir, side, name), ec)) sides.push_back(side);
+  const bool has_plain = fs::is_regular_file(plain, ec);
+  if (has_plain && !sides.empty()) {
+    throw datasets::DataError(fmt::format(
+        "sequence {}: predictions both in {} and in {}: give a hand without a side or hands "
+        "with sides, not both",
+        name, plain.string(), SideFile(options.pred_dir, sides.front(), name).string()));
+  }
+  std::vector<MethodFrame> out;
+  if (has_plain || sides.empty()) {
+    if (!has_plain) {
+      throw datasets::DataError(
+          fmt::format("sequence {}: no predictions: none of {}, {} and {} exists", name,
+                      plain.string(), SideFile(options.pred_dir, HandSide::kRight, name).string(),
+                      SideFile(options.pred_dir, HandSide::kLeft, name).string()));
+    }
+    for (const datasets::JointsFrame& frame : ReadJoints(plain, name, frames, min_joints, warnings))
+      out.emplace_back().tips_in_camera = tips(frame);
+    return out;
+  }
+  std::vector<std::vector<datasets::JointsFrame>> joints;
+  for (HandSide side : sides)
+    joints.push_back(
+        ReadJoints(SideFile(options.pred_dir, side, name), name, frames, min_joints, warnings));
+  if (joints.size() == 2 && joints[0].size() != joints[1].size()) {
+    throw datasets::DataError(fmt::format(
+        "sequence {}: {} has {} prediction lines but {} has {}: a two-hand method gives both "
+        "hands on every frame",
+        name, SideFile(options.pred_dir, sides[0], name).string(), joints[0].size(),
+        SideFile(options.pred_dir, sides[1], name).string(), joints[1].size()));
+  }
+  for (size_t f = 0; f < joints[0].size(); ++f) {
+    MethodFrame& m = out.emplace_back();
+    m.tips_in_camera = tips(joints[0][f]);
+    m.side = sides[0];
+    if (joints.size() == 2) m.second_hand = SecondHand{tips(joints[1][f]), std::nullopt, false, {}};
+  }
+  return out;
+}
+
 }  // namespace
 
 void ScoreOptions::Check() const {
@@ -71,7 +153,6 @@ EvalRun ScorePredictions(const ScoreOptions& options) {
   const std::vector<std::string> names = options.sequences.empty()
                                              ? datasets::ListLabelSequences(options.data_dir)
                                              : options.sequences;
-  const int min_joints = *std::max_element(options.tips_1based.begin(), options.tips_1based.end());
 
   EvalRun run;
   run.dataset = DatasetName(options.data_dir);
@@ -91,52 +172,30 @@ EvalRun ScorePredictions(const ScoreOptions& options) {
   read.label_axes = options.label_axes;
   for (const std::string& name : names) {
     datasets::SequenceLabels labels = datasets::ReadSequenceLabels(options.data_dir, name, read);
-    const fs::path pred_file = options.pred_dir / (name + ".txt");
-    if (!fs::is_regular_file(pred_file, ec)) {
-      throw datasets::DataError(
-          fmt::format("sequence {}: no predictions: {} does not exist", name, pred_file.string()));
-    }
-    const std::vector<datasets::JointsFrame> joints =
-        datasets::ReadPredictionText(pred_file, min_joints);
     const size_t frames = labels.labels.size();
-    if (joints.size() > frames) {
-      throw datasets::DataError(fmt::format(
-          "{}: line {}: {} prediction lines, but sequence {} has {} label frames (0-{})",
-          pred_file.string(), frames + 1, joints.size(), name, frames, frames - 1));
-    }
-    if (joints.size() < frames) {
-      const std::string unscored = joints.size() + 1 == frames
-                                       ? fmt::format("frame {}", frames - 1)
-                                       : fmt::format("frames {}-{}", joints.size(), frames - 1);
-      labels.warnings.push_back(
-          fmt::format("sequence {}: {} has {} prediction lines for {} label frames; {} left "
-                      "unscored",
-                      name, pred_file.string(), joints.size(), frames, unscored));
-    }
-
     SequenceRun sr;
     sr.name = name;
-    for (const datasets::JointsFrame& frame : joints) {
-      MethodFrame mf;
-      for (int i = 0; i < 5; ++i)
-        mf.tips_in_camera[i] =
-            datasets::ApplyAxes(options.pred_axes, frame[options.tips_1based[i] - 1]);
-      sr.frames.push_back(mf);
-    }
-    ScoreSequenceRun(labels.labels, sr);
+    sr.frames = ReadPredictedFrames(options, name, frames, labels.warnings);
+    ScoreSequenceRun(labels.hands, labels.labels, labels.hands_overlap_px, sr);
     method.sequences.push_back(std::move(sr));
     SequenceInfo& info = run.sequences.emplace_back();
     info.name = name, info.axis_check = labels.axis_check;
+    for (const datasets::HandLabels& hand : labels.hands) info.labelled_sides.push_back(hand.side);
+    info.hands_overlap_px = labels.hands_overlap_px;
     info.warnings = std::move(labels.warnings), info.label_frames = static_cast<int>(frames);
   }
 
   // Prediction files that no sequence of the dataset claims: named, so that a misspelt
   // file name is not silently left out.
   std::vector<std::string> extra;
-  for (const fs::directory_entry& entry : fs::directory_iterator(options.pred_dir, ec)) {
-    if (!entry.is_regular_file(ec) || entry.path().extension() != ".txt") continue;
-    const std::string stem = entry.path().stem().string();
-    if (std::find(names.begin(), names.end(), stem) == names.end()) extra.push_back(stem);
+  for (const std::string& folder : {std::string(), std::string(HandSideName(HandSide::kRight)),
+                                    std::string(HandSideName(HandSide::kLeft))}) {
+    for (const fs::directory_entry& entry : fs::directory_iterator(options.pred_dir / folder, ec)) {
+      if (!entry.is_regular_file(ec) || entry.path().extension() != ".txt") continue;
+      const std::string stem = entry.path().stem().string();
+      if (std::find(names.begin(), names.end(), stem) == names.end())
+        extra.push_back(folder.empty() ? stem : folder + "/" + stem);
+    }
   }
   std::sort(extra.begin(), extra.end());
   if (!extra.empty() && options.sequences.empty()) {

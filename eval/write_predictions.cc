@@ -2,25 +2,67 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "datasets/prediction_text.h"
 
 namespace handtrack::eval {
+namespace {
+
+void CreateFolder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) {
+    throw datasets::DataError(
+        fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
+  }
+}
+
+datasets::JointsFrame Joints(const Fingertips& tips) { return {tips.begin(), tips.end()}; }
+
+// The side that every frame gives its own hand; nullopt when one does not say or they differ.
+std::optional<HandSide> CommonSide(const SequenceRun& s) {
+  if (s.frames.empty() || !s.frames.front().side) return std::nullopt;
+  const HandSide side = *s.frames.front().side;
+  for (const MethodFrame& f : s.frames)
+    if (f.side != side) return std::nullopt;
+  return side;
+}
+
+}  // namespace
 
 void WritePredictions(const EvalRun& run, const std::filesystem::path& out_dir) {
   for (const MethodRun& m : run.methods) {
     const std::filesystem::path dir = out_dir / "predictions" / m.name;
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) {
-      throw datasets::DataError(
-          fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
-    }
-    for (const SequenceRun& s : m.sequences) {
+    CreateFolder(dir);
+    for (size_t k = 0; k < m.sequences.size(); ++k) {
+      const SequenceRun& s = m.sequences[k];
+      const bool two_hands =
+          !s.frames.empty() && std::all_of(s.frames.begin(), s.frames.end(),
+                                           [](const auto& f) { return f.side && f.second_hand; });
+      if (two_hands) {
+        for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
+          std::vector<datasets::JointsFrame> frames;
+          for (const MethodFrame& f : s.frames)
+            frames.push_back(
+                Joints(*f.side == side ? f.tips_in_camera : f.second_hand->tips_in_camera));
+          CreateFolder(dir / std::string(HandSideName(side)));
+          datasets::WritePredictionText(dir / std::string(HandSideName(side)) / (s.name + ".txt"),
+                                        frames);
+        }
+        continue;
+      }
       std::vector<datasets::JointsFrame> frames;
-      frames.reserve(s.frames.size());
-      for (const MethodFrame& f : s.frames)
-        frames.emplace_back(f.tips_in_camera.begin(), f.tips_in_camera.end());
-      datasets::WritePredictionText(dir / (s.name + ".txt"), frames);
+      for (const MethodFrame& f : s.frames) frames.push_back(Joints(f.tips_in_camera));
+      // One hand: in its side's folder where the side decides its labels.
+      const std::optional<HandSide> side = CommonSide(s);
+      const bool labels_two = k < run.sequences.size() && run.sequences[k].two_hands();
+      std::filesystem::path file = dir / (s.name + ".txt");
+      if (labels_two && side) {
+        CreateFolder(dir / std::string(HandSideName(*side)));
+        file = dir / std::string(HandSideName(*side)) / (s.name + ".txt");
+      }
+      datasets::WritePredictionText(file, frames);
     }
   }
 }

@@ -619,7 +619,7 @@ TEST_F(ScoreCliTest, BadPredictionsNameTheFileAndLine) {
   ExpectReportedError(Score(), {PredFile().string() + ": line 2 (frame 1): value \"inf\" (joint "
                                                       "1) is not finite"});
   fs::remove(PredFile());
-  ExpectReportedError(Score(), {"sequence seq: no predictions: " + PredFile().string()});
+  ExpectReportedError(Score(), {"sequence seq: no predictions: none of " + PredFile().string()});
 }
 
 TEST_F(ScoreCliTest, BadOptions) {

@@ -187,9 +187,28 @@ TEST_F(ScoreLabelsTest, MissingLabelsOrPredictionsAreNamed) {
                         (data_ / "zz" / "annotations" / "Pos3D.txt").string() + " nor " +
                         (data_ / "zz.txt").string() + " exists"));
   fs::create_directories(pred_);
+  EXPECT_THAT(DataErrorOf([&] { ScorePredictions(Options()); }),
+              HasSubstr("sequence a: no predictions: none of " + (pred_ / "a.txt").string() + ", " +
+                        (pred_ / "right" / "a.txt").string() + " and " +
+                        (pred_ / "left" / "a.txt").string() + " exists"));
+  // A hand without a side and one with a side: which to score is not known.
+  auto Predictions = [](int frames) {
+    return std::vector(frames, datasets::JointsFrame(5, Eigen::Vector3d(0, 0, 300)));
+  };
+  datasets::WritePredictionText(pred_ / "a.txt", Predictions(2));
+  fs::create_directories(pred_ / "left");
+  datasets::WritePredictionText(pred_ / "left" / "a.txt", Predictions(2));
+  EXPECT_THAT(DataErrorOf([&] { ScorePredictions(Options()); }),
+              HasSubstr("sequence a: predictions both in " + (pred_ / "a.txt").string() +
+                        " and in " + (pred_ / "left" / "a.txt").string()));
+  // Two hands of different lengths.
+  fs::remove(pred_ / "a.txt");
+  fs::create_directories(pred_ / "right");
+  datasets::WritePredictionText(pred_ / "right" / "a.txt", Predictions(1));
   EXPECT_THAT(
       DataErrorOf([&] { ScorePredictions(Options()); }),
-      HasSubstr("sequence a: no predictions: " + (pred_ / "a.txt").string() + " does not exist"));
+      HasSubstr("sequence a: " + (pred_ / "right" / "a.txt").string() +
+                " has 1 prediction lines but " + (pred_ / "left" / "a.txt").string() + " has 2"));
   const testing_files::TempFolder empty("score_test_empty");
   EXPECT_THAT(DataErrorOf([&] { datasets::ListLabelSequences(empty.path()); }),
               HasSubstr("no labels found"));

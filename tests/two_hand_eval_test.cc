@@ -18,8 +18,10 @@
 #include "eval/hand_report.h"
 #include "eval/hand_scores.h"
 #include "eval/report.h"
+#include "eval/score.h"
 #include "eval/sequence_result.h"
 #include "eval/tracker_method.h"
+#include "eval/write_predictions.h"
 #include "test_files.h"
 
 namespace handtrack::eval {
@@ -234,6 +236,45 @@ TEST_F(TwoHandEvalTest, ASideThatDiffersFromTheLabelsIsWarnedAbout) {
                                  "sequence lefty is labelled left; the tracker tracked it as right",
                                  "sequence lefty is labelled left; swapper tracked it as right"));
   EXPECT_NEAR(Run(1, "lefty").score.mean_error_mm, 5, 1e-9);
+}
+
+// eval --write-predictions, then score: each method's figures again, each hand's too. The
+// two-hand methods write right/ and left/, "left_only" left/ (a sequence of two hands),
+// "no_side" <sequence>.txt.
+TEST_F(TwoHandEvalTest, WrittenPredictionsScoreEachHandTheSame) {
+  TempFolder out("two_hand_eval_pred");
+  WritePredictions(run_, out.path());
+  const fs::path pred = out.path() / "predictions";
+  EXPECT_TRUE(fs::exists(pred / "tracker" / "right" / "both.txt"));
+  EXPECT_TRUE(fs::exists(pred / "tracker" / "left" / "lefty.txt"));
+  EXPECT_TRUE(fs::exists(pred / "left_only" / "left" / "both.txt"));
+  EXPECT_TRUE(fs::exists(pred / "left_only" / "lefty.txt"));  // one labelled hand: no folder
+  EXPECT_TRUE(fs::exists(pred / "no_side" / "both.txt"));
+  for (const MethodRun& evaluated : run_.methods) {
+    SCOPED_TRACE(evaluated.name);
+    ScoreOptions options;
+    options.data_dir = data_.path();
+    options.pred_dir = pred / evaluated.name;
+    options.label_axes = datasets::LabelAxes::kAsIs;
+    options.source_dir = HT_SOURCE_DIR;
+    const EvalRun scored_run = ScorePredictions(options);
+    EXPECT_EQ(scored_run.sequences[0].labelled_sides, run_.sequences[0].labelled_sides);
+    EXPECT_EQ(scored_run.sequences[0].hands_overlap_px, kOverlapPx);
+    const MethodRun& scored = scored_run.methods[0];
+    ASSERT_EQ(scored.sequences.size(), evaluated.sequences.size());
+    for (size_t k = 0; k < scored.sequences.size(); ++k) {
+      const SequenceRun &e = evaluated.sequences[k], &c = scored.sequences[k];
+      EXPECT_EQ(c.errors_mm, e.errors_mm) << e.name;
+      ASSERT_EQ(c.hands.size(), e.hands.size()) << e.name;
+      for (size_t h = 0; h < e.hands.size(); ++h) {
+        EXPECT_EQ(c.hands[h].errors_mm, e.hands[h].errors_mm) << e.name << " hand " << h;
+        EXPECT_EQ(c.hands[h].reported_frames, e.hands[h].reported_frames);
+        EXPECT_DOUBLE_EQ(c.hands[h].overlap.mean_error_mm, e.hands[h].overlap.mean_error_mm);
+        EXPECT_DOUBLE_EQ(c.hands[h].apart.mean_error_mm, e.hands[h].apart.mean_error_mm);
+      }
+    }
+    EXPECT_DOUBLE_EQ(scored.overall.mean_error_mm, evaluated.overall.mean_error_mm);
+  }
 }
 
 TEST_F(TwoHandEvalTest, ResultFilesReportEachHand) {
