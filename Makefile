@@ -22,7 +22,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sweep-dev-alone sweep-two-hands-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
+.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation label-motion real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sweep-dev-alone sweep-two-hands-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
 
 all: build
 
@@ -220,6 +220,13 @@ ablation: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 	@$(HANDTRACK) ablate --data $(DATA) --out $(OUT)/ablation --config eval/configs/default.json
 	@$(HANDTRACK) ablate --data $(DATA) --out $(OUT)/ablation_paper --config eval/configs/paper.json
 	@/usr/bin/python3 scripts/plot_results.py $(OUT)
+
+# How fast the labelled hands move, the development sets beside the test sets and the real
+# Dexter 1 labels they were made from (scripts/label_motion.py), into $(OUT)/label_motion.md.
+label-motion: data dev-data two-hands-data
+	@mkdir -p $(OUT)
+	@/usr/bin/python3 scripts/label_motion.py $(DEV_DIR) $(SYNTH_DIR) datasets/dexter1_annotations \
+	  $(SYNTH2_DEV_DIR) $(SYNTH2_DIR) --out $(OUT)/label_motion.md
 
 # Single real frames of other sensors (tests/data/real_frames), into results/real_frames.
 REAL_OUT ?= results/real_frames

@@ -28,6 +28,7 @@ step make sensitivity SENSITIVITY_OUT=results/synthdev/sensitivity
 step make sensitivity SENS_DATA=data/synthdexter SENSITIVITY_OUT=results/synthdexter/sensitivity
 step make eval-two-hands-dev OUT=results EVAL_FLAGS=--no-pictures
 step bash scripts/regression_run.sh build/eval/handtrack build/regression_data --update
+step make label-motion OUT=results
 step make real-frames
 step make real-sequences
 git status --short results

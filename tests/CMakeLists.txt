@@ -72,6 +72,10 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME jitter_spread_script
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/jitter_spread_test.py
                    ${HT_SOURCE_ROOT}/scripts/jitter_spread.py)
+  # scripts/label_motion.py (how fast the labelled hands move) on tiny label files.
+  add_test(NAME label_motion_script
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/label_motion_test.py
+                   ${HT_SOURCE_ROOT}/scripts/label_motion.py)
   # scripts/track_spread.py (make real-sequences' spread of each figure) on tiny
   # diagnostics.csv files.
   add_test(NAME track_spread_script
