@@ -72,6 +72,7 @@ class TrackerRunner : public SequenceRunner {
                            {"user_model", UserModelJson(s)},
                            {"side", HandSideName(s.side)},
                            {"user_fit_ms", tracker_.user_fit_ms()},
+                           {"held_object_gaussians", tracker_.held_object_gaussians()},
                            {"lost_frames", counts_.lost},
                            {"recovery_tried_frames", counts_.tried},
                            {"reinitialised_frames", counts_.reinitialised},

@@ -36,6 +36,7 @@ ht_add_test(hand_side_test handtrack::tracker)
 # The two-hand tracker test reads eval/configs/two_hands.json (eval/config_io.h).
 ht_add_test(two_hands_test handtrack::tracker handtrack::eval)
 ht_add_test(tracker_test handtrack::tracker)
+ht_add_test(held_object_test handtrack::tracker)
 # The skeleton and its point Jacobian; the optimiser, the user-model fit and the hand blob.
 ht_add_test(skeleton_test handtrack::tracker)
 ht_add_test(optimizer_test handtrack::tracker)

@@ -19,6 +19,7 @@ add_library(handtrack_tracker
   hand_pose.cc
   hand_skeleton.cc
   hand_tracker.cc
+  held_object.cc
   largest_component.cc
   lbfgs_ascent.cc
   limit_term.cc

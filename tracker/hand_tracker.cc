@@ -268,7 +268,14 @@ HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
 ObjectiveContext HandTracker::Context(FrameData& data) const {
   ObjectiveContext ctx{&data.image,         &camera_, &model_, &config_.objective,
                        model_self_overlap_, {},       {}};
-  if (!data.other) return ctx;
+  if (!data.other) {
+    if (initialised_ && !held_.empty()) {
+      data.near_other =
+          held_.Posed(ForwardKinematics(model_.shape, data.predicted).camera_from_bone[kPalmBone]);
+      ctx.other_hand = &data.near_other;
+    }
+    return ctx;
+  }
   ctx.other_hand = &data.other->gaussians;
   if (initialised_) {
     data.near_other = OtherHandInBox(data.other->gaussians, camera_, data.near);
@@ -365,6 +372,10 @@ AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<Ha
   AscentResult result =
       MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
   initialised_ = true;
+  // Two hands leave it out (the first frame, split between them, and every other): what
+  // this hand does not explain may be the other's.
+  if (!data.other && !data.first_frame_masked)
+    held_ = FindHeldObject(model_, result.theta, data.image, camera_, config_.held);
   last_good_ = result.theta;
   refit_pending_ = config_.user_fit.enabled && config_.user_fit.frames > 1;
   fit_frames_.clear();
@@ -476,6 +487,7 @@ void HandTracker::RefitWhenDue(ObjectiveContext& ctx, const FrameData& data, Asc
                                FrameDiagnostics& diag) {
   fit_frames_.push_back({data.image, data.silhouette, result.theta});
   if (fit_frames_.size() < static_cast<size_t>(config_.user_fit.frames)) return;
+  if (!data.other) ctx.other_hand = nullptr;  // the held object is posed for this frame only
   const UserFitResult fit = FitUserModel(ctx, fit_frames_, scales_, config_);
   fit_frames_.clear();
   refit_pending_ = false;
@@ -486,11 +498,14 @@ void HandTracker::RefitIfNeverTracked(ObjectiveContext& ctx, const FrameData& da
                                       AscentResult& result, FrameDiagnostics& diag) {
   if (!config_.user_fit.enabled || !config_.user_fit.refit_if_never_tracked) return;
   tracked_once_ = true;  // the refit is made once, whatever the frames after it look like
+  // As on the first frame: without a held object, then one found at the new fit.
+  if (!data.other) ctx.other_hand = nullptr;
   const UserFitResult fit = FitUserModel(ctx, {{data.image, data.silhouette, result.theta}},
                                          UserScales{.side = scales_.side}, config_);
   // The motion history is of the wrong track, as in the re-initialisation.
   ctx.previous.reset(), ctx.previous2.reset();
   AdoptFit(fit, ctx, data, result, diag);
+  if (!data.other) held_ = FindHeldObject(model_, result.theta, data.image, camera_, config_.held);
 }
 
 void HandTracker::AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, const FrameData& data,

@@ -22,6 +22,7 @@
 #include "tracker/depth_image.h"
 #include "tracker/failure_detector.h"
 #include "tracker/gradient_ascent.h"
+#include "tracker/held_object.h"
 #include "tracker/lbfgs_ascent.h"
 #include "tracker/objective.h"
 #include "tracker/preprocess.h"
@@ -125,6 +126,8 @@ class HandTracker {
   const UserScales& scales() const { return scales_; }
   const HandModel& model() const { return model_; }
   double user_fit_ms() const { return user_fit_ms_; }
+  // Of the held object found on the first frame (held_object.h); 0 = none.
+  int held_object_gaussians() const { return static_cast<int>(held_.sigma_mm.size()); }
 
  private:
   // Rest-pose hypotheses on the hand blob: `turns` in-plane turns about its principal
@@ -147,7 +150,8 @@ class HandTracker {
     PixelBox near;                            // two hands, both tracking: kNearPartGrowth
     ImageMixture image;                       // cut at the predicted wrist
     std::vector<uint8_t> silhouette;          // of the image's data (two hands: not the other's)
-    OtherHand near_other;                     // the other hand's Gaussians in `near`
+    OtherHand near_other;                     // the other hand's Gaussians in `near`, or
+                                              // of one hand its held object, posed
     std::vector<double> in_view;              // hands.occlusion: of this hand, at `predicted`
   };
   // The stages of Step: preprocessing (the filtered frame, in filtered_), the first
@@ -231,6 +235,7 @@ class HandTracker {
   // A frame since the first raised no alarm, or the never-tracked refit was made (once).
   bool tracked_once_ = false;
   std::optional<HandPose> last_good_;      // the last pose that raised no alarm
+  HeldObject held_;                        // one hand only: found on the first frame
   std::optional<HandPose> carried_steps_;  // step.carry: the last tracked frame's steps
   std::deque<LbfgsPair> carried_pairs_;    // step.lbfgs_memory: the last tracked frame's
   FailureDetector detector_;               // of the last tracked frames

@@ -45,6 +45,7 @@ class Tracker {
   const UserScales& scales() const { return hands_[Leader()].scales(); }
   const HandModel& model() const { return hands_[Leader()].model(); }
   double user_fit_ms() const;
+  int held_object_gaussians() const { return hands_[Leader()].held_object_gaussians(); }
   // hands.side = auto: the decision, once made (or, for a sequence shorter than
   // hands.side_frames, the side ahead at its end); empty for a fixed side.
   std::optional<SideDecision> side_decision() const;

@@ -16,6 +16,9 @@ void ForEachConfigField(TrackerConfig& c,
   fn("hands.side", &c.hands.side);
   fn("hands.side_frames", &c.hands.side_frames);
   fn("hands.occlusion", &c.hands.occlusion);
+  fn("held.radius_mm", &c.held.radius_mm);
+  fn("held.front_mm", &c.held.front_mm);
+  fn("held.min_area_mm2", &c.held.min_area_mm2);
   fn("preprocess.near_mm", &c.preprocess.near_mm);
   fn("preprocess.far_mm", &c.preprocess.far_mm);
   fn("preprocess.median_size", &c.preprocess.median_size);
@@ -142,6 +145,16 @@ std::optional<std::string> HandsOptions::Check() const {
   return std::nullopt;
 }
 
+std::optional<std::string> HeldObjectOptions::Check() const {
+  if (!(radius_mm >= 0 && radius_mm <= 1000))
+    return Bad("held.radius_mm", radius_mm, "must be in [0, 1000]");
+  if (!(front_mm >= 0 && front_mm <= 1000))
+    return Bad("held.front_mm", front_mm, "must be in [0, 1000]");
+  if (!(min_area_mm2 >= 0 && min_area_mm2 <= 1e6))
+    return Bad("held.min_area_mm2", min_area_mm2, "must be in [0, 1e6]");
+  return std::nullopt;
+}
+
 std::optional<std::string> PreprocessOptions::Check() const {
   if (!(near_mm >= 0 && far_mm > near_mm && std::isfinite(far_mm)))
     return Bad("preprocess.far_mm", far_mm, "the range must satisfy 0 <= near_mm < far_mm < inf");
@@ -254,7 +267,7 @@ std::optional<std::string> RecoveryOptions::Check() const {
 
 std::optional<std::string> TrackerConfig::Check() const {
   for (auto e : {hands.Check(), preprocess.Check(), objective.Check(), optimizer.Check(),
-                 user_fit.Check(), recovery.Check()})
+                 user_fit.Check(), recovery.Check(), held.Check()})
     if (e) return e;
   // Across the structs.
   // The largest connected surface is one of the two hands.

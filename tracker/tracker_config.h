@@ -269,6 +269,25 @@ struct RecoveryOptions {
   std::optional<std::string> Check() const;
 };
 
+// A held object found on the first frame (held_object.h), one hand only.
+struct HeldObjectOptions {
+  // The data no model Gaussian explains within this distance of the palm's centre (mm;
+  // 0 = off) and more than front_mm in front of its inner side. On the development set's
+  // right hand holding a ball alone (synthtwohands_dev_alone's ball_right, right_hand.json)
+  // 34.00 mm against 39.60 over its plain run and 4 jitter seeds, better on all 5 (radius
+  // 70 / 110: 38.21 / 35.92; front_mm 15 / 35: as 25). None is found on any other
+  // sequence of synthdev's 8 draws, its mirror image or synthtwohands_dev_alone, whose
+  // figures are unchanged, nor on the real sequences.
+  double radius_mm = 90;
+  double front_mm = 25;
+  // ... and only when those data cover this much (mm^2, each image Gaussian its quadtree
+  // cell's): a stray leaf or two is not an object.
+  double min_area_mm2 = 400;
+
+  // Empty when valid, else a message naming the key and the bad value.
+  std::optional<std::string> Check() const;
+};
+
 // Which hands are tracked (tracker.h, two_hand_tracker.h).
 struct HandsOptions {
   // 1, or 2: a right and a left hand at once (TwoHandTracker; `side` is then not read).
@@ -294,6 +313,7 @@ struct TrackerConfig {
   OptimizerOptions optimizer;
   UserFitOptions user_fit;
   RecoveryOptions recovery;
+  HeldObjectOptions held;
 
   // Empty when valid, else a message naming the key and the bad value: each struct's
   // Check(), then what relates them.
