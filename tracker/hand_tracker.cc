@@ -374,8 +374,7 @@ AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<Ha
   initialised_ = true;
   // Two hands leave it out (the first frame, split between them, and every other): what
   // this hand does not explain may be the other's.
-  if (!data.other && !data.first_frame_masked)
-    held_ = FindHeldObject(model_, result.theta, data.image, camera_, config_.held);
+  if (!data.other && !data.first_frame_masked) FindHeld(result.theta, data);
   last_good_ = result.theta;
   refit_pending_ = config_.user_fit.enabled && config_.user_fit.frames > 1;
   fit_frames_.clear();
@@ -505,7 +504,7 @@ void HandTracker::RefitIfNeverTracked(ObjectiveContext& ctx, const FrameData& da
   // The motion history is of the wrong track, as in the re-initialisation.
   ctx.previous.reset(), ctx.previous2.reset();
   AdoptFit(fit, ctx, data, result, diag);
-  if (!data.other) held_ = FindHeldObject(model_, result.theta, data.image, camera_, config_.held);
+  if (!data.other) FindHeld(result.theta, data);
 }
 
 void HandTracker::AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, const FrameData& data,
@@ -519,6 +518,12 @@ void HandTracker::AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, cons
   carried_pairs_.clear();
   // The detector's medians were of the old model.
   detector_.Clear();
+}
+
+void HandTracker::FindHeld(const HandPose& theta, const FrameData& data) {
+  held_ = IoU(theta, data) >= config_.held.min_iou
+              ? FindHeldObject(model_, theta, data.image, camera_, config_.held)
+              : HeldObject{};
 }
 
 void HandTracker::Remember(const HandPose& theta, const FrameDiagnostics& diag,

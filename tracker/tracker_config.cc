@@ -19,6 +19,7 @@ void ForEachConfigField(TrackerConfig& c,
   fn("held.radius_mm", &c.held.radius_mm);
   fn("held.front_mm", &c.held.front_mm);
   fn("held.min_area_mm2", &c.held.min_area_mm2);
+  fn("held.min_iou", &c.held.min_iou);
   fn("preprocess.near_mm", &c.preprocess.near_mm);
   fn("preprocess.far_mm", &c.preprocess.far_mm);
   fn("preprocess.median_size", &c.preprocess.median_size);
@@ -152,6 +153,7 @@ std::optional<std::string> HeldObjectOptions::Check() const {
     return Bad("held.front_mm", front_mm, "must be in [0, 1000]");
   if (!(min_area_mm2 >= 0 && min_area_mm2 <= 1e6))
     return Bad("held.min_area_mm2", min_area_mm2, "must be in [0, 1e6]");
+  if (!(min_iou >= 0 && min_iou <= 1)) return Bad("held.min_iou", min_iou, "must be in [0, 1]");
   return std::nullopt;
 }
 

@@ -274,7 +274,7 @@ struct HeldObjectOptions {
   // The data no model Gaussian explains within this distance of the palm's centre (mm;
   // 0 = off) and more than front_mm in front of its inner side. On the development set's
   // right hand holding a ball alone (synthtwohands_dev_alone's ball_right, right_hand.json)
-  // 34.00 mm against 39.60 over its plain run and 4 jitter seeds, better on all 5 (radius
+  // 34.00 mm against 39.60 over its plain run and 4 jitter seeds, better on 4 (radius
   // 70 / 110: 38.21 / 35.92; front_mm 15 / 35: as 25). None is found on any other
   // sequence of synthdev's 8 draws, its mirror image or synthtwohands_dev_alone, whose
   // figures are unchanged, nor on the real sequences.
@@ -283,6 +283,10 @@ struct HeldObjectOptions {
   // ... and only when those data cover this much (mm^2, each image Gaussian its quadtree
   // cell's): a stray leaf or two is not an object.
   double min_area_mm2 = 400;
+  // ... and only at a first fit whose silhouette IoU is at least this: a fit gone wrong
+  // leaves hand data unexplained, which would become an object. On the development sets'
+  // first frames the fitted hands had 0.63-0.82, the wrong_start rows' 0.26-0.56.
+  double min_iou = 0.6;
 
   // Empty when valid, else a message naming the key and the bad value.
   std::optional<std::string> Check() const;
