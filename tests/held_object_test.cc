@@ -92,6 +92,10 @@ TEST_F(HeldObjectTest, MovesWithThePalm) {
 TEST_F(HeldObjectTest, TheTrackerKeepsTheBallOfTheFirstFrame) {
   TrackerConfig config;
   config.hands.side = "right";
+  // A painting of the model's spheres fits its 1-sigma disks less well than a rendered
+  // hand: the first fit's silhouette IoU is 0.56 here for the hand alone, 0.38 with the
+  // ball, under the default held.min_iou (0.6), which then finds no object (below).
+  config.held.min_iou = 0;
   for (const double ball_mm : {30.0, 0.0}) {
     Tracker tracker(camera_, config);
     double worst_mm = 0;
@@ -114,6 +118,10 @@ TEST_F(HeldObjectTest, TheTrackerKeepsTheBallOfTheFirstFrame) {
       EXPECT_LT(worst_mm, 12.0);
     }
   }
+  // A first fit below held.min_iou finds none: a fit gone wrong leaves hand data unexplained.
+  Tracker strict(camera_, TrackerConfig{.hands = config.hands});
+  strict.Step(Scene(theta_, 30));
+  EXPECT_EQ(strict.held_object_gaussians(), 0);
 }
 
 TEST(HeldObjectOptions, AreChecked) {
