@@ -28,9 +28,9 @@ nlohmann::json OverallHandsJson(const MethodRun& method);
 std::string TwoHandsMarkdown(const EvalRun& run);
 
 // The command line's line per method (handtrack eval, score): its mean fingertip error over
-// the sequences and over all frames, and when it ran two-hand sequences each hand's mean
-// over them, since the first figures are of each frame's own hand (a two-hand method's
-// right) and alone would hide the left.
+// the sequences and over all frames, and for a method that gives two hands a frame each
+// hand's mean over the two-hand sequences, since the first figures are of each frame's own
+// hand (a two-hand method's right) and alone would hide the left.
 std::string MethodSummaryLine(const MethodRun& method);
 
 // report.md's "## Hand side" section: per method that says which hand it tracked, per

@@ -199,6 +199,9 @@ TEST_F(TwoHandEvalTest, TheCommandLineGivesEachHand) {
   MethodRun one_hand = run_.methods[0];
   one_hand.sequences.erase(one_hand.sequences.begin());  // "lefty" only: no two-hand sequence
   EXPECT_THAT(MethodSummaryLine(one_hand), Not(HasSubstr("each hand"))) << line;
+  // A single-hand method: its own hand is the line's figure.
+  ASSERT_EQ(run_.methods[1].name, "left_only");
+  EXPECT_THAT(MethodSummaryLine(run_.methods[1]), Not(HasSubstr("each hand")));
 }
 
 TEST_F(TwoHandEvalTest, SwappedHandsAreCounted) {
