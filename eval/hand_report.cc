@@ -255,13 +255,8 @@ std::string MethodSummaryLine(const MethodRun& method) {
       method.name, method.overall.mean_error_mm, method.sequences.size(),
       method.overall.mean_error_mm_all_frames);
   // Of a method that gives two hands a frame; a single-hand method's own hand is the line's.
-  const bool two_hands =
-      std::any_of(method.sequences.begin(), method.sequences.end(), [](const SequenceRun& s) {
-        return std::any_of(s.frames.begin(), s.frames.end(),
-                           [](const MethodFrame& f) { return f.second_hand.has_value(); });
-      });
   const std::vector<HandOverall> hands =
-      two_hands ? HandOveralls(method) : std::vector<HandOverall>{};
+      TracksTwoHands(method) ? HandOveralls(method) : std::vector<HandOverall>{};
   if (hands.empty()) return line;
   std::vector<std::string> parts;
   for (const HandOverall& h : hands)

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "datasets/prediction_text.h"
+#include "eval/hand_scores.h"
 
 namespace handtrack::eval {
 namespace {
@@ -43,12 +44,10 @@ void WritePredictions(const EvalRun& run, const std::filesystem::path& out_dir) 
       if (two_hands) {
         for (HandSide side : {HandSide::kRight, HandSide::kLeft}) {
           std::vector<datasets::JointsFrame> frames;
-          for (const MethodFrame& f : s.frames)
-            frames.push_back(
-                Joints(*f.side == side ? f.tips_in_camera : f.second_hand->tips_in_camera));
-          CreateFolder(dir / std::string(HandSideName(side)));
-          datasets::WritePredictionText(dir / std::string(HandSideName(side)) / (s.name + ".txt"),
-                                        frames);
+          for (const MethodFrame& f : s.frames) frames.push_back(Joints(*HandTips(f, side)));
+          const std::filesystem::path side_dir = dir / std::string(HandSideName(side));
+          CreateFolder(side_dir);
+          datasets::WritePredictionText(side_dir / (s.name + ".txt"), frames);
         }
         continue;
       }
@@ -57,12 +56,12 @@ void WritePredictions(const EvalRun& run, const std::filesystem::path& out_dir) 
       // One hand: in its side's folder where the side decides its labels.
       const std::optional<HandSide> side = CommonSide(s);
       const bool labels_two = k < run.sequences.size() && run.sequences[k].two_hands();
-      std::filesystem::path file = dir / (s.name + ".txt");
+      std::filesystem::path folder = dir;
       if (labels_two && side) {
-        CreateFolder(dir / std::string(HandSideName(*side)));
-        file = dir / std::string(HandSideName(*side)) / (s.name + ".txt");
+        folder /= std::string(HandSideName(*side));
+        CreateFolder(folder);
       }
-      datasets::WritePredictionText(file, frames);
+      datasets::WritePredictionText(folder / (s.name + ".txt"), frames);
     }
   }
 }

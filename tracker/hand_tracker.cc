@@ -186,6 +186,9 @@ FrameOutput HandTracker::Step(const DepthImage& depth, const OtherHandInFrame* o
   if (!initialised_) {
     result = Initialise(ctx, data.hypotheses, data);
     diag.silhouette_iou = IoU(result.theta, data);
+    // Two hands leave it out (the first frame, split between them, and every other): what
+    // this hand does not explain may be the other's.
+    if (!data.other && !data.first_frame_masked) FindHeld(result.theta, diag.silhouette_iou, data);
   } else {
     ctx.previous = history_.back();
     ctx.previous2 = history_.size() > 1 ? history_[history_.size() - 2] : history_.back();
@@ -372,9 +375,6 @@ AscentResult HandTracker::Initialise(ObjectiveContext& ctx, const std::vector<Ha
   AscentResult result =
       MaximiseObjective(ctx, start, config_.optimizer, config_.optimizer.first_frame_iterations);
   initialised_ = true;
-  // Two hands leave it out (the first frame, split between them, and every other): what
-  // this hand does not explain may be the other's.
-  if (!data.other && !data.first_frame_masked) FindHeld(result.theta, data);
   last_good_ = result.theta;
   refit_pending_ = config_.user_fit.enabled && config_.user_fit.frames > 1;
   fit_frames_.clear();
@@ -504,7 +504,7 @@ void HandTracker::RefitIfNeverTracked(ObjectiveContext& ctx, const FrameData& da
   // The motion history is of the wrong track, as in the re-initialisation.
   ctx.previous.reset(), ctx.previous2.reset();
   AdoptFit(fit, ctx, data, result, diag);
-  if (!data.other) FindHeld(result.theta, data);
+  if (!data.other) FindHeld(result.theta, diag.silhouette_iou, data);
 }
 
 void HandTracker::AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, const FrameData& data,
@@ -520,8 +520,8 @@ void HandTracker::AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, cons
   detector_.Clear();
 }
 
-void HandTracker::FindHeld(const HandPose& theta, const FrameData& data) {
-  held_ = IoU(theta, data) >= config_.held.min_iou
+void HandTracker::FindHeld(const HandPose& theta, double iou, const FrameData& data) {
+  held_ = iou >= config_.held.min_iou
               ? FindHeldObject(model_, theta, data.image, camera_, config_.held)
               : HeldObject{};
 }

@@ -190,9 +190,9 @@ class HandTracker {
   // Takes the fit's model and tracks the frame again from the fit's pose.
   void AdoptFit(const UserFitResult& fit, ObjectiveContext& ctx, const FrameData& data,
                 AscentResult& result, FrameDiagnostics& diag);
-  // The held object of a fit at theta (held_object.h), when its silhouette IoU is at least
-  // held.min_iou; else none.
-  void FindHeld(const HandPose& theta, const FrameData& data);
+  // The held object of a fit at theta (held_object.h), when its silhouette IoU (`iou`,
+  // IoU(theta, data)) is at least held.min_iou; else none.
+  void FindHeld(const HandPose& theta, double iou, const FrameData& data);
   void Remember(const HandPose& theta, const FrameDiagnostics& diag, bool first_frame_masked);
   // The filtered image with the forearm cut at wrist_pose's wrist (when enabled), into out.
   // With two hands (cut_radius_mm finite) only near the forearm's axis.
