@@ -5,6 +5,7 @@ JOBS      ?= 2
 SEED      ?= 1
 SYNTH_DIR ?= data/synthdexter
 DEV_DIR   ?= data/synthdev
+DEV_FAST_DIR ?= data/synthdev_fast
 SYNTH2_DIR ?= data/synthtwohands
 SYNTH2_ALONE_DIR ?= data/synthtwohands_alone
 SYNTH2_DEV_DIR ?= data/synthtwohands_dev
@@ -22,7 +23,7 @@ FUZZ_TARGETS := fuzz_labels fuzz_depth_png
 SAN_ENV   := ASAN_OPTIONS=abort_on_error=0:detect_leaks=1:strict_string_checks=1 \
              UBSAN_OPTIONS=print_stacktrace=1
 
-.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation label-motion real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds sweep-dev sweep-dev-alone sweep-two-hands-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
+.PHONY: all deps build eval eval-two-hands eval-two-hands-dev ablation label-motion real-frames real-sequences htrack-dexter1 test test-sanitize fuzz slurm-check bench scaling data dev-data dev-seeds dev-fast-data sweep-dev sweep-dev-alone sweep-dev-fast sweep-two-hands-dev sweep-dev-check sensitivity two-hands-data two-hands-alone-data two-hands-dev-data two-hands-dev-alone-data clean
 
 all: build
 
@@ -89,6 +90,24 @@ sweep-dev: dev-seeds
 	  $(if $(SWEEP_JITTER),--average-over preprocess.jitter_mm --average-over preprocess.jitter_seed) \
 	  --out $(SWEEP_OUT)/across.md
 	@cat $(SWEEP_OUT)/across.md
+
+# synthdev_fast: the development set's generator with its global motion 1.5 times faster
+# (handtrack synth --dev --pace 1.5), whose palm then moves about as fast as in Dexter 1's
+# labels (results/label_motion.md), where synthdev's is about 1.5 times slower; drawn with
+# seeds of its own (9, and DEV_FAST_SEEDS for data/synthdev_fast_seed<N>). Without recovery
+# synthdev scores about as it does with it, synthdexter 1.7 times worse: tune what needs
+# fast motion (recovery, its triggers) here. sweep-dev-fast: sweep-dev on these draws,
+# into $(SWEEP_OUT)_fast.
+DEV_FAST_SEEDS ?= 10
+DEV_FAST_DIRS := $(DEV_FAST_DIR) $(foreach s,$(DEV_FAST_SEEDS),data/synthdev_fast_seed$(s))
+dev-fast-data: build
+	@bash scripts/make_synthetic.sh $(HANDTRACK) $(DEV_FAST_DIR) 9 -1 --dev --pace=1.5
+	@for s in $(DEV_FAST_SEEDS); do \
+	  bash scripts/make_synthetic.sh $(HANDTRACK) data/synthdev_fast_seed$$s $$s -1 --dev --pace=1.5 \
+	    || exit 1; done
+sweep-dev-fast: dev-fast-data
+	@$(MAKE) --no-print-directory sweep-dev DEV_SEEDS= DEV_SEED_DIRS="$(DEV_FAST_DIRS)" \
+	  SWEEP_OUT=$(SWEEP_OUT)_fast
 
 # The same sweep of the two-hand tracker (from eval/configs/two_hands.json) on the two-hand
 # development set and a second draw of it (data/synthtwohands_dev_seed2), into
@@ -223,9 +242,9 @@ ablation: build $(if $(filter $(SYNTH_DIR),$(DATA)),data)
 
 # How fast the labelled hands move, the development sets beside the test sets and the real
 # Dexter 1 labels they were made from (scripts/label_motion.py), into $(OUT)/label_motion.md.
-label-motion: data dev-data two-hands-data
+label-motion: data dev-data dev-fast-data two-hands-data
 	@mkdir -p $(OUT)
-	@/usr/bin/python3 scripts/label_motion.py $(DEV_DIR) $(SYNTH_DIR) datasets/dexter1_annotations \
+	@/usr/bin/python3 scripts/label_motion.py $(DEV_DIR) $(DEV_FAST_DIR) $(SYNTH_DIR) datasets/dexter1_annotations \
 	  $(SYNTH2_DEV_DIR) $(SYNTH2_DIR) --out $(OUT)/label_motion.md
 
 # Single real frames of other sensors (tests/data/real_frames), into results/real_frames.

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
                    "Folder of Dexter 1 label files <seq>.txt")
       ->capture_default_str()
       ->check(CLI::ExistingDirectory);
-  synth->add_flag("--dev", synth_o.dev,
+  CLI::Option* dev_flag = synth->add_flag("--dev", synth_o.dev,
                   "Write the development set (synthdev: subjects 1-6, procedural motion) "
                   "instead of synthdexter; with --two-hands the two-hand development set "
                   "(synthtwohands_dev: subjects 2 and 5, procedural motion)");
@@ -95,6 +95,15 @@ int main(int argc, char** argv) {
       ->add_flag("--mirror", synth_o.mirror,
                  "Write the same set as a left hand: every scene mirrored in the camera's x, "
                  "labels in <seq>/annotations/left/ (synthdexter or --dev)")
+      ->excludes(two_hands_flag);
+  synth
+      ->add_option("--pace", synth_o.pace,
+                   "With --dev (one hand): the global motion that many times faster, the same "
+                   "waypoints reached sooner (synthdev_fast: 1.5, its palm about as fast as in "
+                   "Dexter 1's labels)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->needs(dev_flag)
       ->excludes(two_hands_flag);
   synth->add_option("--sequences", synth_o.sequences, "Comma-separated subset (default: all 7)");
   synth->add_option("--max-frames", synth_o.max_frames, "Only the first N frames of each sequence");

@@ -2,7 +2,7 @@
 # Regenerates every committed result under results/ after a deliberate change of the
 # tracker or its defaults: synthdexter (the test set: eval and ablation), synthtwohands
 # (the two-hand set) and synthtwohands_alone (each of its hands alone, with vs_alone.md),
-# synthdev (the development set), synthtwohands_dev and synthtwohands_dev_alone (the
+# synthdev (the development set) and synthdev_fast (its faster motion), synthtwohands_dev and synthtwohands_dev_alone (the
 # two-hand development set), the sensitivity of synthdev's and synthdexter's figures to a
 # jitter of the depth (make sensitivity), the regression reference, the real frames and
 # the real sequences.
@@ -24,6 +24,8 @@ step make eval-two-hands OUT=results EVAL_FLAGS=--no-pictures
 step make ablation OUT=results/synthdexter
 step make dev-data
 step make eval DATA=data/synthdev OUT=results/synthdev EVAL_FLAGS=--no-pictures
+step make dev-fast-data
+step make eval DATA=data/synthdev_fast OUT=results/synthdev_fast EVAL_FLAGS=--no-pictures
 step make sensitivity SENSITIVITY_OUT=results/synthdev/sensitivity
 step make sensitivity SENS_DATA=data/synthdexter SENSITIVITY_OUT=results/synthdexter/sensitivity
 step make eval-two-hands-dev OUT=results EVAL_FLAGS=--no-pictures

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <random>
@@ -304,6 +305,38 @@ TEST(ProceduralMotion, SpeedLikeDexter1WithinLimitsAndDeterministic) {
   }
   options.theme = "juggling";
   EXPECT_THROW(ProceduralMotion(Subject0(), options, 1), std::invalid_argument);
+}
+
+// The palm's frame-to-frame motion, mm: the median over the frames.
+double MedianPalmStep(const std::vector<SubjectPose>& poses) {
+  std::vector<double> steps;
+  for (size_t f = 1; f < poses.size(); ++f)
+    steps.push_back((poses[f].wrist_in_camera_mm - poses[f - 1].wrist_in_camera_mm).norm());
+  std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
+  return steps[steps.size() / 2];
+}
+
+TEST(ProceduralMotion, GlobalPaceMovesTheSameWaypointsFaster) {
+  const SubjectHand subject = MakeSubject(SubjectMeasurementsOf(6));
+  MotionOptions options;
+  const auto slow = ProceduralMotion(subject, options, 9);
+  options.global_pace = 1.5;
+  const auto fast = ProceduralMotion(subject, options, 9);
+  ASSERT_EQ(fast.size(), slow.size());
+  // The same start and articulation; the palm about 1.5 times faster.
+  EXPECT_TRUE(fast[0].wrist_in_camera_mm.isApprox(slow[0].wrist_in_camera_mm, 1e-12));
+  EXPECT_TRUE(fast[0].camera_from_wrist.isApprox(slow[0].camera_from_wrist, 1e-12));
+  for (int d = 0; d < kDigits; ++d)
+    for (int k = 0; k < kSegments; ++k)
+      EXPECT_EQ(fast[300].joint_rotvec[d][k], slow[300].joint_rotvec[d][k]) << d << " " << k;
+  const double ratio = MedianPalmStep(fast) / MedianPalmStep(slow);
+  EXPECT_GT(ratio, 1.3);
+  EXPECT_LT(ratio, 1.7);
+  for (double bad : {0.0, -1.0, std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::quiet_NaN()}) {
+    options.global_pace = bad;
+    EXPECT_THROW(ProceduralMotion(subject, options, 9), std::invalid_argument) << bad;
+  }
 }
 
 TEST(SynthDexter, SameSeedGivesIdenticalBytesAndReaderPicksAsIs) {

@@ -161,6 +161,9 @@ std::vector<SubjectPose> ProceduralMotion(const SubjectHand& subject, const Moti
   const auto& themes = MotionThemes();
   if (std::find(themes.begin(), themes.end(), options.theme) == themes.end())
     throw std::invalid_argument(fmt::format("unknown motion theme '{}'", options.theme));
+  if (!(options.global_pace > 0) || !std::isfinite(options.global_pace))
+    throw std::invalid_argument(
+        fmt::format("motion global_pace must be finite and > 0, not {}", options.global_pace));
   Draw draw(seed);
   const int n = options.frames;
   auto speed = [&](int f) { return f < options.slow_frames ? 0.6 : 1.0; };
@@ -195,7 +198,8 @@ std::vector<SubjectPose> ProceduralMotion(const SubjectHand& subject, const Moti
     palm_keys.push_back(centre + Eigen::Vector3d(draw.Uniform(-80, 80), draw.Uniform(-45, 45),
                                                  draw.Uniform(-55, 60)));
     turn_keys.push_back(RandomTurn(draw, fast));
-    const double seconds = fast ? draw.Uniform(0.15, 0.35) : draw.Uniform(0.25, 0.75);
+    const double seconds = (fast ? draw.Uniform(0.15, 0.35) : draw.Uniform(0.25, 0.75)) /
+                           options.global_pace;
     key_frame.push_back(key_frame.back() + std::max(2, static_cast<int>(seconds * options.fps /
                                                                         speed(key_frame.back()))));
   }

@@ -7,7 +7,8 @@
 // waypoints of the palm's position and of the hand's rotation (in-plane turns, tilts, the
 // palm turned sideways, now and then a fast turn of up to 100 deg), reached with
 // a spline through them. Like Dexter 1, the first `slow_frames` frames move at
-// about half the speed of the rest.
+// about half the speed of the rest. `global_pace` speeds the global motion up (the same
+// waypoints, reached that many times sooner).
 #pragma once
 
 #include <cstdint>
@@ -23,12 +24,14 @@ struct MotionOptions {
   int slow_frames = 250;
   double fps = 25;
   std::string theme = "mixed";  // one of MotionThemes()
+  double global_pace = 1;       // > 0: 1.5 moves the palm about as fast as Dexter 1's labels
 };
 
 const std::vector<std::string>& MotionThemes();  // waves, spreads, pinches, counting, fists, mixed
 
 // One pose per frame, within the subject's joint limits; the same seed gives the same
-// motion. Throws std::invalid_argument for an unknown theme.
+// motion. Throws std::invalid_argument for an unknown theme or a global_pace that is not
+// finite and > 0.
 std::vector<SubjectPose> ProceduralMotion(const SubjectHand& subject, const MotionOptions& options,
                                           uint64_t seed);
 

@@ -36,10 +36,12 @@ int RunSynthDev(const SynthCommandOptions& o) {
   options.out_dir = o.out_dir;
   options.seed = o.seed;
   options.max_frames = o.max_frames;
+  options.pace = o.pace;
   if (o.mirror) options.side = HandSide::kLeft;
   const auto start = std::chrono::steady_clock::now();
   const int frames = GenerateSynthDev(options, PrintProgress);
-  fmt::print("synth: wrote the development set, {} frames, to {} in {:.1f} s\n", frames, o.out_dir,
+  fmt::print("synth: wrote the development set{}, {} frames, to {} in {:.1f} s\n",
+             o.pace != 1 ? fmt::format(" at global pace {}", o.pace) : "", frames, o.out_dir,
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return 0;
 }

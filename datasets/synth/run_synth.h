@@ -14,6 +14,7 @@ struct SynthCommandOptions {
   bool two_hands = false;       // the two-hand set (synthtwohands; with dev synthtwohands_dev)
   bool alone = false;           // two_hands only: each hand alone (<seq>_right, <seq>_left)
   bool mirror = false;          // synthdexter or synthdev as a left hand (scene_mirror.h)
+  double pace = 1;              // dev only, not two_hands: synth_dev.h's pace
   std::string annotations_dir;  // the Dexter 1 label files (synthdexter, synthtwohands)
   // synthdexter only: the subject (0 = its default), a subset.
   int subject = 0;

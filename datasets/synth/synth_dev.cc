@@ -19,9 +19,11 @@ uint64_t SequenceSeed(uint64_t seed, size_t sequence) { return seed * 7919 + seq
 
 }  // namespace
 
-SyntheticHand SynthDevHand(size_t sequence, uint64_t seed, int frames, HandSide side) {
+SyntheticHand SynthDevHand(size_t sequence, uint64_t seed, int frames, HandSide side,
+                           double pace) {
   MotionOptions motion;
   motion.frames = frames;
+  motion.global_pace = pace;
   motion.theme = MotionThemes().at(sequence);
   SyntheticHand hand{side, MakeSubject(SubjectMeasurementsOf(static_cast<int>(sequence) + 1)), {}};
   hand.poses = ProceduralMotion(hand.subject, motion, SequenceSeed(seed, sequence));
@@ -44,7 +46,7 @@ int GenerateSynthDev(const SynthDevOptions& options,
     const uint64_t seed = SequenceSeed(options.seed, i);
     SyntheticSequence sequence;
     sequence.name = fmt::format("{}_s{}", themes[i], subject_id);
-    SyntheticHand hand = SynthDevHand(i, options.seed, frames, options.side);
+    SyntheticHand hand = SynthDevHand(i, options.seed, frames, options.side, options.pace);
     const SubjectMeasurements measurements = hand.subject.measurements;
     sequence.hands.push_back(std::move(hand));
     NoiseRng wall(seed ^ 0xA11ull);
@@ -81,6 +83,8 @@ int GenerateSynthDev(const SynthDevOptions& options,
       {"subjects", subjects},
       {"noise", NoiseJson(options.noise)},
       {"sequences", sequences}};
+  // Only a faster set says so (synthdev's file stays as it was before the pace).
+  if (options.pace != 1) info["global_pace"] = options.pace;
   // Only a mirrored set says so: the right-hand one's file stays as it was before left hands.
   if (options.side == HandSide::kLeft) {
     info["side"] = std::string(HandSideName(options.side));

@@ -24,14 +24,18 @@ struct SynthDevOptions {
   // kLeft: every sequence as a left hand, the right hand's scene (and wall) mirrored in the
   // camera frame's x, its labels in <seq>/annotations/left/ (dexter_reader.h).
   HandSide side = HandSide::kRight;
+  // The global motion's pace (procedural_motion.h's global_pace): 1 for synthdev, 1.5 for
+  // synthdev_fast, whose palm moves about as fast as in Dexter 1's labels.
+  double pace = 1;
   TofNoiseOptions noise;
 };
 
 // Sequence i's hand (0-based, i < MotionThemes().size()): subject i + 1 as a hand of
-// `side`, moving through theme i's procedural motion for `frames` frames, drawn with the
-// set's seed. What GenerateSynthDev renders, for a test that needs a sequence's poses
-// without its files.
-SyntheticHand SynthDevHand(size_t sequence, uint64_t seed, int frames, HandSide side);
+// `side`, moving through theme i's procedural motion for `frames` frames at `pace`, drawn
+// with the set's seed. What GenerateSynthDev renders, for a test that needs a sequence's
+// poses without its files.
+SyntheticHand SynthDevHand(size_t sequence, uint64_t seed, int frames, HandSide side,
+                           double pace = 1);
 
 // Writes one sequence per motion theme, sequence i (0-based) with subject i + 1, under
 // options.out_dir (camera.json, synth_info.json with the subjects' measurements and each
