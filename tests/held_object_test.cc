@@ -119,7 +119,9 @@ TEST_F(HeldObjectTest, TheTrackerKeepsTheBallOfTheFirstFrame) {
     }
   }
   // A first fit below held.min_iou finds none: a fit gone wrong leaves hand data unexplained.
-  Tracker strict(camera_, TrackerConfig{.hands = config.hands});
+  TrackerConfig strict_config;
+  strict_config.hands = config.hands;
+  Tracker strict(camera_, strict_config);
   strict.Step(Scene(theta_, 30));
   EXPECT_EQ(strict.held_object_gaussians(), 0);
 }

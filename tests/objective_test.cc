@@ -344,9 +344,10 @@ TEST_F(ObjectiveTest, SimilarityWithAndWithoutTheSigmaTableEqualsReference) {
     const ImageMixture mixture = MakeImageMixture(gaussians);
     ASSERT_EQ(mixture.sigma2_levels_complete, sigmas <= ImageMixture::kMaxSigmaLevels);
     for (const double s2 : mixture.sigma2_px2) {
-      if (mixture.sigma2_levels_complete)
+      if (mixture.sigma2_levels_complete) {
         EXPECT_NE(std::find(mixture.sigma2_levels.begin(), mixture.sigma2_levels.end(), s2),
                   mixture.sigma2_levels.end());
+      }
     }
     const ObjectiveOptions o = Only({"sim"});
     ObjectiveContext ctx = Context(o);
