@@ -78,7 +78,11 @@ int GenerateSynthDev(const SynthDevOptions& options,
   nlohmann::json info = {
       {"dataset", "synthdev"},
       {"role", "development"},
-      {"motion", "procedural (datasets/synth/procedural_motion.h), not Dexter 1's"},
+      {"motion", options.pace == 1
+                     ? std::string("procedural (datasets/synth/procedural_motion.h), not Dexter 1's")
+                     : fmt::format("procedural (datasets/synth/procedural_motion.h), not Dexter "
+                                   "1's, its global motion {} times faster than synthdev's",
+                                   options.pace)},
       {"seed", options.seed},
       {"subjects", subjects},
       {"noise", NoiseJson(options.noise)},
