@@ -2,10 +2,10 @@
 # Regenerates every committed result under results/ after a deliberate change of the
 # tracker or its defaults: synthdexter (the test set: eval and ablation), synthtwohands
 # (the two-hand set) and synthtwohands_alone (each of its hands alone, with vs_alone.md),
-# synthdev (the development set) and synthdev_fast (its faster motion), synthtwohands_dev and synthtwohands_dev_alone (the
-# two-hand development set), the sensitivity of synthdev's and synthdexter's figures to a
-# jitter of the depth (make sensitivity), the regression reference, the real frames and
-# the real sequences.
+# synthdev (the development set), synthdev_fast (the same with Dexter 1's palm speed),
+# synthtwohands_dev and synthtwohands_dev_alone (the two-hand development set), the
+# sensitivity of synthdev's and synthdexter's figures to a jitter of the depth (make
+# sensitivity), the regression reference, the real frames and the real sequences.
 # Run from a clean work tree (the results record the git revision; a dirty tree shows as
 # "-dirty"), then review and commit results/.
 # Usage: scripts/update_reference_results.sh   (after `make build`)
