@@ -78,10 +78,11 @@ int main(int argc, char** argv) {
                    "Folder of Dexter 1 label files <seq>.txt")
       ->capture_default_str()
       ->check(CLI::ExistingDirectory);
-  CLI::Option* dev_flag = synth->add_flag("--dev", synth_o.dev,
-                  "Write the development set (synthdev: subjects 1-6, procedural motion) "
-                  "instead of synthdexter; with --two-hands the two-hand development set "
-                  "(synthtwohands_dev: subjects 2 and 5, procedural motion)");
+  CLI::Option* dev_flag =
+      synth->add_flag("--dev", synth_o.dev,
+                      "Write the development set (synthdev: subjects 1-6, procedural motion) "
+                      "instead of synthdexter; with --two-hands the two-hand development set "
+                      "(synthtwohands_dev: subjects 2 and 5, procedural motion)");
   CLI::Option* two_hands_flag =
       synth->add_flag("--two-hands", synth_o.two_hands,
                       "Write the two-hand set (synthtwohands: subjects 7 and 8, a left and a "

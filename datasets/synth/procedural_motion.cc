@@ -198,8 +198,8 @@ std::vector<SubjectPose> ProceduralMotion(const SubjectHand& subject, const Moti
     palm_keys.push_back(centre + Eigen::Vector3d(draw.Uniform(-80, 80), draw.Uniform(-45, 45),
                                                  draw.Uniform(-55, 60)));
     turn_keys.push_back(RandomTurn(draw, fast));
-    const double seconds = (fast ? draw.Uniform(0.15, 0.35) : draw.Uniform(0.25, 0.75)) /
-                           options.global_pace;
+    const double seconds =
+        (fast ? draw.Uniform(0.15, 0.35) : draw.Uniform(0.25, 0.75)) / options.global_pace;
     key_frame.push_back(key_frame.back() + std::max(2, static_cast<int>(seconds * options.fps /
                                                                         speed(key_frame.back()))));
   }

@@ -19,8 +19,7 @@ uint64_t SequenceSeed(uint64_t seed, size_t sequence) { return seed * 7919 + seq
 
 }  // namespace
 
-SyntheticHand SynthDevHand(size_t sequence, uint64_t seed, int frames, HandSide side,
-                           double pace) {
+SyntheticHand SynthDevHand(size_t sequence, uint64_t seed, int frames, HandSide side, double pace) {
   MotionOptions motion;
   motion.frames = frames;
   motion.global_pace = pace;
@@ -78,11 +77,12 @@ int GenerateSynthDev(const SynthDevOptions& options,
   nlohmann::json info = {
       {"dataset", "synthdev"},
       {"role", "development"},
-      {"motion", options.pace == 1
-                     ? std::string("procedural (datasets/synth/procedural_motion.h), not Dexter 1's")
-                     : fmt::format("procedural (datasets/synth/procedural_motion.h), not Dexter "
-                                   "1's, its global motion {} times faster than synthdev's",
-                                   options.pace)},
+      {"motion",
+       options.pace == 1
+           ? std::string("procedural (datasets/synth/procedural_motion.h), not Dexter 1's")
+           : fmt::format("procedural (datasets/synth/procedural_motion.h), not Dexter "
+                         "1's, its global motion {} times faster than synthdev's",
+                         options.pace)},
       {"seed", options.seed},
       {"subjects", subjects},
       {"noise", NoiseJson(options.noise)},
