@@ -27,6 +27,13 @@ std::string ReadWholeFile(const fs::path& file) {
   return content;
 }
 
+void CreateFolder(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw DataError(fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
+}
+
 void WriteFileAtomically(const fs::path& file, std::string_view bytes) {
   AtomicFile atomic(file);
   std::ofstream out(atomic.temp_path(), std::ios::binary | std::ios::trunc);

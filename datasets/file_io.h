@@ -43,6 +43,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// Creates `dir` and its parents (nothing when it exists); DataError "<dir>: cannot create
+// the folder: <why>" when that fails.
+void CreateFolder(const std::filesystem::path& dir);
+
 // Removes the temporary files that a killed writer left directly in `dir`
 // (<name>.tmp.<pid> of a process that no longer runs); returns how many.
 int RemoveStaleTemporaryFiles(const std::filesystem::path& dir);

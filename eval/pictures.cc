@@ -259,12 +259,7 @@ std::vector<SequencePictures> WritePictures(const EvalRun& run, const EvalOption
                                             const fs::path& out_dir,
                                             const PictureOptions& pictures) {
   if (run.methods.empty()) return {};
-  std::error_code ec;
-  fs::create_directories(out_dir / "pictures", ec);
-  if (ec) {
-    throw std::runtime_error(fmt::format("{}: cannot create the folder: {}",
-                                         (out_dir / "pictures").string(), ec.message()));
-  }
+  datasets::CreateFolder(out_dir / "pictures");
   // A GIF takes seconds to encode: the likeliest file for a kill to leave half-written.
   datasets::RemoveStaleTemporaryFiles(out_dir / "pictures");
   const MethodRun& primary = run.methods.front();

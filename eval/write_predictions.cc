@@ -1,23 +1,13 @@
 #include "eval/write_predictions.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 
+#include "datasets/file_io.h"
 #include "datasets/prediction_text.h"
 #include "eval/hand_scores.h"
 
 namespace handtrack::eval {
 namespace {
-
-void CreateFolder(const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    throw datasets::DataError(
-        fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
-  }
-}
 
 datasets::JointsFrame Joints(const Fingertips& tips) { return {tips.begin(), tips.end()}; }
 
@@ -35,7 +25,7 @@ std::optional<HandSide> CommonSide(const SequenceRun& s) {
 void WritePredictions(const EvalRun& run, const std::filesystem::path& out_dir) {
   for (const MethodRun& m : run.methods) {
     const std::filesystem::path dir = out_dir / "predictions" / m.name;
-    CreateFolder(dir);
+    datasets::CreateFolder(dir);
     for (size_t k = 0; k < m.sequences.size(); ++k) {
       const SequenceRun& s = m.sequences[k];
       const bool two_hands =
@@ -46,7 +36,7 @@ void WritePredictions(const EvalRun& run, const std::filesystem::path& out_dir) 
           std::vector<datasets::JointsFrame> frames;
           for (const MethodFrame& f : s.frames) frames.push_back(Joints(*HandTips(f, side)));
           const std::filesystem::path side_dir = dir / std::string(HandSideName(side));
-          CreateFolder(side_dir);
+          datasets::CreateFolder(side_dir);
           datasets::WritePredictionText(side_dir / (s.name + ".txt"), frames);
         }
         continue;
@@ -59,7 +49,7 @@ void WritePredictions(const EvalRun& run, const std::filesystem::path& out_dir) 
       std::filesystem::path folder = dir;
       if (labels_two && side) {
         folder /= std::string(HandSideName(*side));
-        CreateFolder(folder);
+        datasets::CreateFolder(folder);
       }
       datasets::WritePredictionText(folder / (s.name + ".txt"), frames);
     }

@@ -1,5 +1,6 @@
 // Atomic writes (datasets/file_io.h): the whole file or the old one, never a temporary
-// file left behind, and the temporary files of a killed writer cleaned up.
+// file left behind, and the temporary files of a killed writer cleaned up; folders made
+// with an error that names them.
 #include "datasets/file_io.h"
 
 #include <gmock/gmock.h>
@@ -61,6 +62,17 @@ TEST(AtomicWrite, AFailedWriteKeepsTheOldFile) {
 
   EXPECT_THAT(DataErrorOf([&] { WriteFileAtomically(folder.path() / "no" / "x.json", "{}"); }),
               HasSubstr("x.json: cannot open for writing"));
+}
+
+TEST(CreateFolder, MakesParentsAndNamesTheFolderItCannotMake) {
+  const testing_files::TempFolder folder("file_io_test");
+  CreateFolder(folder.path() / "a" / "b");
+  EXPECT_TRUE(fs::is_directory(folder.path() / "a" / "b"));
+  CreateFolder(folder.path() / "a" / "b");  // already there: nothing to do
+  const fs::path file = folder.path() / "file";
+  WriteFileAtomically(file, "x");
+  EXPECT_THAT(DataErrorOf([&] { CreateFolder(file / "sub"); }),
+              HasSubstr((file / "sub").string() + ": cannot create the folder: "));
 }
 
 TEST(AtomicWrite, StaleTemporaryFilesOfDeadWritersAreRemoved) {
