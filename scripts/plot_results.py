@@ -850,6 +850,11 @@ def main(argv):
                 os.path.join(results_dir, "per_frame.csv")):
             plot_mask_iou(diagnostics, os.path.join(results_dir, "fig_mask_iou.png"))
             return 0
+        if not os.path.isfile(os.path.join(results_dir, "summary.json")) and any(
+                os.path.isdir(os.path.join(results_dir, d)) for d, _ in ABLATION_DIRS):
+            # `make ablation` before any `make eval` into the folder: its figure alone.
+            make_ablation_figures(results_dir, load_paper())
+            return 0
         summary = load_summary(os.path.join(results_dir, "summary.json"))
         per_frame = load_per_frame(os.path.join(results_dir, "per_frame.csv"))
         paper = load_paper()
