@@ -8,6 +8,7 @@
 #include "datasets/synth/tof_noise.h"
 #include "tracker/hand_blob.h"
 #include "tracker/silhouette.h"
+#include "tracker/tip_extrema.h"
 #include "tracker/tracker.h"
 #include "tracker/two_hand_tracker.h"
 
@@ -103,6 +104,23 @@ void BM_Preprocess(benchmark::State& state) {
   state.counters["image_gaussians"] = static_cast<double>(n);
 }
 BENCHMARK(BM_Preprocess)->Unit(benchmark::kMicrosecond);
+
+// E_tip's fingertip candidates (tip_extrema.h) on the scene's mixture, from its palm.
+void BM_GeodesicExtrema(benchmark::State& state) {
+  const Scene& s = TheScene();
+  const Eigen::Isometry3d palm =
+      ForwardKinematics(s.model.shape, s.theta).camera_from_bone[kPalmBone];
+  size_t found = 0;
+  for (auto _ : state) {
+    const std::vector<TipExtremum> e = GeodesicExtrema(
+        s.image, palm * PalmCentreInHand(s.model), -palm.linear().col(1), 6, 50);
+    found = e.size();
+    benchmark::DoNotOptimize(e.data());
+  }
+  state.counters["extrema"] = static_cast<double>(found);
+  Counters(state, s);
+}
+BENCHMARK(BM_GeodesicExtrema)->Unit(benchmark::kMicrosecond);
 
 // Only term `index` of kEnergyTerms switched on.
 ObjectiveOptions OnlyTerm(size_t index) {

@@ -31,6 +31,7 @@ ht_add_test(score_test handtrack::eval GTest::gmock)
 ht_add_test(htrack_dexter1_test handtrack::eval)
 ht_add_test(objective_test handtrack::tracker)
 ht_add_test(energy_terms_test handtrack::tracker GTest::gmock)
+ht_add_test(tip_extrema_test handtrack::tracker)
 ht_add_test(failure_detector_test handtrack::tracker)
 ht_add_test(hand_side_test handtrack::tracker)
 # The two-hand tracker test reads eval/configs/two_hands.json (eval/config_io.h).

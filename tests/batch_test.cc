@@ -17,7 +17,7 @@ using ::testing::HasSubstr;
 
 TEST(Ablation, ProgressiveThenLeaveOneOut) {
   const std::vector<NamedConfig> c = AblationConfigs(TrackerConfig{});
-  ASSERT_EQ(c.size(), 8u);
+  ASSERT_EQ(c.size(), 9u);
   EXPECT_EQ(c[0].name, "sim");
   EXPECT_FALSE(c[0].config.objective.term("col").on || c[0].config.objective.term("dan").on ||
                c[0].config.objective.term("lim").on || c[0].config.objective.term("smo").on);
@@ -32,6 +32,9 @@ TEST(Ablation, ProgressiveThenLeaveOneOut) {
   EXPECT_EQ(c[7].name, "all-smo");
   EXPECT_FALSE(c[7].config.objective.term("smo").on);
   EXPECT_TRUE(c[7].config.objective.term("sim").on && c[7].config.objective.term("lim").on);
+  EXPECT_EQ(c[8].name, "all-tip");
+  EXPECT_FALSE(c[8].config.objective.term("tip").on);
+  EXPECT_FALSE(c[1].config.objective.term("tip").on) << "Fig. 6's rows are the paper's terms";
 }
 
 TEST(Sweep, CartesianGridLastKeyFastest) {

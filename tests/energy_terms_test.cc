@@ -78,6 +78,9 @@ class EnergyTermsSceneTest : public ::testing::Test {
     moved_[FingerParam(kIndex, 1)] = -1.0, moved_[FingerParam(kMiddle, 0)] = -0.6;
     previous_ = theta_, previous2_ = theta_;
     previous2_[0] -= 20;
+    // Beyond the index and middle fingertips, where no model Gaussian reaches.
+    const SkeletonPose pose = ForwardKinematics(model_.shape, theta_);
+    for (int f : {kIndex, kMiddle}) tips_.push_back(pose.tip_in_camera[f] + Eigen::Vector3d(0, -18, -8));
   }
   ObjectiveContext Context(const ObjectiveOptions& options) const {
     ObjectiveContext ctx{&image_,
@@ -88,9 +91,11 @@ class EnergyTermsSceneTest : public ::testing::Test {
                          {},
                          {}};
     ctx.previous = previous_, ctx.previous2 = previous2_;
+    ctx.tip_extrema = &tips_;
     return ctx;
   }
   HandModel model_ = MakeHandModel();
+  std::vector<Eigen::Vector3d> tips_;  // E_tip's candidates
   CameraIntrinsics camera_;
   HandPose theta_, moved_, previous_, previous2_;
   ImageMixture image_;
@@ -121,12 +126,12 @@ TEST_F(EnergyTermsSceneTest, ASwitchedOffTermIsNotEvaluated) {
 TEST_F(EnergyTermsSceneTest, TotalIsTheWeightedSum) {
   ObjectiveOptions o;
   o.term("col").weight = 3, o.term("dan").weight = 0.5, o.term("lim").weight = 2;
-  o.term("smo").weight = 0.25;
+  o.term("smo").weight = 0.25, o.term("tip").weight = 0.7;
   const ObjectiveTerms t = EvaluateObjective(Context(o), moved_);
-  EXPECT_NEAR(
-      t.total,
-      t.of("sim") - 3 * t.of("col") - 0.5 * t.of("dan") - 2 * t.of("lim") - 0.25 * t.of("smo"),
-      1e-12);
+  EXPECT_NEAR(t.total,
+              t.of("sim") - 3 * t.of("col") - 0.5 * t.of("dan") - 2 * t.of("lim") -
+                  0.25 * t.of("smo") - 0.7 * t.of("tip"),
+              1e-12);
   EXPECT_EQ(t.total, WeightedTotal(t, o));
 }
 

@@ -101,6 +101,28 @@ TEST_F(ObjectiveTest, DanglingGradient) {
   ExpectGradientMatches(Context(o), theta);
 }
 
+TEST_F(ObjectiveTest, TipGradient) {
+  ObjectiveOptions o = Only({"tip"});
+  o.term("tip").weight = 1;
+  HandPose theta = truth_;
+  theta[FingerParam(kIndex, 1)] += 0.4, theta[FingerParam(kRing, 0)] += 0.1;
+  // Candidates beyond the true fingertips, where no model Gaussian reaches, and one that
+  // no fingertip is near (it pulls nothing: capped).
+  const SkeletonPose pose = ForwardKinematics(model_.shape, truth_);
+  std::vector<Eigen::Vector3d> tips;
+  for (int f = 0; f < kNumFingers; ++f)
+    tips.push_back(pose.tip_in_camera[f] + Eigen::Vector3d(0, -18, -8));
+  tips.push_back(Eigen::Vector3d(0, 0, 1000));
+  ObjectiveContext ctx = Context(o);
+  ctx.tip_extrema = &tips;
+  const double far_only = 1.0 / static_cast<double>(tips.size());
+  ASSERT_GT(EvaluateObjective(ctx, theta).of("tip"), far_only + 1e-3);
+  ExpectGradientMatches(ctx, theta);
+  // A candidate within a model Gaussian's reach is explained: it adds nothing.
+  tips = {pose.tip_in_camera[kMiddle]};
+  EXPECT_EQ(EvaluateObjective(ctx, truth_).of("tip"), 0);
+}
+
 TEST_F(ObjectiveTest, DanglingRampBothRegimes) {
   const ObjectiveOptions o = Only({"dan"});
   for (double dz : {-30.0, -60.0}) {  // gaps in the quadratic (10..30 mm) and the linear part

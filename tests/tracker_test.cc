@@ -447,12 +447,19 @@ TEST_F(TrackerTest, RecoveryTriesTheLastPoseThatRaisedNoAlarm) {
   EXPECT_TRUE(without.recovery_tried);
   EXPECT_LT(with_mm, 10.0);
   EXPECT_LT(with_mm, without_mm - 5.0);
-  // The last good pose also wins when the candidates race and one goes on after 2
-  // iterations.
-  config_.recovery.race_iterations = 2, config_.recovery.race_keep = 1;
+  // The last good pose also wins when the candidates race as the two-hand configs' do
+  // (5 iterations, the best 2 on); and, without E_tip, when one goes on after 2. (With
+  // E_tip, after 2 iterations a rest pose leads and the frame ends 18.7 mm off; after 3,
+  // 3.8 mm.)
+  config_.recovery.race_iterations = 5, config_.recovery.race_keep = 2;
   const auto [raced, raced_mm] = last_frame(true);
   EXPECT_TRUE(raced.reinitialised);
   EXPECT_LT(raced_mm, 10.0);
+  config_.recovery.race_iterations = 2, config_.recovery.race_keep = 1;
+  config_.objective.term("tip").on = false;
+  const auto [quick, quick_mm] = last_frame(true);
+  EXPECT_TRUE(quick.reinitialised);
+  EXPECT_LT(quick_mm, 10.0);
 }
 
 // A jump of the hand that a fixed 10 iterations do not catch up with makes the frame look

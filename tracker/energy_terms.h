@@ -39,15 +39,21 @@ double CollisionTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
 double DanglingTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
 double LimitTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
 double SmoothnessTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
+// Not the paper's: fingertip candidates found in the data pull the model's fingertips
+// (tip_term.cc; paper.json switches it off).
+double TipTerm(const TermInput&, double, TermGradient*, ObjectiveTerms&);
 
-// E = E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo, with the paper's weights;
+// E = E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo - w_t E_tip, with the paper's
+// weights (and w_t 0.1: on synthdev's four draws x 2 jitter seeds 10.49 mm against 10.94,
+// without recovery 14.94 against 19.88; README, The tracker);
 // evaluated, and summed, in this order.
-inline constexpr std::array<EnergyTerm, 5> kEnergyTerms = {{
+inline constexpr std::array<EnergyTerm, 6> kEnergyTerms = {{
     {"sim", "terms.sim", "", 1.0, &SimilarityTerm},
     {"col", "terms.col", "weights.col", 1.0, &CollisionTerm},
     {"dan", "terms.dan", "weights.dan", 0.1, &DanglingTerm},
     {"lim", "terms.lim", "weights.lim", 0.2, &LimitTerm},
     {"smo", "terms.smo", "weights.smo", 1.0, &SmoothnessTerm},
+    {"tip", "terms.tip", "weights.tip", 0.1, &TipTerm},
 }};
 inline constexpr size_t kNumEnergyTerms = kEnergyTerms.size();
 

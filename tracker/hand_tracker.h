@@ -153,6 +153,7 @@ class HandTracker {
     OtherHand near_other;                     // the other hand's Gaussians in `near`, or
                                               // of one hand its held object, posed
     std::vector<double> in_view;              // hands.occlusion: of this hand, at `predicted`
+    std::vector<Eigen::Vector3d> tip_extrema;  // E_tip's candidates (tip_extrema.h)
   };
   // The stages of Step: preprocessing (the filtered frame, in filtered_), the first
   // frame's start hypotheses or the prediction from the last two poses, the first frame's

@@ -1,6 +1,6 @@
 // The tracking objective (the paper's Eqs. 3-9), to be maximised over the pose theta:
 //
-//   E = E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo
+//   E = E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo - w_t E_tip
 //
 // E_sim  Similarity of the image mixture C_I and the projected model C_h:
 //        (1 / E(C_I, C_I)) sum_{i in C_I} sum_{j in C_h} Delta(i, j) D_ij, with D_ij the
@@ -25,6 +25,9 @@
 //        difference theta_t - 2 theta_{t-1} + theta_{t-2}, angles in rad, translations in mm
 //        times smo_translation_per_mm; for the global rotation, the change of the angular
 //        velocity log(R_{t-1}^T R_t) - log(R_{t-2}^T R_{t-1}). Zero without two past poses.
+// E_tip  Fingertips found in the data (not the paper's): the frame's geodesic extrema
+//        (tip_extrema.h) that no model Gaussian reaches each pull the nearest model
+//        fingertip Gaussian (tip_term.cc). Zero without candidates (the first frame).
 // With another hand in the context (two hands), E_sim and E_col gain its cross terms
 // (other_hand.h).
 //
@@ -71,6 +74,8 @@ struct ObjectiveContext {
   // Gaussian by w_j: a part hidden behind the other hand is neither owed data nor dangling.
   // Null: every w_j = 1.
   const std::vector<double>* visibility = nullptr;
+  // E_tip: fingertip candidates of this frame's data (tip_extrema.h), camera frame (mm).
+  const std::vector<Eigen::Vector3d>* tip_extrema = nullptr;
 };
 
 // A 3D model Gaussian (centre c, sigma) projected as E_sim defines it: mu = K c,
@@ -93,7 +98,7 @@ double Overlap3d(const Eigen::Vector3d& d, double sigma1, double sigma2);
 // E(C_h, C_h) at the rest pose, every sigma times sigma_scale.
 double ModelSelfOverlap(const HandModel& model, double sigma_scale);
 
-// E from its terms: E_sim - w_c E_col - w_d E_dan - w_l E_lim - w_s E_smo, a term that is
+// E from its terms: E_sim - w_c E_col - ... - w_t E_tip, a term that is
 // switched off (ObjectiveOptions::terms) weighing 0. The one place the total is written.
 double WeightedTotal(const ObjectiveTerms& terms, const ObjectiveOptions& options);
 
