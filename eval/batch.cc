@@ -22,9 +22,9 @@
 namespace handtrack::eval {
 namespace {
 
-// base with the terms of an ablation's name on and the others off: "all", "all-<key>"
-// (all but that one) or keys joined by '+' ("sim+lim+smo"; the keys of energy_terms.h's
-// kEnergyTerms).
+// base with the terms of an ablation's name on and the others off: "all" (every term the
+// base has on), "all-<key>" (all of those but that one) or keys joined by '+'
+// ("sim+lim+smo"; the keys of energy_terms.h's kEnergyTerms).
 TrackerConfig WithTerms(TrackerConfig c, std::string_view name) {
   const bool all = name == "all" || name.starts_with("all-");
   std::vector<std::string_view> named;  // the keys the name lists, or leaves out of "all"
@@ -43,7 +43,8 @@ TrackerConfig WithTerms(TrackerConfig c, std::string_view name) {
       throw std::logic_error(fmt::format("ablation {}: no term {}", name, key));
   }
   for (size_t i = 0; i < kNumEnergyTerms; ++i)
-    c.objective.terms[i].on = listed(kEnergyTerms[i].key) != all;
+    c.objective.terms[i].on =
+        all ? c.objective.terms[i].on && !listed(kEnergyTerms[i].key) : listed(kEnergyTerms[i].key);
   return c;
 }
 
@@ -106,7 +107,8 @@ std::pair<double, double> TableFramesAndPctBelow25(const nlohmann::json& seq) {
 std::vector<NamedConfig> AblationConfigs(const TrackerConfig& base) {
   std::vector<std::string> names = {"sim", "sim+lim+smo", "sim+lim+smo+col", "all"};
   for (const EnergyTerm& term : kEnergyTerms)
-    if (term.key != "sim") names.push_back(fmt::format("all-{}", term.key));
+    if (term.key != "sim" && base.objective.term(term.key).on)
+      names.push_back(fmt::format("all-{}", term.key));
   std::vector<NamedConfig> configs;
   for (const std::string& name : names) configs.push_back({name, WithTerms(base, name)});
   return configs;

@@ -35,6 +35,15 @@ TEST(Ablation, ProgressiveThenLeaveOneOut) {
   EXPECT_EQ(c[8].name, "all-tip");
   EXPECT_FALSE(c[8].config.objective.term("tip").on);
   EXPECT_FALSE(c[1].config.objective.term("tip").on) << "Fig. 6's rows are the paper's terms";
+  // "all" is every term of the base: of the paper's method (E_tip off), its five.
+  TrackerConfig paper;
+  paper.objective.term("tip").on = false;
+  const std::vector<NamedConfig> p = AblationConfigs(paper);
+  ASSERT_EQ(p.size(), 8u);
+  EXPECT_EQ(p[3].name, "all");
+  EXPECT_FALSE(p[3].config.objective.term("tip").on);
+  EXPECT_TRUE(p[3].config.objective.term("smo").on);
+  EXPECT_EQ(p[7].name, "all-smo");
 }
 
 TEST(Sweep, CartesianGridLastKeyFastest) {
