@@ -112,8 +112,9 @@ void BM_GeodesicExtrema(benchmark::State& state) {
       ForwardKinematics(s.model.shape, s.theta).camera_from_bone[kPalmBone];
   size_t found = 0;
   for (auto _ : state) {
-    const std::vector<TipExtremum> e = GeodesicExtrema(
-        s.image, palm * PalmCentreInHand(s.model), -palm.linear().col(1), 6, 50);
+    const std::vector<TipExtremum> e =
+        GeodesicExtrema(s.image, palm * PalmCentreInHand(s.model), -palm.linear().col(1),
+                        kTipCandidates, kTipMinGeodesicMm);
     found = e.size();
     benchmark::DoNotOptimize(e.data());
   }

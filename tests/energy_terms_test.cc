@@ -80,7 +80,8 @@ class EnergyTermsSceneTest : public ::testing::Test {
     previous2_[0] -= 20;
     // Beyond the index and middle fingertips, where no model Gaussian reaches.
     const SkeletonPose pose = ForwardKinematics(model_.shape, theta_);
-    for (int f : {kIndex, kMiddle}) tips_.push_back(pose.tip_in_camera[f] + Eigen::Vector3d(0, -18, -8));
+    for (int f : {kIndex, kMiddle})
+      tips_.push_back(pose.tip_in_camera[f] + Eigen::Vector3d(0, -18, -8));
   }
   ObjectiveContext Context(const ObjectiveOptions& options) const {
     ObjectiveContext ctx{&image_,

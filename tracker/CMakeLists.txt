@@ -30,9 +30,9 @@ add_library(handtrack_tracker
   preprocess.cc
   silhouette.cc
   similarity_term.cc
+  smoothness_term.cc
   tip_extrema.cc
   tip_term.cc
-  smoothness_term.cc
   tracker.cc
   tracker_config.cc
   two_hand_tracker.cc

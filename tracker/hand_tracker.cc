@@ -272,14 +272,14 @@ HandTracker::FrameData HandTracker::PrepareData(const DepthImage& depth,
 ObjectiveContext HandTracker::Context(FrameData& data) const {
   ObjectiveContext ctx{&data.image,         &camera_, &model_, &config_.objective,
                        model_self_overlap_, {},       {}};
-  const TermSetting& tip = config_.objective.terms[TermIndex("tip")];
+  const TermSetting& tip = config_.objective.term("tip");
   if (initialised_ && tip.on && tip.weight > 0) {
     // From the predicted palm, towards its fingers (the hand frame's y points to the wrist).
     const Eigen::Isometry3d palm =
         ForwardKinematics(model_.shape, data.predicted).camera_from_bone[kPalmBone];
-    for (const TipExtremum& e : GeodesicExtrema(data.image, palm * PalmCentreInHand(model_),
-                                                -palm.linear().col(1), kTipCandidates,
-                                                kTipMinGeodesicMm))
+    for (const TipExtremum& e :
+         GeodesicExtrema(data.image, palm * PalmCentreInHand(model_), -palm.linear().col(1),
+                         kTipCandidates, kTipMinGeodesicMm))
       data.tip_extrema.push_back(e.point_in_camera);
     ctx.tip_extrema = &data.tip_extrema;
   }
