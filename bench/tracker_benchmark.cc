@@ -110,11 +110,12 @@ void BM_GeodesicExtrema(benchmark::State& state) {
   const Scene& s = TheScene();
   const Eigen::Isometry3d palm =
       ForwardKinematics(s.model.shape, s.theta).camera_from_bone[kPalmBone];
+  const ObjectiveOptions tip;  // its defaults
   size_t found = 0;
   for (auto _ : state) {
     const std::vector<TipExtremum> e =
         GeodesicExtrema(s.image, palm * PalmCentreInHand(s.model), -palm.linear().col(1),
-                        kTipCandidates, kTipMinGeodesicMm);
+                        tip.tip_candidates, tip.tip_min_geodesic_mm);
     found = e.size();
     benchmark::DoNotOptimize(e.data());
   }

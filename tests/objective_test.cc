@@ -116,8 +116,20 @@ TEST_F(ObjectiveTest, TipGradient) {
   ObjectiveContext ctx = Context(o);
   ctx.tip_extrema = &tips;
   const double far_only = 1.0 / static_cast<double>(tips.size());
-  ASSERT_GT(EvaluateObjective(ctx, theta).of("tip"), far_only + 1e-3);
+  const double pull = EvaluateObjective(ctx, theta).of("tip");
+  ASSERT_GT(pull, far_only + 1e-3);
   ExpectGradientMatches(ctx, theta);
+  // tip.reach_mm: a longer reach pulls less for the same gaps; tip.explained_mm: with a
+  // reach beyond every candidate, all are explained.
+  o.tip_reach_mm = 300;
+  ctx = Context(o), ctx.tip_extrema = &tips;
+  EXPECT_LT(EvaluateObjective(ctx, theta).of("tip"), pull);
+  ExpectGradientMatches(ctx, theta);
+  o.tip_explained_mm = 2000;
+  ctx = Context(o), ctx.tip_extrema = &tips;
+  EXPECT_EQ(EvaluateObjective(ctx, theta).of("tip"), 0);
+  o = Only({"tip"}), o.term("tip").weight = 1;
+  ctx = Context(o), ctx.tip_extrema = &tips;
   // A candidate within a model Gaussian's reach is explained: it adds nothing.
   tips = {pose.tip_in_camera[kMiddle]};
   EXPECT_EQ(EvaluateObjective(ctx, truth_).of("tip"), 0);

@@ -244,6 +244,14 @@ TEST(TrackerConfig, ChecksNameTheBadKeyAndRejectInfinities) {
   EXPECT_NE(message(c).find("smoothness.translation_per_mm"), std::string::npos) << message(c);
   c = {}, c.objective.dan_far_mm = inf;
   EXPECT_NE(message(c).find("dangling.far_mm"), std::string::npos) << message(c);
+  c = {}, c.objective.tip_candidates = 0;
+  EXPECT_NE(message(c).find("tip.candidates"), std::string::npos) << message(c);
+  c = {}, c.objective.tip_min_geodesic_mm = -1;
+  EXPECT_NE(message(c).find("tip.min_geodesic_mm"), std::string::npos) << message(c);
+  c = {}, c.objective.tip_explained_mm = inf;
+  EXPECT_NE(message(c).find("tip.explained_mm"), std::string::npos) << message(c);
+  c = {}, c.objective.tip_reach_mm = 0;
+  EXPECT_NE(message(c).find("tip.reach_mm"), std::string::npos) << message(c);
   c = {}, c.preprocess.quadtree_c_mm = inf;
   EXPECT_NE(message(c).find("quadtree.c_mm"), std::string::npos) << message(c);
   c = {}, c.preprocess.first_frame_max_leaf_px = 12;

@@ -279,7 +279,8 @@ ObjectiveContext HandTracker::Context(FrameData& data) const {
         ForwardKinematics(model_.shape, data.predicted).camera_from_bone[kPalmBone];
     for (const TipExtremum& e :
          GeodesicExtrema(data.image, palm * PalmCentreInHand(model_), -palm.linear().col(1),
-                         kTipCandidates, kTipMinGeodesicMm))
+                         config_.objective.tip_candidates,
+                         config_.objective.tip_min_geodesic_mm))
       data.tip_extrema.push_back(e.point_in_camera);
     ctx.tip_extrema = &data.tip_extrema;
   }

@@ -14,10 +14,6 @@
 namespace handtrack {
 
 inline constexpr double kLinkDepthMm = 15;
-// What E_tip asks for (hand_tracker.cc): up to one candidate per finger and one more, each
-// at least as far along the surface as a short finger is long.
-inline constexpr int kTipCandidates = 6;
-inline constexpr double kTipMinGeodesicMm = 50;
 
 struct TipExtremum {
   Eigen::Vector3d point_in_camera;  // mm

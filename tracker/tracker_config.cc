@@ -43,6 +43,10 @@ void ForEachConfigField(TrackerConfig& c,
   fn("dangling.near_mm", &c.objective.dan_near_mm);
   fn("dangling.far_mm", &c.objective.dan_far_mm);
   fn("smoothness.translation_per_mm", &c.objective.smo_translation_per_mm);
+  fn("tip.candidates", &c.objective.tip_candidates);
+  fn("tip.min_geodesic_mm", &c.objective.tip_min_geodesic_mm);
+  fn("tip.explained_mm", &c.objective.tip_explained_mm);
+  fn("tip.reach_mm", &c.objective.tip_reach_mm);
   fn("iterations", &c.optimizer.iterations);
   fn("first_frame_iterations", &c.optimizer.first_frame_iterations);
   fn("max_iterations", &c.optimizer.max_iterations);
@@ -197,6 +201,13 @@ std::optional<std::string> ObjectiveOptions::Check() const {
   if (!(smo_translation_per_mm >= 0 && std::isfinite(smo_translation_per_mm)))
     return Bad("smoothness.translation_per_mm", smo_translation_per_mm,
                "must be a finite value >= 0");
+  if (tip_candidates < 1 || tip_candidates > 20)
+    return Bad("tip.candidates", tip_candidates, "must be in 1..20");
+  for (auto [key, v] : {std::pair{"tip.min_geodesic_mm", tip_min_geodesic_mm},
+                        {"tip.explained_mm", tip_explained_mm}})
+    if (!(v >= 0 && std::isfinite(v))) return Bad(key, v, "must be a finite value >= 0");
+  if (!(tip_reach_mm > 0 && std::isfinite(tip_reach_mm)))
+    return Bad("tip.reach_mm", tip_reach_mm, "must be a finite value > 0");
   return std::nullopt;
 }
 

@@ -79,6 +79,15 @@ struct ObjectiveOptions {
   double collision_sigma_scale = 0.5;
   // E_smo adds angle second differences in rad and translation ones in mm times this.
   double smo_translation_per_mm = 0.01;
+  // E_tip (tip_term.cc, tip_extrema.h): up to tip_candidates fingertip candidates a frame
+  // (one per finger and one more), each at least tip_min_geodesic_mm along the surface from
+  // the palm and from the others (a short finger's length); a candidate within a model
+  // Gaussian's sigma + tip_explained_mm is explained, and an unexplained one pulls the
+  // nearest fingertip, by (gap / tip_reach_mm)^2 up to tip_reach_mm and no more beyond.
+  int tip_candidates = 6;
+  double tip_min_geodesic_mm = 50;
+  double tip_explained_mm = 5;
+  double tip_reach_mm = 30;
 
   // Empty when valid, else a message naming the key and the bad value.
   std::optional<std::string> Check() const;
