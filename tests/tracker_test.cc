@@ -51,7 +51,7 @@ TEST(Preprocess, DepthStepSplitsTheCellAndRangeCutDropsFarPixels) {
   EXPECT_DOUBLE_EQ(m.gaussians[0].depth_mm, 300);
 }
 
-TEST(Preprocess, PartInBoxKeepsTheGaussiansInsideWithTheWholesNormaliser) {
+TEST(Preprocess, PartInBoxKeepsTheGaussiansInsideWithTheWholesOrItsOwnNormaliser) {
   DepthImage depth(64, 32);
   std::fill(depth.depth_mm.begin(), depth.depth_mm.end(), 400.f);
   for (int v = 0; v < 32; ++v)
@@ -61,9 +61,13 @@ TEST(Preprocess, PartInBoxKeepsTheGaussiansInsideWithTheWholesNormaliser) {
   const ImageMixture all =
       BuildImageMixture(FilterDepth(depth, options), Senz3dIntrinsics(), options);
   ASSERT_EQ(all.gaussians.size(), 8u);  // 16 px root cells centred at u = 7.5, 23.5, ...
-  const ImageMixture right = PartInBox(all, PixelBox{33, 0, 63, 31});
+  const ImageMixture right = PartInBox(all, PixelBox{33, 0, 63, 31}, PartNormaliser::kWhole);
   ASSERT_EQ(right.gaussians.size(), 4u);
   EXPECT_EQ(right.self_overlap, all.self_overlap);
+  // With its own normaliser: that of a mixture of its Gaussians alone.
+  const ImageMixture own = PartInBox(all, PixelBox{33, 0, 63, 31}, PartNormaliser::kOwn);
+  EXPECT_DOUBLE_EQ(own.self_overlap, MakeImageMixture(right.gaussians).self_overlap);
+  EXPECT_LT(own.self_overlap, 0.75 * all.self_overlap);
   for (Eigen::Index i = 0; i < right.depth_mm.size(); ++i) {
     EXPECT_EQ(right.depth_mm[i], 450);
     EXPECT_GT(right.u_px[i], 33);
@@ -73,11 +77,11 @@ TEST(Preprocess, PartInBoxKeepsTheGaussiansInsideWithTheWholesNormaliser) {
   EXPECT_EQ(CountDepthBelow<true>(right, 450), 0);
   EXPECT_EQ(CountDepthBelow<false>(right, 450), 4);
   // A box over the whole image keeps everything, bit for bit.
-  const ImageMixture whole = PartInBox(all, PixelBox{0, 0, 63, 31});
+  const ImageMixture whole = PartInBox(all, PixelBox{0, 0, 63, 31}, PartNormaliser::kWhole);
   EXPECT_EQ(whole.self_overlap, all.self_overlap);
   EXPECT_TRUE((whole.u_px == all.u_px).all() && (whole.depth_mm == all.depth_mm).all());
   EXPECT_EQ(whole.depth_bin_start, all.depth_bin_start);
-  EXPECT_TRUE(PartInBox(all, PixelBox{}).gaussians.empty());
+  EXPECT_TRUE(PartInBox(all, PixelBox{}, PartNormaliser::kWhole).gaussians.empty());
 }
 
 TEST(Preprocess, ValidPixelBoxBoundsTheValidPixels) {

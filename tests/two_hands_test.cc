@@ -125,13 +125,15 @@ TEST_F(TwoHandsObjective, DataTheOtherHandExplainsDoNotPayTwice) {
 }
 
 // Each hand is fitted to the part of the frame, and of the other hand, near its prediction
-// (kNearPartGrowth): E and its gradient are those of the whole frame but for the far pairs.
+// (kNearPartGrowth): with the whole's normaliser E and its gradient are those of the whole
+// frame but for the far pairs; with the part's own (the tracker's), E_sim is the whole's
+// scaled by the ratio of the normalisers.
 TEST_F(TwoHandsObjective, TheNearPartHasTheObjectiveOfTheWholeFrame) {
   HandPose theta = right_pose_;
   theta[0] += 4, theta[FingerParam(kIndex, 1)] = 0.3;  // off the data a little, as tracking starts
   const PixelBox near = ModelSilhouetteBox(right_, right_pose_, camera_)
                             .Grown(kNearPartGrowth, camera_.width, camera_.height);
-  const ImageMixture part = PartInBox(image_, near);
+  const ImageMixture part = PartInBox(image_, near, PartNormaliser::kWhole);
   const OtherHand other_part = OtherHandInBox(other_, camera_, near);
   ASSERT_LT(part.gaussians.size(), image_.gaussians.size());
   ASSERT_LT(other_part.sigma_mm.size(), other_.sigma_mm.size());
@@ -145,6 +147,12 @@ TEST_F(TwoHandsObjective, TheNearPartHasTheObjectiveOfTheWholeFrame) {
   EXPECT_NEAR(in_part.of("col"), whole.of("col"), 1e-3 * std::abs(whole.of("col")) + 1e-12);
   EXPECT_NEAR(in_part.total, whole.total, 1e-3 * std::abs(whole.total));
   EXPECT_LT((part_grad - whole_grad).norm(), 1e-2 * whole_grad.norm());
+  const ImageMixture own = PartInBox(image_, near, PartNormaliser::kOwn);
+  ASSERT_LT(own.self_overlap, image_.self_overlap);
+  part_ctx.image = &own;
+  EXPECT_NEAR(EvaluateObjective(part_ctx, theta).of("sim"),
+              whole.of("sim") * image_.self_overlap / own.self_overlap,
+              1e-3 * std::abs(whole.of("sim")) * image_.self_overlap / own.self_overlap);
   // A box that holds nothing of the other hand leaves none of it.
   EXPECT_TRUE(OtherHandInBox(other_, camera_, PixelBox{0, 0, 2, 2}).sigma_mm.empty());
 }

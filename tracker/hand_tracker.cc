@@ -27,10 +27,12 @@ double MsSince(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-// Two hands: the part of a frame's mixture in `near` (PartInBox), or all of it when none
-// of it lies there.
+// Two hands: the part of a frame's mixture in `near` (PartInBox), with its own E_sim
+// normaliser, or all of it when none of it lies there. (With the whole's, a hand's E_sim
+// weighed about half as much against the priors as alone: on synthtwohands_dev and its
+// seed-2 draw, 4 jitter seeds, 19.81 mm against 19.15 with its own.)
 ImageMixture NearPartOf(const ImageMixture& whole, const PixelBox& near) {
-  ImageMixture part = PartInBox(whole, near);
+  ImageMixture part = PartInBox(whole, near, PartNormaliser::kOwn);
   return part.gaussians.empty() ? whole : part;
 }
 
@@ -279,8 +281,7 @@ ObjectiveContext HandTracker::Context(FrameData& data) const {
         ForwardKinematics(model_.shape, data.predicted).camera_from_bone[kPalmBone];
     for (const TipExtremum& e :
          GeodesicExtrema(data.image, palm * PalmCentreInHand(model_), -palm.linear().col(1),
-                         config_.objective.tip_candidates,
-                         config_.objective.tip_min_geodesic_mm))
+                         config_.objective.tip_candidates, config_.objective.tip_min_geodesic_mm))
       data.tip_extrema.push_back(e.point_in_camera);
     ctx.tip_extrema = &data.tip_extrema;
   }

@@ -82,8 +82,8 @@ inline constexpr double kNearPartGrowth = 0.5;
 // With two hands, once both track: the frame prepared once for both (two_hand_tracker.cc):
 // filtered, both forearms cut at their predicted wrists (within kTwoHandCutRadiusMm of
 // their axes), its mixture and its data silhouette. Each hand takes the part of the
-// mixture near its own predicted model (kNearPartGrowth), with the whole's E_sim
-// normaliser.
+// mixture near its own predicted model (kNearPartGrowth), with the part's own E_sim
+// normaliser (PartNormaliser::kOwn).
 struct SharedFrame {
   DepthImage filtered;  // range cut and median filter only: where a hand's recovery starts
   ImageMixture image;
@@ -140,19 +140,19 @@ class HandTracker {
   struct FrameData {
     const DepthImage* depth = nullptr;  // the frame as given
     const OtherHandInFrame* other = nullptr;
-    const SharedFrame* shared = nullptr;      // two hands, both tracking: the frame filtered once
-    bool filtered = false;                    // filtered_ holds this frame: Filtered
-    double cut_radius_mm = 0;                 // of the forearm cuts (two hands: finite)
-    bool first_frame_masked = false;          // two hands, first frame: only this hand's region
-    const DepthImage* blob_source = nullptr;  // where the blob is searched: BlobSource
-    std::vector<HandPose> hypotheses;         // the first frame's start hypotheses
-    HandPose predicted;                       // or the first of them
-    PixelBox near;                            // two hands, both tracking: kNearPartGrowth
-    ImageMixture image;                       // cut at the predicted wrist
-    std::vector<uint8_t> silhouette;          // of the image's data (two hands: not the other's)
-    OtherHand near_other;                     // the other hand's Gaussians in `near`, or
-                                              // of one hand its held object, posed
-    std::vector<double> in_view;              // hands.occlusion: of this hand, at `predicted`
+    const SharedFrame* shared = nullptr;       // two hands, both tracking: the frame filtered once
+    bool filtered = false;                     // filtered_ holds this frame: Filtered
+    double cut_radius_mm = 0;                  // of the forearm cuts (two hands: finite)
+    bool first_frame_masked = false;           // two hands, first frame: only this hand's region
+    const DepthImage* blob_source = nullptr;   // where the blob is searched: BlobSource
+    std::vector<HandPose> hypotheses;          // the first frame's start hypotheses
+    HandPose predicted;                        // or the first of them
+    PixelBox near;                             // two hands, both tracking: kNearPartGrowth
+    ImageMixture image;                        // cut at the predicted wrist
+    std::vector<uint8_t> silhouette;           // of the image's data (two hands: not the other's)
+    OtherHand near_other;                      // the other hand's Gaussians in `near`, or
+                                               // of one hand its held object, posed
+    std::vector<double> in_view;               // hands.occlusion: of this hand, at `predicted`
     std::vector<Eigen::Vector3d> tip_extrema;  // E_tip's candidates (tip_extrema.h)
   };
   // The stages of Step: preprocessing (the filtered frame, in filtered_), the first

@@ -338,12 +338,13 @@ ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians) {
   return m;
 }
 
-ImageMixture PartInBox(const ImageMixture& whole, const PixelBox& box) {
+ImageMixture PartInBox(const ImageMixture& whole, const PixelBox& box, PartNormaliser normaliser) {
   std::vector<ImageGaussian> inside;
   for (const ImageGaussian& g : whole.gaussians)
     if (box.Contains(g.u_px, g.v_px)) inside.push_back(g);
   ImageMixture part = SortedMixture(std::move(inside));
-  part.self_overlap = whole.self_overlap;
+  part.self_overlap =
+      normaliser == PartNormaliser::kWhole ? whole.self_overlap : MixtureSelfOverlap(part);
   return part;
 }
 

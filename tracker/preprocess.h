@@ -66,11 +66,14 @@ Eigen::Index CountDepthBelow(const ImageMixture& m, double x_mm) {
 // Sorts the Gaussians by depth (stable), fills the columns and E(C_I, C_I).
 ImageMixture MakeImageMixture(std::vector<ImageGaussian> gaussians);
 
-// The Gaussians of `whole` whose centres lie in `box`, in the same order, with the
-// normaliser E(C_I, C_I) of the whole: the same E_sim as on the whole, but for the pairs
-// with the Gaussians left out (two hands: each hand's part of the shared frame, whose
-// far pairs contribute nothing but time).
-ImageMixture PartInBox(const ImageMixture& whole, const PixelBox& box);
+// The Gaussians of `whole` whose centres lie in `box`, in the same order. kWhole: with the
+// normaliser E(C_I, C_I) of the whole, the same E_sim as on the whole but for the pairs
+// with the Gaussians left out. kOwn: with the part's own E(C_I, C_I), E_sim as if the part
+// were the frame (two hands: each hand's part of the shared frame, so that its E_sim
+// weighs against the priors as one hand's does; the whole's, about twice the part's,
+// halves it).
+enum class PartNormaliser { kWhole, kOwn };
+ImageMixture PartInBox(const ImageMixture& whole, const PixelBox& box, PartNormaliser normaliser);
 
 // Range cut and median filter; invalid pixels are 0. The median of a window is taken over
 // its valid pixels, and a pixel stays valid only when most of its window is valid.

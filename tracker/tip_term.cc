@@ -37,8 +37,7 @@ double TipTerm(const TermInput& in, double factor, TermGradient* gradient, Objec
     }
     const double t = gap / reach_mm;
     sum += scale * t * t;
-    if (gradient)
-      gradient->d_centre[best] += factor * scale * (2 * t / reach_mm) * d.normalized();
+    if (gradient) gradient->d_centre[best] += factor * scale * (2 * t / reach_mm) * d.normalized();
   }
   return sum;
 }
